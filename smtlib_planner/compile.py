@@ -1,0 +1,54 @@
+"""Scene -> SMT-LIB2 script, streamed to a file or a stream; atomic file output."""
+
+from __future__ import annotations
+
+import gc
+import os
+import tempfile
+from collections.abc import Iterator
+from contextlib import contextmanager
+from typing import TextIO
+
+from .encode import describe, encode
+from .formula import Problem
+from .scene import Scene
+from .smtlib import write_problem
+
+
+@contextmanager
+def no_gc() -> Iterator[None]:
+    """Pause the cycle collector: encoding allocates ~10^5 acyclic tuples, and the
+    collector's passes over them would cost as much as the encoding itself."""
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was_enabled:
+            gc.enable()
+
+
+def build(scene: Scene, encoding: str = "shared") -> Problem:
+    with no_gc():
+        return encode(scene, encoding)
+
+
+def emit(scene: Scene, stream: TextIO, encoding: str = "shared") -> str:
+    """Write the script for `scene` to `stream`; returns its logic."""
+    with no_gc():
+        problem = encode(scene, encoding)
+        return write_problem(problem, describe(scene, encoding), stream.write)
+
+
+def emit_file(scene: Scene, path: str, encoding: str = "shared") -> str:
+    """Write the script to `path` atomically: a temporary file renamed into place."""
+    folder = os.path.dirname(os.path.abspath(path))
+    fd, tmp = tempfile.mkstemp(prefix=".planc-", suffix=".smt2", dir=folder)
+    try:
+        with os.fdopen(fd, "w", encoding="ascii", newline="\n") as out:
+            logic = emit(scene, out, encoding)
+        os.replace(tmp, path)
+    except BaseException:
+        os.unlink(tmp)
+        raise
+    return logic

@@ -1,0 +1,191 @@
+"""Scene -> formula: the paper's formulas (1)-(6) for N axis-parallel segments.
+
+Two encodings give the same answers:
+
+- ``shared`` (default): N+1 path vertices per axis; segment i runs from vertex i-1 to
+  vertex i, so the joining equalities (3) and the endpoint equalities (4) become sharing,
+  and the clearance atoms of a vertex are reused by both segments that meet there.
+- ``paper``: the paper's letter: a source and a destination vertex per segment, joined
+  by the equalities (3).
+
+Every coordinate is a variable minus the origin ``o``, so bounds against constants are
+difference atoms ``(op (- x o) c)`` and the text stays in QF_IDL/QF_RDL.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Sequence
+
+from .formula import Node, Problem, conj, diff, disj, lin
+from .scene import Box, Num, Scene
+
+ENCODINGS = ("shared", "paper")
+AXES = "xyz"
+ORIGIN = "o"
+
+
+class VarPool:
+    """Stable SMT names for (vertex, axis), and back: decoding is encoding reversed."""
+
+    def __init__(self, dim: int) -> None:
+        self.dim = dim
+        self.names: list[str] = [ORIGIN]
+
+    def vertex(self, tag: str) -> tuple[str, ...]:
+        names = tuple(f"{AXES[a]}{tag}" for a in range(self.dim))
+        self.names.extend(names)
+        return names
+
+    def scalar(self, name: str) -> str:
+        self.names.append(name)
+        return name
+
+
+Zone = tuple[tuple[Num, ...], tuple[Num, ...]]
+
+
+def zones(scene: Scene) -> list[Zone]:
+    """The open clearance boxes (lo - d, hi + d) that are not empty.
+
+    A zone is empty only when d = 0 and an obstacle is flat on some axis; such an
+    obstacle constrains nothing, and formula (5) would wrongly forbid crossing it.
+    """
+    d = scene.clearance
+    out = []
+    for box in scene.obstacles:
+        lo = tuple(v - d for v in box.lo)
+        hi = tuple(v + d for v in box.hi)
+        if all(l < h for l, h in zip(lo, hi, strict=True)):
+            out.append((lo, hi))
+    return out
+
+
+def _bounds(v: tuple[str, ...], space: Sequence[Num]) -> Node:
+    """Formula (1) for one vertex: 0 <= v_a <= W_a."""
+    parts = []
+    for name, w in zip(v, space, strict=True):
+        parts.append(diff(">=", name, ORIGIN, 0))
+        parts.append(diff("<=", name, ORIGIN, w))
+    return conj(parts)
+
+
+def _pinned(v: tuple[str, ...], point: Sequence[Num]) -> Node:
+    """Formula (4): a vertex equals the start or the goal."""
+    return conj(diff("=", name, ORIGIN, p) for name, p in zip(v, point, strict=True))
+
+
+def _one_axis(a: tuple[str, ...], b: tuple[str, ...]) -> Node:
+    """Formula (2): the segment a -> b keeps all but (at most) one coordinate."""
+    same = [diff("=", x, y, 0) for x, y in zip(a, b, strict=True)]
+    if len(same) == 2:
+        return disj(same)
+    return disj(conj(pair) for pair in ((same[0], same[1]), (same[1], same[2]), (same[0], same[2])))
+
+
+def _sides(v: tuple[str, ...], zone_list: list[Zone]) -> list[list[tuple[Node, Node]]]:
+    """Per zone and axis, the atoms 'v below the zone' and 'v above the zone'."""
+    # tuples built inline (see formula.diff): this loop makes most of a large formula
+    return [
+        [
+            (("diff", "<=", name, ORIGIN, lo[k]), ("diff", ">=", name, ORIGIN, hi[k]))
+            for k, name in enumerate(v)
+        ]
+        for lo, hi in zone_list
+    ]
+
+
+def _clear(sides_a: list[tuple[Node, Node]], sides_b: list[tuple[Node, Node]]) -> Node:
+    """Formula (5) for one segment and one zone: both ends on one outer side of it."""
+    parts: list[Node] = ["or"]  # type: ignore[list-item]
+    for (below_a, above_a), (below_b, above_b) in zip(sides_a, sides_b, strict=True):
+        parts.append(("and", below_a, below_b))
+        parts.append(("and", above_a, above_b))
+    return tuple(parts)
+
+
+def _length(segs: list[tuple[tuple[str, ...], tuple[str, ...]]], limit: Num, pool: VarPool) -> list[Node]:
+    """Formula (6) made linear: len_i >= |b_a - a_a| on every axis, sum len_i <= L.
+
+    Exact because formula (2) lets only one coordinate change per segment, so the
+    largest |difference| is the segment's L1 length, and the sum bound lets each len_i
+    shrink to it.
+    """
+    out = []
+    lengths = []
+    for i, (a, b) in enumerate(segs, 1):
+        ell = pool.scalar(f"len{i}")
+        lengths.append(ell)
+        for x, y in zip(a, b, strict=True):
+            out.append(lin("<=", ((1, y), (-1, x), (-1, ell)), 0))
+            out.append(lin("<=", ((1, x), (-1, y), (-1, ell)), 0))
+    out.append(lin("<=", tuple((1, ell) for ell in lengths), limit))
+    return out
+
+
+def encode(scene: Scene, encoding: str = "shared") -> Problem:
+    """Build the formula of `scene` with its N, d and optional L."""
+    if encoding not in ENCODINGS:
+        raise ValueError(f"unknown encoding {encoding!r}")
+    pool = VarPool(scene.dim)
+    n = scene.segments
+    zone_list = zones(scene)
+    if encoding == "shared":
+        verts = [pool.vertex(str(i)) for i in range(n + 1)]
+        segs = list(itertools.pairwise(verts))
+        path_vertices = verts
+    else:
+        segs = [(pool.vertex(f"s{i}"), pool.vertex(f"d{i}")) for i in range(1, n + 1)]
+        path_vertices = [segs[0][0]] + [b for _, b in segs]
+    problem = Problem(
+        sort="Int" if scene.domain == "int" else "Real",
+        origin=ORIGIN,
+        variables=pool.names,
+        vertices=path_vertices,
+    )
+    ends = [v for seg in segs for v in seg] if encoding == "paper" else path_vertices
+    for v in ends:
+        problem.add("1", _bounds(v, scene.space))
+    for a, b in segs:
+        problem.add("2", _one_axis(a, b))
+    if encoding == "paper":
+        for (_, prev_end), (start, _) in itertools.pairwise(segs):
+            problem.add("3", conj(diff("=", x, y, 0) for x, y in zip(start, prev_end, strict=True)))
+    problem.add("4", _pinned(segs[0][0], scene.start))
+    problem.add("4", _pinned(segs[-1][1], scene.goal))
+    sides = {v: _sides(v, zone_list) for seg in segs for v in seg}
+    for a, b in segs:
+        for za, zb in zip(sides[a], sides[b], strict=True):
+            problem.add("5", _clear(za, zb))
+    if scene.max_length is not None:
+        for node in _length(segs, scene.max_length, pool):
+            problem.add("6", node)
+    return problem
+
+
+def describe(scene: Scene, encoding: str) -> list[str]:
+    """Header lines: what the scene is and what each variable means."""
+    axes = ", ".join(AXES[: scene.dim])
+    vertex = "i = 0..N (vertex 0 is the start, N the goal)"
+    if encoding == "paper":
+        vertex = "si / di = source / destination of segment i = 1..N"
+    lines = [
+        f"scene: {scene.name or '(unnamed)'} from {scene.source}",
+        f"space {_vec(scene.space)}, start {_vec(scene.start)}, goal {_vec(scene.goal)}, "
+        f"{len(scene.obstacles)} obstacles, domain {scene.domain}",
+        f"N = {scene.segments} segments, clearance d = {scene.clearance}, "
+        f"max_length L = {scene.max_length if scene.max_length is not None else 'none'}, "
+        f"encoding {encoding}",
+        f"variables: {axes} + vertex tag ({vertex}); coordinate = variable - {ORIGIN}",
+        f"{ORIGIN} is the origin, so bounds are difference atoms (op (- v {ORIGIN}) c)",
+    ]
+    if scene.max_length is not None:
+        lines.append("leni >= |length of segment i|, sum of leni <= L (formula (6), linear)")
+    return lines
+
+
+def _vec(p: Sequence[Num]) -> str:
+    return "[" + ", ".join(map(str, p)) + "]"
+
+
+__all__ = ["ENCODINGS", "Box", "VarPool", "describe", "encode", "zones"]

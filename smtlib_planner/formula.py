@@ -1,0 +1,128 @@
+"""The one formula representation shared by the SMT-LIB printer and the pysmt bridge.
+
+Nodes are plain tuples (cheap to build by the hundred thousand, immutable, shareable):
+
+- ``("diff", op, x, y, c)``: the difference atom ``x - y op c`` over variable names;
+- ``("lin", op, ((k, v), ...), c)``: the linear atom ``sum k*v op c``;
+- ``("and", a, b, ...)``, ``("or", a, b, ...)``, ``("not", a)``; `TRUE`, `FALSE`.
+
+``op`` is one of ``<= < >= > =``.  Builders fold constants so callers need not.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from fractions import Fraction
+from typing import Any, Literal
+
+Num = int | Fraction
+Node = tuple[Any, ...]
+Sort = Literal["Int", "Real"]
+
+TRUE: Node = ("true",)
+FALSE: Node = ("false",)
+OPS = ("<=", "<", ">=", ">", "=")
+
+
+def diff(op: str, x: str, y: str, c: Num) -> Node:
+    """The difference atom ``x - y op c``."""
+    return ("diff", op, x, y, c)
+
+
+def lin(op: str, terms: Sequence[tuple[Num, str]], c: Num) -> Node:
+    """The linear atom ``sum(k * v) op c``."""
+    return ("lin", op, tuple(terms), c)
+
+
+def conj(args: Iterable[Node]) -> Node:
+    """Conjunction with constants folded and nested conjunctions flattened."""
+    out: list[Node] = []
+    for a in args:
+        if a is FALSE or a == FALSE:
+            return FALSE
+        if a[0] == "and":
+            out.extend(a[1:])
+        elif a != TRUE:
+            out.append(a)
+    if not out:
+        return TRUE
+    return out[0] if len(out) == 1 else ("and", *out)
+
+
+def disj(args: Iterable[Node]) -> Node:
+    """Disjunction with constants folded and nested disjunctions flattened."""
+    out: list[Node] = []
+    for a in args:
+        if a is TRUE or a == TRUE:
+            return TRUE
+        if a[0] == "or":
+            out.extend(a[1:])
+        elif a != FALSE:
+            out.append(a)
+    if not out:
+        return FALSE
+    return out[0] if len(out) == 1 else ("or", *out)
+
+
+def atoms(node: Node) -> Iterable[Node]:
+    """Every atom below `node` (with repeats), depth first."""
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        tag = n[0]
+        if tag in ("and", "or", "not"):
+            stack.extend(n[1:])
+        elif tag in ("diff", "lin"):
+            yield n
+
+
+@dataclass(slots=True)
+class Problem:
+    """Everything a backend needs: sort, declarations, assertions and the path vertices.
+
+    ``vertices[i][a]`` names the variable of axis ``a`` of the i-th path vertex (start
+    first, goal last); a coordinate's value is that variable minus ``origin``.
+    """
+
+    sort: Sort
+    origin: str
+    variables: list[str]
+    vertices: list[tuple[str, ...]]
+    assertions: list[tuple[str, Node]] = field(default_factory=list)
+    comments: list[str] = field(default_factory=list)
+
+    def add(self, label: str, node: Node) -> None:
+        """Assert `node`; `label` names the paper's formula it comes from."""
+        self.assertions.append((label, node))
+
+
+_CONNECTIVES = frozenset(("and", "or", "not"))
+
+
+def is_linear(node: Node) -> bool:
+    """True when some atom below `node` is a general linear atom."""
+    stack = [node]
+    pop, push, connectives = stack.pop, stack.extend, _CONNECTIVES
+    while stack:
+        n = pop()
+        tag = n[0]
+        if tag == "lin":
+            return True
+        if tag in connectives:
+            # clearance disjunctions hold conjunctions of two atoms: look at them directly
+            for child in n[1:]:
+                ctag = child[0]
+                if ctag == "lin":
+                    return True
+                if ctag in connectives:
+                    push(child[1:])
+    return False
+
+
+def logic_of(problem: Problem) -> str:
+    """QF_IDL/QF_RDL when every atom is a difference atom, else QF_LIA/QF_LRA."""
+    linear = any(is_linear(node) for _, node in problem.assertions)
+    if problem.sort == "Int":
+        return "QF_LIA" if linear else "QF_IDL"
+    return "QF_LRA" if linear else "QF_RDL"

@@ -1,0 +1,93 @@
+"""Random scenes as in Section IV of the paper, seeded and deterministic.
+
+Start, goal and every obstacle span are drawn uniformly inside the space; a span on
+each axis is a sorted pair of uniform integers (the reading that reproduces the
+paper's reachable counts).
+"""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Sequence
+
+from .scene import Box, Num, Scene
+
+
+def random_scene(
+    space: Sequence[int],
+    obstacles: int,
+    segments: int,
+    seed: int,
+    clearance: Num = 1,
+    max_length: Num | None = None,
+) -> Scene:
+    """The `seed`-th paper-style benchmark of a W x L (x H) space with M boxes."""
+    rng = random.Random(f"planc:{list(space)}:{obstacles}:{seed}")
+    dim = len(space)
+    start = tuple(rng.randint(0, w) for w in space)
+    goal = tuple(rng.randint(0, w) for w in space)
+    boxes = []
+    for _ in range(obstacles):
+        spans = [sorted((rng.randint(0, w), rng.randint(0, w))) for w in space]
+        boxes.append(Box(tuple(s[0] for s in spans), tuple(s[1] for s in spans)))
+    name = "x".join(map(str, space)) + f"-M{obstacles}-seed{seed}"
+    return Scene(
+        space=tuple(space),
+        start=start[:dim],
+        goal=goal[:dim],
+        obstacles=tuple(boxes),
+        segments=segments,
+        clearance=clearance,
+        max_length=max_length,
+        name=name,
+        source=f"<generated {name}>",
+    )
+
+
+def scene_to_yaml(scene: Scene) -> str:
+    """The scene as a scene file that `load_scene` reads back to an equal scene."""
+
+    def vec(p: Sequence[Num]) -> str:
+        return "[" + ", ".join(_num(v) for v in p) + "]"
+
+    lines = []
+    if scene.name:
+        lines.append(f"name: {_quote(scene.name)}")
+    lines += [f"space: {vec(scene.space)}", f"start: {vec(scene.start)}", f"goal: {vec(scene.goal)}"]
+    if scene.obstacles:
+        lines.append("obstacles:")
+        for box in scene.obstacles:
+            named = f", name: {_quote(box.name)}" if box.name else ""
+            lines.append(f"  - {{lo: {vec(box.lo)}, hi: {vec(box.hi)}{named}}}")
+    else:
+        lines.append("obstacles: []")
+    lines.append(f"clearance: {_num(scene.clearance)}")
+    lines.append(f"segments: {scene.segments}")
+    if scene.max_length is not None:
+        lines.append(f"max_length: {_num(scene.max_length)}")
+    lines.append(f"domain: {scene.domain}")
+    return "\n".join(lines) + "\n"
+
+
+def _num(v: Num) -> str:
+    """Exact decimal text of `v`; ValueError when it has no finite decimal form."""
+    if isinstance(v, int) or v.denominator == 1:
+        return str(int(v))
+    den, twos, fives = v.denominator, 0, 0
+    while den % 2 == 0:
+        den //= 2
+        twos += 1
+    while den % 5 == 0:
+        den //= 5
+        fives += 1
+    if den != 1:
+        raise ValueError(f"{v} has no finite decimal form")
+    digits = max(twos, fives)
+    scaled = abs(v.numerator) * (10**digits // v.denominator)
+    text = str(scaled).rjust(digits + 1, "0")
+    sign = "-" if v < 0 else ""
+    return f"{sign}{text[:-digits]}.{text[-digits:]}"
+
+
+def _quote(text: str) -> str:
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'

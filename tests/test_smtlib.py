@@ -1,0 +1,98 @@
+from __future__ import annotations
+
+from fractions import Fraction
+
+import pytest
+
+from smtlib_planner.formula import FALSE, TRUE, conj, diff, disj
+from smtlib_planner.sexpr import SExprError, parse_all, to_number
+from smtlib_planner.smtlib import Printer, check_text, const
+
+
+@pytest.mark.parametrize(
+    ("value", "text"),
+    [(5, "5"), (0, "0"), (-5, "(- 5)"), (Fraction(7, 2), "(/ 7 2)"), (Fraction(-7, 2), "(/ (- 7) 2)"),
+     (Fraction(4, 2), "2")],
+)
+def test_constants(value: int | Fraction, text: str) -> None:
+    assert const(value) == text
+
+
+def test_atom_shapes() -> None:
+    p = Printer()
+    assert p(diff("<=", "x1", "o", -3)) == "(<= (- x1 o) (- 3))"
+    assert p(diff(">=", "x1", "o", 0)) == "(>= x1 o)"
+    assert p(("lin", "<=", ((1, "x1"), (-1, "x0"), (-1, "len1")), 0)) == "(<= x1 (+ x0 len1))"
+    assert p(("lin", "<=", ((1, "len1"), (1, "len2")), 12)) == "(<= (+ len1 len2) 12)"
+
+
+def test_builders_fold_constants() -> None:
+    a = diff("=", "x", "y", 0)
+    assert conj([TRUE, a]) == a
+    assert conj([a, FALSE]) == FALSE
+    assert disj([a, TRUE]) == TRUE
+    assert disj([]) == FALSE
+    assert conj([conj([a, a]), a]) == ("and", a, a, a)
+
+
+def _script(logic: str, sort: str, body: str) -> str:
+    return (
+        f"(set-option :produce-models true)\n(set-logic {logic})\n"
+        f"(declare-fun x () {sort})\n(declare-fun y () {sort})\n(declare-fun b () Bool)\n"
+        f"{body}\n(check-sat)\n(get-value (x y))\n(exit)\n"
+    )
+
+
+@pytest.mark.parametrize(
+    ("logic", "sort", "body"),
+    [
+        pytest.param("QF_IDL", "Int", "(assert (<= (- x y) 3))", id="idl-diff"),
+        pytest.param("QF_IDL", "Int", "(assert (or b (> (- x y) (- 3)) (= x y)))", id="idl-mixed"),
+        pytest.param("QF_RDL", "Real", "(assert (< (- x y) (/ (- 7) 2)))", id="rdl-fraction"),
+        pytest.param("QF_LIA", "Int", "(assert (<= (+ x (* 2 y)) 3))", id="lia"),
+        pytest.param("QF_LRA", "Real", "(assert (<= (+ x y) (/ 1 3)))", id="lra"),
+    ],
+)
+def test_checker_accepts(logic: str, sort: str, body: str) -> None:
+    assert check_text(_script(logic, sort, body)) == []
+
+
+@pytest.mark.parametrize(
+    ("logic", "sort", "body", "phrase"),
+    [
+        pytest.param("QF_IDL", "Int", "(assert (<= (+ x y) 3))", "breaks QF_IDL", id="idl-sum"),
+        pytest.param("QF_IDL", "Int", "(assert (<= x 3))", "breaks QF_IDL", id="idl-bare-bound"),
+        pytest.param("QF_IDL", "Int", "(assert (<= (- x y) -3))", "breaks QF_IDL", id="idl-negative-literal"),
+        pytest.param("QF_IDL", "Int", "(assert (<= (- x y) (/ 1 2)))", "breaks QF_IDL", id="idl-fraction"),
+        pytest.param("QF_RDL", "Real", "(assert (<= (- x y) (- (/ 1 2))))", "breaks QF_RDL", id="rdl-neg-frac"),
+        pytest.param("QF_RDL", "Real", "(assert (<= (- x y) 0.5))", "breaks QF_RDL", id="rdl-decimal"),
+        pytest.param("QF_IDL", "Real", "(assert (<= (- x y) 3))", "breaks QF_IDL", id="idl-real-sort"),
+        pytest.param("QF_LIA", "Int", "(assert (<= (* x y) 3))", "breaks QF_LIA", id="lia-nonlinear"),
+        pytest.param("QF_IDL", "Int", "(assert (ite b (= x y) b))", "not allowed", id="ite"),
+        pytest.param("QF_IDL", "Int", "(assert (<= (- x z) 3))", "breaks", id="undeclared"),
+    ],
+)
+def test_checker_rejects(logic: str, sort: str, body: str, phrase: str) -> None:
+    problems = check_text(_script(logic, sort, body))
+    assert any(phrase in p for p in problems), problems
+
+
+def test_checker_wants_models_first_and_the_ending() -> None:
+    text = "(set-logic QF_IDL)\n(set-option :produce-models true)\n(declare-fun x () Int)\n(check-sat)\n"
+    problems = check_text(text)
+    assert any("before set-logic" in p for p in problems)
+    assert any("must end with" in p for p in problems)
+
+
+def test_sexpr_numbers() -> None:
+    assert to_number("5") == 5
+    assert to_number("2.50") == Fraction(5, 2)
+    (neg,) = parse_all("(- (/ 7.0 2.0))")
+    assert to_number(neg) == Fraction(-7, 2)
+    (yices,) = parse_all("(/ (- 1) 2)")
+    assert to_number(yices) == Fraction(-1, 2)
+    with pytest.raises(SExprError):
+        to_number(parse_all("(+ 1 2)")[0])
+    with pytest.raises(SExprError):
+        parse_all("(a (b)")
+    assert parse_all("; comment\n(a |quoted sym| \"str\")") == [["a", "|quoted sym|", '"str"']]
