@@ -1,7 +1,7 @@
 """Regenerate smt2_out/NAME.smt2 from scenes/NAME.yaml (run from the repo root).
 
-    python scripts/regen_smt2.py          # rewrite every file
-    python scripts/regen_smt2.py --check  # exit 1 and name the stale files
+python scripts/regen_smt2.py          # rewrite every file
+python scripts/regen_smt2.py --check  # exit 1 and name the stale files
 """
 
 from __future__ import annotations

@@ -3,8 +3,9 @@
 Two encodings give the same answers:
 
 - ``shared`` (default): N+1 path vertices per axis; segment i runs from vertex i-1 to
-  vertex i, so the joining equalities (3) and the endpoint equalities (4) become sharing,
-  and the clearance atoms of a vertex are reused by both segments that meet there.
+  vertex i, so the joining equalities (3) become sharing, the clearance atoms of a
+  vertex are reused by both segments that meet there, and the clearance atoms of the
+  start and goal (known by (4)) are folded to constants.
 - ``paper``: the paper's letter: a source and a destination vertex per segment, joined
   by the equalities (3).
 
@@ -17,7 +18,7 @@ from __future__ import annotations
 import itertools
 from collections.abc import Sequence
 
-from .formula import Node, Problem, conj, diff, disj, lin
+from .formula import FALSE, TRUE, Node, Problem, conj, diff, disj, lin
 from .scene import Box, Num, Scene
 
 ENCODINGS = ("shared", "paper")
@@ -83,25 +84,42 @@ def _one_axis(a: tuple[str, ...], b: tuple[str, ...]) -> Node:
     return disj(conj(pair) for pair in ((same[0], same[1]), (same[1], same[2]), (same[0], same[2])))
 
 
-def _sides(v: tuple[str, ...], zone_list: list[Zone]) -> list[list[tuple[Node, Node]]]:
-    """Per zone and axis, the atoms 'v below the zone' and 'v above the zone'."""
+Sides = tuple[Node, ...]
+
+
+def _sides(v: tuple[str, ...], zone_list: list[Zone]) -> list[Sides]:
+    """Per zone, the atoms (v_x below, v_x above, v_y below, ...) the zone."""
     # tuples built inline (see formula.diff): this loop makes most of a large formula
-    return [
-        [
-            (("diff", "<=", name, ORIGIN, lo[k]), ("diff", ">=", name, ORIGIN, hi[k]))
-            for k, name in enumerate(v)
-        ]
-        for lo, hi in zone_list
-    ]
+    out = []
+    for lo, hi in zone_list:
+        atoms: list[Node] = []
+        for k, name in enumerate(v):
+            atoms.append(("diff", "<=", name, ORIGIN, lo[k]))
+            atoms.append(("diff", ">=", name, ORIGIN, hi[k]))
+        out.append(tuple(atoms))
+    return out
 
 
-def _clear(sides_a: list[tuple[Node, Node]], sides_b: list[tuple[Node, Node]]) -> Node:
+def _pinned_sides(point: Sequence[Num], zone_list: list[Zone]) -> list[Sides]:
+    """`_sides` of a vertex whose value is known: each atom folded to TRUE or FALSE."""
+    out = []
+    for lo, hi in zone_list:
+        atoms: list[Node] = []
+        for k, p in enumerate(point):
+            atoms.append(TRUE if p <= lo[k] else FALSE)
+            atoms.append(TRUE if p >= hi[k] else FALSE)
+        out.append(tuple(atoms))
+    return out
+
+
+def _clear_folding(sides_a: Sides, sides_b: Sides) -> Node:
+    """`_clear` when one end is pinned: constants folded away."""
+    return disj(conj(pair) for pair in zip(sides_a, sides_b, strict=True))
+
+
+def _clear(sides_a: Sides, sides_b: Sides) -> Node:
     """Formula (5) for one segment and one zone: both ends on one outer side of it."""
-    parts: list[Node] = ["or"]  # type: ignore[list-item]
-    for (below_a, above_a), (below_b, above_b) in zip(sides_a, sides_b, strict=True):
-        parts.append(("and", below_a, below_b))
-        parts.append(("and", above_a, above_b))
-    return tuple(parts)
+    return ("or", *[("and", a, b) for a, b in zip(sides_a, sides_b, strict=True)])
 
 
 def _length(segs: list[tuple[tuple[str, ...], tuple[str, ...]]], limit: Num, pool: VarPool) -> list[Node]:
@@ -154,9 +172,17 @@ def encode(scene: Scene, encoding: str = "shared") -> Problem:
     problem.add("4", _pinned(segs[0][0], scene.start))
     problem.add("4", _pinned(segs[-1][1], scene.goal))
     sides = {v: _sides(v, zone_list) for seg in segs for v in seg}
+    pinned = set()
+    if encoding == "shared":
+        # The start and goal vertices are constants (formula (4)): their clearance atoms
+        # are folded, which halves the first and last segments' formulas.
+        for v, point in ((segs[0][0], scene.start), (segs[-1][1], scene.goal)):
+            sides[v] = _pinned_sides(point, zone_list)
+            pinned.add(v)
     for a, b in segs:
+        clear = _clear_folding if a in pinned or b in pinned else _clear
         for za, zb in zip(sides[a], sides[b], strict=True):
-            problem.add("5", _clear(za, zb))
+            problem.add("5", clear(za, zb))
     if scene.max_length is not None:
         for node in _length(segs, scene.max_length, pool):
             problem.add("6", node)

@@ -102,21 +102,21 @@ _CONNECTIVES = frozenset(("and", "or", "not"))
 
 def is_linear(node: Node) -> bool:
     """True when some atom below `node` is a general linear atom."""
-    stack = [node]
-    pop, push, connectives = stack.pop, stack.extend, _CONNECTIVES
-    while stack:
-        n = pop()
-        tag = n[0]
-        if tag == "lin":
-            return True
-        if tag in connectives:
-            # clearance disjunctions hold conjunctions of two atoms: look at them directly
-            for child in n[1:]:
-                ctag = child[0]
-                if ctag == "lin":
+    tag = node[0]
+    if tag == "lin":
+        return True
+    if tag not in _CONNECTIVES:
+        return False
+    # Two levels per call: a clearance disjunction of conjunctions of atoms costs one call.
+    for child in node[1:]:
+        ctag = child[0]
+        if ctag in _CONNECTIVES:
+            for grandchild in child[1:]:
+                gtag = grandchild[0]
+                if gtag == "lin" or (gtag in _CONNECTIVES and is_linear(grandchild)):
                     return True
-                if ctag in connectives:
-                    push(child[1:])
+        elif ctag == "lin":
+            return True
     return False
 
 

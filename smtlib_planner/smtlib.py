@@ -77,21 +77,27 @@ class Printer:
     def _nary(self, n: Node) -> str:
         # Two levels inline: clearance disjunctions of conjunctions of atoms are most of
         # a large formula, and a call per conjunction would double the printing time.
-        get, table = self.memo.get, self.table
+        get, table, atom = self.memo.get, self.table, self._diff
         parts = []
         for a in n[1:]:
-            text = get(id(a))
-            if text is None:
-                tag = a[0]
-                if tag == "and" or tag == "or":
-                    sub = []
-                    for b in a[1:]:
-                        t = get(id(b))
-                        sub.append(t if t is not None else table[b[0]](b))
-                    text = f"({tag} {' '.join(sub)})"
-                else:
-                    text = table[tag](a)
-            parts.append(text)
+            tag = a[0]
+            if (tag == "and" or tag == "or") and len(a) == 3 and a[1][0] == a[2][0] == "diff":
+                b, c = a[1], a[2]
+                parts.append(f"({tag} {get(id(b)) or atom(b)} {get(id(c)) or atom(c)})")
+            elif tag == "and" or tag == "or":
+                sub = []
+                for b in a[1:]:
+                    if b[0] == "diff":
+                        text = get(id(b))
+                        sub.append(text if text is not None else atom(b))
+                    else:
+                        sub.append(table[b[0]](b))
+                parts.append(f"({tag} {' '.join(sub)})")
+            elif tag == "diff":
+                text = get(id(a))
+                parts.append(text if text is not None else atom(a))
+            else:
+                parts.append(table[tag](a))
         return f"({n[0]} {' '.join(parts)})"
 
 

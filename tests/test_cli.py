@@ -29,9 +29,7 @@ def test_compile_to_stdout(capsys: pytest.CaptureFixture[str]) -> None:
 def test_compile_to_file(tmp_path: Path) -> None:
     out = tmp_path / "maze.smt2"
     assert main([MAZE, "-o", str(out)]) == 0
-    assert out.read_text() == (ROOT / "smt2_out" / "maze.smt2").read_text().replace(
-        "scenes/maze.yaml", MAZE
-    )
+    assert out.read_text() == (ROOT / "smt2_out" / "maze.smt2").read_text().replace("scenes/maze.yaml", MAZE)
     assert [p.name for p in tmp_path.iterdir()] == ["maze.smt2"]  # no temporary left behind
 
 

@@ -55,55 +55,143 @@ def test_values_are_exact() -> None:
     [
         pytest.param("space: [10, 10\n", "s.yaml:2:1", "", "not valid YAML", id="not-yaml"),
         pytest.param(BASE + "colour: red\n", "s.yaml:5:1", "scene", "unknown key 'colour'", id="unknown-key"),
-        pytest.param(BASE + "obstacles: [{lo: [1, 1], hi: [2, 2], size: 3}]\n", "s.yaml:5:38",
-                     "obstacles[0]", "unknown key 'size'", id="unknown-obstacle-key"),
-        pytest.param(BASE.replace("[0, 0]", "[0, 0, 0]"), "s.yaml:2:8", "start", "must have 2 coordinates",
-                     id="wrong-length"),
-        pytest.param("space: [10]\nstart: [0]\ngoal: [1]\nsegments: 1\n", "s.yaml:1:8", "space",
-                     "must have 2 or 3 coordinates", id="1d-space"),
-        pytest.param(BASE + "obstacles: [[[3, 1], [2, 2]]]\n", "s.yaml:5:13", "obstacles[0]", "lo > hi on axis x",
-                     id="lo-above-hi"),
+        pytest.param(
+            BASE + "obstacles: [{lo: [1, 1], hi: [2, 2], size: 3}]\n",
+            "s.yaml:5:38",
+            "obstacles[0]",
+            "unknown key 'size'",
+            id="unknown-obstacle-key",
+        ),
+        pytest.param(
+            BASE.replace("[0, 0]", "[0, 0, 0]"),
+            "s.yaml:2:8",
+            "start",
+            "must have 2 coordinates",
+            id="wrong-length",
+        ),
+        pytest.param(
+            "space: [10]\nstart: [0]\ngoal: [1]\nsegments: 1\n",
+            "s.yaml:1:8",
+            "space",
+            "must have 2 or 3 coordinates",
+            id="1d-space",
+        ),
+        pytest.param(
+            BASE + "obstacles: [[[3, 1], [2, 2]]]\n",
+            "s.yaml:5:13",
+            "obstacles[0]",
+            "lo > hi on axis x",
+            id="lo-above-hi",
+        ),
         pytest.param(BASE + "clearance: .nan\n", "s.yaml:5:12", "clearance", "must be a number", id="nan"),
         pytest.param(BASE + "max_length: .inf\n", "s.yaml:5:13", "max_length", "must be a number", id="inf"),
-        pytest.param(BASE + "clearance: yes\n", "s.yaml:5:12", "clearance", "not the boolean 'yes'",
-                     id="boolean"),
-        pytest.param(BASE + "clearance: 0.5\n", "s.yaml:5:12", "clearance", "must be an integer (domain: int)",
-                     id="fraction-in-int"),
-        pytest.param(BASE.replace("segments: 4", "segments: 0"), "s.yaml:4:11", "segments",
-                     "must be between 1", id="segments-zero"),
-        pytest.param(BASE.replace("segments: 4", "segments: 2.5"), "s.yaml:4:11", "segments",
-                     "must be an integer", id="segments-fraction"),
-        pytest.param(BASE + "clearance: -1\n", "s.yaml:5:12", "clearance", "must be >= 0", id="negative-clearance"),
-        pytest.param(BASE + "max_length: -3\n", "s.yaml:5:13", "max_length", "must be >= 0", id="negative-length"),
-        pytest.param(BASE + "name: !!python/object/apply:os.system ['echo owned']\n", "s.yaml:5:7", "name",
-                     "YAML tags are not allowed", id="python-tag"),
-        pytest.param(BASE + "clearance: !!float 1\n", "s.yaml:5:12", "clearance", "YAML tags are not allowed",
-                     id="float-tag"),
-        pytest.param(BASE + "obstacles: !boxes []\n", "s.yaml:5:12", "obstacles", "YAML tags are not allowed",
-                     id="local-tag"),
-        pytest.param(BASE + "segments: 5\n", "s.yaml:5:1", "scene", "duplicate key 'segments'", id="duplicate"),
-        pytest.param(BASE + 'clearance: "1"\n', "s.yaml:5:12", "clearance", "not a string", id="quoted-number"),
-        pytest.param(BASE.replace("goal: [10, 10]", "goal: [11, 10]"), "s.yaml:3:7", "goal", "outside the space",
-                     id="goal-outside"),
-        pytest.param(BASE.replace("space: [10, 10]", "space: [0, 10]"), "s.yaml:1:8", "space", "must be > 0",
-                     id="empty-space"),
-        pytest.param("start: [0, 0]\ngoal: [1, 1]\nsegments: 2\n", "s.yaml:1:1", "space", "missing",
-                     id="missing-space"),
-        pytest.param("space: [10, 10]\nstart: [0, 0]\ngoal: [1, 1]\n", "s.yaml:1:1", "segments", "missing",
-                     id="missing-segments"),
-        pytest.param(BASE + "domain: complex\n", "s.yaml:5:9", "domain", "must be 'int' or 'real'",
-                     id="bad-domain"),
-        pytest.param(BASE + "domain: real\nclearance: 1e5000\n", "s.yaml:6:12", "clearance", "exponent",
-                     id="huge-exponent"),
+        pytest.param(
+            BASE + "clearance: yes\n", "s.yaml:5:12", "clearance", "not the boolean 'yes'", id="boolean"
+        ),
+        pytest.param(
+            BASE + "clearance: 0.5\n",
+            "s.yaml:5:12",
+            "clearance",
+            "must be an integer (domain: int)",
+            id="fraction-in-int",
+        ),
+        pytest.param(
+            BASE.replace("segments: 4", "segments: 0"),
+            "s.yaml:4:11",
+            "segments",
+            "must be between 1",
+            id="segments-zero",
+        ),
+        pytest.param(
+            BASE.replace("segments: 4", "segments: 2.5"),
+            "s.yaml:4:11",
+            "segments",
+            "must be an integer",
+            id="segments-fraction",
+        ),
+        pytest.param(
+            BASE + "clearance: -1\n", "s.yaml:5:12", "clearance", "must be >= 0", id="negative-clearance"
+        ),
+        pytest.param(
+            BASE + "max_length: -3\n", "s.yaml:5:13", "max_length", "must be >= 0", id="negative-length"
+        ),
+        pytest.param(
+            BASE + "name: !!python/object/apply:os.system ['echo owned']\n",
+            "s.yaml:5:7",
+            "name",
+            "YAML tags are not allowed",
+            id="python-tag",
+        ),
+        pytest.param(
+            BASE + "clearance: !!float 1\n",
+            "s.yaml:5:12",
+            "clearance",
+            "YAML tags are not allowed",
+            id="float-tag",
+        ),
+        pytest.param(
+            BASE + "obstacles: !boxes []\n",
+            "s.yaml:5:12",
+            "obstacles",
+            "YAML tags are not allowed",
+            id="local-tag",
+        ),
+        pytest.param(
+            BASE + "segments: 5\n", "s.yaml:5:1", "scene", "duplicate key 'segments'", id="duplicate"
+        ),
+        pytest.param(
+            BASE + 'clearance: "1"\n', "s.yaml:5:12", "clearance", "not a string", id="quoted-number"
+        ),
+        pytest.param(
+            BASE.replace("goal: [10, 10]", "goal: [11, 10]"),
+            "s.yaml:3:7",
+            "goal",
+            "outside the space",
+            id="goal-outside",
+        ),
+        pytest.param(
+            BASE.replace("space: [10, 10]", "space: [0, 10]"),
+            "s.yaml:1:8",
+            "space",
+            "must be > 0",
+            id="empty-space",
+        ),
+        pytest.param(
+            "start: [0, 0]\ngoal: [1, 1]\nsegments: 2\n", "s.yaml:1:1", "space", "missing", id="missing-space"
+        ),
+        pytest.param(
+            "space: [10, 10]\nstart: [0, 0]\ngoal: [1, 1]\n",
+            "s.yaml:1:1",
+            "segments",
+            "missing",
+            id="missing-segments",
+        ),
+        pytest.param(
+            BASE + "domain: complex\n", "s.yaml:5:9", "domain", "must be 'int' or 'real'", id="bad-domain"
+        ),
+        pytest.param(
+            BASE + "domain: real\nclearance: 1e5000\n",
+            "s.yaml:6:12",
+            "clearance",
+            "exponent",
+            id="huge-exponent",
+        ),
         pytest.param(BASE + "clearance: 0x10\n", "s.yaml:5:12", "clearance", "must be a number", id="hex"),
-        pytest.param(BASE + "obstacles: [[1, 2, 3]]\n", "s.yaml:5:13", "obstacles[0]", "must be {lo",
-                     id="bad-obstacle"),
-        pytest.param(BASE + "obstacles: {lo: [1, 1]}\n", "s.yaml:5:12", "obstacles", "must be a list",
-                     id="obstacles-not-list"),
+        pytest.param(
+            BASE + "obstacles: [[1, 2, 3]]\n", "s.yaml:5:13", "obstacles[0]", "must be {lo", id="bad-obstacle"
+        ),
+        pytest.param(
+            BASE + "obstacles: {lo: [1, 1]}\n",
+            "s.yaml:5:12",
+            "obstacles",
+            "must be a list",
+            id="obstacles-not-list",
+        ),
         pytest.param("- 1\n- 2\n", "s.yaml:1:1", "scene", "must be a mapping", id="not-mapping"),
         pytest.param("", "s.yaml:1:1", "scene", "empty", id="empty"),
-        pytest.param(BASE + "clearance: " + "9" * 500 + "\n", "s.yaml:5:12", "clearance", "more than",
-                     id="long-number"),
+        pytest.param(
+            BASE + "clearance: " + "9" * 500 + "\n", "s.yaml:5:12", "clearance", "more than", id="long-number"
+        ),
     ],
 )
 def test_rejected(text: str, where: str, field: str, phrase: str) -> None:
@@ -123,7 +211,10 @@ def test_all_problems_reported() -> None:
 def test_override_errors_name_the_flag() -> None:
     with pytest.raises(SceneError) as info:
         load_scene(BASE, "s.yaml", {"segments": "zero", "clearance": "-1"})
-    assert info.value.problems == ["--segments: must be a number, got 'zero'", "--clearance: must be >= 0, got -1"]
+    assert info.value.problems == [
+        "--segments: must be a number, got 'zero'",
+        "--clearance: must be >= 0, got -1",
+    ]
 
 
 def test_override_wins() -> None:

@@ -11,8 +11,14 @@ from smtlib_planner.smtlib import Printer, check_text, const
 
 @pytest.mark.parametrize(
     ("value", "text"),
-    [(5, "5"), (0, "0"), (-5, "(- 5)"), (Fraction(7, 2), "(/ 7 2)"), (Fraction(-7, 2), "(/ (- 7) 2)"),
-     (Fraction(4, 2), "2")],
+    [
+        (5, "5"),
+        (0, "0"),
+        (-5, "(- 5)"),
+        (Fraction(7, 2), "(/ 7 2)"),
+        (Fraction(-7, 2), "(/ (- 7) 2)"),
+        (Fraction(4, 2), "2"),
+    ],
 )
 def test_constants(value: int | Fraction, text: str) -> None:
     assert const(value) == text
@@ -64,7 +70,9 @@ def test_checker_accepts(logic: str, sort: str, body: str) -> None:
         pytest.param("QF_IDL", "Int", "(assert (<= x 3))", "breaks QF_IDL", id="idl-bare-bound"),
         pytest.param("QF_IDL", "Int", "(assert (<= (- x y) -3))", "breaks QF_IDL", id="idl-negative-literal"),
         pytest.param("QF_IDL", "Int", "(assert (<= (- x y) (/ 1 2)))", "breaks QF_IDL", id="idl-fraction"),
-        pytest.param("QF_RDL", "Real", "(assert (<= (- x y) (- (/ 1 2))))", "breaks QF_RDL", id="rdl-neg-frac"),
+        pytest.param(
+            "QF_RDL", "Real", "(assert (<= (- x y) (- (/ 1 2))))", "breaks QF_RDL", id="rdl-neg-frac"
+        ),
         pytest.param("QF_RDL", "Real", "(assert (<= (- x y) 0.5))", "breaks QF_RDL", id="rdl-decimal"),
         pytest.param("QF_IDL", "Real", "(assert (<= (- x y) 3))", "breaks QF_IDL", id="idl-real-sort"),
         pytest.param("QF_LIA", "Int", "(assert (<= (* x y) 3))", "breaks QF_LIA", id="lia-nonlinear"),
@@ -95,4 +103,4 @@ def test_sexpr_numbers() -> None:
         to_number(parse_all("(+ 1 2)")[0])
     with pytest.raises(SExprError):
         parse_all("(a (b)")
-    assert parse_all("; comment\n(a |quoted sym| \"str\")") == [["a", "|quoted sym|", '"str"']]
+    assert parse_all('; comment\n(a |quoted sym| "str")') == [["a", "|quoted sym|", '"str"']]
