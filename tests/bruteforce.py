@@ -15,7 +15,7 @@ INF = float("inf")
 
 
 def _inside(point, boxes) -> bool:
-    return any(all(lo < p < hi for p, lo, hi in zip(point, blo, bhi)) for blo, bhi in boxes)
+    return any(all(lo < p < hi for p, lo, hi in zip(point, blo, bhi, strict=True)) for blo, bhi in boxes)
 
 
 def _open_boxes(scene):

@@ -29,7 +29,8 @@ def scene_err(text: str) -> list[str]:
         pytest.param(BASE + "max_length: ~\n", id="null-optional"),
         pytest.param("space: [4, 4, 4]\nstart: [0, 0, 0]\ngoal: [4, 4, 4]\nsegments: 3\n", id="3d"),
         pytest.param(
-            "space: [1.5, 2e1]\nstart: [0.25, 0]\ngoal: [1.5, 20]\nsegments: 2\ndomain: real\nclearance: .5\n",
+            "space: [1.5, 2e1]\nstart: [0.25, 0]\ngoal: [1.5, 20]\nsegments: 2\n"
+            "domain: real\nclearance: .5\n",
             id="real",
         ),
         pytest.param("space: [10, 10]\nstart: [0, 0]\ngoal: [10, 10]\n", id="segments-from-cli"),
