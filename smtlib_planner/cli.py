@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import sys
 from collections.abc import Sequence
 
 from . import __version__
-from .errors import PlancError, SceneError
+from .errors import PlancError, SceneError, SolverError, UsageError
 from .scene import Scene, read_scene
 
 OVERRIDES = ("segments", "clearance", "max_length")
@@ -35,8 +36,32 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--segments", metavar="N", help="override the scene's segment limit N")
     p.add_argument("--clearance", metavar="D", help="override the scene's clearance d")
     p.add_argument("--max-length", metavar="L", dest="max_length", help="override the scene's length limit L")
+    solve = p.add_argument_group("solving (planc --solve SCENE)")
+    solve.add_argument("--solve", action="store_true", help="solve the scene and print the checked path")
+    solve.add_argument(
+        "--solver",
+        metavar="NAME",
+        help="yices, z3, cvc5 (binary when installed, else in-process), pysmt-yices, pysmt-z3, "
+        "pysmt-cvc5 (in-process), grid (exact, no SMT) or all (every installed one, "
+        "exit 3 on disagreement); default: the fastest installed",
+    )
+    solve.add_argument(
+        "--solver-cmd", metavar='"CMD ARGS"', help="any SMT-LIB2 binary that reads the script on stdin"
+    )
+    solve.add_argument("--timeout", metavar="SECONDS", type=_seconds, help="limit on each solver call")
+    solve.add_argument("--format", choices=("yaml", "json"), default="yaml", help="result format (yaml)")
     p.add_argument("--version", action="version", version=f"planc {__version__}")
     return p
+
+
+def _seconds(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number of seconds: {text!r}") from None
+    if not value > 0 or value == float("inf"):
+        raise argparse.ArgumentTypeError(f"must be a positive number of seconds: {text!r}")
+    return value
 
 
 def load(args: argparse.Namespace) -> Scene:
@@ -56,6 +81,39 @@ def compile_command(args: argparse.Namespace) -> int:
     return 0
 
 
+def solve_command(args: argparse.Namespace) -> int:
+    from .runner import run, run_all
+    from .solvers import ALL, Job, command_solver, default_solver, get_solver, installed
+
+    if args.solver and args.solver_cmd:
+        raise UsageError("give --solver or --solver-cmd, not both")
+    scene = load(args)
+    job = Job(scene, args.encoding)
+    try:
+        if args.solver_cmd:
+            result = run(scene, command_solver(args.solver_cmd), job, args.timeout)
+        elif args.solver and args.solver.lower() == ALL:
+            result = run_all(scene, installed(), args.timeout)
+        else:
+            adapter = get_solver(args.solver) if args.solver else default_solver()
+            result = run(scene, adapter, job, args.timeout)
+    except SolverError as exc:
+        if args.format == "json":
+            print(json.dumps({"status": "unknown", "error": str(exc)}))
+        raise
+    print_result(result.to_dict(exact=scene.domain == "real"), args.format)
+    return result.exit_code
+
+
+def print_result(result: dict[str, object], fmt: str) -> None:
+    if fmt == "json":
+        print(json.dumps(result))
+        return
+    import yaml
+
+    print(yaml.safe_dump(result, sort_keys=False, default_flow_style=None, width=100), end="")
+
+
 def report(error: PlancError) -> None:
     """One line per problem on stderr, each starting with its location or 'planc:'."""
     if isinstance(error, SceneError):
@@ -72,7 +130,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     except SystemExit as exc:  # argparse: --help/--version (0) or a usage error (2)
         return int(exc.code or 0)
     try:
-        return compile_command(args)
+        if not args.solve:
+            for flag in ("solver", "solver_cmd", "timeout"):
+                if getattr(args, flag) is not None:
+                    raise UsageError(f"--{flag.replace('_', '-')} needs --solve")
+            return compile_command(args)
+        if args.output:
+            raise UsageError("-o writes the SMT-LIB2 script; it cannot be combined with --solve")
+        return solve_command(args)
     except PlancError as exc:
         report(exc)
         return exc.exit_code

@@ -1,0 +1,256 @@
+"""An exact planner without SMT: search on the compressed grid of candidate coordinates.
+
+Per axis the candidates are 0, W, the start's and goal's coordinates, and lo - d and
+hi + d of every obstacle (those inside [0, W]).  Rounding every vertex coordinate of a
+feasible path down to the nearest candidate is monotone and fixes the candidates, so the
+path stays axis-parallel, inside the space and clear of every zone (whose faces are
+candidates), with no more segments: the grid is exact for fewest segments, for both
+domains.  For lengths, with the axis choices fixed the feasible vertex sets are cut out by
+constraints ``x <= c``, ``x >= c`` and ``x = y`` only, so a shortest path also has its
+vertices on candidates.
+
+Coordinates are scaled to integers by their common denominator, so all arithmetic is
+exact int64.  Memory is O(points): scenes beyond `MAX_POINTS` are refused with a clear
+message rather than exhausting memory.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import Any
+
+from .errors import SolverError
+from .scene import Num, Scene
+
+MAX_POINTS = 1 << 24
+MAX_LAYER_CELLS = 1 << 26  # (N + 1) * points kept for a shortest-path reconstruction
+_LIMIT = 1 << 40  # scaled coordinates and lengths stay below this, so offsets fit int64
+
+
+class GridTooLarge(SolverError):
+    """The compressed grid would not fit the memory bound."""
+
+
+@dataclass(frozen=True)
+class GridAnswer:
+    status: str  # "sat" or "unsat"
+    path: list[tuple[Num, ...]] | None
+    segments: int | None  # fewest segments (None: unreachable at any N)
+    length: Fraction | None  # shortest length within N segments (computed with a length limit)
+
+
+class Grid:
+    """Candidate coordinates, free points and free unit edges along each axis."""
+
+    def __init__(self, scene: Scene, max_points: int = MAX_POINTS) -> None:
+        import numpy as np
+
+        self.np = np
+        self.scene = scene
+        numbers: list[Num] = [*scene.space, *scene.start, *scene.goal, scene.clearance]
+        for box in scene.obstacles:
+            numbers += [*box.lo, *box.hi]
+        self.scale = math.lcm(*(Fraction(v).denominator for v in numbers))
+        d = scene.clearance * self.scale
+        zones = []
+        for box in scene.obstacles:
+            lo = [int(v * self.scale - d) for v in box.lo]
+            hi = [int(v * self.scale + d) for v in box.hi]
+            if all(l < h for l, h in zip(lo, hi, strict=True)):
+                zones.append((lo, hi))
+        space = [int(w * self.scale) for w in scene.space]
+        if max(space) * (scene.segments + 2) * scene.dim >= _LIMIT:
+            raise GridTooLarge("coordinates too large for the grid planner's exact int64 arithmetic")
+        coords = []
+        for a, w in enumerate(space):
+            cand = {0, w, int(scene.start[a] * self.scale), int(scene.goal[a] * self.scale)}
+            for lo, hi in zones:
+                cand.update(v for v in (lo[a], hi[a]) if 0 <= v <= w)
+            coords.append(np.array(sorted(cand), dtype=np.int64))
+        self.coords = coords
+        self.shape = tuple(len(c) for c in coords)
+        points = math.prod(self.shape)
+        if points > max_points:
+            raise GridTooLarge(
+                f"the grid planner needs {'x'.join(map(str, self.shape))} = {points:,} grid points, "
+                f"more than its limit of {max_points:,}; use an SMT solver for this scene"
+            )
+        self.free = np.ones(self.shape, dtype=bool)
+        self.edge_free = [np.ones(self._edge_shape(a), dtype=bool) for a in range(scene.dim)]
+        for lo, hi in zones:
+            self._block(lo, hi)
+        self.keys = [self._run_keys(a) for a in range(scene.dim)]
+
+    def _edge_shape(self, axis: int) -> tuple[int, ...]:
+        return tuple(n - 1 if a == axis else n for a, n in enumerate(self.shape))
+
+    def _block(self, lo: list[int], hi: list[int]) -> None:
+        np = self.np
+        inside = []  # per axis, the index range of candidates strictly inside (lo, hi)
+        edges = []  # per axis, the unit edges [c_i, c_i+1] that meet (lo, hi)
+        for c, l, h in zip(self.coords, lo, hi, strict=True):
+            inside.append(slice(int(np.searchsorted(c, l, "right")), int(np.searchsorted(c, h, "left"))))
+            edges.append(slice(int(np.searchsorted(c, l, "left")), int(np.searchsorted(c, h, "right")) - 1))
+        self.free[tuple(inside)] = False
+        for a in range(self.scene.dim):
+            self.edge_free[a][tuple(edges[a] if b == a else inside[b] for b in range(self.scene.dim))] = False
+
+    def _run_keys(self, axis: int) -> Any:
+        """Per point, an id shared exactly by the points a straight move along `axis` joins."""
+        np = self.np
+        blocked = np.moveaxis(~self.edge_free[axis], axis, -1)
+        lines = blocked.reshape(-1, blocked.shape[-1])
+        runs = np.zeros((lines.shape[0], lines.shape[1] + 1), dtype=np.int64)
+        np.cumsum(lines, axis=1, out=runs[:, 1:])
+        n = self.shape[axis]
+        keys = runs + (np.arange(lines.shape[0], dtype=np.int64) * n)[:, None]
+        shape = np.moveaxis(np.empty(self.shape, dtype=bool), axis, -1).shape
+        return np.moveaxis(keys.reshape(shape), -1, axis)
+
+    def index(self, point: tuple[Num, ...]) -> tuple[int, ...]:
+        np = self.np
+        return tuple(
+            int(np.searchsorted(c, int(v * self.scale))) for c, v in zip(self.coords, point, strict=True)
+        )
+
+    def point(self, index: tuple[int, ...]) -> tuple[Num, ...]:
+        out = []
+        for c, i in zip(self.coords, index, strict=True):
+            v = Fraction(int(c[i]), self.scale)
+            out.append(v.numerator if v.denominator == 1 else v)
+        return tuple(out)
+
+    def sweep(self, frontier: Any) -> Any:
+        """Every point one straight move (any axis) away from a point of `frontier`."""
+        np = self.np
+        reach = np.zeros(self.shape, dtype=bool)
+        for keys in self.keys:
+            hit = np.zeros(int(keys.max()) + 1, dtype=bool)
+            hit[keys[frontier]] = True
+            reach |= hit[keys]
+        return reach & self.free
+
+
+def fewest_segments(grid: Grid, limit: int | None = None) -> tuple[int | None, Any]:
+    """Breadth-first search over moves; returns (fewest segments or None, layer array)."""
+    np = grid.np
+    start, goal = grid.index(grid.scene.start), grid.index(grid.scene.goal)
+    layer = np.full(grid.shape, -1, dtype=np.int32)
+    if not (grid.free[start] and grid.free[goal]):
+        return None, layer
+    layer[start] = 0
+    frontier = np.zeros(grid.shape, dtype=bool)
+    frontier[start] = True
+    k = 0
+    while layer[goal] < 0 and frontier.any() and (limit is None or k < limit):
+        k += 1
+        frontier = grid.sweep(frontier) & (layer < 0)
+        layer[frontier] = k
+    return (int(layer[goal]) if layer[goal] >= 0 else None), layer
+
+
+def _segmented_min(np: Any, values: Any, keys: Any) -> Any:
+    """Per row, prefix minimum restarted at each new key (keys nondecreasing per row)."""
+    big = 4 * _LIMIT
+    rank = keys - keys[:, :1]
+    return np.minimum.accumulate(values - big * rank, axis=1) + big * rank
+
+
+def _relax(grid: Grid, dist: Any, axis: int) -> Any:
+    """min over p on the same run along `axis` of dist[p] + |x_q - x_p|."""
+    np = grid.np
+    x = grid.coords[axis]
+    d = np.moveaxis(dist, axis, -1).reshape(-1, grid.shape[axis])
+    keys = np.moveaxis(grid.keys[axis], axis, -1).reshape(d.shape)
+    forward = _segmented_min(np, d - x, keys) + x
+    backward = _segmented_min(np, (d + x)[:, ::-1], -keys[:, ::-1])[:, ::-1] - x
+    best = np.minimum(forward, backward)
+    shape = np.moveaxis(dist, axis, -1).shape
+    return np.moveaxis(best.reshape(shape), -1, axis)
+
+
+def shortest_layers(grid: Grid, segments: int) -> list[Any]:
+    """dist[k][p]: shortest scaled length from the start to p with at most k segments."""
+    np = grid.np
+    if (segments + 1) * math.prod(grid.shape) > MAX_LAYER_CELLS:
+        raise GridTooLarge("the grid planner's shortest-path search would exceed its memory limit")
+    inf = _LIMIT
+    dist = np.full(grid.shape, inf, dtype=np.int64)
+    start = grid.index(grid.scene.start)
+    if grid.free[start]:
+        dist[start] = 0
+    layers = [dist]
+    for _ in range(segments):
+        best = dist.copy()
+        for axis in range(grid.scene.dim):
+            np.minimum(best, _relax(grid, dist, axis), out=best)
+        best[~grid.free] = inf
+        np.minimum(best, inf, out=best)
+        dist = best
+        layers.append(dist)
+    return layers
+
+
+def _line(grid: Grid, q: tuple[int, ...], axis: int) -> tuple[Any, ...]:
+    return tuple(slice(None) if a == axis else i for a, i in enumerate(q))
+
+
+def _back_bfs(grid: Grid, layer: Any, k: int) -> list[tuple[int, ...]]:
+    """A fewest-segment path ending at the goal, found backwards through the layers."""
+    np = grid.np
+    q = grid.index(grid.scene.goal)
+    path = [q]
+    while k > 0:
+        for axis, keys in enumerate(grid.keys):
+            line = _line(grid, q, axis)
+            hits = np.flatnonzero((keys[line] == keys[q]) & (layer[line] == k - 1))
+            if hits.size:
+                q = tuple(int(hits[0]) if a == axis else i for a, i in enumerate(q))
+                break
+        else:  # pragma: no cover - the layers guarantee a predecessor
+            raise AssertionError("broken BFS layers")
+        path.append(q)
+        k -= 1
+    return path[::-1]
+
+
+def _back_shortest(grid: Grid, layers: list[Any]) -> list[tuple[int, ...]]:
+    np = grid.np
+    q = grid.index(grid.scene.goal)
+    path = [q]
+    k = len(layers) - 1
+    while k > 0:
+        here = layers[k][q]
+        if layers[k - 1][q] == here:
+            k -= 1
+            continue
+        for axis, keys in enumerate(grid.keys):
+            line = _line(grid, q, axis)
+            cost = layers[k - 1][line] + np.abs(grid.coords[axis] - grid.coords[axis][q[axis]])
+            hits = np.flatnonzero((keys[line] == keys[q]) & (cost == here))
+            if hits.size:
+                q = tuple(int(hits[0]) if a == axis else i for a, i in enumerate(q))
+                break
+        else:  # pragma: no cover
+            raise AssertionError("broken shortest-path layers")
+        path.append(q)
+        k -= 1
+    return path[::-1]
+
+
+def solve_grid(scene: Scene, max_points: int = MAX_POINTS) -> GridAnswer:
+    """Decide the scene exactly: a path within N segments (and L, when given)."""
+    grid = Grid(scene, max_points)
+    fewest, layer = fewest_segments(grid, scene.segments if scene.max_length is None else None)
+    if fewest is None or fewest > scene.segments:
+        return GridAnswer("unsat", None, fewest, None)
+    if scene.max_length is None:
+        return GridAnswer("sat", [grid.point(i) for i in _back_bfs(grid, layer, fewest)], fewest, None)
+    layers = shortest_layers(grid, scene.segments)
+    goal = grid.index(scene.goal)
+    best = Fraction(int(layers[-1][goal]), grid.scale)
+    if best > scene.max_length:
+        return GridAnswer("unsat", None, fewest, best)
+    return GridAnswer("sat", [grid.point(i) for i in _back_shortest(grid, layers)], fewest, best)

@@ -1,0 +1,148 @@
+"""Model -> path, and a validator that re-checks a path against the scene.
+
+The validator shares no code with the encoder: it tests whether each closed segment,
+seen as a box, meets an obstacle's open clearance box by overlapping intervals, where
+the encoder states formula (5) as a disjunction of "both ends on one side".
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Mapping, Sequence
+from fractions import Fraction
+
+from .formula import Problem
+from .scene import Num, Scene
+
+Point = tuple[Num, ...]
+
+
+def _exact(v: Fraction) -> Num:
+    return v.numerator if v.denominator == 1 else v
+
+
+def decode(problem: Problem, values: Mapping[str, Fraction]) -> list[Point]:
+    """The path vertices of a model: each variable minus the origin, repeats removed."""
+    origin = values[problem.origin]
+    points = [tuple(_exact(values[name] - origin) for name in vertex) for vertex in problem.vertices]
+    return simplify(points)
+
+
+def simplify(points: Sequence[Point]) -> list[Point]:
+    """Drop repeated vertices and vertices inside a straight run in one direction."""
+    out: list[Point] = []
+    for p in points:
+        if out and p == out[-1]:
+            continue
+        if len(out) >= 2 and _straight(out[-2], out[-1], p):
+            out[-1] = p
+            continue
+        out.append(p)
+    return out
+
+
+def tidy(scene: Scene, path: Sequence[Point]) -> list[Point]:
+    """Shortcut detours: join two vertices directly when a clear straight segment can.
+
+    Solvers return any path within N segments, detours included; this never adds
+    segments or length.
+    """
+    out = [path[0]]
+    i = 0
+    while i < len(path) - 1:
+        j = len(path) - 1
+        while j > i + 1 and not _clear_segment(scene, path[i], path[j]):
+            j -= 1
+        out.append(path[j])
+        i = j
+    return simplify(out)
+
+
+def _clear_segment(scene: Scene, p: Point, q: Point) -> bool:
+    if sum(a != b for a, b in zip(p, q, strict=True)) > 1:
+        return False
+    seg_lo = [min(a, b) for a, b in zip(p, q, strict=True)]
+    seg_hi = [max(a, b) for a, b in zip(p, q, strict=True)]
+    return not any(_meets(seg_lo, seg_hi, *zone_of(scene, j)) for j in range(len(scene.obstacles)))
+
+
+def _straight(a: Point, b: Point, c: Point) -> bool:
+    """b lies between a and c on one axis-parallel line (so b is not a turn)."""
+    moving = [k for k in range(len(a)) if not a[k] == b[k] == c[k]]
+    if len(moving) != 1:
+        return False
+    k = moving[0]
+    return (a[k] - b[k]) * (b[k] - c[k]) > 0
+
+
+def length(path: Sequence[Point]) -> Num:
+    """The L1 length of a path."""
+    total = Fraction(0)
+    for p, q in itertools.pairwise(path):
+        total += sum((abs(Fraction(a) - Fraction(b)) for a, b in zip(p, q, strict=True)), Fraction(0))
+    return _exact(total)
+
+
+def zone_of(scene: Scene, index: int) -> tuple[list[Num], list[Num]]:
+    box = scene.obstacles[index]
+    d = scene.clearance
+    return [v - d for v in box.lo], [v + d for v in box.hi]
+
+
+def _meets(seg_lo: Sequence[Num], seg_hi: Sequence[Num], lo: Sequence[Num], hi: Sequence[Num]) -> bool:
+    """Does the closed box [seg_lo, seg_hi] meet the open box (lo, hi)?"""
+    return all(a < h and b > l for a, b, l, h in zip(seg_lo, seg_hi, lo, hi, strict=True))
+
+
+def blocker(scene: Scene, point: Point) -> int | None:
+    """Index of the first obstacle whose clearance zone contains `point`, if any."""
+    for i in range(len(scene.obstacles)):
+        lo, hi = zone_of(scene, i)
+        if _meets(point, point, lo, hi):
+            return i
+    return None
+
+
+def violations(scene: Scene, path: Sequence[Point]) -> list[str]:
+    """Every way `path` breaks the scene (empty when it is a valid plan)."""
+    problems = []
+    if not path:
+        return ["the path is empty"]
+    if tuple(path[0]) != tuple(scene.start) or tuple(path[-1]) != tuple(scene.goal):
+        problems.append(f"the path runs from {list(path[0])} to {list(path[-1])}, not start to goal")
+    for p in path:
+        if len(p) != scene.dim or any(not 0 <= v <= w for v, w in zip(p, scene.space, strict=True)):
+            problems.append(f"vertex {list(p)} lies outside the space")
+        if scene.domain == "int" and any(Fraction(v).denominator != 1 for v in p):
+            problems.append(f"vertex {list(p)} is not on the integer grid")
+    segs = list(itertools.pairwise(path))
+    if len(segs) > scene.segments:
+        problems.append(f"{len(segs)} segments, more than N = {scene.segments}")
+    for i, (p, q) in enumerate(segs, 1):
+        if sum(a != b for a, b in zip(p, q, strict=True)) != 1:
+            problems.append(f"segment {i} {list(p)} -> {list(q)} is not axis-parallel")
+            continue
+        seg_lo = [min(a, b) for a, b in zip(p, q, strict=True)]
+        seg_hi = [max(a, b) for a, b in zip(p, q, strict=True)]
+        for j, box in enumerate(scene.obstacles):
+            if _meets(seg_lo, seg_hi, *zone_of(scene, j)):
+                problems.append(f"segment {i} {list(p)} -> {list(q)} enters the clearance of {box.label(j)}")
+    if len(path) == 1 and blocker(scene, path[0]) is not None:
+        problems.append("the start lies in a clearance zone")
+    if scene.max_length is not None and length(path) > scene.max_length:
+        problems.append(f"length {length(path)} exceeds L = {scene.max_length}")
+    return problems
+
+
+def blocked_reason(scene: Scene) -> str | None:
+    """Why no path can exist before any solving: the start or goal is in a zone."""
+    for what, point in (("start", scene.start), ("goal", scene.goal)):
+        j = blocker(scene, point)
+        if j is not None:
+            box = scene.obstacles[j]
+            return f"the {what} {_show(point)} lies in the clearance zone of {box.label(j)}"
+    return None
+
+
+def _show(point: Sequence[Num]) -> str:
+    return "[" + ", ".join(str(v) for v in point) + "]"

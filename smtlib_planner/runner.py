@@ -1,0 +1,102 @@
+"""Solve a scene with one solver (or all), decode and re-check the path: the result."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from fractions import Fraction
+from typing import Any
+
+from .errors import SolverError
+from .path import blocked_reason, decode, length, simplify, tidy, violations
+from .scene import Num, Scene
+from .solvers import Adapter, Job
+
+
+@dataclass
+class Result:
+    """What `planc --solve` reports (see the contract's JSON result)."""
+
+    status: str
+    solver: str
+    logic: str | None
+    path: list[tuple[Num, ...]] | None = None
+    reason: str | None = None
+    times: dict[str, float] = field(default_factory=dict)
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def exit_code(self) -> int:
+        return 0 if self.status == "sat" else 1
+
+    def to_dict(self, exact: bool) -> dict[str, Any]:
+        out: dict[str, Any] = {"status": self.status, "solver": self.solver, "logic": self.logic}
+        if self.path is not None:
+            out["path"] = [[_json_number(v) for v in p] for p in self.path]
+            if exact:
+                out["path_exact"] = [[str(v) for v in p] for p in self.path]
+            out["segments"] = len(self.path) - 1
+            out["length"] = _json_number(length(self.path))
+        if self.reason:
+            out["reason"] = self.reason
+        out.update(self.extra)
+        out["time"] = {k: round(v, 6) for k, v in self.times.items()}
+        return out
+
+
+def _json_number(v: Num) -> int | float:
+    if isinstance(v, Fraction):
+        return v.numerator if v.denominator == 1 else float(v)
+    return v
+
+
+def run(scene: Scene, adapter: Adapter, job: Job | None = None, timeout: float | None = None) -> Result:
+    """Solve with one adapter; the path it returns is validated before it is reported."""
+    t0 = time.perf_counter()
+    job = job or Job(scene)
+    reason = blocked_reason(scene)
+    if reason is not None:  # presolve: no solver can find a path from inside a zone
+        logic = None if adapter.name == "grid" else job.logic
+        times = {"compile": job.compile_seconds, "solve": 0.0, "total": time.perf_counter() - t0}
+        return Result("unsat", adapter.name, logic, reason=reason, times=times)
+    adapter.prepare(job)  # compile what the adapter reads, so the solve time is the solver's
+    compiled = job.compile_seconds
+    t1 = time.perf_counter()
+    answer = adapter.check(job, timeout)
+    solve = time.perf_counter() - t1 - (job.compile_seconds - compiled)  # minus in-process conversion
+    path = None
+    if answer.status == "sat":
+        path = simplify(answer.path) if answer.path is not None else decode(job.problem, answer.values)
+        problems = violations(scene, path)
+        if problems:
+            raise SolverError(f"solver {adapter.name} returned a path that fails the check: {problems[0]}")
+        path = tidy(scene, path)
+        problems = violations(scene, path)
+        if problems:  # pragma: no cover - tidy only joins checked-clear segments
+            raise AssertionError(f"tidy broke a valid path: {problems[0]}")
+    logic = None if adapter.name == "grid" else job.logic
+    times = {"compile": job.compile_seconds, "solve": solve, "total": time.perf_counter() - t0}
+    return Result(answer.status, adapter.name, logic, path, times=times)
+
+
+def run_all(scene: Scene, adapters: list[Adapter], timeout: float | None = None) -> Result:
+    """Every solver on the same compiled job; any disagreement is a solver failure."""
+    from .grid import GridTooLarge
+
+    job = Job(scene)
+    results: dict[str, Result] = {}
+    skipped: dict[str, str] = {}
+    for adapter in adapters:
+        try:
+            results[adapter.name] = run(scene, adapter, job, timeout)
+        except GridTooLarge as exc:
+            skipped[adapter.name] = str(exc)
+    statuses = {name: r.status for name, r in results.items()}
+    if len(set(statuses.values())) > 1:
+        shown = ", ".join(f"{n} {s}" for n, s in statuses.items())
+        raise SolverError(f"solvers disagree: {shown}")
+    first = next(iter(results.values()))
+    first.extra["agreement"] = statuses
+    if skipped:
+        first.extra["skipped"] = skipped
+    return first
