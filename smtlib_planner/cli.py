@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import sys
 from collections.abc import Sequence
@@ -99,6 +98,8 @@ def solve_command(args: argparse.Namespace) -> int:
             result = run(scene, adapter, job, args.timeout)
     except SolverError as exc:
         if args.format == "json":
+            import json
+
             print(json.dumps({"status": "unknown", "error": str(exc)}))
         raise
     print_result(result.to_dict(exact=scene.domain == "real"), args.format)
@@ -107,6 +108,8 @@ def solve_command(args: argparse.Namespace) -> int:
 
 def print_result(result: dict[str, object], fmt: str) -> None:
     if fmt == "json":
+        import json
+
         print(json.dumps(result))
         return
     import yaml

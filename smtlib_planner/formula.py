@@ -12,7 +12,6 @@ Nodes are plain tuples (cheap to build by the hundred thousand, immutable, share
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Any, Literal
 
@@ -77,7 +76,6 @@ def atoms(node: Node) -> Iterable[Node]:
             yield n
 
 
-@dataclass(slots=True)
 class Problem:
     """Everything a backend needs: sort, declarations, assertions and the path vertices.
 
@@ -85,12 +83,16 @@ class Problem:
     first, goal last); a coordinate's value is that variable minus ``origin``.
     """
 
-    sort: Sort
-    origin: str
-    variables: list[str]
-    vertices: list[tuple[str, ...]]
-    assertions: list[tuple[str, Node]] = field(default_factory=list)
-    comments: list[str] = field(default_factory=list)
+    __slots__ = ("assertions", "origin", "sort", "variables", "vertices")
+
+    def __init__(
+        self, sort: Sort, origin: str, variables: list[str], vertices: list[tuple[str, ...]]
+    ) -> None:
+        self.sort = sort
+        self.origin = origin
+        self.variables = variables
+        self.vertices = vertices
+        self.assertions: list[tuple[str, Node]] = []
 
     def add(self, label: str, node: Node) -> None:
         """Assert `node`; `label` names the paper's formula it comes from."""

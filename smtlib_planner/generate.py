@@ -44,6 +44,31 @@ def random_scene(
     )
 
 
+def small_boxes_scene(side: int, obstacles: int, segments: int, seed: int, max_box: int = 60) -> Scene:
+    """A hard 3D benchmark: many small boxes, start and goal in opposite corners and free."""
+    from .path import blocked_reason
+
+    rng = random.Random(f"planc-small:{side}:{obstacles}:{seed}")
+    start, goal = (5, 5, 5), (side - 10, side - 10, side - 10)
+    boxes: list[Box] = []
+    while len(boxes) < obstacles:
+        lo = tuple(rng.randint(0, side - 1) for _ in range(3))
+        box = Box(lo, tuple(min(side, v + rng.randint(0, max_box)) for v in lo))
+        probe = Scene(space=(side,) * 3, start=start, goal=goal, obstacles=(box,), segments=1)
+        if blocked_reason(probe) is None:
+            boxes.append(box)
+    name = f"small-boxes-{side}-M{obstacles}-seed{seed}"
+    return Scene(
+        space=(side,) * 3,
+        start=start,
+        goal=goal,
+        obstacles=tuple(boxes),
+        segments=segments,
+        name=name,
+        source=f"<generated {name}>",
+    )
+
+
 def scene_to_yaml(scene: Scene) -> str:
     """The scene as a scene file that `load_scene` reads back to an equal scene."""
 

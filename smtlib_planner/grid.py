@@ -17,9 +17,8 @@ message rather than exhausting memory.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from fractions import Fraction
-from typing import Any
+from typing import Any, NamedTuple
 
 from .errors import SolverError
 from .scene import Num, Scene
@@ -33,8 +32,7 @@ class GridTooLarge(SolverError):
     """The compressed grid would not fit the memory bound."""
 
 
-@dataclass(frozen=True)
-class GridAnswer:
+class GridAnswer(NamedTuple):
     status: str  # "sat" or "unsat"
     path: list[tuple[Num, ...]] | None
     segments: int | None  # fewest segments (None: unreachable at any N)

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Any
 
@@ -13,17 +12,25 @@ from .scene import Num, Scene
 from .solvers import Adapter, Job
 
 
-@dataclass
 class Result:
     """What `planc --solve` reports (see the contract's JSON result)."""
 
-    status: str
-    solver: str
-    logic: str | None
-    path: list[tuple[Num, ...]] | None = None
-    reason: str | None = None
-    times: dict[str, float] = field(default_factory=dict)
-    extra: dict[str, Any] = field(default_factory=dict)
+    def __init__(
+        self,
+        status: str,
+        solver: str,
+        logic: str | None,
+        path: list[tuple[Num, ...]] | None = None,
+        reason: str | None = None,
+        times: dict[str, float] | None = None,
+    ) -> None:
+        self.status = status
+        self.solver = solver
+        self.logic = logic
+        self.path = path
+        self.reason = reason
+        self.times = times or {}
+        self.extra: dict[str, Any] = {}
 
     @property
     def exit_code(self) -> int:
@@ -86,6 +93,7 @@ def run_all(scene: Scene, adapters: list[Adapter], timeout: float | None = None)
     job = Job(scene)
     results: dict[str, Result] = {}
     skipped: dict[str, str] = {}
+    job.text  # noqa: B018 - printed once, fed to every pipe solver
     for adapter in adapters:
         try:
             results[adapter.name] = run(scene, adapter, job, timeout)

@@ -9,11 +9,9 @@ from __future__ import annotations
 
 import re
 import sys
-from collections.abc import Mapping
-from dataclasses import dataclass
+from collections.abc import Iterator, Mapping
 from fractions import Fraction
-from pathlib import Path
-from typing import Any, Literal
+from typing import Any, Literal, NamedTuple
 
 import yaml
 
@@ -42,13 +40,12 @@ MAX_PROBLEMS = 25
 
 _INT_RE = re.compile(r"[-+]?[0-9]+\Z")
 _DEC_RE = re.compile(r"[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE]([-+]?[0-9]+))?\Z")
-_TAG = "tag:yaml.org,2002:"
 _Loader: Any = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-_Resolver = yaml.resolver.Resolver()
 
 
-@dataclass(frozen=True, slots=True)
-class Box:
+# NamedTuple rather than dataclass: immutable all the same, and `dataclasses` (through
+# `inspect`) would add ~13 ms to every start of planc.
+class Box(NamedTuple):
     """An axis-aligned obstacle [lo, hi] (closed; its clearance zone is open)."""
 
     lo: Point
@@ -63,8 +60,7 @@ class Box:
         return f"obstacle {index + 1}{named}{where}"
 
 
-@dataclass(frozen=True, slots=True)
-class Scene:
+class Scene(NamedTuple):
     """A validated planning problem; coordinates are int (domain int) or Fraction."""
 
     space: Point
@@ -83,26 +79,38 @@ class Scene:
         return len(self.space)
 
 
-# ---------------------------------------------------------------- locating helpers
+# ---------------------------------------------------------------- YAML without a constructor
+
+_NULL = frozenset(("", "~", "null", "Null", "NULL"))
+_BOOL = frozenset(
+    w for b in ("yes", "no", "true", "false", "on", "off") for w in (b, b.capitalize(), b.upper())
+)
 
 
-def _where(source: str, node: yaml.Node | None) -> str:
-    if node is None:
-        return f"{source}:1:1"
-    mark = node.start_mark
-    return f"{source}:{mark.line + 1}:{mark.column + 1}"
+class YNode:
+    """A composed YAML node: 'scalar' (str value), 'seq' (list) or 'map' (list of pairs).
+
+    Built from the parser's events by `_compose`, so no PyYAML resolver or constructor
+    runs: tags are only recorded (and rejected by the reader), aliases share nodes.
+    """
+
+    __slots__ = ("col", "kind", "line", "plain", "tag", "value")
+
+    def __init__(self, kind: str, value: Any, tag: str | None, plain: bool, mark: Any) -> None:
+        self.kind = kind
+        self.value = value
+        self.tag = tag if tag not in (None, "!") else None
+        self.plain = plain
+        self.line = mark.line + 1
+        self.col = mark.column + 1
+
+    @property
+    def is_null(self) -> bool:
+        return self.kind == "scalar" and self.plain and self.value in _NULL
 
 
-def _explicit_tag(node: yaml.Node) -> bool:
-    """True when the file wrote a tag (``!!x`` or ``!x``) on this node."""
-    if isinstance(node, yaml.ScalarNode):
-        if not node.style:
-            implicit = _Resolver.resolve(yaml.ScalarNode, node.value, (True, False))  # type: ignore[no-untyped-call]
-            return bool(node.tag != implicit)
-        return bool(node.tag != _TAG + "str")
-    if isinstance(node, yaml.SequenceNode):
-        return bool(node.tag != _TAG + "seq")
-    return bool(node.tag != _TAG + "map")
+def _where(source: str, node: YNode | None) -> str:
+    return f"{source}:1:1" if node is None else f"{source}:{node.line}:{node.col}"
 
 
 def parse_number(text: str, integer: bool) -> Num:
@@ -129,24 +137,24 @@ class _Reader:
         self.source = source
         self.problems: list[str] = []
 
-    def fail(self, node: yaml.Node | None, field: str, message: str) -> None:
+    def fail(self, node: YNode | None, field: str, message: str) -> None:
         if len(self.problems) < MAX_PROBLEMS:
             self.problems.append(f"{_where(self.source, node)}: {field}: {message}")
 
-    def check_tag(self, node: yaml.Node, field: str) -> bool:
-        if _explicit_tag(node):
+    def check_tag(self, node: YNode, field: str) -> bool:
+        if node.tag is not None:
             self.fail(node, field, f"YAML tags are not allowed (found {node.tag!r})")
             return False
         return True
 
-    def number(self, node: yaml.Node, field: str, integer: bool) -> Num | None:
+    def number(self, node: YNode, field: str, integer: bool) -> Num | None:
         if not self.check_tag(node, field):
             return None
-        if not isinstance(node, yaml.ScalarNode) or node.style:
-            kind = "a string" if isinstance(node, yaml.ScalarNode) else "a collection"
+        if node.kind != "scalar" or not node.plain:
+            kind = "a string" if node.kind == "scalar" else "a collection"
             self.fail(node, field, f"must be a number, not {kind}")
             return None
-        if node.tag == _TAG + "bool":
+        if node.value in _BOOL:
             self.fail(node, field, f"must be a number, not the boolean {node.value!r}")
             return None
         try:
@@ -155,10 +163,10 @@ class _Reader:
             self.fail(node, field, str(exc))
             return None
 
-    def vector(self, node: yaml.Node, field: str, integer: bool, dim: int | None) -> Point | None:
+    def vector(self, node: YNode, field: str, integer: bool, dim: int | None) -> Point | None:
         if not self.check_tag(node, field):
             return None
-        if not isinstance(node, yaml.SequenceNode):
+        if node.kind != "seq":
             self.fail(node, field, "must be a list of numbers like [x, y] or [x, y, z]")
             return None
         items = node.value
@@ -172,55 +180,109 @@ class _Reader:
             return None
         return tuple(v for v in values if v is not None)
 
-    def text(self, node: yaml.Node, field: str) -> str | None:
+    def text(self, node: YNode, field: str) -> str | None:
         if not self.check_tag(node, field):
             return None
-        if not isinstance(node, yaml.ScalarNode):
+        if node.kind != "scalar":
             self.fail(node, field, "must be a plain string")
             return None
         return str(node.value)
 
-    def mapping(self, node: yaml.Node, field: str, keys: tuple[str, ...]) -> dict[str, yaml.Node]:
-        """Key -> value node, reporting unknown and duplicate keys."""
-        out: dict[str, yaml.Node] = {}
+    def mapping(self, node: YNode, field: str, keys: tuple[str, ...]) -> dict[str, YNode]:
+        """Key -> value node, reporting unknown and duplicate keys; null values are absent."""
+        out: dict[str, YNode] = {}
+        seen = set()
         for key_node, value_node in node.value:
-            key = key_node.value if isinstance(key_node, yaml.ScalarNode) else None
+            key = key_node.value if key_node.kind == "scalar" else None
             if key not in keys:
                 shown = key if key is not None else "a collection"
                 self.fail(key_node, field, f"unknown key {shown!r} (allowed: {', '.join(keys)})")
-            elif key in out:
+            elif key in seen:
                 self.fail(key_node, field, f"duplicate key {key!r}")
-            elif not (isinstance(value_node, yaml.ScalarNode) and value_node.tag == _TAG + "null"):
-                out[key] = value_node
+            else:
+                seen.add(key)
+                if not value_node.is_null:
+                    out[key] = value_node
         return out
 
 
 # ---------------------------------------------------------------- the scene
 
 
-def _compose(text: str, source: str) -> yaml.Node:
+def _compose(text: str, source: str) -> YNode:
+    """The single document of `text` as YNodes, from the (C) parser's events."""
+    root: YNode | None = None
+    stack: list[YNode] = []
+    keys: list[YNode | None] = []  # per open mapping, the key waiting for its value
+    anchors: dict[str, YNode] = {}
+    documents = 0
+
+    def attach(node: YNode) -> None:
+        nonlocal root
+        if not stack:
+            root = node
+            return
+        parent = stack[-1]
+        if parent.kind == "seq":
+            parent.value.append(node)
+        elif keys[-1] is None:
+            keys[-1] = node
+        else:
+            parent.value.append((keys[-1], node))
+            keys[-1] = None
+
+    events: Iterator[Any] = yaml.parse(text, Loader=_Loader)
     try:
-        root = yaml.compose(text, Loader=_Loader)
+        for event in events:
+            kind = type(event).__name__
+            if kind == "ScalarEvent":
+                node = YNode("scalar", event.value, event.tag, not event.style, event.start_mark)
+            elif kind in ("SequenceStartEvent", "MappingStartEvent"):
+                node = YNode("seq" if kind[0] == "S" else "map", [], event.tag, True, event.start_mark)
+            elif kind in ("SequenceEndEvent", "MappingEndEvent"):
+                stack.pop()
+                keys.pop()
+                continue
+            elif kind == "AliasEvent":
+                if event.anchor not in anchors:
+                    mark = event.start_mark
+                    raise SceneError(
+                        [
+                            f"{source}:{mark.line + 1}:{mark.column + 1}: not valid YAML: "
+                            f"unknown alias *{event.anchor}"
+                        ]
+                    )
+                attach(anchors[event.anchor])
+                continue
+            else:
+                documents += kind == "DocumentStartEvent"
+                continue
+            if getattr(event, "anchor", None):
+                anchors[event.anchor] = node
+            attach(node)
+            if node.kind != "scalar":
+                stack.append(node)
+                keys.append(None)
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         where = f"{source}:{mark.line + 1}:{mark.column + 1}" if mark else f"{source}:1:1"
         raise SceneError([f"{where}: not valid YAML: {exc.problem or exc.context}"]) from None
     except yaml.YAMLError as exc:
         raise SceneError([f"{source}:1:1: not valid YAML: {exc}"]) from None
-    except RecursionError:
-        raise SceneError([f"{source}:1:1: not valid YAML: nested too deeply"]) from None
-    if root is None:
+    if documents > 1:
+        raise SceneError([f"{source}:1:1: scene: the file holds {documents} YAML documents, not one"])
+    if root is None or root.is_null:
         raise SceneError([f"{source}:1:1: scene: the file is empty"])
-    if not isinstance(root, yaml.MappingNode) or _explicit_tag(root):
+    if root.kind != "map" or root.tag is not None:
         raise SceneError([f"{_where(source, root)}: scene: must be a mapping of scene fields"])
     return root
 
 
-def _obstacle(r: _Reader, node: yaml.Node, field: str, integer: bool, dim: int) -> Box | None:
+def _obstacle(r: _Reader, node: YNode, field: str, integer: bool, dim: int) -> Box | None:
     if not r.check_tag(node, field):
         return None
     name = None
-    if isinstance(node, yaml.MappingNode):
+    if node.kind == "map":
         fields = r.mapping(node, field, OBSTACLE_KEYS)
         for key in ("lo", "hi"):
             if key not in fields:
@@ -229,7 +291,7 @@ def _obstacle(r: _Reader, node: yaml.Node, field: str, integer: bool, dim: int) 
         hi = r.vector(fields["hi"], f"{field}.hi", integer, dim) if "hi" in fields else None
         if "name" in fields:
             name = r.text(fields["name"], f"{field}.name")
-    elif isinstance(node, yaml.SequenceNode) and len(node.value) == 2:
+    elif node.kind == "seq" and len(node.value) == 2:
         lo = r.vector(node.value[0], f"{field}[0]", integer, dim)
         hi = r.vector(node.value[1], f"{field}[1]", integer, dim)
     else:
@@ -241,12 +303,12 @@ def _obstacle(r: _Reader, node: yaml.Node, field: str, integer: bool, dim: int) 
     if bad:
         r.fail(node, field, f"lo > hi on axis {'xyz'[bad[0]]} ({lo[bad[0]]} > {hi[bad[0]]})")
         return None
-    return Box(lo, hi, name, node.start_mark.line + 1)
+    return Box(lo, hi, name, node.line)
 
 
 def _scalar_field(
-    r: _Reader, fields: dict[str, yaml.Node], overrides: Mapping[str, str], key: str, integer: bool
-) -> tuple[Num | None, str, yaml.Node | None]:
+    r: _Reader, fields: dict[str, YNode], overrides: Mapping[str, str], key: str, integer: bool
+) -> tuple[Num | None, str, YNode | None]:
     """A number from --key (wins) or the file; returns (value, where-name, node)."""
     if key in overrides:
         flag = "--" + key.replace("_", "-")
@@ -297,7 +359,7 @@ def load_scene(text: str, source: str = "<scene>", overrides: Mapping[str, str] 
     obstacles: list[Box] = []
     node = fields.get("obstacles")
     if node is not None and r.check_tag(node, "obstacles"):
-        if not isinstance(node, yaml.SequenceNode):
+        if node.kind != "seq":
             r.fail(node, "obstacles", "must be a list")
         elif dim is not None:
             for i, item in enumerate(node.value):
@@ -335,7 +397,7 @@ def load_scene(text: str, source: str = "<scene>", overrides: Mapping[str, str] 
     )
 
 
-def _fail_at(r: _Reader, node: yaml.Node | None, field: str, message: str) -> None:
+def _fail_at(r: _Reader, node: YNode | None, field: str, message: str) -> None:
     if node is None:
         r.problems.append(f"{field}: {message}")
     else:
@@ -349,7 +411,8 @@ def read_scene(path: str, overrides: Mapping[str, str] | None = None) -> Scene:
     else:
         source = path
         try:
-            data = Path(path).read_bytes()
+            with open(path, "rb") as f:
+                data = f.read()
         except OSError as exc:
             raise SceneError([f"{path}: cannot read: {exc.strerror or exc}"]) from None
     try:

@@ -11,15 +11,13 @@ Adapters answer a `Job` (a scene and its encoding, compiled on demand):
 
 from __future__ import annotations
 
-import difflib
 import os
-import shlex
 import shutil
 import subprocess
 import sys
+import threading
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Any, Protocol
 
@@ -29,13 +27,20 @@ from .scene import Scene
 from .sexpr import SExpr, SExprError, parse_all, to_number
 
 
-@dataclass
 class Answer:
     """A solver's verdict; `values` maps variable names to exact values when sat."""
 
-    status: str
-    values: dict[str, Fraction] = field(default_factory=dict)
-    path: list[tuple[Any, ...]] | None = None  # set by adapters that plan directly
+    __slots__ = ("path", "status", "values")
+
+    def __init__(
+        self,
+        status: str,
+        values: dict[str, Fraction] | None = None,
+        path: list[tuple[Any, ...]] | None = None,
+    ) -> None:
+        self.status = status
+        self.values = values or {}
+        self.path = path  # set by adapters that plan directly
 
 
 class Job:
@@ -65,16 +70,29 @@ class Job:
             self._logic = logic_of(self.problem)
         return self._logic
 
+    def write_script(self, write: Callable[[str], object]) -> None:
+        """Send the SMT-LIB2 script to `write`: the cached text, else streamed as printed
+        (so a solver on a pipe parses while planc prints)."""
+        if self._text is not None:
+            write(self._text)
+            return
+        from .compile import no_gc
+        from .encode import describe
+        from .smtlib import write_problem
+
+        problem = self.problem
+        t0 = time.perf_counter()
+        with no_gc():
+            write_problem(problem, describe(self.scene, self.encoding), write, self.logic)
+        self.compile_seconds += time.perf_counter() - t0
+
     @property
     def text(self) -> str:
+        """The whole script, built once and kept (for several solvers on one job)."""
         if self._text is None:
-            from .encode import describe
-            from .smtlib import to_text
-
-            problem = self.problem
-            t0 = time.perf_counter()
-            self._text = to_text(problem, describe(self.scene, self.encoding))
-            self.compile_seconds += time.perf_counter() - t0
+            parts: list[str] = []
+            self.write_script(parts.append)
+            self._text = "".join(parts)
         return self._text
 
     def names(self) -> list[str]:
@@ -112,12 +130,19 @@ class PipeSolver:
         return self.executable() is not None
 
     def prepare(self, job: Job) -> None:
-        job.text  # noqa: B018
+        job.problem  # noqa: B018 - the text itself is streamed to the solver
 
     def check(self, job: Job, timeout: float | None) -> Answer:
-        return self.run(job.text, job.names(), timeout)
+        return self.run(job.write_script, job.names(), timeout)
 
-    def run(self, text: str, names: list[str], timeout: float | None) -> Answer:
+    def run(
+        self, produce: Callable[[Callable[[str], object]], None], names: list[str], timeout: float | None
+    ) -> Answer:
+        """Start the solver, stream the script from `produce` into it, read its answer.
+
+        Reader threads drain stdout and stderr while the script is written, so a solver
+        that prints a lot early cannot deadlock the pipe; a timer kills it at the deadline.
+        """
         exe = self.executable()
         if exe is None:
             raise SolverUnavailable(f"solver {self.name}: command {self.argv[0]!r} not found")
@@ -131,14 +156,54 @@ class PipeSolver:
             )
         except OSError as exc:
             raise SolverUnavailable(f"solver {self.name}: cannot start {exe}: {exc.strerror}") from None
+        _widen_pipe(proc.stdin)
+        expired = threading.Event()
+
+        def expire() -> None:
+            expired.set()
+            proc.kill()
+
+        timer = threading.Timer(timeout, expire) if timeout is not None else None
+        output: dict[str, str] = {}
+        readers = [
+            threading.Thread(target=_drain, args=(proc.stdout, output, "out"), daemon=True),
+            threading.Thread(target=_drain, args=(proc.stderr, output, "err"), daemon=True),
+        ]
         with proc:  # always reaped
+            for reader in readers:
+                reader.start()
+            if timer is not None:
+                timer.start()
             try:
-                out, err = proc.communicate(text, timeout=timeout)
-            except subprocess.TimeoutExpired:
-                proc.kill()
-                proc.communicate()
-                raise SolverError(f"solver {self.name} timed out after {timeout:g} s") from None
-        return parse_answer(self.name, out, err, proc.returncode, names)
+                assert proc.stdin is not None
+                produce(proc.stdin.write)
+                proc.stdin.close()
+            except OSError:  # the solver stopped reading; what it printed says why
+                pass
+            finally:
+                for reader in readers:
+                    reader.join()
+                proc.wait()
+                if timer is not None:
+                    timer.cancel()
+        if expired.is_set():
+            raise SolverError(f"solver {self.name} timed out after {timeout:g} s")
+        return parse_answer(self.name, output.get("out", ""), output.get("err", ""), proc.returncode, names)
+
+
+def _widen_pipe(stream: Any) -> None:
+    """Give the solver's stdin a 1 MiB pipe buffer (Linux), so printing and the solver's
+    parsing overlap instead of taking turns on the default 64 KiB."""
+    try:
+        import fcntl
+
+        fcntl.fcntl(stream.fileno(), getattr(fcntl, "F_SETPIPE_SZ", 1031), 1 << 20)
+    except (ImportError, OSError, ValueError):
+        pass
+
+
+def _drain(stream: Any, sink: dict[str, str], key: str) -> None:
+    sink[key] = stream.read()
 
 
 def _is_error(item: SExpr) -> bool:
@@ -267,6 +332,8 @@ def get_solver(name: str) -> Adapter:
     """The adapter registered as `name` (or an alias); `SolverUnavailable` otherwise."""
     key = ALIASES.get(name.lower(), name.lower())
     if key not in REGISTRY:
+        import difflib
+
         known = sorted([*REGISTRY, *ALIASES, ALL])
         close = difflib.get_close_matches(key, known, n=1)
         hint = f"; did you mean {close[0]!r}?" if close else f" (known: {', '.join(sorted(REGISTRY))})"
@@ -290,6 +357,8 @@ def installed() -> list[Adapter]:
 
 def command_solver(command: str) -> PipeSolver:
     """An adapter for `--solver-cmd "CMD ARGS"` (split like a shell, run without one)."""
+    import shlex
+
     try:
         argv = shlex.split(command)
     except ValueError as exc:
