@@ -12,9 +12,10 @@ import io
 import os
 import platform
 import subprocess
-import sys
 import tempfile
 import time
+
+from _common import PLANC, planc_env, warm_up
 
 from smtlib_planner.compile import emit
 from smtlib_planner.generate import random_scene, scene_to_yaml
@@ -55,8 +56,8 @@ def main() -> None:
             size = len(buf.getvalue())
             print(f"emit {encoding:7s}   {t:.3f} s in-process ({size / 1e6:.1f} MB of SMT-LIB2)")
         out = os.path.join(tmp, "out.smt2")
-        cmd = [sys.executable, "-m", "smtlib_planner", path, "-o", out]
-        t = best(lambda: subprocess.run(cmd, check=True))
+        warm_up()
+        t = best(lambda: subprocess.run([*PLANC, path, "-o", out], env=planc_env(), check=True))
         print(f"planc -o       {t:.3f} s end to end (python -m smtlib_planner scene.yaml -o out.smt2)")
 
 

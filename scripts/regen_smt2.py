@@ -11,6 +11,8 @@ import io
 import sys
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))  # this checkout's planc
+
 from smtlib_planner.compile import emit
 from smtlib_planner.scene import read_scene
 

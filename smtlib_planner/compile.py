@@ -9,7 +9,7 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from typing import TextIO
 
-from .encode import describe, encode
+from .encode import declared_logic, describe, encode, encode_stream
 from .formula import Problem
 from .scene import Scene
 from .smtlib import write_problem
@@ -34,10 +34,14 @@ def build(scene: Scene, encoding: str = "shared") -> Problem:
 
 
 def emit(scene: Scene, stream: TextIO, encoding: str = "shared") -> str:
-    """Write the script for `scene` to `stream`; returns its logic."""
+    """Write the script for `scene` to `stream` as it is built; returns its logic.
+
+    Assertions are printed and dropped one by one, so memory stays proportional to one
+    vertex's clearance atoms, not to the whole formula."""
     with no_gc():
-        problem = encode(scene, encoding)
-        return write_problem(problem, describe(scene, encoding), stream.write)
+        problem, assertions = encode_stream(scene, encoding, keep=False)
+        header = describe(scene, encoding)
+        return write_problem(problem, header, stream.write, declared_logic(scene), assertions)
 
 
 def emit_file(scene: Scene, path: str, encoding: str = "shared") -> str:

@@ -16,9 +16,9 @@ difference atoms ``(op (- x o) c)`` and the text stays in QF_IDL/QF_RDL.
 from __future__ import annotations
 
 import itertools
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 
-from .formula import FALSE, TRUE, Node, Problem, conj, diff, disj, lin
+from .formula import FALSE, TRUE, Node, Problem, Sort, conj, diff, disj, lin
 from .scene import Box, Num, Scene
 
 ENCODINGS = ("shared", "paper")
@@ -118,11 +118,12 @@ def _clear_folding(sides_a: Sides, sides_b: Sides) -> Node:
 
 
 def _clear(sides_a: Sides, sides_b: Sides) -> Node:
-    """Formula (5) for one segment and one zone: both ends on one outer side of it."""
-    return ("or", *[("and", a, b) for a, b in zip(sides_a, sides_b, strict=True)])
+    """Formula (5) for one segment and one zone: both ends on one outer side of it,
+    as (or (and a_x_below b_x_below) (and a_x_above b_x_above) ...)."""
+    return ("orand", sides_a, sides_b)
 
 
-def _length(segs: list[tuple[tuple[str, ...], tuple[str, ...]]], limit: Num, pool: VarPool) -> list[Node]:
+def _length(segs: list[Segment], lengths: list[str], limit: Num) -> list[Node]:
     """Formula (6) made linear: len_i >= |b_a - a_a| on every axis, sum len_i <= L.
 
     Exact because formula (2) lets only one coordinate change per segment, so the
@@ -130,10 +131,7 @@ def _length(segs: list[tuple[tuple[str, ...], tuple[str, ...]]], limit: Num, poo
     shrink to it.
     """
     out = []
-    lengths = []
-    for i, (a, b) in enumerate(segs, 1):
-        ell = pool.scalar(f"len{i}")
-        lengths.append(ell)
+    for ell, (a, b) in zip(lengths, segs, strict=True):
         for x, y in zip(a, b, strict=True):
             out.append(lin("<=", ((1, y), (-1, x), (-1, ell)), 0))
             out.append(lin("<=", ((1, x), (-1, y), (-1, ell)), 0))
@@ -141,52 +139,97 @@ def _length(segs: list[tuple[tuple[str, ...], tuple[str, ...]]], limit: Num, poo
     return out
 
 
-def encode(scene: Scene, encoding: str = "shared") -> Problem:
-    """Build the formula of `scene` with its N, d and optional L."""
+Segment = tuple[tuple[str, ...], tuple[str, ...]]
+
+
+def _layout(scene: Scene, encoding: str) -> tuple[Problem, list[Segment], list[str]]:
+    """The declarations: every variable, the path vertices, the segments' end points."""
     if encoding not in ENCODINGS:
         raise ValueError(f"unknown encoding {encoding!r}")
     pool = VarPool(scene.dim)
     n = scene.segments
-    zone_list = zones(scene)
     if encoding == "shared":
         verts = [pool.vertex(str(i)) for i in range(n + 1)]
         segs = list(itertools.pairwise(verts))
-        path_vertices = verts
     else:
         segs = [(pool.vertex(f"s{i}"), pool.vertex(f"d{i}")) for i in range(1, n + 1)]
-        path_vertices = [segs[0][0]] + [b for _, b in segs]
-    problem = Problem(
-        sort="Int" if scene.domain == "int" else "Real",
-        origin=ORIGIN,
-        variables=pool.names,
-        vertices=path_vertices,
-    )
-    ends = [v for seg in segs for v in seg] if encoding == "paper" else path_vertices
+        verts = [segs[0][0]] + [b for _, b in segs]
+    lengths = [pool.scalar(f"len{i}") for i in range(1, n + 1)] if scene.max_length is not None else []
+    sort: Sort = "Int" if scene.domain == "int" else "Real"
+    return Problem(sort=sort, origin=ORIGIN, variables=pool.names, vertices=verts), segs, lengths
+
+
+def _assertions(
+    scene: Scene, encoding: str, segs: list[Segment], lengths: list[str]
+) -> Iterator[tuple[str, Node]]:
+    """Formulas (1)-(6), labelled by formula, in the order they are printed."""
+    ends = [v for seg in segs for v in seg] if encoding == "paper" else [segs[0][0]] + [b for _, b in segs]
     for v in ends:
-        problem.add("1", _bounds(v, scene.space))
+        yield "1", _bounds(v, scene.space)
     for a, b in segs:
-        problem.add("2", _one_axis(a, b))
+        yield "2", _one_axis(a, b)
     if encoding == "paper":
         for (_, prev_end), (start, _) in itertools.pairwise(segs):
-            problem.add("3", conj(diff("=", x, y, 0) for x, y in zip(start, prev_end, strict=True)))
-    problem.add("4", _pinned(segs[0][0], scene.start))
-    problem.add("4", _pinned(segs[-1][1], scene.goal))
-    sides = {v: _sides(v, zone_list) for seg in segs for v in seg}
-    pinned = set()
+            yield "3", conj(diff("=", x, y, 0) for x, y in zip(start, prev_end, strict=True))
+    yield "4", _pinned(segs[0][0], scene.start)
+    yield "4", _pinned(segs[-1][1], scene.goal)
+    zone_list = zones(scene)
+    sides: dict[tuple[str, ...], list[Sides]] = {}
     if encoding == "shared":
         # The start and goal vertices are constants (formula (4)): their clearance atoms
         # are folded, which halves the first and last segments' formulas.
-        for v, point in ((segs[0][0], scene.start), (segs[-1][1], scene.goal)):
-            sides[v] = _pinned_sides(point, zone_list)
-            pinned.add(v)
+        sides[segs[0][0]] = _pinned_sides(scene.start, zone_list)
+        sides[segs[-1][1]] = _pinned_sides(scene.goal, zone_list)
+    pinned = set(sides)
     for a, b in segs:
+        for v in (a, b):
+            if v not in sides:
+                sides[v] = _sides(v, zone_list)
         clear = _clear_folding if a in pinned or b in pinned else _clear
         for za, zb in zip(sides[a], sides[b], strict=True):
-            problem.add("5", clear(za, zb))
+            yield "5", clear(za, zb)
+        if encoding == "shared":
+            sides.pop(a, None)  # vertex a is in no later segment
     if scene.max_length is not None:
-        for node in _length(segs, scene.max_length, pool):
-            problem.add("6", node)
+        for node in _length(segs, lengths, scene.max_length):
+            yield "6", node
+
+
+def encode(scene: Scene, encoding: str = "shared") -> Problem:
+    """Build the formula of `scene` with its N, d and optional L."""
+    problem, segs, lengths = _layout(scene, encoding)
+    problem.assertions.extend(_assertions(scene, encoding, segs, lengths))
     return problem
+
+
+def encode_stream(
+    scene: Scene, encoding: str = "shared", keep: bool = True
+) -> tuple[Problem, Iterator[tuple[str, Node]]]:
+    """The problem's declarations now and its assertions as they are built, so a printer
+    can send text to a solver before the encoding is done.  With `keep` each assertion
+    is also stored: once the iterator is exhausted the problem is complete."""
+    problem, segs, lengths = _layout(scene, encoding)
+    assertions = _assertions(scene, encoding, segs, lengths)
+    if not keep:
+        return problem, assertions
+
+    def kept() -> Iterator[tuple[str, Node]]:
+        store = problem.assertions.append
+        for item in assertions:
+            store(item)
+            yield item
+
+    return problem, kept()
+
+
+def declared_logic(scene: Scene) -> str:
+    """The logic `encode` produces: linear atoms exactly when a length limit is given.
+
+    Used to print a streamed script's header before the formula exists; the streaming
+    code checks it against `formula.logic_of` once the formula is complete."""
+    if scene.domain == "int":
+        return "QF_IDL" if scene.max_length is None else "QF_LIA"
+    return "QF_RDL" if scene.max_length is None else "QF_LRA"
 
 
 def describe(scene: Scene, encoding: str) -> list[str]:

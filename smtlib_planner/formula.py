@@ -4,7 +4,9 @@ Nodes are plain tuples (cheap to build by the hundred thousand, immutable, share
 
 - ``("diff", op, x, y, c)``: the difference atom ``x - y op c`` over variable names;
 - ``("lin", op, ((k, v), ...), c)``: the linear atom ``sum k*v op c``;
-- ``("and", a, b, ...)``, ``("or", a, b, ...)``, ``("not", a)``; `TRUE`, `FALSE`.
+- ``("and", a, b, ...)``, ``("or", a, b, ...)``, ``("not", a)``; `TRUE`, `FALSE`;
+- ``("orand", (x1, ..., xk), (y1, ..., yk))``: ``(or (and x1 y1) ... (and xk yk))``, the
+  shape of every clearance formula (5), whose tuples are shared between segments.
 
 ``op`` is one of ``<= < >= > =``.  Builders fold constants so callers need not.
 """
@@ -72,6 +74,9 @@ def atoms(node: Node) -> Iterable[Node]:
         tag = n[0]
         if tag in ("and", "or", "not"):
             stack.extend(n[1:])
+        elif tag == "orand":
+            stack.extend(n[1])
+            stack.extend(n[2])
         elif tag in ("diff", "lin"):
             yield n
 
@@ -107,19 +112,13 @@ def is_linear(node: Node) -> bool:
     tag = node[0]
     if tag == "lin":
         return True
-    if tag not in _CONNECTIVES:
+    if tag == "orand":
+        children = (*node[1], *node[2])
+    elif tag in _CONNECTIVES:
+        children = node[1:]
+    else:
         return False
-    # Two levels per call: a clearance disjunction of conjunctions of atoms costs one call.
-    for child in node[1:]:
-        ctag = child[0]
-        if ctag in _CONNECTIVES:
-            for grandchild in child[1:]:
-                gtag = grandchild[0]
-                if gtag == "lin" or (gtag in _CONNECTIVES and is_linear(grandchild)):
-                    return True
-        elif ctag == "lin":
-            return True
-    return False
+    return any(child[0] != "diff" and is_linear(child) for child in children)
 
 
 def logic_of(problem: Problem) -> str:

@@ -95,6 +95,8 @@ class Converter:
             return mgr.And([self(a) for a in node[1:]])
         if tag == "or":
             return mgr.Or([self(a) for a in node[1:]])
+        if tag == "orand":
+            return mgr.Or([mgr.And(self(a), self(b)) for a, b in zip(node[1], node[2], strict=True)])
         if tag == "not":
             return mgr.Not(self(node[1]))
         return mgr.TRUE() if tag == "true" else mgr.FALSE()

@@ -33,12 +33,22 @@ def _sum(terms: list[tuple[Num, str]]) -> str:
     return parts[0] if len(parts) == 1 else f"(+ {' '.join(parts)})"
 
 
+MEMO_LIMIT = 1 << 18
+
+
 class Printer:
-    """Prints nodes; atoms shared between assertions are printed once (memo by id:
-    the problem keeps every node alive while it is printed)."""
+    """Prints nodes; atoms shared between assertions are printed once.
+
+    The memo is keyed by id(), the cheapest key; `pins` holds every memoised node so no
+    id can be reused by a new node while its entry exists (a streamed formula drops its
+    nodes as it goes).  `trim` bounds the memo: forgetting only costs reprinting.
+    """
 
     def __init__(self) -> None:
         self.memo: dict[int, str] = {}
+        self.runs: dict[int, list[str]] = {}  # id of a shared tuple of atoms -> their texts
+        self.pins: list[object] = []
+        self.linear = False  # whether a general linear atom was printed
         self.consts: dict[Num, str] = {}
         self.table: dict[str, Callable[[Node], str]] = {
             "diff": self._diff,
@@ -46,6 +56,7 @@ class Printer:
             "and": self._nary,
             "or": self._nary,
             "not": self._nary,
+            "orand": self._orand,
             "true": lambda n: "true",
             "false": lambda n: "false",
         }
@@ -63,10 +74,31 @@ class Printer:
                 k = self.consts[c] = const(c)
             text = f"({op} (- {x} {y}) {k})"
         self.memo[id(n)] = text
+        self.pins.append(n)
         return text
+
+    def trim(self) -> None:
+        if len(self.memo) + len(self.runs) > MEMO_LIMIT:
+            self.memo.clear()
+            self.runs.clear()
+            self.pins.clear()
+
+    def _texts(self, nodes: tuple[Node, ...]) -> list[str]:
+        texts = self.runs.get(id(nodes))
+        if texts is None:
+            get, table = self.memo.get, self.table
+            texts = [get(id(a)) or table[a[0]](a) for a in nodes]
+            self.runs[id(nodes)] = texts
+            self.pins.append(nodes)
+        return texts
+
+    def _orand(self, n: Node) -> str:
+        pairs = zip(self._texts(n[1]), self._texts(n[2]), strict=True)
+        return "(or " + " ".join([f"(and {a} {b})" for a, b in pairs]) + ")"
 
     def _lin(self, n: Node) -> str:
         _, op, terms, c = n
+        self.linear = True
         left = [(k, v) for k, v in terms if k > 0]
         right = [(-k, v) for k, v in terms if k < 0]
         rhs = _sum(right)
@@ -75,35 +107,27 @@ class Printer:
         return f"({op} {_sum(left)} {rhs})"
 
     def _nary(self, n: Node) -> str:
-        # Two levels inline: clearance disjunctions of conjunctions of atoms are most of
-        # a large formula, and a call per conjunction would double the printing time.
-        get, table, atom = self.memo.get, self.table, self._diff
-        parts = []
-        for a in n[1:]:
-            tag = a[0]
-            if (tag == "and" or tag == "or") and len(a) == 3 and a[1][0] == a[2][0] == "diff":
-                b, c = a[1], a[2]
-                parts.append(f"({tag} {get(id(b)) or atom(b)} {get(id(c)) or atom(c)})")
-            elif tag == "and" or tag == "or":
-                sub = []
-                for b in a[1:]:
-                    if b[0] == "diff":
-                        text = get(id(b))
-                        sub.append(text if text is not None else atom(b))
-                    else:
-                        sub.append(table[b[0]](b))
-                parts.append(f"({tag} {' '.join(sub)})")
-            elif tag == "diff":
-                text = get(id(a))
-                parts.append(text if text is not None else atom(a))
-            else:
-                parts.append(table[tag](a))
-        return f"({n[0]} {' '.join(parts)})"
+        get, table = self.memo.get, self.table
+        return f"({n[0]} {' '.join([get(id(a)) or table[a[0]](a) for a in n[1:]])})"
 
 
-def write_problem(problem: Problem, header: Iterable[str], write: Write, logic: str | None = None) -> str:
-    """Stream the whole script to `write`; returns the logic it declared."""
-    logic = logic or logic_of(problem)
+def write_problem(
+    problem: Problem,
+    header: Iterable[str],
+    write: Write,
+    logic: str | None = None,
+    assertions: Iterable[tuple[str, Node]] | None = None,
+) -> str:
+    """Stream the whole script to `write`; returns the logic it declared.
+
+    With `assertions` (an iterator from `encode.encode_stream`) the formula is printed as
+    it is built, under the given `logic`, which is then checked against the atoms printed.
+    """
+    if assertions is None:
+        assertions = problem.assertions
+        logic = logic or logic_of(problem)
+    elif logic is None:
+        raise ValueError("a streamed formula needs its logic declared up front")
     head = [f"; {_comment(line)}" for line in header]
     head.append(f"; logic {logic}: every atom is {_ATOM_KIND[logic]}")
     head.append("(set-option :produce-models true)")
@@ -113,7 +137,7 @@ def write_problem(problem: Problem, header: Iterable[str], write: Write, logic: 
     printer = Printer()
     chunk: list[str] = []
     label = None
-    for lab, node in problem.assertions:
+    for lab, node in assertions:
         if lab != label:
             chunk.append(f"; formula ({lab})")
             label = lab
@@ -121,11 +145,16 @@ def write_problem(problem: Problem, header: Iterable[str], write: Write, logic: 
         if len(chunk) >= CHUNK:
             write("\n".join(chunk) + "\n")
             chunk = []
+            printer.trim()
     names = [problem.origin] + [v for vertex in problem.vertices for v in vertex]
     chunk.append("(check-sat)")
     chunk.append(f"(get-value ({' '.join(names)}))")
     chunk.append("(exit)")
     write("\n".join(chunk) + "\n")
+    if printer.linear != (logic in ("QF_LIA", "QF_LRA")):
+        raise AssertionError(
+            f"declared {logic} but printed {'linear' if printer.linear else 'difference'} atoms"
+        )
     return logic
 
 

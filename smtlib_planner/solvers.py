@@ -77,13 +77,18 @@ class Job:
             write(self._text)
             return
         from .compile import no_gc
-        from .encode import describe
+        from .encode import declared_logic, describe, encode_stream
         from .smtlib import write_problem
 
-        problem = self.problem
         t0 = time.perf_counter()
         with no_gc():
-            write_problem(problem, describe(self.scene, self.encoding), write, self.logic)
+            header = describe(self.scene, self.encoding)
+            if self._problem is None:  # encode while printing; the problem is kept for decoding
+                self._problem, assertions = encode_stream(self.scene, self.encoding)
+                self._logic = declared_logic(self.scene)
+                write_problem(self._problem, header, write, self._logic, assertions)
+            else:
+                write_problem(self._problem, header, write, self.logic)
         self.compile_seconds += time.perf_counter() - t0
 
     @property
@@ -130,7 +135,7 @@ class PipeSolver:
         return self.executable() is not None
 
     def prepare(self, job: Job) -> None:
-        job.problem  # noqa: B018 - the text itself is streamed to the solver
+        """Nothing: the formula is encoded and printed while it streams to the solver."""
 
     def check(self, job: Job, timeout: float | None) -> Answer:
         return self.run(job.write_script, job.names(), timeout)
