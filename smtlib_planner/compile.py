@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import gc
 import os
-import tempfile
 from collections.abc import Iterator
 from contextlib import contextmanager
 from typing import TextIO
@@ -46,6 +45,8 @@ def emit(scene: Scene, stream: TextIO, encoding: str = "shared") -> str:
 
 def emit_file(scene: Scene, path: str, encoding: str = "shared") -> str:
     """Write the script to `path` atomically: a temporary file renamed into place."""
+    import tempfile
+
     folder = os.path.dirname(os.path.abspath(path))
     fd, tmp = tempfile.mkstemp(prefix=".planc-", suffix=".smt2", dir=folder)
     try:

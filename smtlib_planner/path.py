@@ -47,23 +47,30 @@ def tidy(scene: Scene, path: Sequence[Point]) -> list[Point]:
     Solvers return any path within N segments, detours included; this never adds
     segments or length.
     """
+    zones = _zones(scene)
     out = [path[0]]
     i = 0
     while i < len(path) - 1:
         j = len(path) - 1
-        while j > i + 1 and not _clear_segment(scene, path[i], path[j]):
+        while j > i + 1 and not _clear(path[i], path[j], zones):
             j -= 1
         out.append(path[j])
         i = j
     return simplify(out)
 
 
-def _clear_segment(scene: Scene, p: Point, q: Point) -> bool:
+def _clear(p: Point, q: Point, zones: list[tuple[list[Num], list[Num]]]) -> bool:
+    """p -> q is axis-parallel (or empty) and meets no zone."""
     if sum(a != b for a, b in zip(p, q, strict=True)) > 1:
         return False
+    return not _hits(p, q, zones)
+
+
+def _hits(p: Point, q: Point, zones: list[tuple[list[Num], list[Num]]]) -> list[int]:
+    """Indices of the zones that the closed box spanned by p and q meets."""
     seg_lo = [min(a, b) for a, b in zip(p, q, strict=True)]
     seg_hi = [max(a, b) for a, b in zip(p, q, strict=True)]
-    return not any(_meets(seg_lo, seg_hi, *zone_of(scene, j)) for j in range(len(scene.obstacles)))
+    return [j for j, (lo, hi) in enumerate(zones) if _meets(seg_lo, seg_hi, lo, hi)]
 
 
 def _straight(a: Point, b: Point, c: Point) -> bool:
@@ -83,10 +90,10 @@ def length(path: Sequence[Point]) -> Num:
     return _exact(total)
 
 
-def zone_of(scene: Scene, index: int) -> tuple[list[Num], list[Num]]:
-    box = scene.obstacles[index]
+def _zones(scene: Scene) -> list[tuple[list[Num], list[Num]]]:
+    """Every obstacle's open clearance box (lo - d, hi + d), empty ones included."""
     d = scene.clearance
-    return [v - d for v in box.lo], [v + d for v in box.hi]
+    return [([v - d for v in box.lo], [v + d for v in box.hi]) for box in scene.obstacles]
 
 
 def _meets(seg_lo: Sequence[Num], seg_hi: Sequence[Num], lo: Sequence[Num], hi: Sequence[Num]) -> bool:
@@ -96,11 +103,8 @@ def _meets(seg_lo: Sequence[Num], seg_hi: Sequence[Num], lo: Sequence[Num], hi: 
 
 def blocker(scene: Scene, point: Point) -> int | None:
     """Index of the first obstacle whose clearance zone contains `point`, if any."""
-    for i in range(len(scene.obstacles)):
-        lo, hi = zone_of(scene, i)
-        if _meets(point, point, lo, hi):
-            return i
-    return None
+    hits = _hits(point, point, _zones(scene))
+    return hits[0] if hits else None
 
 
 def violations(scene: Scene, path: Sequence[Point]) -> list[str]:
@@ -116,18 +120,17 @@ def violations(scene: Scene, path: Sequence[Point]) -> list[str]:
         if scene.domain == "int" and any(Fraction(v).denominator != 1 for v in p):
             problems.append(f"vertex {list(p)} is not on the integer grid")
     segs = list(itertools.pairwise(path))
+    zones = _zones(scene)
     if len(segs) > scene.segments:
         problems.append(f"{len(segs)} segments, more than N = {scene.segments}")
     for i, (p, q) in enumerate(segs, 1):
         if sum(a != b for a, b in zip(p, q, strict=True)) != 1:
             problems.append(f"segment {i} {list(p)} -> {list(q)} is not axis-parallel")
             continue
-        seg_lo = [min(a, b) for a, b in zip(p, q, strict=True)]
-        seg_hi = [max(a, b) for a, b in zip(p, q, strict=True)]
-        for j, box in enumerate(scene.obstacles):
-            if _meets(seg_lo, seg_hi, *zone_of(scene, j)):
-                problems.append(f"segment {i} {list(p)} -> {list(q)} enters the clearance of {box.label(j)}")
-    if len(path) == 1 and blocker(scene, path[0]) is not None:
+        for j in _hits(p, q, zones):
+            label = scene.obstacles[j].label(j)
+            problems.append(f"segment {i} {list(p)} -> {list(q)} enters the clearance of {label}")
+    if len(path) == 1 and _hits(path[0], path[0], zones):
         problems.append("the start lies in a clearance zone")
     if scene.max_length is not None and length(path) > scene.max_length:
         problems.append(f"length {length(path)} exceeds L = {scene.max_length}")

@@ -138,12 +138,16 @@ class PipeSolver:
         """Nothing: the formula is encoded and printed while it streams to the solver."""
 
     def check(self, job: Job, timeout: float | None) -> Answer:
-        return self.run(job.write_script, job.names(), timeout)
+        return self.run(job.write_script, job.names, timeout)
 
     def run(
-        self, produce: Callable[[Callable[[str], object]], None], names: list[str], timeout: float | None
+        self,
+        produce: Callable[[Callable[[str], object]], None],
+        names: Callable[[], list[str]],
+        timeout: float | None,
     ) -> Answer:
-        """Start the solver, stream the script from `produce` into it, read its answer.
+        """Start the solver, stream the script from `produce` into it, read its answer
+        with the values of the variables `names()`.
 
         Reader threads drain stdout and stderr while the script is written, so a solver
         that prints a lot early cannot deadlock the pipe; a timer kills it at the deadline.
@@ -193,7 +197,8 @@ class PipeSolver:
                     timer.cancel()
         if expired.is_set():
             raise SolverError(f"solver {self.name} timed out after {timeout:g} s")
-        return parse_answer(self.name, output.get("out", ""), output.get("err", ""), proc.returncode, names)
+        # names() only now: a streamed formula is complete once it has been written
+        return parse_answer(self.name, output.get("out", ""), output.get("err", ""), proc.returncode, names())
 
 
 def _widen_pipe(stream: Any) -> None:
@@ -294,13 +299,13 @@ class GridSolver:
 class FallbackSolver:
     """A binary when installed, else the same solver in-process through pysmt."""
 
-    def __init__(self, pipe: PipeSolver, inprocess: Adapter) -> None:
+    def __init__(self, pipe: PipeSolver, backend: str) -> None:
         self.name = pipe.name
         self.pipe = pipe
-        self.inprocess = inprocess
+        self.backend = backend
 
     def chosen(self) -> Adapter:
-        return self.pipe if self.pipe.available() else self.inprocess
+        return self.pipe if self.pipe.available() else _pysmt(self.backend)
 
     def available(self) -> bool:
         return self.chosen().available()
@@ -321,9 +326,9 @@ def _pysmt(backend: str) -> Adapter:
 # Fastest first, as measured by benchmarks/solvers.py (see BENCHMARKS in README).
 PREFERENCE = ("yices", "z3", "cvc5")
 REGISTRY: dict[str, Callable[[], Adapter]] = {
-    "yices": lambda: FallbackSolver(PipeSolver("yices", ["yices-smt2"]), _pysmt("yices")),
-    "z3": lambda: FallbackSolver(PipeSolver("z3", ["z3", "-in"]), _pysmt("z3")),
-    "cvc5": lambda: FallbackSolver(PipeSolver("cvc5", ["cvc5", "--lang=smt2"]), _pysmt("cvc5")),
+    "yices": lambda: FallbackSolver(PipeSolver("yices", ["yices-smt2"]), "yices"),
+    "z3": lambda: FallbackSolver(PipeSolver("z3", ["z3", "-in"]), "z3"),
+    "cvc5": lambda: FallbackSolver(PipeSolver("cvc5", ["cvc5", "--lang=smt2"]), "cvc5"),
     "pysmt-yices": lambda: _pysmt("yices"),
     "pysmt-z3": lambda: _pysmt("z3"),
     "pysmt-cvc5": lambda: _pysmt("cvc5"),
