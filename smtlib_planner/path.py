@@ -97,8 +97,9 @@ def _zones(scene: Scene) -> list[tuple[list[Num], list[Num]]]:
 
 
 def _meets(seg_lo: Sequence[Num], seg_hi: Sequence[Num], lo: Sequence[Num], hi: Sequence[Num]) -> bool:
-    """Does the closed box [seg_lo, seg_hi] meet the open box (lo, hi)?"""
-    return all(a < h and b > l for a, b, l, h in zip(seg_lo, seg_hi, lo, hi, strict=True))
+    """Does the closed box [seg_lo, seg_hi] meet the open box (lo, hi)?  (An open box
+    that is flat on some axis is empty and meets nothing.)"""
+    return all(l < h and a < h and b > l for a, b, l, h in zip(seg_lo, seg_hi, lo, hi, strict=True))
 
 
 def blocker(scene: Scene, point: Point) -> int | None:

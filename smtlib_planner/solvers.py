@@ -241,7 +241,8 @@ def parse_answer(name: str, out: str, err: str, returncode: int, names: list[str
             at = i
             break
         if item != "success":
-            raise SolverError(f"solver {name} printed {_show(item)!r} instead of an answer")
+            first = next(line for line in out.splitlines() if line.strip())
+            raise SolverError(f"solver {name} printed {first.strip()[:120]!r} instead of an answer")
     if at is None:
         raise SolverError(f"solver {name} gave no answer (exit code {returncode}){_last_line(err or out)}")
     item = items[at]
@@ -250,9 +251,11 @@ def parse_answer(name: str, out: str, err: str, returncode: int, names: list[str
     if item == "unsat":
         return Answer("unsat")
     rest = items[at + 1 :]
-    if returncode != 0 or not rest or _is_error(rest[0]):
-        detail = _show(rest[0]) if rest else f"exit code {returncode}"
+    if not rest or _is_error(rest[0]):
+        detail = _show(rest[0]) if rest else "nothing after sat"
         raise SolverError(f"solver {name} answered sat but gave no model ({detail})")
+    if returncode != 0:
+        raise SolverError(f"solver {name} answered sat but exited with code {returncode}{_last_line(err)}")
     return Answer("sat", _model(name, rest[0], names))
 
 
@@ -375,4 +378,6 @@ def command_solver(command: str) -> PipeSolver:
         raise UsageError(f"--solver-cmd: {exc}") from None
     if not argv:
         raise UsageError("--solver-cmd: empty command")
-    return PipeSolver(os.path.basename(argv[0]), argv)
+    words = [os.path.basename(a) for a in argv[:2]]
+    interpreted = len(words) > 1 and words[0].startswith(("python", "sh", "bash", "perl", "node"))
+    return PipeSolver(" ".join(words) if interpreted else words[0], argv)

@@ -99,3 +99,80 @@ def test_closed_pipe_is_quiet() -> None:
     )
     assert big.stdout == "; scene: s"
     assert big.stderr == ""
+
+
+def _json(*args: str) -> tuple[int, dict[str, object]]:
+    import json
+
+    done = planc("--solve", *args, "--format", "json")
+    return done.returncode, json.loads(done.stdout)
+
+
+@pytest.mark.parametrize(
+    ("scene", "code", "status"),
+    [
+        ("maze", 0, "sat"),
+        ("drone-building", 0, "sat"),
+        ("gridless", 0, "sat"),
+        ("sealed-room", 1, "unsat"),
+        ("length-limited", 1, "unsat"),
+        ("start-blocked", 1, "unsat"),
+    ],
+)
+def test_solve_exit_codes_and_result(scene: str, code: int, status: str) -> None:
+    rc, result = _json(str(ROOT / "scenes" / f"{scene}.yaml"))
+    assert rc == code
+    assert result["status"] == status
+    assert set(result["time"]) == {"compile", "solve", "total"}  # type: ignore[arg-type]
+    if status == "sat":
+        path = result["path"]
+        assert isinstance(path, list) and result["segments"] == len(path) - 1
+        for p, q in zip(path, path[1:], strict=False):
+            assert sum(a != b for a, b in zip(p, q, strict=True)) == 1
+    else:
+        assert "path" not in result
+
+
+def test_solve_reports_the_blocking_obstacle() -> None:
+    _, result = _json(str(ROOT / "scenes" / "start-blocked.yaml"))
+    assert result["reason"] == "the start [5, 5] lies in the clearance zone of obstacle 1 (crate) at line 7"
+
+
+def test_real_result_has_exact_coordinates() -> None:
+    _, result = _json(str(ROOT / "scenes" / "gridless.yaml"))
+    exact = result["path_exact"]
+    assert isinstance(exact, list) and exact[0] == ["1/2", "1/2"]
+    assert result["logic"] == "QF_RDL"
+
+
+def test_solve_yaml_output_is_yaml() -> None:
+    import yaml
+
+    done = planc("--solve", MAZE)
+    assert done.returncode == 0
+    result = yaml.safe_load(done.stdout)
+    assert result["status"] == "sat" and result["solver"] == "yices" and result["logic"] == "QF_IDL"
+
+
+def test_solver_all_agrees() -> None:
+    rc, result = _json(str(ROOT / "scenes" / "sealed-room.yaml"), "--solver", "all")
+    assert rc == 1
+    assert set(result["agreement"].values()) == {"unsat"}  # type: ignore[union-attr]
+    assert {"yices", "z3", "grid"} <= set(result["agreement"])  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize(
+    ("args", "code", "phrase"),
+    [
+        (("--solve", MAZE, "--solver", "yicse"), 3, "did you mean 'yices'?"),
+        ((MAZE, "--timeout", "3"), 2, "--timeout needs --solve"),
+        (("--solve", MAZE, "-o", "x.smt2"), 2, "cannot be combined with --solve"),
+        (("--solve", MAZE, "--timeout", "-1"), 2, "must be a positive number of seconds"),
+        (("--solve", MAZE, "--solver", "z3", "--solver-cmd", "z3 -in"), 2, "not both"),
+    ],
+)
+def test_solve_usage_errors(args: tuple[str, ...], code: int, phrase: str) -> None:
+    done = planc(*args)
+    assert done.returncode == code
+    assert phrase in done.stderr
+    assert not (ROOT / "x.smt2").exists()

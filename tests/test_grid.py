@@ -1,0 +1,50 @@
+from __future__ import annotations
+
+from fractions import Fraction
+
+import pytest
+from bruteforce import shortest_within
+from hypothesis import HealthCheck, given, settings
+from strategies import tiny_int_scenes
+
+from smtlib_planner.grid import Grid, GridTooLarge, fewest_segments, shortest_layers, solve_grid
+from smtlib_planner.path import length, violations
+from smtlib_planner.scene import Box, Scene, load_scene
+
+
+@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(tiny_int_scenes())
+def test_grid_matches_brute_force(scene: Scene) -> None:
+    """Fewest segments and the shortest length within N agree with the integer search."""
+    fewest, best = shortest_within(scene)
+    grid = Grid(scene)
+    assert fewest_segments(grid, scene.segments)[0] == fewest
+    layers = shortest_layers(grid, scene.segments)
+    goal = layers[-1][grid.index(scene.goal)]
+    found = Fraction(int(goal), grid.scale) if goal < (1 << 40) else float("inf")
+    assert found == best
+    answer = solve_grid(scene)
+    expected = fewest is not None and (scene.max_length is None or best <= scene.max_length)
+    assert (answer.status == "sat") == expected
+    if answer.path is not None:
+        assert violations(scene, answer.path) == []
+        if scene.max_length is not None:
+            assert length(answer.path) == best
+
+
+def test_real_scene_on_scaled_grid() -> None:
+    scene = load_scene(
+        "space: [3.5, 2]\nstart: [0, 0.25]\ngoal: [3.5, 0.25]\nsegments: 3\nclearance: 0.25\n"
+        "domain: real\nobstacles: [[[1.5, 0], [2, 1.5]]]\n"
+    )
+    answer = solve_grid(scene)
+    assert answer.status == "sat" and answer.segments == 3
+    assert answer.path is not None and violations(scene, answer.path) == []
+    assert any(v == Fraction(7, 4) for p in answer.path for v in p)  # the gap above 1.5 + 0.25
+
+
+def test_too_large_is_refused_clearly() -> None:
+    boxes = tuple(Box((i, i, i), (i + 1, i + 1, i + 1)) for i in range(0, 600, 3))
+    scene = Scene(space=(640, 640, 640), start=(0, 0, 0), goal=(640, 640, 640), obstacles=boxes, segments=4)
+    with pytest.raises(GridTooLarge, match="grid points, more than its limit"):
+        solve_grid(scene, max_points=1000)

@@ -1,0 +1,132 @@
+"""The runner never mistakes a failing solver for an answer; the registry helps users."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import textwrap
+import time
+from fractions import Fraction
+from pathlib import Path
+
+import pytest
+from conftest import solver_binary
+
+from smtlib_planner.errors import SolverError, SolverUnavailable
+from smtlib_planner.pysmt_bridge import load_yices_library
+from smtlib_planner.solvers import default_solver, get_solver, parse_answer
+
+ROOT = Path(__file__).resolve().parent.parent
+MAZE = str(ROOT / "scenes" / "maze.yaml")
+
+# A fake solver reads the whole script, then behaves as told.
+FAKES = {
+    "crash": "import os, signal; os.kill(os.getpid(), signal.SIGSEGV)",
+    "hang": "import time; time.sleep(60)",
+    "garbage": "print('hello, I am not a solver')",
+    "error-then-sat": "print('(error \"line 12: unknown logic\")'); print('sat'); print('((o 0))')",
+    "unknown": "print('unknown')",
+    "sat-no-model": "print('sat')",
+    "sat-error-model": "print('sat'); print('(error \"model not available\")')",
+    "sat-lying": "print('sat'); names = text.split('(get-value (')[1].split(')')[0].split()\n"
+    "print('(' + ' '.join(f'({n} 0)' for n in names) + ')')",
+    "unbalanced": "print('sat'); print('((o 0) (x0')",
+    "silent": "pass",
+    "exit-1-sat": "import sys; print('sat'); print('((o 0))'); sys.exit(1)",
+}
+MESSAGES = {
+    "crash": "crashed (signal 11)",
+    "hang": "timed out after 1 s",
+    "garbage": "printed 'hello, I am not a solver' instead of an answer",
+    "error-then-sat": "reported an error before answering",
+    "unknown": "answered unknown",
+    "sat-no-model": "answered sat but gave no model",
+    "sat-error-model": "answered sat but gave no model",
+    "sat-lying": "returned a path that fails the check",
+    "unbalanced": "unreadable output",
+    "silent": "gave no answer",
+    "exit-1-sat": "answered sat but exited with code 1",
+}
+
+
+def fake(tmp_path: Path, behaviour: str) -> str:
+    script = tmp_path / f"{behaviour}.py"
+    body = textwrap.dedent(FAKES[behaviour])
+    script.write_text(f"import sys\ntext = sys.stdin.read()\n{body}\n")
+    return f"{sys.executable} {script}"
+
+
+def planc(*args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "smtlib_planner", *args], capture_output=True, text=True, cwd=ROOT, timeout=60
+    )
+
+
+@pytest.mark.parametrize("behaviour", sorted(FAKES))
+def test_failing_solver_exits_3(tmp_path: Path, behaviour: str) -> None:
+    t0 = time.perf_counter()
+    done = planc(
+        "--solve", MAZE, "--solver-cmd", fake(tmp_path, behaviour), "--timeout", "1", "--format", "json"
+    )
+    assert done.returncode == 3, done.stdout + done.stderr
+    assert MESSAGES[behaviour] in done.stderr, done.stderr
+    assert json.loads(done.stdout)["status"] == "unknown"
+    assert "Traceback" not in done.stderr
+    assert time.perf_counter() - t0 < 20  # the hang was cut by --timeout
+
+
+def test_missing_binary_exits_3() -> None:
+    done = planc("--solve", MAZE, "--solver-cmd", "no-such-solver-binary --flag")
+    assert done.returncode == 3
+    assert "command 'no-such-solver-binary' not found" in done.stderr
+
+
+def test_honest_fake_solver_is_believed(tmp_path: Path) -> None:
+    """A fake that prints a real model: the contract's pipe protocol is all planc needs."""
+    script = tmp_path / "proxy.py"
+    z3 = solver_binary("z3")
+    if z3 is None:
+        pytest.skip("z3 is not installed")
+    script.write_text(f"import subprocess, sys\nsys.exit(subprocess.run([{z3!r}, '-in']).returncode)\n")
+    done = planc("--solve", MAZE, "--solver-cmd", f"{sys.executable} {script}", "--format", "json")
+    assert done.returncode == 0, done.stderr
+    assert json.loads(done.stdout)["segments"] <= 8
+
+
+@pytest.mark.parametrize(
+    ("out", "status", "values"),
+    [
+        ("sat\n((o 0) (x0 (- 3)))\n", "sat", {"o": 0, "x0": -3}),
+        ("sat\n((o (- (/ 7.0 2.0))) (x0 2.5))\n", "sat", {"o": Fraction(-7, 2), "x0": Fraction(5, 2)}),
+        ("sat\n((o (/ (- 1) 2)) (x0 0.0))\n", "sat", {"o": Fraction(-1, 2), "x0": 0}),
+        ('unsat\n(error "line 40 column 10: model is not available")\n', "unsat", {}),
+    ],
+)
+def test_parse_answer(out: str, status: str, values: dict[str, Fraction]) -> None:
+    answer = parse_answer("test", out, "", 1 if status == "unsat" else 0, ["o", "x0"] if values else [])
+    assert answer.status == status
+    assert answer.values == values
+
+
+def test_parse_answer_wants_every_value() -> None:
+    with pytest.raises(SolverError, match="no value for x1"):
+        parse_answer("test", "sat\n((o 0) (x0 1))\n", "", 0, ["o", "x0", "x1"])
+
+
+def test_registry_names_and_typos() -> None:
+    assert get_solver("yices-smt2").name == "yices"
+    assert get_solver("Z3").name == "z3"
+    with pytest.raises(SolverUnavailable, match="did you mean 'yices'"):
+        get_solver("yicse")
+    with pytest.raises(SolverUnavailable, match="unknown solver 'gurobi'"):
+        get_solver("gurobi")
+
+
+def test_default_is_the_fastest_installed() -> None:
+    assert default_solver().name == "yices"  # benchmarks/solvers.py measures the order
+
+
+def test_yices_library_loads_for_pysmt() -> None:
+    assert load_yices_library()
+    assert get_solver("pysmt-yices").available()
