@@ -1,5 +1,6 @@
 from __future__ import annotations
 
+import itertools
 import subprocess
 import sys
 from pathlib import Path
@@ -127,7 +128,7 @@ def test_solve_exit_codes_and_result(scene: str, code: int, status: str) -> None
     if status == "sat":
         path = result["path"]
         assert isinstance(path, list) and result["segments"] == len(path) - 1
-        for p, q in zip(path, path[1:], strict=False):
+        for p, q in itertools.pairwise(path):
             assert sum(a != b for a, b in zip(p, q, strict=True)) == 1
     else:
         assert "path" not in result
