@@ -48,7 +48,7 @@ def build_parser() -> argparse.ArgumentParser:
         "--solver-cmd", metavar='"CMD ARGS"', help="any SMT-LIB2 binary that reads the script on stdin"
     )
     solve.add_argument("--timeout", metavar="SECONDS", type=_seconds, help="limit on each solver call")
-    solve.add_argument("--format", choices=("yaml", "json"), default="yaml", help="result format (yaml)")
+    solve.add_argument("--format", choices=("yaml", "json"), help="result format (default yaml)")
     p.add_argument("--version", action="version", version=f"planc {__version__}")
     return p
 
@@ -134,7 +134,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return int(exc.code or 0)
     try:
         if not args.solve:
-            for flag in ("solver", "solver_cmd", "timeout"):
+            for flag in ("solver", "solver_cmd", "timeout", "format"):
                 if getattr(args, flag) is not None:
                     raise UsageError(f"--{flag.replace('_', '-')} needs --solve")
             return compile_command(args)
