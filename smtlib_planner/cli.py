@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import os
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 from . import __version__
 from .errors import PlancError, SceneError, SolverError, UsageError
@@ -126,21 +126,73 @@ def report(error: PlancError) -> None:
         print(f"planc: {error}", file=sys.stderr)
 
 
+def selftest_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="planc selftest",
+        description="Differential test: random scenes, every installed SMT solver and both encodings "
+        "against the exact grid planner; disagreements are written out as minimal scene files.",
+        epilog="Exit codes: 0 all agree, 3 some disagreement (see the files written).",
+    )
+    p.add_argument("--count", type=int, default=1000, help="number of random scenes (1000)")
+    p.add_argument("--seed", type=int, default=0, help="random seed (0)")
+    p.add_argument("--solver", metavar="NAMES", help="comma-separated solvers (default: every installed)")
+    p.add_argument("--timeout", type=_seconds, default=60.0, help="limit on each solver call (60 s)")
+    p.add_argument("--out", default="selftest-failures", help="folder for disagreement scenes")
+    p.add_argument("--jobs", type=int, default=1, help="worker processes (1)")
+    p.add_argument("--quiet", action="store_true", help="no progress lines")
+    return p
+
+
+def selftest_command(argv: list[str]) -> int:
+    args = selftest_parser().parse_args(argv)
+    from .selftest import selftest
+
+    names = [n.strip() for n in args.solver.split(",")] if args.solver else None
+    if names:
+        from .solvers import get_solver
+
+        for name in names:
+            get_solver(name)  # unknown names fail now, with a hint
+    if args.count < 1 or args.jobs < 1:
+        raise UsageError("--count and --jobs must be >= 1")
+    counts, written = selftest(
+        args.count, args.seed, args.out, names, args.timeout, not args.quiet, args.jobs
+    )
+    print(
+        f"selftest: {args.count} scenes, seed {args.seed}: "
+        + ", ".join(f"{k} {v}" for k, v in sorted(counts.items()))
+    )
+    for path in written:
+        print(f"disagreement written to {path}")
+    return 3 if written else 0
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     try:
+        if argv[:1] == ["selftest"]:
+            return _guarded(lambda: selftest_command(argv[1:]))
         args = build_parser().parse_args(argv)
     except SystemExit as exc:  # argparse: --help/--version (0) or a usage error (2)
         return int(exc.code or 0)
+    return _guarded(lambda: _planc(args))
+
+
+def _planc(args: argparse.Namespace) -> int:
+    if not args.solve:
+        for flag in ("solver", "solver_cmd", "timeout", "format"):
+            if getattr(args, flag) is not None:
+                raise UsageError(f"--{flag.replace('_', '-')} needs --solve")
+        return compile_command(args)
+    if args.output:
+        raise UsageError("-o writes the SMT-LIB2 script; it cannot be combined with --solve")
+    return solve_command(args)
+
+
+def _guarded(command: Callable[[], int]) -> int:
+    """Run a command; every planc error becomes its line(s) on stderr and its exit code."""
     try:
-        if not args.solve:
-            for flag in ("solver", "solver_cmd", "timeout", "format"):
-                if getattr(args, flag) is not None:
-                    raise UsageError(f"--{flag.replace('_', '-')} needs --solve")
-            return compile_command(args)
-        if args.output:
-            raise UsageError("-o writes the SMT-LIB2 script; it cannot be combined with --solve")
-        return solve_command(args)
+        return command()
     except PlancError as exc:
         report(exc)
         return exc.exit_code

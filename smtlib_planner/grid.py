@@ -10,13 +10,15 @@ constraints ``x <= c``, ``x >= c`` and ``x = y`` only, so a shortest path also h
 vertices on candidates.
 
 Coordinates are scaled to integers by their common denominator, so all arithmetic is
-exact int64.  Memory is O(points): scenes beyond `MAX_POINTS` are refused with a clear
+exact: int64 while the numbers fit, Python integers (numpy object arrays) beyond.
+Memory is O(points): scenes beyond `MAX_POINTS` are refused with a clear
 message rather than exhausting memory.
 """
 
 from __future__ import annotations
 
 import math
+import time
 from fractions import Fraction
 from typing import Any, NamedTuple
 
@@ -25,7 +27,7 @@ from .scene import Num, Scene
 
 MAX_POINTS = 1 << 24
 MAX_LAYER_CELLS = 1 << 26  # (N + 1) * points kept for a shortest-path reconstruction
-_LIMIT = 1 << 40  # scaled coordinates and lengths stay below this, so offsets fit int64
+_INT64_SAFE = 1 << 62
 
 
 class GridTooLarge(SolverError):
@@ -59,16 +61,18 @@ class Grid:
             if all(l < h for l, h in zip(lo, hi, strict=True)):
                 zones.append((lo, hi))
         space = [int(w * self.scale) for w in scene.space]
-        if max(space) * (scene.segments + 2) * scene.dim >= _LIMIT:
-            raise GridTooLarge("coordinates too large for the grid planner's exact int64 arithmetic")
+        # `inf` exceeds every path length; offsets in `_segmented_min` reach 4 * inf * n
+        self.inf = 4 * (max(space) * (scene.segments + 2) * scene.dim + 1)
         coords = []
         for a, w in enumerate(space):
             cand = {0, w, int(scene.start[a] * self.scale), int(scene.goal[a] * self.scale)}
             for lo, hi in zones:
                 cand.update(v for v in (lo[a], hi[a]) if 0 <= v <= w)
-            coords.append(np.array(sorted(cand), dtype=np.int64))
-        self.coords = coords
+            coords.append(sorted(cand))
         self.shape = tuple(len(c) for c in coords)
+        fits = 4 * self.inf * max(self.shape) < _INT64_SAFE
+        self.dtype: Any = np.int64 if fits else object
+        self.coords = [np.array(c, dtype=self.dtype) for c in coords]
         points = math.prod(self.shape)
         if points > max_points:
             raise GridTooLarge(
@@ -131,7 +135,21 @@ class Grid:
         return reach & self.free
 
 
-def fewest_segments(grid: Grid, limit: int | None = None) -> tuple[int | None, Any]:
+class _Clock:
+    """A deadline checked between search layers (numpy work inside a layer is short)."""
+
+    def __init__(self, timeout: float | None) -> None:
+        self.end = None if timeout is None else time.monotonic() + timeout
+        self.timeout = timeout
+
+    def check(self) -> None:
+        if self.end is not None and time.monotonic() > self.end:
+            raise SolverError(f"solver grid timed out after {self.timeout:g} s")
+
+
+def fewest_segments(
+    grid: Grid, limit: int | None = None, clock: _Clock | None = None
+) -> tuple[int | None, Any]:
     """Breadth-first search over moves; returns (fewest segments or None, layer array)."""
     np = grid.np
     start, goal = grid.index(grid.scene.start), grid.index(grid.scene.goal)
@@ -143,16 +161,18 @@ def fewest_segments(grid: Grid, limit: int | None = None) -> tuple[int | None, A
     frontier[start] = True
     k = 0
     while layer[goal] < 0 and frontier.any() and (limit is None or k < limit):
+        if clock is not None:
+            clock.check()
         k += 1
         frontier = grid.sweep(frontier) & (layer < 0)
         layer[frontier] = k
     return (int(layer[goal]) if layer[goal] >= 0 else None), layer
 
 
-def _segmented_min(np: Any, values: Any, keys: Any) -> Any:
-    """Per row, prefix minimum restarted at each new key (keys nondecreasing per row)."""
-    big = 4 * _LIMIT
-    rank = keys - keys[:, :1]
+def _segmented_min(np: Any, values: Any, keys: Any, big: int) -> Any:
+    """Per row, prefix minimum restarted at each new key (keys nondecreasing per row);
+    `big` exceeds the spread of `values`, so an earlier run never wins."""
+    rank = (keys - keys[:, :1]).astype(values.dtype)
     return np.minimum.accumulate(values - big * rank, axis=1) + big * rank
 
 
@@ -162,25 +182,28 @@ def _relax(grid: Grid, dist: Any, axis: int) -> Any:
     x = grid.coords[axis]
     d = np.moveaxis(dist, axis, -1).reshape(-1, grid.shape[axis])
     keys = np.moveaxis(grid.keys[axis], axis, -1).reshape(d.shape)
-    forward = _segmented_min(np, d - x, keys) + x
-    backward = _segmented_min(np, (d + x)[:, ::-1], -keys[:, ::-1])[:, ::-1] - x
+    big = 4 * grid.inf
+    forward = _segmented_min(np, d - x, keys, big) + x
+    backward = _segmented_min(np, (d + x)[:, ::-1], -keys[:, ::-1], big)[:, ::-1] - x
     best = np.minimum(forward, backward)
     shape = np.moveaxis(dist, axis, -1).shape
     return np.moveaxis(best.reshape(shape), -1, axis)
 
 
-def shortest_layers(grid: Grid, segments: int) -> list[Any]:
+def shortest_layers(grid: Grid, segments: int, clock: _Clock | None = None) -> list[Any]:
     """dist[k][p]: shortest scaled length from the start to p with at most k segments."""
     np = grid.np
     if (segments + 1) * math.prod(grid.shape) > MAX_LAYER_CELLS:
         raise GridTooLarge("the grid planner's shortest-path search would exceed its memory limit")
-    inf = _LIMIT
-    dist = np.full(grid.shape, inf, dtype=np.int64)
+    inf = grid.inf
+    dist = np.full(grid.shape, inf, dtype=grid.dtype)
     start = grid.index(grid.scene.start)
     if grid.free[start]:
         dist[start] = 0
     layers = [dist]
     for _ in range(segments):
+        if clock is not None:
+            clock.check()
         best = dist.copy()
         for axis in range(grid.scene.dim):
             np.minimum(best, _relax(grid, dist, axis), out=best)
@@ -238,15 +261,16 @@ def _back_shortest(grid: Grid, layers: list[Any]) -> list[tuple[int, ...]]:
     return path[::-1]
 
 
-def solve_grid(scene: Scene, max_points: int = MAX_POINTS) -> GridAnswer:
+def solve_grid(scene: Scene, max_points: int = MAX_POINTS, timeout: float | None = None) -> GridAnswer:
     """Decide the scene exactly: a path within N segments (and L, when given)."""
+    clock = _Clock(timeout)
     grid = Grid(scene, max_points)
-    fewest, layer = fewest_segments(grid, scene.segments if scene.max_length is None else None)
+    fewest, layer = fewest_segments(grid, scene.segments if scene.max_length is None else None, clock)
     if fewest is None or fewest > scene.segments:
         return GridAnswer("unsat", None, fewest, None)
     if scene.max_length is None:
         return GridAnswer("sat", [grid.point(i) for i in _back_bfs(grid, layer, fewest)], fewest, None)
-    layers = shortest_layers(grid, scene.segments)
+    layers = shortest_layers(grid, scene.segments, clock)
     goal = grid.index(scene.goal)
     best = Fraction(int(layers[-1][goal]), grid.scale)
     if best > scene.max_length:

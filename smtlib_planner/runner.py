@@ -57,12 +57,21 @@ def _json_number(v: Num) -> int | float:
     return v
 
 
-def run(scene: Scene, adapter: Adapter, job: Job | None = None, timeout: float | None = None) -> Result:
-    """Solve with one adapter; the path it returns is validated before it is reported."""
+def run(
+    scene: Scene,
+    adapter: Adapter,
+    job: Job | None = None,
+    timeout: float | None = None,
+    presolve: bool = True,
+) -> Result:
+    """Solve with one adapter; the path it returns is validated before it is reported.
+
+    The presolve answers `unsat` without a solver when the start or goal lies in a
+    clearance zone; `presolve=False` asks the solver all the same (differential tests)."""
     t0 = time.perf_counter()
     job = job or Job(scene)
-    reason = blocked_reason(scene)
-    if reason is not None:  # presolve: no solver can find a path from inside a zone
+    reason = blocked_reason(scene) if presolve else None
+    if reason is not None:  # no solver can find a path from inside a zone
         logic = None if adapter.name == "grid" else job.logic
         times = {"compile": job.compile_seconds, "solve": 0.0, "total": time.perf_counter() - t0}
         return Result("unsat", adapter.name, logic, reason=reason, times=times)

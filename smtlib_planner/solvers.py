@@ -295,7 +295,7 @@ class GridSolver:
     def check(self, job: Job, timeout: float | None) -> Answer:
         from .grid import solve_grid
 
-        answer = solve_grid(job.scene)
+        answer = solve_grid(job.scene, timeout=timeout)
         return Answer(answer.status, path=answer.path)
 
 

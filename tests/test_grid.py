@@ -21,7 +21,7 @@ def test_grid_matches_brute_force(scene: Scene) -> None:
     assert fewest_segments(grid, scene.segments)[0] == fewest
     layers = shortest_layers(grid, scene.segments)
     goal = layers[-1][grid.index(scene.goal)]
-    found = Fraction(int(goal), grid.scale) if goal < (1 << 40) else float("inf")
+    found = Fraction(int(goal), grid.scale) if goal < grid.inf else float("inf")
     assert found == best
     answer = solve_grid(scene)
     expected = fewest is not None and (scene.max_length is None or best <= scene.max_length)
@@ -48,3 +48,26 @@ def test_too_large_is_refused_clearly() -> None:
     scene = Scene(space=(640, 640, 640), start=(0, 0, 0), goal=(640, 640, 640), obstacles=boxes, segments=4)
     with pytest.raises(GridTooLarge, match="grid points, more than its limit"):
         solve_grid(scene, max_points=1000)
+
+
+def test_huge_coordinates_stay_exact() -> None:
+    """Beyond int64 the grid computes with Python integers; answers scale exactly."""
+    big = 1 << 70
+    base = load_scene(
+        "space: [10, 10]\nstart: [0, 0]\ngoal: [10, 0]\nsegments: 3\nmax_length: 26\n"
+        "obstacles: [[[4, 0], [6, 7]]]\n"
+    )
+    scaled = base._replace(
+        space=tuple(v * big for v in base.space),
+        goal=tuple(v * big for v in base.goal),
+        obstacles=tuple(
+            Box(tuple(v * big for v in b.lo), tuple(v * big for v in b.hi)) for b in base.obstacles
+        ),
+        clearance=big,
+        max_length=26 * big,
+    )
+    small, large = solve_grid(base), solve_grid(scaled)
+    assert Grid(scaled).dtype is object
+    assert small.status == large.status == "sat"
+    assert large.length == small.length * big
+    assert solve_grid(scaled._replace(max_length=26 * big - 1)).status == "unsat"
