@@ -5,7 +5,8 @@ from __future__ import annotations
 import argparse
 import os
 import sys
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
 
 from . import __version__
 from .errors import PlancError, SceneError, SolverError, UsageError
@@ -75,8 +76,9 @@ def compile_command(args: argparse.Namespace) -> int:
     if args.output:
         emit_file(scene, args.output, args.encoding)
     else:
-        emit(scene, sys.stdout, args.encoding)
-        sys.stdout.flush()
+        with stdout_guard():
+            emit(scene, sys.stdout, args.encoding)
+            sys.stdout.flush()
     return 0
 
 
@@ -110,11 +112,27 @@ def print_result(result: dict[str, object], fmt: str) -> None:
     if fmt == "json":
         import json
 
-        print(json.dumps(result))
-        return
-    import yaml
+        text = json.dumps(result) + "\n"
+    else:
+        import yaml
 
-    print(yaml.safe_dump(result, sort_keys=False, default_flow_style=None, width=100), end="")
+        text = yaml.safe_dump(result, sort_keys=False, default_flow_style=None, width=100)
+    with stdout_guard():
+        sys.stdout.write(text)
+        sys.stdout.flush()
+
+
+class StdoutClosed(Exception):
+    """Whoever reads planc's standard output has gone away."""
+
+
+@contextmanager
+def stdout_guard() -> Iterator[None]:
+    """Tell a closed standard output apart from any other broken pipe (a solver's)."""
+    try:
+        yield
+    except BrokenPipeError:
+        raise StdoutClosed() from None
 
 
 def report(error: PlancError) -> None:
@@ -196,7 +214,7 @@ def _guarded(command: Callable[[], int]) -> int:
     except PlancError as exc:
         report(exc)
         return exc.exit_code
-    except BrokenPipeError:  # `planc scene.yaml | head`: the reader left, not an error
+    except StdoutClosed:  # `planc scene.yaml | head`: the reader left, not an error
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())  # so the exit-time flush stays quiet
         return 0

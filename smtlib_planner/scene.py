@@ -267,8 +267,15 @@ def _compose(text: str, source: str) -> YNode:
         mark = exc.problem_mark or exc.context_mark
         where = f"{source}:{mark.line + 1}:{mark.column + 1}" if mark else f"{source}:1:1"
         raise SceneError([f"{where}: not valid YAML: {exc.problem or exc.context}"]) from None
+    except yaml.reader.ReaderError as exc:  # a character YAML forbids, e.g. NUL
+        line = text.count("\n", 0, exc.position) + 1
+        col = exc.position - (text.rfind("\n", 0, exc.position) + 1) + 1
+        char = exc.character if isinstance(exc.character, str) else chr(exc.character)
+        where = f"{source}:{line}:{col}"
+        raise SceneError([f"{where}: not valid YAML: character #x{ord(char):04x} is not allowed"]) from None
     except yaml.YAMLError as exc:
-        raise SceneError([f"{source}:1:1: not valid YAML: {exc}"]) from None
+        message = " ".join(str(exc).split())
+        raise SceneError([f"{source}:1:1: not valid YAML: {message}"]) from None
     if documents > 1:
         raise SceneError([f"{source}:1:1: scene: the file holds {documents} YAML documents, not one"])
     if root is None or root.is_null:

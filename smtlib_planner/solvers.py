@@ -11,6 +11,7 @@ Adapters answer a `Job` (a scene and its encoding, compiled on demand):
 
 from __future__ import annotations
 
+import contextlib
 import os
 import shutil
 import subprocess
@@ -183,13 +184,18 @@ class PipeSolver:
                 reader.start()
             if timer is not None:
                 timer.start()
+            assert proc.stdin is not None
+            written = False
             try:
-                assert proc.stdin is not None
                 produce(proc.stdin.write)
-                proc.stdin.close()
+                written = True
             except OSError:  # the solver stopped reading; what it printed says why
-                pass
+                written = True
             finally:
+                with contextlib.suppress(OSError):  # a closed pipe is the solver's business
+                    proc.stdin.close()
+                if not written:  # planc itself failed or was interrupted: stop the solver
+                    proc.kill()
                 for reader in readers:
                     reader.join()
                 proc.wait()
@@ -300,15 +306,15 @@ class GridSolver:
 
 
 class FallbackSolver:
-    """A binary when installed, else the same solver in-process through pysmt."""
+    """A binary when installed, else the same solver in-process."""
 
-    def __init__(self, pipe: PipeSolver, backend: str) -> None:
+    def __init__(self, pipe: PipeSolver, inprocess: Callable[[], Adapter]) -> None:
         self.name = pipe.name
         self.pipe = pipe
-        self.backend = backend
+        self.inprocess = inprocess
 
     def chosen(self) -> Adapter:
-        return self.pipe if self.pipe.available() else _pysmt(self.backend)
+        return self.pipe if self.pipe.available() else self.inprocess()
 
     def available(self) -> bool:
         return self.chosen().available()
@@ -326,12 +332,19 @@ def _pysmt(backend: str) -> Adapter:
     return PysmtSolver(backend)
 
 
+def _cvc5_api() -> Adapter:
+    from .cvc5_api import Cvc5ApiSolver
+
+    return Cvc5ApiSolver()
+
+
 # Fastest first, as measured by benchmarks/solvers.py (see BENCHMARKS in README).
 PREFERENCE = ("yices", "z3", "cvc5")
 REGISTRY: dict[str, Callable[[], Adapter]] = {
-    "yices": lambda: FallbackSolver(PipeSolver("yices", ["yices-smt2"]), "yices"),
-    "z3": lambda: FallbackSolver(PipeSolver("z3", ["z3", "-in"]), "z3"),
-    "cvc5": lambda: FallbackSolver(PipeSolver("cvc5", ["cvc5", "--lang=smt2"]), "cvc5"),
+    "yices": lambda: FallbackSolver(PipeSolver("yices", ["yices-smt2"]), lambda: _pysmt("yices")),
+    "z3": lambda: FallbackSolver(PipeSolver("z3", ["z3", "-in"]), lambda: _pysmt("z3")),
+    # the cvc5 wheel has no binary: its own API reads the same text, in-process
+    "cvc5": lambda: FallbackSolver(PipeSolver("cvc5", ["cvc5", "--lang=smt2"]), _cvc5_api),
     "pysmt-yices": lambda: _pysmt("yices"),
     "pysmt-z3": lambda: _pysmt("z3"),
     "pysmt-cvc5": lambda: _pysmt("cvc5"),

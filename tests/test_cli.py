@@ -177,3 +177,11 @@ def test_solve_usage_errors(args: tuple[str, ...], code: int, phrase: str) -> No
     assert done.returncode == code
     assert phrase in done.stderr
     assert not (ROOT / "x.smt2").exists()
+
+
+def test_selftest_command(tmp_path: Path) -> None:
+    done = planc("selftest", "--count", "12", "--seed", "5", "--out", str(tmp_path / "f"), "--quiet")
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.startswith("selftest: 12 scenes, seed 5: sat ")
+    bad = planc("selftest", "--count", "3", "--solver", "yicse")
+    assert bad.returncode == 3 and "did you mean 'yices'?" in bad.stderr

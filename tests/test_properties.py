@@ -13,7 +13,7 @@ from smtlib_planner.runner import run
 from smtlib_planner.scene import Scene
 from smtlib_planner.solvers import Job, get_solver
 
-PIPE = ["yices", "z3"]
+PIPE = ["yices", "z3", "cvc5"]  # cvc5: its binary, or its own API on the same text
 INPROCESS = ["pysmt-yices", "pysmt-z3", "pysmt-cvc5"]
 scenes = st.one_of(small_scenes("int"), small_scenes("real"))
 

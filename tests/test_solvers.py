@@ -130,3 +130,34 @@ def test_default_is_the_fastest_installed() -> None:
 def test_yices_library_loads_for_pysmt() -> None:
     assert load_yices_library()
     assert get_solver("pysmt-yices").available()
+
+
+def test_no_shell_is_involved(tmp_path: Path) -> None:
+    """Shell syntax in --solver-cmd is passed as arguments, never interpreted."""
+    done = subprocess.run(
+        [sys.executable, "-m", "smtlib_planner", "--solve", MAZE, "--solver-cmd", "echo sat; touch owned"],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+    )
+    assert done.returncode == 3
+    assert not (tmp_path / "owned").exists()
+
+
+@pytest.mark.parametrize("key", ["solver", "solver_cmd", "output", "command"])
+def test_a_scene_cannot_choose_programs_or_paths(tmp_path: Path, key: str) -> None:
+    scene = tmp_path / "s.yaml"
+    scene.write_text((ROOT / "scenes" / "maze.yaml").read_text() + f"{key}: /bin/sh\n")
+    done = planc("--solve", str(scene))
+    assert done.returncode == 2
+    assert f"unknown key '{key}'" in done.stderr
+
+
+def test_grid_honours_the_timeout() -> None:
+    from smtlib_planner.generate import small_boxes_scene
+    from smtlib_planner.runner import run
+    from smtlib_planner.solvers import GridSolver
+
+    scene = small_boxes_scene(200, 120, 16, seed=1)
+    with pytest.raises(SolverError, match=r"grid timed out after 0\.001 s"):
+        run(scene, GridSolver(), timeout=0.001)

@@ -1,0 +1,57 @@
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from smtlib_planner import solvers
+from smtlib_planner.grid import solve_grid
+from smtlib_planner.scene import read_scene
+from smtlib_planner.selftest import case, selftest
+from smtlib_planner.solvers import Answer, Job
+
+
+def test_small_selftest_agrees(tmp_path: Path) -> None:
+    counts, written = selftest(40, seed=7, out_dir=str(tmp_path), progress=False)
+    assert written == []
+    assert counts["sat"] + counts["unsat"] == 40 and counts["sat"] and counts["unsat"]
+
+
+class Liar:
+    """Claims every scene is unsat."""
+
+    name = "liar"
+
+    def available(self) -> bool:
+        return True
+
+    def prepare(self, job: Job) -> None:
+        pass
+
+    def check(self, job: Job, timeout: float | None) -> Answer:
+        return Answer("unsat")
+
+
+def test_disagreement_is_shrunk_and_written(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setitem(solvers.REGISTRY, "liar", Liar)
+    counts, written = selftest(20, seed=3, out_dir=str(tmp_path), solver_names=["liar"], progress=False)
+    assert counts["disagree"] == len(written) > 0
+    for path in written:
+        text = Path(path).read_text()
+        assert text.startswith("# liar/shared: unsat, grid: sat")
+        small = read_scene(path)
+        index = int(path.rsplit("-", 1)[1].split(".")[0])
+        original = case(3, index)
+        assert len(small.obstacles) <= len(original.obstacles)
+        assert small.obstacles == () and small.max_length is None and small.segments <= original.segments
+        assert solve_grid(small).status == "sat"
+
+
+def test_cases_cover_the_corner_kinds() -> None:
+    scenes = [case(0, i) for i in range(400)]
+    assert any(s.clearance == 0 for s in scenes)
+    assert any(s.start == s.goal for s in scenes)
+    assert any(s.domain == "real" for s in scenes) and any(s.max_length is not None for s in scenes)
+    assert any(any(lo == hi for b in s.obstacles for lo, hi in zip(b.lo, b.hi, strict=True)) for s in scenes)
+    assert any(max(s.space) >= 1 << 31 for s in scenes)
+    assert {s.dim for s in scenes} == {2, 3}
