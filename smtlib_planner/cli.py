@@ -94,7 +94,7 @@ def solve_command(args: argparse.Namespace) -> int:
         if args.solver_cmd:
             result = run(scene, command_solver(args.solver_cmd), job, args.timeout)
         elif args.solver and args.solver.lower() == ALL:
-            result = run_all(scene, installed(), args.timeout)
+            result = run_all(scene, installed(), args.timeout, args.encoding)
         else:
             adapter = get_solver(args.solver) if args.solver else default_solver()
             result = run(scene, adapter, job, args.timeout)

@@ -19,7 +19,7 @@ import itertools
 from collections.abc import Iterator, Sequence
 
 from .formula import FALSE, TRUE, Node, Problem, Sort, conj, diff, disj, lin
-from .scene import Box, Num, Scene
+from .scene import Num, Scene
 
 ENCODINGS = ("shared", "paper")
 AXES = "xyz"
@@ -27,7 +27,8 @@ ORIGIN = "o"
 
 
 class VarPool:
-    """Stable SMT names for (vertex, axis), and back: decoding is encoding reversed."""
+    """Stable SMT names per (vertex, axis): ``x3`` is axis x of vertex 3.  The problem
+    keeps them per path vertex (`Problem.vertices`), so decoding reads them back."""
 
     def __init__(self, dim: int) -> None:
         self.dim = dim
@@ -255,6 +256,3 @@ def describe(scene: Scene, encoding: str) -> list[str]:
 
 def _vec(p: Sequence[Num]) -> str:
     return "[" + ", ".join(map(str, p)) + "]"
-
-
-__all__ = ["ENCODINGS", "Box", "VarPool", "describe", "encode", "zones"]

@@ -95,11 +95,13 @@ def run(
     return Result(answer.status, adapter.name, logic, path, times=times)
 
 
-def run_all(scene: Scene, adapters: list[Adapter], timeout: float | None = None) -> Result:
+def run_all(
+    scene: Scene, adapters: list[Adapter], timeout: float | None = None, encoding: str = "shared"
+) -> Result:
     """Every solver on the same compiled job; any disagreement is a solver failure."""
     from .grid import GridTooLarge
 
-    job = Job(scene)
+    job = Job(scene, encoding)
     results: dict[str, Result] = {}
     skipped: dict[str, str] = {}
     job.text  # noqa: B018 - printed once, fed to every pipe solver
@@ -108,6 +110,8 @@ def run_all(scene: Scene, adapters: list[Adapter], timeout: float | None = None)
             results[adapter.name] = run(scene, adapter, job, timeout)
         except GridTooLarge as exc:
             skipped[adapter.name] = str(exc)
+    if not results:
+        raise SolverError("no solver could answer: " + "; ".join(skipped.values()))
     statuses = {name: r.status for name, r in results.items()}
     if len(set(statuses.values())) > 1:
         shown = ", ".join(f"{n} {s}" for n, s in statuses.items())

@@ -85,9 +85,12 @@ class Job:
         with no_gc():
             header = describe(self.scene, self.encoding)
             if self._problem is None:  # encode while printing; the problem is kept for decoding
-                self._problem, assertions = encode_stream(self.scene, self.encoding)
+                problem, assertions = encode_stream(self.scene, self.encoding)
                 self._logic = declared_logic(self.scene)
-                write_problem(self._problem, header, write, self._logic, assertions)
+                try:
+                    write_problem(problem, header, write, self._logic, assertions)
+                finally:  # complete only when every assertion went out
+                    self._problem = problem if next(assertions, None) is None else None
             else:
                 write_problem(self._problem, header, write, self.logic)
         self.compile_seconds += time.perf_counter() - t0

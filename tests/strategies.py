@@ -1,6 +1,8 @@
-"""Hypothesis strategies for tiny random scenes."""
+"""Hypothesis strategies for small random scenes."""
 
 from __future__ import annotations
+
+from fractions import Fraction
 
 from hypothesis import strategies as st
 
@@ -8,66 +10,53 @@ from smtlib_planner.scene import Box, Scene
 
 
 @st.composite
-def tiny_int_scenes(draw, max_side: int = 6, with_length: bool | None = None) -> Scene:
-    dim = draw(st.sampled_from([2, 2, 3]))
-    side = max_side if dim == 2 else 4
-    space = tuple(draw(st.integers(1, side)) for _ in range(dim))
-    point = st.tuples(*(st.integers(0, w) for w in space))
-    start, goal = draw(point), draw(point)
-    boxes = []
-    for _ in range(draw(st.integers(0, 3))):
-        spans = [sorted(draw(st.tuples(st.integers(-1, w + 1), st.integers(-1, w + 1)))) for w in space]
-        boxes.append(Box(tuple(s[0] for s in spans), tuple(s[1] for s in spans)))
-    length = None
-    use_length = draw(st.booleans()) if with_length is None else with_length
-    if use_length:
-        length = draw(st.integers(0, 3 * sum(space)))
-    return Scene(
-        space=space,
-        start=start,
-        goal=goal,
-        obstacles=tuple(boxes),
-        segments=draw(st.integers(1, 4)),
-        clearance=draw(st.integers(0, 2)),
-        max_length=length,
-    )
-
-
-@st.composite
-def small_scenes(draw, domain: str = "int") -> Scene:
-    """Random scenes for differential tests: int or real (quarter units), 2D or 3D."""
-    from fractions import Fraction
-
+def small_scenes(
+    draw,
+    domain: str = "int",
+    sides: tuple[int, int] = (12, 8),
+    max_boxes: int = 5,
+    max_segments: int = 6,
+    blocked: float = 0.1,
+) -> Scene:
+    """Random scenes: int or real (quarter units), 2D or 3D (space up to `sides` units per
+    axis); start or goal inside a zone only with probability about `blocked`."""
     dim = draw(st.sampled_from([2, 3]))
-    unit = Fraction(1, 4) if domain == "real" else 1
-    top = 12 if dim == 2 else 8
+    unit = Fraction(1, 4) if domain == "real" else Fraction(1)
+    top = sides[0] if dim == 2 else sides[1]
 
-    def num(lo: int, hi: int):  # a number of units in [lo, hi]
+    def num(lo: int, hi: int) -> int | Fraction:  # a number of units in [lo, hi]
         v = draw(st.integers(lo, hi)) * unit
-        return v.numerator if isinstance(v, Fraction) and v.denominator == 1 else v
+        return v.numerator if v.denominator == 1 else v
 
     space = tuple(num(1, top) for _ in range(dim))
-    point = lambda: tuple(num(0, int(w / unit)) for w in space)  # noqa: E731
-    start, goal = point(), point()
+    units = [int(w / unit) for w in space]
+    start = tuple(num(0, u) for u in units)
+    goal = tuple(num(0, u) for u in units)
     clearance = num(0, 2)
-    allow_blocked = draw(st.integers(0, 9)) == 0  # mostly leave start and goal free
+    allow_blocked = draw(st.floats(0, 1)) < blocked
     boxes = []
-    for _ in range(draw(st.integers(0, 5))):
-        spans = [sorted((num(-1, int(w / unit) + 1), num(-1, int(w / unit) + 1))) for w in space]
+    for _ in range(draw(st.integers(0, max_boxes))):
+        spans = [sorted((num(-1, u + 1), num(-1, u + 1))) for u in units]
         box = Box(tuple(s[0] for s in spans), tuple(s[1] for s in spans))
         if allow_blocked or not any(_in_zone(p, box, clearance) for p in (start, goal)):
             boxes.append(box)
-    length = num(0, 3 * int(sum(space) / unit)) if draw(st.booleans()) else None
+    length = num(0, 3 * sum(units)) if draw(st.booleans()) else None
     return Scene(
         space=space,
         start=start,
         goal=goal,
         obstacles=tuple(boxes),
-        segments=draw(st.integers(1, 6)),
+        segments=draw(st.integers(1, max_segments)),
         clearance=clearance,
         max_length=length,
         domain="real" if domain == "real" else "int",
     )
+
+
+def tiny_int_scenes() -> st.SearchStrategy[Scene]:
+    """Scenes small enough for the brute-force search over every integer point; start
+    and goal are often blocked, which exercises the encoder without the presolve."""
+    return small_scenes("int", sides=(6, 4), max_boxes=3, max_segments=4, blocked=0.5)
 
 
 def _in_zone(point, box: Box, d) -> bool:
