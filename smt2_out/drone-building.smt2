@@ -119,4 +119,3 @@
 (assert (or (>= (- x9 o) 17) (>= (- y9 o) 17) (>= (- z9 o) 10)))
 (check-sat)
 (get-value (o x0 y0 z0 x1 y1 z1 x2 y2 z2 x3 y3 z3 x4 y4 z4 x5 y5 z5 x6 y6 z6 x7 y7 z7 x8 y8 z8 x9 y9 z9 x10 y10 z10))
-(exit)

@@ -54,4 +54,3 @@
 (assert (>= (- x5 o) (/ 89 10)))
 (check-sat)
 (get-value (o x0 y0 x1 y1 x2 y2 x3 y3 x4 y4 x5 y5 x6 y6))
-(exit)

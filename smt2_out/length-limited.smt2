@@ -61,4 +61,3 @@
 (assert (<= (+ len1 len2 len3 len4) 50))
 (check-sat)
 (get-value (o x0 y0 x1 y1 x2 y2 x3 y3 x4 y4))
-(exit)

@@ -38,4 +38,3 @@
 (assert (or (>= (- x3 o) 7) (>= (- y3 o) 7)))
 (check-sat)
 (get-value (o x0 y0 x1 y1 x2 y2 x3 y3 x4 y4))
-(exit)

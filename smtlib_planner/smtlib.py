@@ -149,7 +149,6 @@ def write_problem(
     names = [problem.origin] + [v for vertex in problem.vertices for v in vertex]
     chunk.append("(check-sat)")
     chunk.append(f"(get-value ({' '.join(names)}))")
-    chunk.append("(exit)")
     write("\n".join(chunk) + "\n")
     if printer.linear != (logic in ("QF_LIA", "QF_LRA")):
         raise AssertionError(
@@ -291,6 +290,6 @@ def check_text(text: str) -> list[str]:
     bad_sorts = sorted({s for s in sorts.values() if s not in (checker.num_sort, "Bool")})
     if bad_sorts:
         problems.append(f"{logic} declares sorts {bad_sorts}")
-    if heads[-3:] != ["check-sat", "get-value", "exit"]:
-        problems.append("the script must end with (check-sat) (get-value ...) (exit)")
+    if heads[-2:] != ["check-sat", "get-value"]:  # the contract: answer, then the vertices
+        problems.append("the script must end with (check-sat) (get-value ...)")
     return problems

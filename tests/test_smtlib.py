@@ -45,7 +45,7 @@ def _script(logic: str, sort: str, body: str) -> str:
     return (
         f"(set-option :produce-models true)\n(set-logic {logic})\n"
         f"(declare-fun x () {sort})\n(declare-fun y () {sort})\n(declare-fun b () Bool)\n"
-        f"{body}\n(check-sat)\n(get-value (x y))\n(exit)\n"
+        f"{body}\n(check-sat)\n(get-value (x y))\n"
     )
 
 
