@@ -185,11 +185,44 @@ def selftest_command(argv: list[str]) -> int:
     return 3 if written else 0
 
 
+def bench_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="planc bench",
+        description="Regenerate the paper's Table I: OUT/table1.csv and OUT/table1.md, "
+        "each row beside the paper's numbers.",
+    )
+    p.add_argument("what", choices=("table1",), help="the experiment")
+    p.add_argument("--rows", metavar="W:M:N,...", help="rows to run (default: all 42 of Table I)")
+    p.add_argument("--seeds", type=int, default=100, help="scenes per row (100, as the paper)")
+    p.add_argument("--solver", metavar="NAME", help="solver (default: the fastest installed)")
+    p.add_argument("--jobs", type=int, default=1, help="worker processes (1)")
+    p.add_argument("--timeout", type=_seconds, help="limit on each solver call")
+    p.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    return p
+
+
+def bench_command(argv: list[str]) -> int:
+    args = bench_parser().parse_args(argv)
+    from .bench import parse_rows, table1
+
+    if args.seeds < 1 or args.jobs < 1:
+        raise UsageError("--seeds and --jobs must be >= 1")
+    if args.solver:
+        from .solvers import get_solver
+
+        get_solver(args.solver)  # an unknown name fails now, with a hint
+    table1(parse_rows(args.rows), args.seeds, args.solver, args.jobs, args.out, args.timeout)
+    print(f"wrote {os.path.join(args.out, 'table1.csv')} and {os.path.join(args.out, 'table1.md')}")
+    return 0
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     try:
         if argv[:1] == ["selftest"]:
             return _guarded(lambda: selftest_command(argv[1:]))
+        if argv[:1] == ["bench"]:
+            return _guarded(lambda: bench_command(argv[1:]))
         args = build_parser().parse_args(argv)
     except SystemExit as exc:  # argparse: --help/--version (0) or a usage error (2)
         return int(exc.code or 0)

@@ -1,0 +1,220 @@
+"""`planc bench table1`: the paper's Table I, regenerated beside the paper's numbers.
+
+Each row draws `seeds` paper-style scenes (`generate.random_scene`) and solves them end
+to end in-process (compile, solve, decode, validate; pipe solvers start one solver
+process per instance, never a new Python).  The presolve answers instances whose start
+or goal lies in a clearance zone without a solver, so every unreachable instance is
+also solved on the full encoding without it (`unreach_time_full`): that is the figure to
+hold against the paper's, whose Z3 saw every formula.
+
+Output: DIR/table1.csv (the contract's columns, then `presolved`, `unreach_time_full`,
+`solver`, `seeds`) and DIR/table1.md (each row beside the paper's).  A rerun skips the
+rows already in the CSV for the same solver and seed count.
+"""
+
+from __future__ import annotations
+
+import csv
+import os
+import statistics
+import sys
+import time
+from collections.abc import Sequence
+
+from .errors import UsageError
+
+# W, M, N, reachable count, time, unreachable count, time, total count, time (Table I)
+PAPER = [
+    (10, 2, 6, 70, 0.008, 30, 0.000, 100, 0.005),
+    (10, 4, 8, 59, 0.017, 41, 0.000, 100, 0.010),
+    (10, 8, 10, 34, 0.023, 66, 0.006, 100, 0.012),
+    (20, 2, 6, 75, 0.004, 25, 0.000, 100, 0.003),
+    (20, 4, 8, 66, 0.012, 34, 0.000, 100, 0.008),
+    (20, 8, 10, 44, 0.020, 56, 0.008, 100, 0.013),
+    (20, 16, 10, 30, 0.030, 70, 0.016, 100, 0.020),
+    (40, 2, 6, 80, 0.005, 20, 0.000, 100, 0.004),
+    (40, 4, 8, 68, 0.014, 32, 0.000, 100, 0.009),
+    (40, 8, 10, 52, 0.021, 48, 0.009, 100, 0.015),
+    (40, 16, 10, 33, 0.035, 67, 0.019, 100, 0.024),
+    (40, 32, 12, 13, 0.065, 87, 0.028, 100, 0.033),
+    (80, 2, 6, 90, 0.005, 10, 0.000, 100, 0.005),
+    (80, 4, 8, 68, 0.012, 32, 0.000, 100, 0.008),
+    (80, 8, 10, 48, 0.021, 52, 0.008, 100, 0.014),
+    (80, 16, 10, 30, 0.038, 70, 0.019, 100, 0.025),
+    (80, 32, 12, 17, 0.079, 83, 0.036, 100, 0.043),
+    (80, 64, 14, 7, 0.157, 93, 0.064, 100, 0.070),
+    (160, 2, 6, 86, 0.004, 14, 0.000, 100, 0.004),
+    (160, 4, 8, 77, 0.013, 23, 0.000, 100, 0.010),
+    (160, 8, 10, 60, 0.022, 40, 0.010, 100, 0.017),
+    (160, 16, 10, 39, 0.038, 61, 0.020, 100, 0.027),
+    (160, 32, 12, 16, 0.084, 84, 0.039, 100, 0.046),
+    (160, 64, 14, 8, 0.175, 92, 0.076, 100, 0.084),
+    (160, 128, 14, 3, 0.313, 97, 0.128, 100, 0.134),
+    (320, 2, 6, 85, 0.005, 15, 0.000, 100, 0.004),
+    (320, 4, 8, 69, 0.013, 31, 0.000, 100, 0.009),
+    (320, 8, 10, 60, 0.023, 40, 0.010, 100, 0.018),
+    (320, 16, 10, 35, 0.040, 65, 0.020, 100, 0.027),
+    (320, 32, 12, 18, 0.084, 82, 0.039, 100, 0.047),
+    (320, 64, 14, 9, 0.193, 91, 0.081, 100, 0.091),
+    (320, 128, 14, 3, 0.347, 97, 0.147, 100, 0.153),
+    (320, 256, 16, 3, 0.743, 97, 0.315, 100, 0.328),
+    (640, 2, 6, 87, 0.005, 13, 0.000, 100, 0.004),
+    (640, 4, 8, 70, 0.013, 30, 0.000, 100, 0.009),
+    (640, 8, 10, 56, 0.022, 44, 0.011, 100, 0.017),
+    (640, 16, 10, 37, 0.039, 63, 0.019, 100, 0.027),
+    (640, 32, 12, 21, 0.085, 79, 0.039, 100, 0.049),
+    (640, 64, 14, 13, 0.193, 87, 0.084, 100, 0.098),
+    (640, 128, 14, 5, 0.388, 95, 0.161, 100, 0.173),
+    (640, 256, 16, 1, 0.870, 99, 0.357, 100, 0.363),
+    (640, 512, 18, 0, 0.000, 100, 0.743, 100, 0.743),
+]
+COLUMNS = [
+    "W", "L", "H", "M", "N", "reach_count", "reach_time", "unreach_count", "unreach_time",
+    "total_count", "total_time", "presolved", "unreach_time_full", "solver", "seeds",
+]  # fmt: skip
+Row = tuple[int, int, int]
+
+
+def parse_rows(text: str | None) -> list[Row]:
+    """`W:M:N,...` (W = L = H) or every row of Table I."""
+    if not text:
+        return [(w, m, n) for w, m, n, *_ in PAPER]
+    rows = []
+    for item in text.split(","):
+        try:
+            w, m, n = (int(v) for v in item.split(":"))
+        except ValueError:
+            raise UsageError(f"--rows: {item!r} is not W:M:N") from None
+        if w < 1 or m < 0 or n < 1:
+            raise UsageError(f"--rows: {item!r} needs W >= 1, M >= 0, N >= 1")
+        rows.append((w, m, n))
+    return rows
+
+
+def instance(task: tuple[Row, int, str, float | None]) -> tuple[Row, str, float, bool, float | None]:
+    """Solve seed `seed` of a row: (row, status, seconds end to end, presolved, solver-only
+    seconds on the full encoding for a presolved instance)."""
+    from .generate import random_scene
+    from .runner import run
+    from .solvers import default_solver, get_solver
+
+    (w, m, n), seed, solver, timeout = task
+    adapter = get_solver(solver) if solver else default_solver()
+    scene = random_scene((w, w, w), m, n, seed)
+    t0 = time.perf_counter()
+    result = run(scene, adapter, timeout=timeout)
+    seconds = time.perf_counter() - t0
+    presolved = result.reason is not None
+    full = None
+    if presolved:
+        t1 = time.perf_counter()
+        run(scene, adapter, timeout=timeout, presolve=False)
+        full = time.perf_counter() - t1
+    return (w, m, n), result.status, seconds, presolved, full
+
+
+def _mean(values: Sequence[float]) -> float:
+    return statistics.mean(values) if values else 0.0
+
+
+def summarise(
+    row: Row, outcomes: list[tuple[str, float, bool, float | None]], solver: str, seeds: int
+) -> dict[str, str]:
+    w, m, n = row
+    reach = [t for status, t, _, _ in outcomes if status == "sat"]
+    unreach = [t for status, t, _, _ in outcomes if status != "sat"]
+    unreach_full = [full if full is not None else t for status, t, _, full in outcomes if status != "sat"]
+    every = [t for _, t, _, _ in outcomes]
+    values: list[object] = [w, w, w, m, n, len(reach), _mean(reach), len(unreach), _mean(unreach)]
+    values += [len(every), _mean(every)]
+    values += [sum(p for _, _, p, _ in outcomes), _mean(unreach_full), solver, seeds]
+    return {k: (f"{v:.5f}" if isinstance(v, float) else str(v)) for k, v in zip(COLUMNS, values, strict=True)}
+
+
+def _done_rows(path: str, solver: str, seeds: int) -> dict[Row, dict[str, str]]:
+    if not os.path.exists(path):
+        return {}
+    with open(path, newline="") as f:
+        return {
+            (int(r["W"]), int(r["M"]), int(r["N"])): r
+            for r in csv.DictReader(f)
+            if r.get("solver") == solver and r.get("seeds") == str(seeds)
+        }
+
+
+def table1(
+    rows: list[Row], seeds: int, solver: str | None, jobs: int, out_dir: str, timeout: float | None
+) -> list[dict[str, str]]:
+    """Run the rows not already in DIR/table1.csv; write the CSV and the markdown."""
+    from .solvers import default_solver
+
+    name = solver or default_solver().name
+    os.makedirs(out_dir, exist_ok=True)
+    csv_path = os.path.join(out_dir, "table1.csv")
+    done = _done_rows(csv_path, name, seeds)
+    todo = [r for r in rows if r not in done]
+    tasks = [(r, seed, name, timeout) for r in todo for seed in range(seeds)]
+    outcomes: dict[Row, list[tuple[str, float, bool, float | None]]] = {r: [] for r in todo}
+    for row, status, seconds, presolved, full in _run_tasks(tasks, jobs):
+        outcomes[row].append((status, seconds, presolved, full))
+        if len(outcomes[row]) == seeds:
+            done[row] = summarise(row, outcomes[row], name, seeds)
+            _write_csv(csv_path, [done[r] for r in rows if r in done])  # resumable after each row
+    results = [done[r] for r in rows]
+    with open(os.path.join(out_dir, "table1.md"), "w") as f:
+        f.write(markdown(results))
+    return results
+
+
+def _run_tasks(tasks: list[tuple[Row, int, str, float | None]], jobs: int):  # type: ignore[no-untyped-def]
+    from tqdm import tqdm
+
+    bar = tqdm(total=len(tasks), unit="scene", disable=not tasks or not sys.stderr.isatty(), file=sys.stderr)
+    if jobs <= 1:
+        for task in tasks:
+            yield instance(task)
+            bar.update()
+    else:
+        import multiprocessing
+
+        with multiprocessing.get_context("spawn").Pool(jobs) as pool:
+            for outcome in pool.imap(instance, tasks, chunksize=4):
+                yield outcome
+                bar.update()
+    bar.close()
+
+
+def _write_csv(path: str, rows: list[dict[str, str]]) -> None:
+    tmp = path + ".tmp"
+    with open(tmp, "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=COLUMNS)
+        writer.writeheader()
+        writer.writerows(rows)
+    os.replace(tmp, path)
+
+
+def markdown(results: list[dict[str, str]]) -> str:
+    """Each row beside the paper's (in parentheses) and the ratio of total times."""
+    paper = {(w, m, n): rest for w, m, n, *rest in PAPER}
+    lines = [
+        "| W=L=H | M | N | reachable (paper) | reach time s (paper) | unreach time s, "
+        "no presolve (paper) | total time s (paper) | paper / planc |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for r in results:
+        row = (int(r["W"]), int(r["M"]), int(r["N"]))
+        p = paper.get(row)
+        total = float(r["total_time"])
+        share = 100 * int(r["reach_count"]) / int(r["total_count"])
+        cells: list[str] = [f"{share:.0f}%", f"{float(r['reach_time']):.4f}"]
+        cells += [f"{float(r['unreach_time_full']):.4f}", f"{total:.4f}"]
+        if p is not None:
+            reach_count, reach_time, _, unreach_time, _, total_time = p
+            theirs: list[object] = [reach_count, reach_time, unreach_time, total_time]
+            theirs[0] = f"{reach_count}%"  # the paper ran 100 seeds per row
+            cells = [f"{mine} ({paper_value})" for mine, paper_value in zip(cells, theirs, strict=True)]
+            cells.append(f"{total_time / total:.0f}x" if total > 0 else "-")
+        else:
+            cells.append("-")
+        lines.append(f"| {row[0]} | {row[1]} | {row[2]} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,54 @@
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import pytest
+
+from smtlib_planner import bench
+from smtlib_planner.errors import UsageError
+
+
+def test_paper_table_is_complete() -> None:
+    assert len(bench.PAPER) == 42
+    assert all(r[3] + r[5] == r[7] == 100 for r in bench.PAPER)  # reach + unreach = 100 seeds
+
+
+def test_parse_rows() -> None:
+    assert bench.parse_rows("10:2:6,640:512:18") == [(10, 2, 6), (640, 512, 18)]
+    assert len(bench.parse_rows(None)) == 42
+    with pytest.raises(UsageError, match="is not W:M:N"):
+        bench.parse_rows("10:2")
+
+
+def test_table1_writes_csv_and_markdown_and_resumes(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    rows = [(10, 2, 6), (20, 4, 8)]
+    results = bench.table1(rows, seeds=4, solver="yices", jobs=1, out_dir=str(tmp_path), timeout=60)
+    with open(tmp_path / "table1.csv", newline="") as f:
+        written = list(csv.DictReader(f))
+    assert [r["W"] for r in written] == ["10", "20"] and written == results
+    assert list(written[0])[
+        :11
+    ] == "W,L,H,M,N,reach_count,reach_time,unreach_count,unreach_time,total_count,total_time".split(",")
+    for r in written:
+        assert int(r["reach_count"]) + int(r["unreach_count"]) == int(r["total_count"]) == 4
+        assert int(r["presolved"]) <= int(r["unreach_count"])
+    md = (tmp_path / "table1.md").read_text()
+    assert "| 10 | 2 | 6 |" in md and "(70%)" in md
+
+    calls = []
+    monkeypatch.setattr(
+        bench, "instance", lambda task: calls.append(task) or ((10, 2, 6), "sat", 0.0, False, None)
+    )
+    again = bench.table1(rows, seeds=4, solver="yices", jobs=1, out_dir=str(tmp_path), timeout=60)
+    assert calls == [] and again == results  # finished rows are skipped
+
+
+def test_counts_follow_the_grid_planner() -> None:
+    """Reachability in the table is what the exact planner says for the same scenes."""
+    from smtlib_planner.generate import random_scene
+    from smtlib_planner.grid import solve_grid
+
+    outcomes = [bench.instance(((20, 4, 8), seed, "yices", 60)) for seed in range(6)]
+    expected = [solve_grid(random_scene((20, 20, 20), 4, 8, seed)).status for seed in range(6)]
+    assert [o[1] for o in outcomes] == expected
