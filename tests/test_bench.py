@@ -27,9 +27,19 @@ def test_table1_writes_csv_and_markdown_and_resumes(tmp_path: Path, monkeypatch:
     with open(tmp_path / "table1.csv", newline="") as f:
         written = list(csv.DictReader(f))
     assert [r["W"] for r in written] == ["10", "20"] and written == results
-    assert list(written[0])[
-        :11
-    ] == "W,L,H,M,N,reach_count,reach_time,unreach_count,unreach_time,total_count,total_time".split(",")
+    assert list(written[0])[:11] == [
+        "W",
+        "L",
+        "H",
+        "M",
+        "N",
+        "reach_count",
+        "reach_time",
+        "unreach_count",
+        "unreach_time",
+        "total_count",
+        "total_time",
+    ]
     for r in written:
         assert int(r["reach_count"]) + int(r["unreach_count"]) == int(r["total_count"]) == 4
         assert int(r["presolved"]) <= int(r["unreach_count"])
