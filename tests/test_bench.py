@@ -8,6 +8,10 @@ import pytest
 from smtlib_planner import bench
 from smtlib_planner.errors import UsageError
 
+CONTRACT_COLUMNS = "W,L,H,M,N,reach_count,reach_time,unreach_count,unreach_time,total_count,total_time".split(
+    ","
+)
+
 
 def test_paper_table_is_complete() -> None:
     assert len(bench.PAPER) == 42
@@ -27,19 +31,7 @@ def test_table1_writes_csv_and_markdown_and_resumes(tmp_path: Path, monkeypatch:
     with open(tmp_path / "table1.csv", newline="") as f:
         written = list(csv.DictReader(f))
     assert [r["W"] for r in written] == ["10", "20"] and written == results
-    assert list(written[0])[:11] == [
-        "W",
-        "L",
-        "H",
-        "M",
-        "N",
-        "reach_count",
-        "reach_time",
-        "unreach_count",
-        "unreach_time",
-        "total_count",
-        "total_time",
-    ]
+    assert list(written[0])[:11] == CONTRACT_COLUMNS
     for r in written:
         assert int(r["reach_count"]) + int(r["unreach_count"]) == int(r["total_count"]) == 4
         assert int(r["presolved"]) <= int(r["unreach_count"])
