@@ -8,7 +8,19 @@ import pytest
 from smtlib_planner import bench
 from smtlib_planner.errors import UsageError
 
-CONTRACT_COLUMNS = ["W", "L", "H", "M", "N", "reach_count", "reach_time", "unreach_count", "unreach_time", "total_count", "total_time"]
+CONTRACT_COLUMNS = [
+    "W",
+    "L",
+    "H",
+    "M",
+    "N",
+    "reach_count",
+    "reach_time",
+    "unreach_count",
+    "unreach_time",
+    "total_count",
+    "total_time",
+]
 
 
 def test_paper_table_is_complete() -> None:
