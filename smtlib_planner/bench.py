@@ -19,7 +19,7 @@ import os
 import statistics
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 
 from .errors import UsageError
 
@@ -91,16 +91,21 @@ def parse_rows(text: str | None) -> list[Row]:
     return rows
 
 
-def instance(task: tuple[Row, int, str, float | None]) -> tuple[Row, str, float, bool, float | None]:
-    """Solve seed `seed` of a row: (row, status, seconds end to end, presolved, solver-only
-    seconds on the full encoding for a presolved instance)."""
+Spec = tuple[int, int, int, int, int | None]  # W (= L = H), M, N, d, max_length
+Task = tuple[object, Spec, int, str, float | None]  # key, spec, seed, solver, timeout
+Outcome = tuple[str, float, bool, float | None]  # status, seconds, presolved, solver-only seconds
+
+
+def instance(task: Task) -> tuple[object, str, float, bool, float | None]:
+    """Solve seed `seed` of a spec: (key, status, seconds end to end, presolved,
+    solver-only seconds on the full encoding for a presolved instance)."""
     from .generate import random_scene
     from .runner import run
-    from .solvers import default_solver, get_solver
+    from .solvers import get_solver
 
-    (w, m, n), seed, solver, timeout = task
-    adapter = get_solver(solver) if solver else default_solver()
-    scene = random_scene((w, w, w), m, n, seed)
+    key, (w, m, n, d, limit), seed, solver, timeout = task
+    adapter = get_solver(solver)
+    scene = random_scene((w, w, w), m, n, seed, clearance=d, max_length=limit)
     t0 = time.perf_counter()
     result = run(scene, adapter, timeout=timeout)
     seconds = time.perf_counter() - t0
@@ -110,25 +115,31 @@ def instance(task: tuple[Row, int, str, float | None]) -> tuple[Row, str, float,
         t1 = time.perf_counter()
         run(scene, adapter, timeout=timeout, presolve=False)
         full = time.perf_counter() - t1
-    return (w, m, n), result.status, seconds, presolved, full
+    return key, result.status, seconds, presolved, full
 
 
 def _mean(values: Sequence[float]) -> float:
     return statistics.mean(values) if values else 0.0
 
 
-def summarise(
-    row: Row, outcomes: list[tuple[str, float, bool, float | None]], solver: str, seeds: int
-) -> dict[str, str]:
-    w, m, n = row
+def statistics_of(outcomes: list[Outcome]) -> list[object]:
+    """reach count and mean time, unreach count and time, total, presolved, unreach time
+    on the full encoding."""
     reach = [t for status, t, _, _ in outcomes if status == "sat"]
     unreach = [t for status, t, _, _ in outcomes if status != "sat"]
     unreach_full = [full if full is not None else t for status, t, _, full in outcomes if status != "sat"]
     every = [t for _, t, _, _ in outcomes]
-    values: list[object] = [w, w, w, m, n, len(reach), _mean(reach), len(unreach), _mean(unreach)]
-    values += [len(every), _mean(every)]
-    values += [sum(p for _, _, p, _ in outcomes), _mean(unreach_full), solver, seeds]
-    return {k: (f"{v:.5f}" if isinstance(v, float) else str(v)) for k, v in zip(COLUMNS, values, strict=True)}
+    values: list[object] = [len(reach), _mean(reach), len(unreach), _mean(unreach), len(every), _mean(every)]
+    return [*values, sum(p for _, _, p, _ in outcomes), _mean(unreach_full)]
+
+
+def cells(columns: list[str], values: list[object]) -> dict[str, str]:
+    return {k: (f"{v:.5f}" if isinstance(v, float) else str(v)) for k, v in zip(columns, values, strict=True)}
+
+
+def summarise(row: Row, outcomes: list[Outcome], solver: str, seeds: int) -> dict[str, str]:
+    w, m, n = row
+    return cells(COLUMNS, [w, w, w, m, n, *statistics_of(outcomes), solver, seeds])
 
 
 def _done_rows(path: str, solver: str, seeds: int) -> dict[Row, dict[str, str]]:
@@ -153,20 +164,21 @@ def table1(
     csv_path = os.path.join(out_dir, "table1.csv")
     done = _done_rows(csv_path, name, seeds)
     todo = [r for r in rows if r not in done]
-    tasks = [(r, seed, name, timeout) for r in todo for seed in range(seeds)]
-    outcomes: dict[Row, list[tuple[str, float, bool, float | None]]] = {r: [] for r in todo}
-    for row, status, seconds, presolved, full in _run_tasks(tasks, jobs):
+    tasks: list[Task] = [(r, (*r, 1, None), seed, name, timeout) for r in todo for seed in range(seeds)]
+    outcomes: dict[Row, list[Outcome]] = {r: [] for r in todo}
+    for key, status, seconds, presolved, full in run_tasks(tasks, jobs):
+        row: Row = key  # type: ignore[assignment]
         outcomes[row].append((status, seconds, presolved, full))
         if len(outcomes[row]) == seeds:
             done[row] = summarise(row, outcomes[row], name, seeds)
-            _write_csv(csv_path, [done[r] for r in rows if r in done])  # resumable after each row
+            write_csv(csv_path, [done[r] for r in rows if r in done])  # resumable after each row
     results = [done[r] for r in rows]
     with open(os.path.join(out_dir, "table1.md"), "w") as f:
         f.write(markdown(results))
     return results
 
 
-def _run_tasks(tasks: list[tuple[Row, int, str, float | None]], jobs: int):  # type: ignore[no-untyped-def]
+def run_tasks(tasks: list[Task], jobs: int) -> Iterator[tuple[object, str, float, bool, float | None]]:
     from tqdm import tqdm
 
     bar = tqdm(total=len(tasks), unit="scene", disable=not tasks or not sys.stderr.isatty(), file=sys.stderr)
@@ -184,10 +196,11 @@ def _run_tasks(tasks: list[tuple[Row, int, str, float | None]], jobs: int):  # t
     bar.close()
 
 
-def _write_csv(path: str, rows: list[dict[str, str]]) -> None:
+def write_csv(path: str, rows: list[dict[str, str]], columns: list[str] = COLUMNS) -> None:
+    """Write through a temporary file, so an interrupted run leaves the last good table."""
     tmp = path + ".tmp"
     with open(tmp, "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=COLUMNS)
+        writer = csv.DictWriter(f, fieldnames=columns)
         writer.writeheader()
         writer.writerows(rows)
     os.replace(tmp, path)

@@ -188,10 +188,15 @@ def selftest_command(argv: list[str]) -> int:
 def bench_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="planc bench",
-        description="Regenerate the paper's Table I: OUT/table1.csv and OUT/table1.md, "
-        "each row beside the paper's numbers.",
+        description="Regenerate the paper's Table I (OUT/table1.csv and OUT/table1.md, each row "
+        "beside the paper's numbers) or Figures 3-10 (OUT/sweep-*.csv and .png).",
     )
-    p.add_argument("what", choices=("table1",), help="the experiment")
+    p.add_argument(
+        "what",
+        choices=("table1", "sweep-n", "sweep-d", "sweep-length"),
+        help="table1; sweep-n (Figs 3-6: N = 2..20); sweep-d (Figs 7-8: d = 1..20); "
+        "sweep-length (Figs 9-10: L = 10..480)",
+    )
     p.add_argument("--rows", metavar="W:M:N,...", help="rows to run (default: all 42 of Table I)")
     p.add_argument("--seeds", type=int, default=100, help="scenes per row (100, as the paper)")
     p.add_argument("--solver", metavar="NAME", help="solver (default: the fastest installed)")
@@ -207,12 +212,19 @@ def bench_command(argv: list[str]) -> int:
 
     if args.seeds < 1 or args.jobs < 1:
         raise UsageError("--seeds and --jobs must be >= 1")
-    if args.solver:
-        from .solvers import get_solver
+    from .solvers import default_solver, get_solver
 
-        get_solver(args.solver)  # an unknown name fails now, with a hint
-    table1(parse_rows(args.rows), args.seeds, args.solver, args.jobs, args.out, args.timeout)
-    print(f"wrote {os.path.join(args.out, 'table1.csv')} and {os.path.join(args.out, 'table1.md')}")
+    solver = get_solver(args.solver).name if args.solver else default_solver().name
+    if args.what == "table1":
+        table1(parse_rows(args.rows), args.seeds, solver, args.jobs, args.out, args.timeout)
+        print(f"wrote {os.path.join(args.out, 'table1.csv')} and {os.path.join(args.out, 'table1.md')}")
+        return 0
+    if args.rows:
+        raise UsageError("--rows is for table1; each sweep has the paper's rows")
+    from .sweeps import SWEEPS, run_sweep
+
+    csv_path = run_sweep(SWEEPS[args.what], args.seeds, solver, args.jobs, args.out, args.timeout)
+    print(f"wrote {csv_path} and {csv_path[:-4]}.png")
     return 0
 
 

@@ -61,6 +61,6 @@ def test_counts_follow_the_grid_planner() -> None:
     from smtlib_planner.generate import random_scene
     from smtlib_planner.grid import solve_grid
 
-    outcomes = [bench.instance(((20, 4, 8), seed, "yices", 60)) for seed in range(6)]
+    outcomes = [bench.instance(((20, 4, 8), (20, 4, 8, 1, None), seed, "yices", 60)) for seed in range(6)]
     expected = [solve_grid(random_scene((20, 20, 20), 4, 8, seed)).status for seed in range(6)]
     assert [o[1] for o in outcomes] == expected

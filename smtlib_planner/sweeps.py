@@ -1,0 +1,104 @@
+"""`planc bench sweep-n | sweep-d | sweep-length`: the paper's Figures 3-10.
+
+The same seeded scenes as Table I (the obstacles depend on the row and seed only), with
+one parameter swept: N = 2..20 (Figs 3-6, three rows), d = 1..20 (Figs 7-8) or
+L = 10..480 (Figs 9-10).  Each sweep writes DIR/NAME.csv and DIR/NAME.png, a figure
+shaped like the paper's: reachable count, then mean time per instance.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+
+from .bench import Outcome, Task, cells, run_tasks, statistics_of, write_csv
+
+
+@dataclass(frozen=True)
+class Sweep:
+    name: str
+    rows: tuple[tuple[int, int, int], ...]  # W (= L = H), M, N when N is not swept
+    param: str  # "N", "d" or "L"
+    values: tuple[int, ...]
+    figures: str
+
+
+SWEEPS = {
+    "sweep-n": Sweep(
+        "sweep-n", ((80, 32, 0), (160, 8, 0), (40, 32, 0)), "N", tuple(range(2, 21)), "Figs 3-6"
+    ),
+    "sweep-d": Sweep("sweep-d", ((160, 8, 10),), "d", tuple(range(1, 21)), "Figs 7-8"),
+    "sweep-length": Sweep("sweep-length", ((160, 8, 10),), "L", tuple(range(10, 481, 10)), "Figs 9-10"),
+}
+COLUMNS = [
+    "W", "M", "param", "value", "reach_count", "reach_time", "unreach_count", "unreach_time",
+    "total_count", "total_time", "presolved", "unreach_time_full", "solver", "seeds",
+]  # fmt: skip
+
+
+def _spec(sweep: Sweep, row: tuple[int, int, int], value: int) -> tuple[int, int, int, int, int | None]:
+    w, m, n = row
+    if sweep.param == "N":
+        return w, m, value, 1, None
+    if sweep.param == "d":
+        return w, m, n, value, None
+    return w, m, n, 1, value
+
+
+def run_sweep(sweep: Sweep, seeds: int, solver: str, jobs: int, out_dir: str, timeout: float | None) -> str:
+    """Run the sweep; returns the CSV path (the PNG lies beside it)."""
+    keys = [(row, value) for row in sweep.rows for value in sweep.values]
+    tasks: list[Task] = [
+        ((row, value), _spec(sweep, row, value), seed, solver, timeout)
+        for row, value in keys
+        for seed in range(seeds)
+    ]
+    outcomes: dict[object, list[Outcome]] = {k: [] for k in keys}
+    for key, status, seconds, presolved, full in run_tasks(tasks, jobs):
+        outcomes[key].append((status, seconds, presolved, full))
+    table = []
+    for (w, m, _), value in keys:
+        values = [w, m, sweep.param, value, *statistics_of(outcomes[((w, m, _), value)]), solver, seeds]
+        table.append(cells(COLUMNS, values))
+    os.makedirs(out_dir, exist_ok=True)
+    csv_path = os.path.join(out_dir, f"{sweep.name}.csv")
+    write_csv(csv_path, table, COLUMNS)
+    plot_sweep(sweep, table, os.path.join(out_dir, f"{sweep.name}.png"))
+    return csv_path
+
+
+def plot_sweep(sweep: Sweep, table: list[dict[str, str]], path: str) -> None:
+    """Reachable count and mean times against the swept parameter, a line per row."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    panels = [("reach_count", "reachable benchmarks")]
+    if sweep.param == "N":
+        panels += [("reach_time", "time, reachable (s)"), ("unreach_time_full", "time, unreachable (s)")]
+        panels += [("total_time", "time, all (s)")]
+    else:
+        panels += [("total_time", "time (s)")]
+    fig, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 3.6), squeeze=False)
+    for ax, (column, label) in zip(axes[0], panels, strict=True):
+        for row in sweep.rows:
+            mine = [r for r in table if (int(r["W"]), int(r["M"])) == row[:2]]
+            xs = [int(r["value"]) for r in mine]
+            ys = [float(r[column]) for r in mine]
+            split = sweep.param != "N" and column == "total_time"
+            name = f"{row[0]}^3, M={row[1]}"
+            ax.plot(xs, ys, marker="o", markersize=3, label=f"{name}: all" if split else name)
+            if split:
+                ax.plot(xs, [float(r["reach_time"]) for r in mine], linestyle="--", label="reachable")
+                ax.plot(xs, [float(r["unreach_time_full"]) for r in mine], linestyle=":", label="unreachable")
+        ax.set_xlabel(
+            {"N": "path segments N", "d": "minimum separation d", "L": "path length L"}[sweep.param]
+        )
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.suptitle(f"planc {sweep.name} ({sweep.figures} of the paper), solver {table[0]['solver']}")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
