@@ -99,10 +99,8 @@ def solve_command(args: argparse.Namespace) -> int:
             adapter = get_solver(args.solver) if args.solver else default_solver()
             result = run(scene, adapter, job, args.timeout)
     except SolverError as exc:
-        if args.format == "json":
-            import json
-
-            print(json.dumps({"status": "unknown", "error": str(exc)}))
+        if args.format == "json":  # scripts still get a result to parse
+            print_result({"status": "unknown", "error": str(exc)}, "json")
         raise
     print_result(result.to_dict(exact=scene.domain == "real"), args.format)
     return result.exit_code

@@ -33,7 +33,7 @@ def _sum(terms: list[tuple[Num, str]]) -> str:
     return parts[0] if len(parts) == 1 else f"(+ {' '.join(parts)})"
 
 
-MEMO_LIMIT = 1 << 18
+MEMO_LIMIT = 1 << 20  # texts held by the memo before it is cleared (~80 MB at most)
 
 
 class Printer:
@@ -48,6 +48,7 @@ class Printer:
         self.memo: dict[int, str] = {}
         self.runs: dict[int, list[str]] = {}  # id of a shared tuple of atoms -> their texts
         self.pins: list[object] = []
+        self.held = 0  # texts in memo and runs
         self.linear = False  # whether a general linear atom was printed
         self.consts: dict[Num, str] = {}
         self.table: dict[str, Callable[[Node], str]] = {
@@ -64,32 +65,36 @@ class Printer:
     def __call__(self, node: Node) -> str:
         return self.table[node[0]](node)
 
-    def _diff(self, n: Node) -> str:
+    def _atom(self, n: Node) -> str:
         _, op, x, y, c = n
         if c == 0:
-            text = f"({op} {x} {y})"
-        else:
-            k = self.consts.get(c)
-            if k is None:
-                k = self.consts[c] = const(c)
-            text = f"({op} (- {x} {y}) {k})"
-        self.memo[id(n)] = text
+            return f"({op} {x} {y})"
+        k = self.consts.get(c)
+        if k is None:
+            k = self.consts[c] = const(c)
+        return f"({op} (- {x} {y}) {k})"
+
+    def _diff(self, n: Node) -> str:
+        text = self.memo[id(n)] = self._atom(n)
         self.pins.append(n)
+        self.held += 1
         return text
 
     def trim(self) -> None:
-        if len(self.memo) + len(self.runs) > MEMO_LIMIT:
+        if self.held > MEMO_LIMIT:
             self.memo.clear()
             self.runs.clear()
             self.pins.clear()
+            self.held = 0
 
     def _texts(self, nodes: tuple[Node, ...]) -> list[str]:
         texts = self.runs.get(id(nodes))
-        if texts is None:
-            get, table = self.memo.get, self.table
-            texts = [get(id(a)) or table[a[0]](a) for a in nodes]
+        if texts is None:  # the run is memoised, so its atoms need not be one by one
+            atom = self._atom
+            texts = [atom(a) if a[0] == "diff" else self(a) for a in nodes]
             self.runs[id(nodes)] = texts
             self.pins.append(nodes)
+            self.held += len(texts)
         return texts
 
     def _orand(self, n: Node) -> str:
