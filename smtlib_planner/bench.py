@@ -226,7 +226,8 @@ def markdown(results: list[dict[str, str]]) -> str:
             theirs: list[object] = [reach_count, reach_time, unreach_time, total_time]
             theirs[0] = f"{reach_count}%"  # the paper ran 100 seeds per row
             cells = [f"{mine} ({paper_value})" for mine, paper_value in zip(cells, theirs, strict=True)]
-            cells.append(f"{total_time / total:.0f}x" if total > 0 else "-")
+            ratio = total_time / total if total > 0 else 0.0
+            cells.append(f"{ratio:.0f}x" if ratio >= 10 else f"{ratio:.1f}x")
         else:
             cells.append("-")
         lines.append(f"| {row[0]} | {row[1]} | {row[2]} | " + " | ".join(cells) + " |")
