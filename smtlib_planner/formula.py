@@ -66,21 +66,6 @@ def disj(args: Iterable[Node]) -> Node:
     return out[0] if len(out) == 1 else ("or", *out)
 
 
-def atoms(node: Node) -> Iterable[Node]:
-    """Every atom below `node` (with repeats), depth first."""
-    stack = [node]
-    while stack:
-        n = stack.pop()
-        tag = n[0]
-        if tag in ("and", "or", "not"):
-            stack.extend(n[1:])
-        elif tag == "orand":
-            stack.extend(n[1])
-            stack.extend(n[2])
-        elif tag in ("diff", "lin"):
-            yield n
-
-
 class Problem:
     """Everything a backend needs: sort, declarations, assertions and the path vertices.
 
@@ -98,10 +83,6 @@ class Problem:
         self.variables = variables
         self.vertices = vertices
         self.assertions: list[tuple[str, Node]] = []
-
-    def add(self, label: str, node: Node) -> None:
-        """Assert `node`; `label` names the paper's formula it comes from."""
-        self.assertions.append((label, node))
 
 
 _CONNECTIVES = frozenset(("and", "or", "not"))

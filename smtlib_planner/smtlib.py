@@ -168,12 +168,6 @@ def _comment(line: str) -> str:
     return flat.encode("ascii", "backslashreplace").decode("ascii")
 
 
-def to_text(problem: Problem, header: Iterable[str] = ()) -> str:
-    parts: list[str] = []
-    write_problem(problem, header, parts.append)
-    return "".join(parts)
-
-
 _ATOM_KIND = {
     "QF_IDL": "a difference atom over Int",
     "QF_RDL": "a difference atom over Real",
