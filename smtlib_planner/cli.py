@@ -50,6 +50,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     solve.add_argument("--timeout", metavar="SECONDS", type=_seconds, help="limit on each solver call")
     solve.add_argument("--format", choices=("yaml", "json"), help="result format (default yaml)")
+    solve.add_argument("--plot", metavar="FILE.png|FILE.svg", help="also draw the scene and the path")
     p.add_argument("--version", action="version", version=f"planc {__version__}")
     return p
 
@@ -88,6 +89,10 @@ def solve_command(args: argparse.Namespace) -> int:
 
     if args.solver and args.solver_cmd:
         raise UsageError("give --solver or --solver-cmd, not both")
+    if args.plot:
+        from .plot import check_target
+
+        check_target(args.plot)
     scene = load(args)
     job = Job(scene, args.encoding)
     try:
@@ -102,7 +107,12 @@ def solve_command(args: argparse.Namespace) -> int:
         if args.format == "json":  # scripts still get a result to parse
             print_result({"status": "unknown", "error": str(exc)}, "json")
         raise
-    print_result(result.to_dict(exact=scene.domain == "real"), args.format)
+    out = result.to_dict(exact=scene.domain == "real")
+    if args.plot:
+        from .plot import plot
+
+        plot(scene, out, args.plot)
+    print_result(out, args.format)
     return result.exit_code
 
 
@@ -226,6 +236,40 @@ def bench_command(argv: list[str]) -> int:
     return 0
 
 
+def plot_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="planc plot", description="Draw a scene and a saved result.")
+    p.add_argument("scene", metavar="SCENE", help="the scene file")
+    p.add_argument("result", metavar="RESULT.json", help="the output of planc --solve --format json")
+    p.add_argument("-o", "--output", metavar="FILE.png|FILE.svg", help="picture (default: RESULT.png)")
+    return p
+
+
+def plot_command(argv: list[str]) -> int:
+    import json
+
+    from .plot import check_target, plot
+
+    args = plot_parser().parse_args(argv)
+    target = args.output or os.path.splitext(args.result)[0] + ".png"
+    check_target(target)
+    scene = read_scene(args.scene)
+    try:
+        with open(args.result) as f:
+            result = json.load(f)
+    except OSError as exc:
+        raise UsageError(f"{args.result}: cannot read: {exc.strerror}") from None
+    except ValueError as exc:
+        raise UsageError(f"{args.result}: not JSON: {exc}") from None
+    if not isinstance(result, dict) or "status" not in result:
+        raise UsageError(f"{args.result}: not a planc result (no 'status')")
+    try:
+        plot(scene, result, target)
+    except (TypeError, ValueError, ZeroDivisionError) as exc:
+        raise UsageError(f"{args.result}: unreadable path: {exc}") from None
+    print(f"wrote {target}")
+    return 0
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     try:
@@ -233,6 +277,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return _guarded(lambda: selftest_command(argv[1:]))
         if argv[:1] == ["bench"]:
             return _guarded(lambda: bench_command(argv[1:]))
+        if argv[:1] == ["plot"]:
+            return _guarded(lambda: plot_command(argv[1:]))
         args = build_parser().parse_args(argv)
     except SystemExit as exc:  # argparse: --help/--version (0) or a usage error (2)
         return int(exc.code or 0)
@@ -241,7 +287,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 def _planc(args: argparse.Namespace) -> int:
     if not args.solve:
-        for flag in ("solver", "solver_cmd", "timeout", "format"):
+        for flag in ("solver", "solver_cmd", "timeout", "format", "plot"):
             if getattr(args, flag) is not None:
                 raise UsageError(f"--{flag.replace('_', '-')} needs --solve")
         return compile_command(args)

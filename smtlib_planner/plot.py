@@ -1,0 +1,113 @@
+"""Pictures of a scene and its result (matplotlib, imported only here).
+
+Planar scenes: obstacles filled, clearance zones outlined, start and goal marked, the
+path drawn.  3D scenes: translucent boxes and the path in 3D.  The title names the
+scene, the status, the segments and the length.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Sequence
+from fractions import Fraction
+from typing import Any
+
+from .errors import UsageError
+from .scene import Num, Scene
+
+FORMATS = (".png", ".svg")
+
+
+def check_target(path: str) -> None:
+    """Refuse an unsupported picture format before any work is done."""
+    if os.path.splitext(path)[1].lower() not in FORMATS:
+        raise UsageError(f"--plot: {path!r} must end in .png or .svg")
+
+
+def _f(v: Num | str) -> float:
+    return float(Fraction(v))
+
+
+def _title(scene: Scene, result: dict[str, Any]) -> str:
+    name = scene.name or os.path.basename(scene.source)
+    text = f"{name}: {result.get('status', '?')}"
+    if "segments" in result:
+        text += f", {result['segments']} segments, length {result['length']}"
+    return text
+
+
+def _path_points(result: dict[str, Any]) -> list[list[float]]:
+    raw = result.get("path_exact") or result.get("path") or []
+    return [[_f(v) for v in p] for p in raw]
+
+
+def _box_faces(lo: Sequence[float], hi: Sequence[float]) -> list[list[tuple[float, float, float]]]:
+    (x0, y0, z0), (x1, y1, z1) = lo, hi
+    corners = [(x, y, z) for x in (x0, x1) for y in (y0, y1) for z in (z0, z1)]
+    faces = [(0, 1, 3, 2), (4, 5, 7, 6), (0, 1, 5, 4), (2, 3, 7, 6), (0, 2, 6, 4), (1, 3, 7, 5)]
+    return [[corners[i] for i in face] for face in faces]
+
+
+def _planar(ax: Any, scene: Scene, points: list[list[float]]) -> None:
+    from matplotlib.patches import Rectangle
+
+    d = _f(scene.clearance)
+    w, h = (_f(v) for v in scene.space)
+    ax.add_patch(Rectangle((0, 0), w, h, fill=False, edgecolor="black", linewidth=1))
+    for box in scene.obstacles:
+        (x0, y0), (x1, y1) = ([_f(v) for v in box.lo], [_f(v) for v in box.hi])
+        ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, facecolor="#8c8c8c", edgecolor="#555555"))
+        ax.add_patch(
+            Rectangle((x0 - d, y0 - d), x1 - x0 + 2 * d, y1 - y0 + 2 * d, fill=False, linestyle="--",
+                      edgecolor="#d08c00", linewidth=0.8)
+        )  # fmt: skip
+    if points:
+        ax.plot([p[0] for p in points], [p[1] for p in points], color="#1f5fbf", linewidth=2, marker=".")
+    ax.plot(*[_f(v) for v in scene.start], marker="o", color="green", markersize=9, label="start")
+    ax.plot(*[_f(v) for v in scene.goal], marker="*", color="red", markersize=13, label="goal")
+    ax.set_xlim(-0.03 * w, 1.03 * w)
+    ax.set_ylim(-0.03 * h, 1.03 * h)
+    ax.set_aspect("equal")
+    ax.legend(loc="upper left", fontsize=8)
+
+
+def _spatial(ax: Any, scene: Scene, points: list[list[float]]) -> None:
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+    for box in scene.obstacles:
+        faces = _box_faces([_f(v) for v in box.lo], [_f(v) for v in box.hi])
+        ax.add_collection3d(Poly3DCollection(faces, facecolor="#8c8c8c", edgecolor="#555555", alpha=0.25))
+    if points:
+        ax.plot(*zip(*points, strict=True), color="#1f5fbf", linewidth=2, marker=".")
+    ax.scatter(*[[_f(v)] for v in scene.start], color="green", s=60, label="start")
+    ax.scatter(*[[_f(v)] for v in scene.goal], color="red", marker="*", s=120, label="goal")
+    w, h, z = (_f(v) for v in scene.space)
+    ax.set_xlim(0, w)
+    ax.set_ylim(0, h)
+    ax.set_zlim(0, z)
+    ax.legend(loc="upper left", fontsize=8)
+
+
+def plot(scene: Scene, result: dict[str, Any], path: str) -> None:
+    """Draw `scene` with the path of `result` (a --format json result) into `path`."""
+    check_target(path)
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    points = _path_points(result)
+    fig = plt.figure(figsize=(7, 6))
+    if scene.dim == 2:
+        _planar(fig.add_subplot(1, 1, 1), scene, points)
+    else:
+        _spatial(fig.add_subplot(1, 1, 1, projection="3d"), scene, points)
+    fig.suptitle(_title(scene, result))
+    tmp = f"{path}.tmp{os.path.splitext(path)[1]}"
+    try:
+        fig.savefig(tmp, dpi=110)
+        os.replace(tmp, path)
+    finally:
+        plt.close(fig)
+        if os.path.exists(tmp):
+            os.unlink(tmp)

@@ -1,0 +1,58 @@
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def planc(*args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "smtlib_planner", *args], capture_output=True, text=True, cwd=ROOT, timeout=120
+    )
+
+
+@pytest.mark.parametrize("scene", ["warehouse-aisles", "drone-building", "gridless", "sealed-room"])
+def test_solve_plot_png_is_a_picture(tmp_path: Path, scene: str) -> None:
+    import matplotlib.image
+
+    png = tmp_path / f"{scene}.png"
+    done = planc("--solve", str(ROOT / "scenes" / f"{scene}.yaml"), "--plot", str(png))
+    assert done.returncode in (0, 1), done.stderr
+    image = matplotlib.image.imread(png)
+    assert image.shape[0] > 200 and image.std() > 0.05  # opens as an image, not blank
+    assert [p.name for p in tmp_path.iterdir()] == [png.name]  # no temporary left
+
+
+def test_plot_saved_result_as_svg(tmp_path: Path) -> None:
+    result = tmp_path / "maze.json"
+    done = planc("--solve", str(ROOT / "scenes" / "maze.yaml"), "--format", "json")
+    result.write_text(done.stdout)
+    svg = tmp_path / "maze.svg"
+    drawn = planc("plot", str(ROOT / "scenes" / "maze.yaml"), str(result), "-o", str(svg))
+    assert drawn.returncode == 0, drawn.stderr
+    text = svg.read_text()
+    assert text.lstrip().startswith("<?xml") and "<svg" in text
+    default = planc("plot", str(ROOT / "scenes" / "maze.yaml"), str(result))
+    assert default.returncode == 0 and (tmp_path / "maze.png").exists()
+    assert json.loads(done.stdout)["status"] == "sat"
+
+
+@pytest.mark.parametrize(
+    ("args", "phrase"),
+    [
+        (("--solve", "scenes/maze.yaml", "--plot", "out.jpg"), "must end in .png or .svg"),
+        (("scenes/maze.yaml", "--plot", "out.png"), "--plot needs --solve"),
+        (("plot", "scenes/maze.yaml", "missing.json"), "missing.json: cannot read"),
+        (("plot", "scenes/maze.yaml", "scenes/maze.yaml"), "not JSON"),
+    ],
+)
+def test_plot_errors_exit_2(args: tuple[str, ...], phrase: str) -> None:
+    done = planc(*args)
+    assert done.returncode == 2
+    assert phrase in done.stderr and "Traceback" not in done.stderr
+    assert not (ROOT / "out.jpg").exists() and not (ROOT / "out.png").exists()
