@@ -20,7 +20,8 @@ def build_parser() -> argparse.ArgumentParser:
         prog="planc",
         description="Compile a box-obstacle motion-planning scene to SMT-LIB2, or solve it.",
         epilog="Exit codes: 0 path found (or compiled), 1 no path within the limits, "
-        "2 bad input or usage, 3 solver failure.",
+        "2 bad input or usage, 3 solver failure.  More commands: planc plot SCENE RESULT.json, "
+        "planc bench table1|sweep-n|sweep-d|sweep-length, planc selftest (each with --help).",
     )
     p.add_argument("scene", metavar="SCENE", help="scene file (YAML); '-' reads standard input")
     p.add_argument(
