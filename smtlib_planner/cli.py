@@ -7,10 +7,14 @@ import os
 import sys
 from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
+from typing import TYPE_CHECKING
 
 from . import __version__
 from .errors import PlancError, SceneError, SolverError, UsageError
 from .scene import Scene, read_scene
+
+if TYPE_CHECKING:
+    from .runner import Result
 
 OVERRIDES = ("segments", "clearance", "max_length")
 
@@ -52,6 +56,12 @@ def build_parser() -> argparse.ArgumentParser:
     solve.add_argument("--timeout", metavar="SECONDS", type=_seconds, help="limit on each solver call")
     solve.add_argument("--format", choices=("yaml", "json"), help="result format (default yaml)")
     solve.add_argument("--plot", metavar="FILE.png|FILE.svg", help="also draw the scene and the path")
+    solve.add_argument(
+        "--minimize",
+        metavar="GOALS",
+        help="segments (fewest, within N), length (shortest, within N) or segments,length; "
+        "the result proves the optimum with an unsat answer just below it",
+    )
     p.add_argument("--version", action="version", version=f"planc {__version__}")
     return p
 
@@ -94,10 +104,19 @@ def solve_command(args: argparse.Namespace) -> int:
         from .plot import check_target
 
         check_target(args.plot)
+    goals = None
+    if args.minimize:
+        from .optimize import parse_goals
+
+        goals = parse_goals(args.minimize)
+        if args.solver and args.solver.lower() == ALL:
+            raise UsageError("--minimize works with one solver, not --solver all")
     scene = load(args)
     job = Job(scene, args.encoding)
     try:
-        if args.solver_cmd:
+        if goals:
+            result = _minimize(scene, goals, args)
+        elif args.solver_cmd:
             result = run(scene, command_solver(args.solver_cmd), job, args.timeout)
         elif args.solver and args.solver.lower() == ALL:
             result = run_all(scene, installed(), args.timeout, args.encoding)
@@ -115,6 +134,31 @@ def solve_command(args: argparse.Namespace) -> int:
         plot(scene, out, args.plot)
     print_result(out, args.format)
     return result.exit_code
+
+
+def _minimize(scene: Scene, goals: list[str], args: argparse.Namespace) -> Result:
+    import time
+
+    from .optimize import minimize
+    from .runner import run
+    from .solvers import Job, command_solver, default_solver, get_solver
+
+    adapter = (
+        command_solver(args.solver_cmd)
+        if args.solver_cmd
+        else get_solver(args.solver)
+        if args.solver
+        else default_solver()
+    )
+
+    def decide(s: Scene) -> Result:
+        return run(s, adapter, Job(s, args.encoding), args.timeout)
+
+    t0 = time.perf_counter()
+    result = minimize(scene, goals, decide)
+    if "minimize" in result.extra:
+        result.extra["minimize"]["seconds"] = round(time.perf_counter() - t0, 6)
+    return result
 
 
 def print_result(result: dict[str, object], fmt: str) -> None:
@@ -288,7 +332,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 def _planc(args: argparse.Namespace) -> int:
     if not args.solve:
-        for flag in ("solver", "solver_cmd", "timeout", "format", "plot"):
+        for flag in ("solver", "solver_cmd", "timeout", "format", "plot", "minimize"):
             if getattr(args, flag) is not None:
                 raise UsageError(f"--{flag.replace('_', '-')} needs --solve")
         return compile_command(args)

@@ -185,3 +185,16 @@ def test_selftest_command(tmp_path: Path) -> None:
     assert done.stdout.startswith("selftest: 12 scenes, seed 5: sat ")
     bad = planc("selftest", "--count", "3", "--solver", "yicse")
     assert bad.returncode == 3 and "did you mean 'yices'?" in bad.stderr
+
+
+def test_minimize_segments_and_length() -> None:
+    rc, result = _json(str(ROOT / "scenes" / "paper-figure1.yaml"), "--minimize", "segments,length")
+    assert rc == 0
+    report = result["minimize"]
+    assert report["segments"]["value"] == result["segments"] == 5  # type: ignore[index]
+    assert report["segments"]["proof"] == "unsat with at most 4 segments"  # type: ignore[index]
+    assert report["length"]["value"] == result["length"]  # type: ignore[index]
+    rc, _ = _json(str(ROOT / "scenes" / "sealed-room.yaml"), "--minimize", "length")
+    assert rc == 1
+    done = planc("--solve", MAZE, "--minimize", "speed")
+    assert done.returncode == 2 and "--minimize: 'speed'" in done.stderr
