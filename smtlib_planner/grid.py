@@ -49,10 +49,7 @@ class Grid:
 
         self.np = np
         self.scene = scene
-        numbers: list[Num] = [*scene.space, *scene.start, *scene.goal, scene.clearance]
-        for box in scene.obstacles:
-            numbers += [*box.lo, *box.hi]
-        self.scale = math.lcm(*(Fraction(v).denominator for v in numbers))
+        self.scale = scene.denominator()
         d = scene.clearance * self.scale
         zones = []
         for box in scene.obstacles:

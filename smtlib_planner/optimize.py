@@ -31,7 +31,7 @@ def parse_goals(text: str) -> list[str]:
     from .errors import UsageError
 
     goals = [g.strip() for g in text.split(",")]
-    if not goals or any(g not in GOALS for g in goals) or len(set(goals)) != len(goals):
+    if any(g not in GOALS for g in goals) or len(set(goals)) != len(goals):
         raise UsageError(f"--minimize: {text!r} must be segments, length or segments,length")
     return goals
 
@@ -60,17 +60,10 @@ def fewest_segments(scene: Scene, best: Result, decide: Decide) -> tuple[Result,
     return best, info
 
 
-def _scale(scene: Scene) -> int:
-    numbers: list[Num] = [*scene.space, *scene.start, *scene.goal, scene.clearance]
-    for box in scene.obstacles:
-        numbers += [*box.lo, *box.hi]
-    return math.lcm(*(Fraction(v).denominator for v in numbers))
-
-
 def shortest_length(scene: Scene, best: Result, decide: Decide) -> tuple[Result, dict[str, Any]]:
     """The shortest L1 length within the scene's N, given a sat `best`."""
     assert best.path is not None
-    scale = _scale(scene)
+    scale = scene.denominator()
     # every vertex coordinate of a shortest path is a candidate coordinate (see grid.py),
     # so the optimum is a multiple of 1/scale
     lower = sum(abs(Fraction(a) - Fraction(b)) for a, b in zip(scene.start, scene.goal, strict=True))

@@ -7,6 +7,7 @@ as one `SceneError`.
 
 from __future__ import annotations
 
+import math
 import re
 import sys
 from collections.abc import Iterator, Mapping
@@ -77,6 +78,13 @@ class Scene(NamedTuple):
     @property
     def dim(self) -> int:
         return len(self.space)
+
+    def denominator(self) -> int:
+        """The common denominator of every number of the scene (1 for int scenes)."""
+        numbers: list[Num] = [*self.space, *self.start, *self.goal, self.clearance]
+        for box in self.obstacles:
+            numbers += [*box.lo, *box.hi]
+        return math.lcm(*(Fraction(v).denominator for v in numbers))
 
 
 # ---------------------------------------------------------------- YAML without a constructor
