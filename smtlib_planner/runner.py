@@ -72,9 +72,8 @@ def run(
     job = job or Job(scene)
     reason = blocked_reason(scene) if presolve else None
     if reason is not None:  # no solver can find a path from inside a zone
-        logic = None if adapter.name == "grid" else job.logic
         times = {"compile": job.compile_seconds, "solve": 0.0, "total": time.perf_counter() - t0}
-        return Result("unsat", adapter.name, logic, reason=reason, times=times)
+        return Result("unsat", adapter.name, _logic(adapter, job), reason=reason, times=times)
     adapter.prepare(job)  # compile what the adapter reads, so the solve time is the solver's
     compiled = job.compile_seconds
     t1 = time.perf_counter()
@@ -90,9 +89,13 @@ def run(
         problems = violations(scene, path)
         if problems:  # pragma: no cover - tidy only joins checked-clear segments
             raise AssertionError(f"tidy broke a valid path: {problems[0]}")
-    logic = None if adapter.name == "grid" else job.logic
     times = {"compile": job.compile_seconds, "solve": solve, "total": time.perf_counter() - t0}
-    return Result(answer.status, adapter.name, logic, path, times=times)
+    return Result(answer.status, adapter.name, _logic(adapter, job), path, times=times)
+
+
+def _logic(adapter: Adapter, job: Job) -> str | None:
+    """The SMT logic the adapter was given (none for the grid planner)."""
+    return None if adapter.name == "grid" else job.logic
 
 
 def run_all(
