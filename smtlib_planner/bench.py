@@ -101,10 +101,10 @@ def instance(task: Task) -> tuple[object, str, float, bool, float | None]:
     solver-only seconds on the full encoding for a presolved instance)."""
     from .generate import random_scene
     from .runner import run
-    from .solvers import get_solver
+    from .solvers import batch_solver
 
     key, (w, m, n, d, limit), seed, solver, timeout = task
-    adapter = get_solver(solver)
+    adapter = batch_solver(solver)
     scene = random_scene((w, w, w), m, n, seed, clearance=d, max_length=limit)
     t0 = time.perf_counter()
     result = run(scene, adapter, timeout=timeout)

@@ -84,6 +84,9 @@ def run(
         path = simplify(answer.path) if answer.path is not None else decode(job.problem, answer.values)
         problems = violations(scene, path)
         if problems:
+            discard = getattr(adapter, "discard", None)
+            if discard is not None:  # a long-lived solver that lied once is not asked again
+                discard()
             raise SolverError(f"solver {adapter.name} returned a path that fails the check: {problems[0]}")
         path = tidy(scene, path)
         problems = violations(scene, path)

@@ -7,9 +7,8 @@ from fractions import Fraction
 
 SExpr = str | list["SExpr"]
 
-_TOKEN = re.compile(
-    r"""\s+|;[^\n]*|(?P<open>\()|(?P<close>\))|(?P<atom>\|[^|]*\||"(?:[^"]|"")*"|[^\s()";|]+)"""
-)
+_TOKEN = re.compile(r"""\(|\)|\|[^|]*\||"(?:[^"]|"")*"|;[^\n]*|[^\s()";|]+""")
+_BLANK = re.compile(r"\s*")
 
 
 class SExprError(ValueError):
@@ -18,27 +17,38 @@ class SExprError(ValueError):
 
 def parse_all(text: str) -> list[SExpr]:
     """Every top-level s-expression of `text`, atoms kept as their source text."""
-    stack: list[list[SExpr]] = [[]]
-    pos = 0
-    end = len(text)
-    match = _TOKEN.match
-    while pos < end:
-        m = match(text, pos)
-        if m is None:
-            raise SExprError(f"unexpected character {text[pos]!r} at offset {pos}")
-        pos = m.end()
-        if m.group("open"):
-            stack.append([])
-        elif m.group("close"):
-            if len(stack) == 1:
-                raise SExprError(f"unbalanced ')' at offset {m.start()}")
-            done = stack.pop()
-            stack[-1].append(done)
-        elif m.group("atom"):
-            stack[-1].append(m.group("atom"))
-    if len(stack) != 1:
+    tokens = _TOKEN.findall(text)
+    rest = _TOKEN.sub(" ", text)
+    if not _BLANK.fullmatch(rest):  # an unterminated |symbol| or "string"
+        bad = next(c for c in rest if not c.isspace())
+        raise SExprError(f"unexpected character {bad!r} at offset {_offset(text, bad)}")
+    stack: list[list[SExpr]] = []
+    top: list[SExpr] = []
+    for token in tokens:
+        if token == "(":
+            stack.append(top)
+            top = []
+        elif token == ")":
+            if not stack:
+                raise SExprError("unbalanced ')'")
+            done, top = top, stack.pop()
+            top.append(done)
+        elif token[0] != ";":
+            top.append(token)
+    if stack:
         raise SExprError("unbalanced '(' at end of text")
-    return stack[0]
+    return top
+
+
+def _offset(text: str, char: str) -> int:
+    """Where an unmatched quote starts: the first one that no token covers."""
+    pos = 0
+    while pos < len(text):
+        m = _TOKEN.search(text, pos)
+        if m is None or text.find(char, pos, m.start()) >= 0:
+            return text.find(char, pos)
+        pos = m.end()
+    return text.find(char)
 
 
 _NUMERAL = re.compile(r"[0-9]+\Z")
@@ -52,7 +62,9 @@ def is_numeral(e: SExpr) -> bool:
 def to_number(e: SExpr) -> Fraction:
     """Value of a constant term: 5, 5.0, (- n), (/ a b), and z3's (- (/ 7.0 2.0))."""
     if isinstance(e, str):
-        if _NUMERAL.match(e) or _DECIMAL.match(e):
+        if e.isascii() and e.isdigit():
+            return Fraction(int(e))
+        if _DECIMAL.match(e):
             return Fraction(e)
         raise SExprError(f"not a number: {e!r}")
     if len(e) == 2 and e[0] == "-":

@@ -162,6 +162,12 @@ def write_problem(
     return logic
 
 
+def conjunction(problem: Problem) -> str:
+    """Every assertion in one term, (and ...): what solvers that read terms parse."""
+    printer = Printer()
+    return "(and " + " ".join([printer(node) for _, node in problem.assertions]) + ")"
+
+
 def _comment(line: str) -> str:
     """One ASCII comment line, whatever a scene name contains."""
     flat = " ".join(line.splitlines())

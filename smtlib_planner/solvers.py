@@ -53,6 +53,7 @@ class Job:
         self._problem: Problem | None = None
         self._text: str | None = None
         self._logic: str | None = None
+        self._conjunction: str | None = None
         self.compile_seconds = 0.0
 
     @property
@@ -94,6 +95,18 @@ class Job:
             else:
                 write_problem(self._problem, header, write, self.logic)
         self.compile_seconds += time.perf_counter() - t0
+
+    @property
+    def conjunction(self) -> str:
+        """The formula alone as one term, (and ...), for solvers that parse terms."""
+        if self._conjunction is None:
+            from .smtlib import conjunction
+
+            problem = self.problem
+            t0 = time.perf_counter()
+            self._conjunction = conjunction(problem)
+            self.compile_seconds += time.perf_counter() - t0
+        return self._conjunction
 
     @property
     def text(self) -> str:
@@ -335,6 +348,12 @@ def _pysmt(backend: str) -> Adapter:
     return PysmtSolver(backend)
 
 
+def _yices_lib() -> Adapter:
+    from .yices_lib import YicesLibSolver
+
+    return YicesLibSolver()
+
+
 def _cvc5_api() -> Adapter:
     from .cvc5_api import Cvc5ApiSolver
 
@@ -348,6 +367,7 @@ REGISTRY: dict[str, Callable[[], Adapter]] = {
     "z3": lambda: FallbackSolver(PipeSolver("z3", ["z3", "-in"]), lambda: _pysmt("z3")),
     # the cvc5 wheel has no binary: its own API reads the same text, in-process
     "cvc5": lambda: FallbackSolver(PipeSolver("cvc5", ["cvc5", "--lang=smt2"]), _cvc5_api),
+    "yices-lib": _yices_lib,
     "pysmt-yices": lambda: _pysmt("yices"),
     "pysmt-z3": lambda: _pysmt("z3"),
     "pysmt-cvc5": lambda: _pysmt("cvc5"),
@@ -368,6 +388,33 @@ def get_solver(name: str) -> Adapter:
         hint = f"; did you mean {close[0]!r}?" if close else f" (known: {', '.join(sorted(REGISTRY))})"
         raise SolverUnavailable(f"unknown solver {name!r}{hint}")
     return REGISTRY[key]()
+
+
+def _session(name: str, argv: list[str], preamble: str = "") -> Adapter:
+    from .session import SessionSolver
+
+    return SessionSolver(name, argv, preamble)
+
+
+QUIET = "(set-option :print-success false)\n"
+# What a harness that solves many scenes in one process runs for a solver's name: the
+# same solver without a process start per scene (benchmarks/batch.py measures each).
+BATCH: dict[str, Callable[[], Adapter]] = {
+    # interactive: reads each command as it arrives (batch mode waits for the end of
+    # input); it would print `success` after every command, hence the option
+    "yices": lambda: _session("yices", ["yices-smt2", "--interactive"], QUIET),
+    "z3": lambda: _session("z3", ["z3", "-in"]),
+}
+
+
+def batch_solver(name: str) -> Adapter:
+    """`get_solver(name)`, or its long-lived form for many scenes in one process."""
+    key = ALIASES.get(name.lower(), name.lower())
+    if key in BATCH:
+        adapter = BATCH[key]()
+        if adapter.available():
+            return adapter
+    return get_solver(name)
 
 
 def default_solver() -> Adapter:

@@ -1,0 +1,203 @@
+"""A solver process kept for many scripts: no process start per scene.
+
+Each exchange streams a script into the solver, then `(echo "planc-K")` and `(reset)`;
+the answer is everything the solver printed before the line `planc-K`.  The echo
+marks the end of one answer without guessing from its shape, and `(reset)` leaves the
+solver as new for the next script.  A solver that errs, dies or runs past the deadline
+is killed and started afresh for the next exchange: a session never carries doubt
+from one script into the next.
+"""
+
+from __future__ import annotations
+
+import atexit
+import collections
+import contextlib
+import os
+import queue
+import re
+import shutil
+import subprocess
+import threading
+from collections.abc import Callable
+from typing import IO
+
+from .errors import SolverError, SolverUnavailable
+from .solvers import Answer, Job, parse_answer, search_path
+
+Produce = Callable[[Callable[[str], object]], None]
+
+
+class PipeSession:
+    """One long-lived solver process on a pipe."""
+
+    def __init__(self, name: str, argv: list[str]) -> None:
+        self.name = name
+        self.argv = argv
+        self.proc: subprocess.Popen[str] | None = None
+        self.chunks: queue.Queue[str | None] = queue.Queue()
+        self.err: collections.deque[str] = collections.deque(maxlen=20)
+        self.count = 0
+
+    def _start(self) -> subprocess.Popen[str]:
+        exe = shutil.which(self.argv[0], path=search_path())
+        if exe is None:
+            raise SolverUnavailable(f"solver {self.name}: command {self.argv[0]!r} not found")
+        try:
+            proc = subprocess.Popen(
+                [exe, *self.argv[1:]],
+                stdin=subprocess.PIPE,
+                stdout=subprocess.PIPE,
+                stderr=subprocess.PIPE,
+                text=True,
+                bufsize=1 << 16,
+            )
+        except OSError as exc:
+            raise SolverUnavailable(f"solver {self.name}: cannot start {exe}: {exc.strerror}") from None
+        self.chunks = queue.Queue()
+        self.err.clear()
+        threading.Thread(target=_chunks, args=(proc.stdout, self.chunks), daemon=True).start()
+        threading.Thread(target=_tail, args=(proc.stderr, self.err), daemon=True).start()
+        self.proc = proc
+        return proc
+
+    def close(self) -> None:
+        """Stop the process (if any) and reap it."""
+        proc, self.proc = self.proc, None
+        if proc is not None:
+            with contextlib.suppress(OSError):
+                proc.kill()
+            proc.wait()
+            for stream in (proc.stdin, proc.stdout, proc.stderr):
+                with contextlib.suppress(OSError):
+                    stream and stream.close()
+
+    def exchange(self, produce: Produce, timeout: float | None) -> str:
+        """Send one script; return what the solver printed for it."""
+        proc = self.proc if self.proc is not None and self.proc.poll() is None else self._start()
+        self.count += 1
+        mark = f"planc-{self.count}"
+        expired = threading.Event()
+
+        def expire() -> None:
+            expired.set()
+            with contextlib.suppress(OSError):
+                proc.kill()
+
+        timer = threading.Timer(timeout, expire) if timeout is not None else None
+        if timer is not None:
+            timer.start()
+        out: list[str] = []
+        ended = False
+        try:
+            assert proc.stdin is not None
+            try:
+                produce(proc.stdin.write)
+                proc.stdin.write(f'\n(echo "{mark}")\n(reset)\n')
+                proc.stdin.flush()
+            except OSError:  # the solver stopped reading: what it printed says why
+                pass
+            # the answer ends at the line the echo prints (quoted by some solvers)
+            end = re.compile(rf'(?m)^"?{mark}"?\r?$')
+            seen = ""
+            while True:
+                chunk = self.chunks.get()
+                if chunk is None:
+                    ended = True
+                    break
+                seen += chunk
+                found = end.search(seen)
+                if found is not None:
+                    seen = seen[: found.start()]  # after it: the reply to (reset), if any
+                    break
+            out.append(seen)
+        except BaseException:
+            self.close()
+            raise
+        finally:
+            if timer is not None:
+                timer.cancel()
+        text = "".join(out)
+        if expired.is_set():
+            self.close()
+            raise SolverError(f"solver {self.name} timed out after {timeout:g} s")
+        if ended:  # the solver died: say how, from what it printed
+            returncode = proc.wait()
+            err = "".join(self.err)
+            self.close()
+            if not text.strip():
+                code = f"signal {-returncode}" if returncode < 0 else f"exit code {returncode}"
+                raise SolverError(f"solver {self.name} ended without answering ({code}){_last(err)}")
+            parse_answer(self.name, text, err, returncode if returncode < 0 else 0, [])
+            raise SolverError(f"solver {self.name} ended before its answer was complete{_last(err)}")
+        return text
+
+
+def _chunks(stream: IO[str], sink: queue.Queue[str | None]) -> None:
+    """What the solver prints, as it arrives; None once it has closed its output."""
+    fd = stream.fileno()
+    while data := os.read(fd, 1 << 16):
+        sink.put(data.decode("utf-8", errors="replace"))
+    sink.put(None)
+
+
+def _tail(stream: IO[str], sink: collections.deque[str]) -> None:
+    for line in stream:
+        sink.append(line)
+
+
+def _last(text: str) -> str:
+    lines = [line.strip() for line in text.splitlines() if line.strip()]
+    return f": {lines[-1][:200]}" if lines else ""
+
+
+_SESSIONS: dict[tuple[str, ...], PipeSession] = {}
+_SESSIONS_LOCK = threading.Lock()
+
+
+def session(name: str, argv: list[str]) -> PipeSession:
+    """The process's one session for `argv` (one per worker process of a benchmark)."""
+    with _SESSIONS_LOCK:
+        key = tuple(argv)
+        if key not in _SESSIONS:
+            _SESSIONS[key] = PipeSession(name, argv)
+        return _SESSIONS[key]
+
+
+@atexit.register
+def close_all() -> None:
+    for s in list(_SESSIONS.values()):
+        s.close()
+
+
+class SessionSolver:
+    """An adapter that answers each job through the shared session of its binary."""
+
+    def __init__(self, name: str, argv: list[str], preamble: str = "") -> None:
+        self.name = name
+        self.argv = argv
+        self.preamble = preamble  # sent before each script, e.g. to silence `success`
+
+    def available(self) -> bool:
+        return shutil.which(self.argv[0], path=search_path()) is not None
+
+    def prepare(self, job: Job) -> None:
+        """Nothing: the formula is encoded and printed while it streams to the solver."""
+
+    def discard(self) -> None:
+        """Stop the process: its last answer failed a check, so it is not trusted again."""
+        session(self.name, self.argv).close()
+
+    def check(self, job: Job, timeout: float | None) -> Answer:
+        pipe = session(self.name, self.argv)
+
+        def produce(write: Callable[[str], object]) -> None:
+            write(self.preamble)
+            job.write_script(write)
+
+        out = pipe.exchange(produce, timeout)
+        try:
+            return parse_answer(self.name, out, "".join(pipe.err), 0, job.names())
+        except SolverError:
+            pipe.close()  # whatever went wrong, the next script gets a new process
+            raise

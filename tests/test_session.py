@@ -1,0 +1,118 @@
+"""Long-lived solver sessions: one process answers many scripts; any doubt (error,
+crash, hang, garbage, a lie) is a solver error and the next script gets a new process."""
+
+from __future__ import annotations
+
+import sys
+import textwrap
+from pathlib import Path
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from strategies import small_scenes
+
+from smtlib_planner.errors import SolverError
+from smtlib_planner.grid import solve_grid
+from smtlib_planner.runner import run
+from smtlib_planner.scene import Scene
+from smtlib_planner.selftest import case
+from smtlib_planner.session import SessionSolver, session
+from smtlib_planner.solvers import BATCH, batch_solver
+
+# An interactive fake: reads each script up to planc's (echo "planc-K"), then behaves.
+PROLOGUE = """
+import os, sys
+def scripts():
+    lines = []
+    for line in sys.stdin:
+        lines.append(line)
+        if line.startswith('(echo "planc-'):
+            yield "".join(lines), line.split('"')[1]
+            lines = []
+for text, mark in scripts():
+    names = text.split('(get-value (')[1].split(')')[0].split() if '(get-value (' in text else []
+    zeros = '(' + ' '.join(f'({n} 0)' for n in names) + ')'
+"""
+FAKES = {
+    "crash": "os.kill(os.getpid(), 11)",
+    "hang": "import time; time.sleep(60)",
+    "garbage": "print('hello, I am not a solver'); print(mark, flush=True)",
+    "error-then-sat": "print('(error \"no logic\")'); print('sat'); print(zeros); print(mark, flush=True)",
+    "unknown": "print('unknown'); print(mark, flush=True)",
+    "sat-no-model": "print('sat'); print(mark, flush=True)",
+    "sat-lying": "print('sat'); print(zeros); print(mark, flush=True)",
+    "unbalanced": "print('sat'); print('((o 0) (x0'); print(mark, flush=True)",
+    "silent": "print(mark, flush=True)",
+    "exit-after-sat": "print('sat'); print(zeros, flush=True); sys.exit(0)",
+}
+MESSAGES = {
+    "crash": "ended without answering (signal 11)",
+    "hang": "timed out after 1 s",
+    "garbage": "printed 'hello, I am not a solver' instead of an answer",
+    "error-then-sat": "reported an error before answering",
+    "unknown": "answered unknown",
+    "sat-no-model": "answered sat but gave no model",
+    "sat-lying": "returned a path that fails the check",
+    "unbalanced": "unreadable output",
+    "silent": "gave no answer",
+    "exit-after-sat": "ended before its answer was complete",
+}
+SAT_SCENE = next(s for s in (case(5, i) for i in range(200)) if solve_grid(s).status == "sat" and s.obstacles)
+
+
+def fake(tmp_path: Path, behaviour: str) -> list[str]:
+    script = tmp_path / f"{behaviour}.py"
+    body = textwrap.indent(textwrap.dedent(FAKES[behaviour]), "    ")
+    script.write_text(f"{PROLOGUE}{body}\n")
+    return [sys.executable, str(script)]
+
+
+@pytest.mark.parametrize("behaviour", sorted(FAKES))
+def test_failing_session_solver_is_never_believed(tmp_path: Path, behaviour: str) -> None:
+    adapter = SessionSolver(f"fake-{behaviour}", fake(tmp_path, behaviour))
+    with pytest.raises(SolverError, match=MESSAGES[behaviour].replace("(", r"\(").replace(")", r"\)")):
+        run(SAT_SCENE, adapter, timeout=1, presolve=False)
+    assert session(adapter.name, adapter.argv).proc is None  # killed and reaped
+
+
+def test_after_a_failure_the_next_script_gets_a_new_process(tmp_path: Path) -> None:
+    """A fake that answers its first script with an error, then proxies to yices."""
+    yices = batch_solver("yices")
+    if not isinstance(yices, SessionSolver):
+        pytest.skip("yices-smt2 is not installed")
+    script = tmp_path / "flaky.py"
+    marker = tmp_path / "started-once"
+    script.write_text(
+        "import os, subprocess, sys\n"
+        f"if not os.path.exists({str(marker)!r}):\n"
+        f"    open({str(marker)!r}, 'w').close()\n"
+        "    sys.stdin.readline(); print('(error \"flaky\")', flush=True); sys.exit(0)\n"
+        f"sys.exit(subprocess.run({yices.argv!r}).returncode)\n"
+    )
+    adapter = SessionSolver("flaky", [sys.executable, str(script)], yices.preamble)
+    with pytest.raises(SolverError):
+        run(SAT_SCENE, adapter, timeout=30, presolve=False)
+    assert run(SAT_SCENE, adapter, timeout=30, presolve=False).status == "sat"
+
+
+@pytest.mark.parametrize("name", sorted(BATCH))
+def test_one_process_answers_many_scenes(name: str) -> None:
+    adapter = batch_solver(name)
+    if not isinstance(adapter, SessionSolver):
+        pytest.skip(f"{name}'s binary is not installed")
+    pids = set()
+    for i in range(30):  # sat and unsat interleaved: get-value after unsat is an error, not a failure
+        scene = case(9, i)
+        assert run(scene, adapter, timeout=60, presolve=False).status == solve_grid(scene).status
+        proc = session(adapter.name, adapter.argv).proc
+        assert proc is not None
+        pids.add(proc.pid)
+    assert len(pids) == 1
+
+
+@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.one_of(small_scenes("int"), small_scenes("real")), st.sampled_from(sorted(BATCH)))
+def test_sessions_agree_with_grid(scene: Scene, name: str) -> None:
+    adapter = batch_solver(name)
+    assert run(scene, adapter, timeout=60, presolve=False).status == solve_grid(scene).status
