@@ -62,6 +62,13 @@ def build_parser() -> argparse.ArgumentParser:
         help="segments (fewest, within N), length (shortest, within N) or segments,length; "
         "the result proves the optimum with an unsat answer just below it",
     )
+    solve.add_argument(
+        "--smooth",
+        action="store_true",
+        default=None,
+        help="replace each turn by a circular arc of radius d (less where segments are short); "
+        "reports the arcs and the clearance the smoothed path keeps",
+    )
     p.add_argument("--version", action="version", version=f"planc {__version__}")
     return p
 
@@ -127,6 +134,11 @@ def solve_command(args: argparse.Namespace) -> int:
         if args.format == "json":  # scripts still get a result to parse
             print_result({"status": "unknown", "error": str(exc)}, "json")
         raise
+    if args.smooth and result.path is not None:
+        from .runner import json_number
+        from .smooth import smooth
+
+        result.extra["smooth"] = smooth(scene, result.path).to_dict(json_number)
     out = result.to_dict(exact=scene.domain == "real")
     if args.plot:
         from .plot import plot
@@ -332,7 +344,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 def _planc(args: argparse.Namespace) -> int:
     if not args.solve:
-        for flag in ("solver", "solver_cmd", "timeout", "format", "plot", "minimize"):
+        for flag in ("solver", "solver_cmd", "timeout", "format", "plot", "minimize", "smooth"):
             if getattr(args, flag) is not None:
                 raise UsageError(f"--{flag.replace('_', '-')} needs --solve")
         return compile_command(args)

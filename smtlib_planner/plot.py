@@ -1,7 +1,8 @@
 """Pictures of a scene and its result (matplotlib, imported only here).
 
 Planar scenes: obstacles filled, clearance zones outlined, start and goal marked, the
-path drawn.  3D scenes: translucent boxes and the path in 3D.  The title names the
+path drawn (dotted under the smoothed path, when the result has one).  3D scenes:
+translucent boxes and the path in 3D.  The title names the
 scene, the status, the segments and the length.
 """
 
@@ -33,12 +34,40 @@ def _title(scene: Scene, result: dict[str, Any]) -> str:
     text = f"{name}: {result.get('status', '?')}"
     if "segments" in result:
         text += f", {result['segments']} segments, length {result['length']}"
+    smooth = result.get("smooth") or {}
+    if smooth.get("clearance") is not None:
+        text += f"\nsmoothed: length {smooth['length']:.4g}, clearance >= {smooth['clearance']:.4g}"
     return text
 
 
 def _path_points(result: dict[str, Any]) -> list[list[float]]:
     raw = result.get("path_exact") or result.get("path") or []
     return [[_f(v) for v in p] for p in raw]
+
+
+def _smooth_points(result: dict[str, Any], points: list[list[float]]) -> list[list[float]]:
+    """The smoothed path as a polyline: straight pieces and each arc sampled."""
+    import math
+
+    arcs = list((result.get("smooth") or {}).get("arcs") or [])
+    if not arcs or not points:
+        return []
+    out = [points[0]]
+    k = 0
+    for p in points[1:-1]:
+        arc = arcs[k] if k < len(arcs) else None
+        if arc is None or [float(v) for v in arc["corner"]] != p:
+            out.append(p)
+            continue
+        k += 1
+        c = [float(v) for v in arc["center"]]
+        s = [float(v) - ci for v, ci in zip(arc["start"], c, strict=True)]
+        e = [float(v) - ci for v, ci in zip(arc["end"], c, strict=True)]
+        for j in range(33):
+            t = math.pi / 2 * j / 32
+            out.append([ci + math.cos(t) * sk + math.sin(t) * ek for ci, sk, ek in zip(c, s, e, strict=True)])
+    out.append(points[-1])
+    return out
 
 
 def _box_faces(lo: Sequence[float], hi: Sequence[float]) -> list[list[tuple[float, float, float]]]:
@@ -48,7 +77,7 @@ def _box_faces(lo: Sequence[float], hi: Sequence[float]) -> list[list[tuple[floa
     return [[corners[i] for i in face] for face in faces]
 
 
-def _planar(ax: Any, scene: Scene, points: list[list[float]]) -> None:
+def _planar(ax: Any, scene: Scene, points: list[list[float]], smooth: list[list[float]]) -> None:
     from matplotlib.patches import Rectangle
 
     d = _f(scene.clearance)
@@ -61,7 +90,10 @@ def _planar(ax: Any, scene: Scene, points: list[list[float]]) -> None:
             Rectangle((x0 - d, y0 - d), x1 - x0 + 2 * d, y1 - y0 + 2 * d, fill=False, linestyle="--",
                       edgecolor="#d08c00", linewidth=0.8)
         )  # fmt: skip
-    if points:
+    if points and smooth:
+        ax.plot(*zip(*points, strict=True), color="#1f5fbf", linewidth=1, linestyle=":", label="path")
+        ax.plot(*zip(*smooth, strict=True), color="#1f5fbf", linewidth=2, label="smoothed")
+    elif points:
         ax.plot([p[0] for p in points], [p[1] for p in points], color="#1f5fbf", linewidth=2, marker=".")
     ax.plot(*[_f(v) for v in scene.start], marker="o", color="green", markersize=9, label="start")
     ax.plot(*[_f(v) for v in scene.goal], marker="*", color="red", markersize=13, label="goal")
@@ -71,13 +103,16 @@ def _planar(ax: Any, scene: Scene, points: list[list[float]]) -> None:
     ax.legend(loc="upper left", fontsize=8)
 
 
-def _spatial(ax: Any, scene: Scene, points: list[list[float]]) -> None:
+def _spatial(ax: Any, scene: Scene, points: list[list[float]], smooth: list[list[float]]) -> None:
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
     for box in scene.obstacles:
         faces = _box_faces([_f(v) for v in box.lo], [_f(v) for v in box.hi])
         ax.add_collection3d(Poly3DCollection(faces, facecolor="#8c8c8c", edgecolor="#555555", alpha=0.25))
-    if points:
+    if points and smooth:
+        ax.plot(*zip(*points, strict=True), color="#1f5fbf", linewidth=1, linestyle=":", label="path")
+        ax.plot(*zip(*smooth, strict=True), color="#1f5fbf", linewidth=2, label="smoothed")
+    elif points:
         ax.plot(*zip(*points, strict=True), color="#1f5fbf", linewidth=2, marker=".")
     ax.scatter(*[[_f(v)] for v in scene.start], color="green", s=60, label="start")
     ax.scatter(*[[_f(v)] for v in scene.goal], color="red", marker="*", s=120, label="goal")
@@ -97,11 +132,12 @@ def plot(scene: Scene, result: dict[str, Any], path: str) -> None:
     import matplotlib.pyplot as plt
 
     points = _path_points(result)
+    smooth = _smooth_points(result, points)
     fig = plt.figure(figsize=(7, 6))
     if scene.dim == 2:
-        _planar(fig.add_subplot(1, 1, 1), scene, points)
+        _planar(fig.add_subplot(1, 1, 1), scene, points, smooth)
     else:
-        _spatial(fig.add_subplot(1, 1, 1, projection="3d"), scene, points)
+        _spatial(fig.add_subplot(1, 1, 1, projection="3d"), scene, points, smooth)
     fig.suptitle(_title(scene, result))
     tmp = f"{path}.tmp{os.path.splitext(path)[1]}"
     try:

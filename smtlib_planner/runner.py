@@ -39,11 +39,11 @@ class Result:
     def to_dict(self, exact: bool) -> dict[str, Any]:
         out: dict[str, Any] = {"status": self.status, "solver": self.solver, "logic": self.logic}
         if self.path is not None:
-            out["path"] = [[_json_number(v) for v in p] for p in self.path]
+            out["path"] = [[json_number(v) for v in p] for p in self.path]
             if exact:
                 out["path_exact"] = [[str(v) for v in p] for p in self.path]
             out["segments"] = len(self.path) - 1
-            out["length"] = _json_number(length(self.path))
+            out["length"] = json_number(length(self.path))
         if self.reason:
             out["reason"] = self.reason
         out.update(self.extra)
@@ -51,7 +51,7 @@ class Result:
         return out
 
 
-def _json_number(v: Num) -> int | float:
+def json_number(v: Num) -> int | float:
     if isinstance(v, Fraction):
         return v.numerator if v.denominator == 1 else float(v)
     return v
