@@ -1,11 +1,13 @@
-"""`--minimize` against one plain solve, per solver, on paper-style scenes.
+"""`--minimize` against one plain solve, per solver, fresh and incremental, on paper-style scenes.
 
     python benchmarks/minimize.py [SOLVER ...] > benchmarks/minimize.txt
 
 100 scenes of the Table I row 160^3, M = 8, N = 10 (generate.random_scene seeds 0..99);
-the mean time of one plain solve, of --minimize segments and of --minimize length,
-in-process (runner.run per decision), and their ratios.  Presolved scenes (start or
-goal in a zone) take no solver time and are left out.
+presolved scenes (start or goal in a zone) take no solver time and are left out.  Per
+scene: one plain solve (a solver process, runner.run), then --minimize segments and
+--minimize length, each fresh (a new solve per question) and incremental (one solver
+kept open, check-sat-assuming), one after the other so machine drift cancels.  Mean
+seconds, and the ratio of the means to the plain solve.
 """
 
 from __future__ import annotations
@@ -17,38 +19,51 @@ import time
 from _common import ROOT  # noqa: F401 - puts this checkout first on sys.path
 
 from smtlib_planner.generate import random_scene
+from smtlib_planner.incremental import Decider, backend_available
 from smtlib_planner.optimize import minimize
 from smtlib_planner.path import blocked_reason
 from smtlib_planner.runner import run
 from smtlib_planner.solvers import Job, get_solver
 
 SEEDS = 100
-SOLVERS = sys.argv[1:] or ["yices", "z3", "cvc5"]
+SOLVERS = sys.argv[1:] or ["yices", "z3"]
 
 
 def main() -> None:
     scenes = [random_scene((160, 160, 160), 8, 10, seed) for seed in range(SEEDS)]
     scenes = [s for s in scenes if blocked_reason(s) is None]
     print(f"# {len(scenes)} of {SEEDS} scenes (160^3, M=8, N=10) with start and goal free; mean seconds")
-    print("| solver | plain solve | --minimize segments | ratio | --minimize length | ratio |")
+    print("| solver | plain solve | segments fresh | incremental | length fresh | incremental |")
     print("|---|---|---|---|---|---|")
     for name in SOLVERS:
         adapter = get_solver(name)
 
         def decide(s, adapter=adapter):  # type: ignore[no-untyped-def]
-            return run(s, adapter, Job(s), timeout=60)
+            return run(s, adapter, Job(s), timeout=120)
 
-        times: dict[str, list[float]] = {"plain": [], "segments": [], "length": []}
+        times: dict[str, list[float]] = {}
         for scene in scenes:
-            for goal in times:
+            t0 = time.perf_counter()
+            decide(scene)
+            times.setdefault("plain", []).append(time.perf_counter() - t0)
+            for goal in ("segments", "length"):
                 t0 = time.perf_counter()
-                if goal == "plain":
-                    decide(scene)
-                else:
-                    minimize(scene, [goal], decide)
-                times[goal].append(time.perf_counter() - t0)
-        plain, seg, ln = (statistics.mean(times[g]) for g in ("plain", "segments", "length"))
-        print(f"| {name} | {plain:.4f} | {seg:.4f} | {seg / plain:.1f}x | {ln:.4f} | {ln / plain:.1f}x |")
+                fresh = minimize(scene, [goal], decide)
+                times.setdefault(f"{goal} fresh", []).append(time.perf_counter() - t0)
+                if not backend_available(name):
+                    continue
+                t0 = time.perf_counter()
+                with Decider(scene, [goal], name, timeout=120) as incremental:
+                    again = minimize(scene, [goal], incremental)
+                times.setdefault(f"{goal} incremental", []).append(time.perf_counter() - t0)
+                if fresh.status == "sat":  # both ways find the same optimum
+                    assert fresh.extra["minimize"][goal]["value"] == again.extra["minimize"][goal]["value"]
+        plain = statistics.mean(times["plain"])
+        cells = [f"{plain:.4f}"]
+        for key in ("segments fresh", "segments incremental", "length fresh", "length incremental"):
+            mean = statistics.mean(times[key]) if key in times else None
+            cells.append(f"{mean:.4f} ({mean / plain:.1f}x)" if mean is not None else "-")
+        print(f"| {name} | " + " | ".join(cells) + " |", flush=True)
 
 
 if __name__ == "__main__":

@@ -63,6 +63,13 @@ def build_parser() -> argparse.ArgumentParser:
         "the result proves the optimum with an unsat answer just below it",
     )
     solve.add_argument(
+        "--minimize-mode",
+        choices=("incremental", "fresh"),
+        default="incremental",
+        help="incremental: one solver process answers every question by check-sat-assuming "
+        "(yices, z3, yices-lib); fresh: a new solve per question (any solver; the fallback)",
+    )
+    solve.add_argument(
         "--smooth",
         action="store_true",
         default=None,
@@ -167,9 +174,20 @@ def _minimize(scene: Scene, goals: list[str], args: argparse.Namespace) -> Resul
         return run(s, adapter, Job(s, args.encoding), args.timeout)
 
     t0 = time.perf_counter()
-    result = minimize(scene, goals, decide)
+    incremental = None
+    if not args.solver_cmd and args.encoding == "shared" and args.minimize_mode == "incremental":
+        from .incremental import Decider, backend_available
+
+        if backend_available(adapter.name):
+            incremental = Decider(scene, goals, adapter.name, args.timeout)
+    try:
+        result = minimize(scene, goals, incremental or decide)
+    finally:
+        if incremental is not None:
+            incremental.close()
     if "minimize" in result.extra:
         result.extra["minimize"]["seconds"] = round(time.perf_counter() - t0, 6)
+        result.extra["minimize"]["mode"] = "incremental" if incremental else "fresh"
     return result
 
 

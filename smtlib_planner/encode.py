@@ -5,7 +5,8 @@ Two encodings give the same answers:
 - ``shared`` (default): N+1 path vertices per axis; segment i runs from vertex i-1 to
   vertex i, so the joining equalities (3) become sharing, the clearance atoms of a
   vertex are reused by both segments that meet there, and the clearance atoms of the
-  start and goal (known by (4)) are folded to constants.
+  start and goal (known by (4)) are folded to constants.  Formula (2b) breaks a
+  symmetry: consecutive segments turn (see `TURNS`).
 - ``paper``: the paper's letter: a source and a destination vertex per segment, joined
   by the equalities (3).
 
@@ -22,6 +23,12 @@ from .formula import FALSE, TRUE, Node, Problem, Sort, conj, diff, disj, lin
 from .scene import Num, Scene
 
 ENCODINGS = ("shared", "paper")
+# Formula (2b), shared encoding only: no two consecutive segments both move along one
+# axis.  Not implied by (1)-(6), but it keeps every answer: two such segments merge into
+# one that is clear (its span lies within theirs) and no longer, and an empty segment
+# pads the end.  It spares the solver the many equivalent ways of splitting one move,
+# which is what makes "no shorter path" proofs slow (benchmarks/turns.py measures it).
+TURNS = True
 AXES = "xyz"
 ORIGIN = "o"
 
@@ -77,9 +84,13 @@ def _pinned(v: tuple[str, ...], point: Sequence[Num]) -> Node:
     return conj(diff("=", name, ORIGIN, p) for name, p in zip(v, point, strict=True))
 
 
-def _one_axis(a: tuple[str, ...], b: tuple[str, ...]) -> Node:
-    """Formula (2): the segment a -> b keeps all but (at most) one coordinate."""
-    same = [diff("=", x, y, 0) for x, y in zip(a, b, strict=True)]
+def _same(a: tuple[str, ...], b: tuple[str, ...]) -> list[Node]:
+    """Per axis, the atom "a and b agree on this coordinate"."""
+    return [diff("=", x, y, 0) for x, y in zip(a, b, strict=True)]
+
+
+def _one_axis(same: list[Node]) -> Node:
+    """Formula (2): the segment keeps all but (at most) one coordinate (`same` per axis)."""
     if len(same) == 2:
         return disj(same)
     return disj(conj(pair) for pair in ((same[0], same[1]), (same[1], same[2]), (same[0], same[2])))
@@ -167,8 +178,13 @@ def _assertions(
     ends = [v for seg in segs for v in seg] if encoding == "paper" else [segs[0][0]] + [b for _, b in segs]
     for v in ends:
         yield "1", _bounds(v, scene.space)
-    for a, b in segs:
-        yield "2", _one_axis(a, b)
+    same = [_same(a, b) for a, b in segs]
+    for agree in same:
+        yield "2", _one_axis(agree)
+    if encoding == "shared" and TURNS:
+        for first, then in itertools.pairwise(same):
+            for axis in range(scene.dim):
+                yield "2b", disj([first[axis], then[axis]])
     if encoding == "paper":
         for (_, prev_end), (start, _) in itertools.pairwise(segs):
             yield "3", conj(diff("=", x, y, 0) for x, y in zip(start, prev_end, strict=True))

@@ -7,9 +7,10 @@ from fractions import Fraction
 from typing import Any
 
 from .errors import SolverError
-from .path import blocked_reason, decode, length, simplify, tidy, violations
+from .formula import Problem
+from .path import Point, blocked_reason, decode, length, simplify, tidy, violations
 from .scene import Num, Scene
-from .solvers import Adapter, Job
+from .solvers import Adapter, Answer, Job
 
 
 class Result:
@@ -79,21 +80,28 @@ def run(
     t1 = time.perf_counter()
     answer = adapter.check(job, timeout)
     solve = time.perf_counter() - t1 - (job.compile_seconds - compiled)  # minus in-process conversion
-    path = None
-    if answer.status == "sat":
-        path = simplify(answer.path) if answer.path is not None else decode(job.problem, answer.values)
-        problems = violations(scene, path)
-        if problems:
-            discard = getattr(adapter, "discard", None)
-            if discard is not None:  # a long-lived solver that lied once is not asked again
-                discard()
-            raise SolverError(f"solver {adapter.name} returned a path that fails the check: {problems[0]}")
-        path = tidy(scene, path)
-        problems = violations(scene, path)
-        if problems:  # pragma: no cover - tidy only joins checked-clear segments
-            raise AssertionError(f"tidy broke a valid path: {problems[0]}")
+    path = checked_path(scene, adapter, job.problem, answer)
     times = {"compile": job.compile_seconds, "solve": solve, "total": time.perf_counter() - t0}
     return Result(answer.status, adapter.name, _logic(adapter, job), path, times=times)
+
+
+def checked_path(scene: Scene, adapter: Any, problem: Problem, answer: Answer) -> list[Point] | None:
+    """The path of a sat answer, validated against `scene`, detours shortcut, validated
+    again; a path that fails is a `SolverError` (and a long-lived solver is discarded)."""
+    if answer.status != "sat":
+        return None
+    path = simplify(answer.path) if answer.path is not None else decode(problem, answer.values)
+    problems = violations(scene, path)
+    if problems:
+        discard = getattr(adapter, "discard", None)
+        if discard is not None:  # a long-lived solver that lied once is not asked again
+            discard()
+        raise SolverError(f"solver {adapter.name} returned a path that fails the check: {problems[0]}")
+    path = tidy(scene, path)
+    problems = violations(scene, path)
+    if problems:  # pragma: no cover - tidy only joins checked-clear segments
+        raise AssertionError(f"tidy broke a valid path: {problems[0]}")
+    return path
 
 
 def _logic(adapter: Adapter, job: Job) -> str | None:

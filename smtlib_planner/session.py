@@ -72,8 +72,9 @@ class PipeSession:
                 with contextlib.suppress(OSError):
                     stream and stream.close()
 
-    def exchange(self, produce: Produce, timeout: float | None) -> str:
-        """Send one script; return what the solver printed for it."""
+    def exchange(self, produce: Produce, timeout: float | None, reset: bool = True) -> str:
+        """Send one script; return what the solver printed for it.  With `reset=False`
+        the solver keeps its assertions (incremental use: the caller closes it)."""
         proc = self.proc if self.proc is not None and self.proc.poll() is None else self._start()
         self.count += 1
         mark = f"planc-{self.count}"
@@ -93,7 +94,7 @@ class PipeSession:
             assert proc.stdin is not None
             try:
                 produce(proc.stdin.write)
-                proc.stdin.write(f'\n(echo "{mark}")\n(reset)\n')
+                proc.stdin.write(f'\n(echo "{mark}")\n' + ("(reset)\n" if reset else ""))
                 proc.stdin.flush()
             except OSError:  # the solver stopped reading: what it printed says why
                 pass

@@ -139,6 +139,8 @@ def pieces(path: Sequence[Point], at: dict[int, Arc]) -> list[tuple[str, Any]]:
     """The smoothed path in order: ("line", (a, b)) and ("arc", Arc) pieces."""
     out: list[tuple[str, Any]] = []
     current: Point = path[0]
+    if len(path) == 1:  # start = goal: the path is one point
+        return [("line", (current, current))]
     for i in range(1, len(path) - 1):
         arc = at.get(i)
         if arc is None:

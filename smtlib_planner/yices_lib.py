@@ -6,8 +6,8 @@ yices syntax), and the model comes back as one string.  There is no per-atom Pyt
 so a small scene costs tens of microseconds in yices instead of the milliseconds of a
 new process or of building terms through pysmt.
 
-The library keeps one global term table per process.  Variables are created once per
-(name, sort) and reused by every later problem; contexts are per check.
+The library keeps one global term table per process; each problem gets new variables
+and its own context.
 """
 
 from __future__ import annotations
@@ -46,6 +46,7 @@ _SIGNATURES: dict[str, tuple[Any, list[Any]]] = {
     "yices_version": (None, []),
     "yices_int_type": (ctypes.c_int32, []),
     "yices_real_type": (ctypes.c_int32, []),
+    "yices_bool_type": (ctypes.c_int32, []),
     "yices_set_term_name": (ctypes.c_int32, [ctypes.c_int32, ctypes.c_char_p]),
     "yices_remove_term_name": (None, [ctypes.c_char_p]),
     "yices_parse_term": (ctypes.c_int32, [ctypes.c_char_p]),
@@ -99,9 +100,7 @@ class Library:
             fn.argtypes = argtypes
         self.lib = lib
         lib.yices_init()
-        self.sorts = {"Int": lib.yices_int_type(), "Real": lib.yices_real_type()}
-        self.terms: dict[tuple[str, str], int] = {}  # (name, sort) -> term
-        self.bound: dict[str, str] = {}  # name -> the sort its name currently denotes
+        self.sorts = {"Int": lib.yices_int_type, "Real": lib.yices_real_type, "Bool": lib.yices_bool_type}
 
     @classmethod
     def get(cls) -> Library:
@@ -125,30 +124,26 @@ class Library:
         return text
 
     def variables(self, names: list[str], sort: str) -> list[int]:
-        """One term per name, bound to that name in yices' symbol table."""
+        """A new term per name, bound to that name in yices' symbol table.
+
+        New for every problem: the library is shared with anything else in the process
+        that loads it (pysmt does, and calls `yices_reset`, which voids every term), so
+        no term is kept from one problem to the next."""
+        lib = self.lib
+        sort_id = self.sorts[sort]()
         out = []
-        terms, bound, lib = self.terms, self.bound, self.lib
         for name in names:
-            term = terms.get((name, sort))
-            if term is None:
-                term = terms[(name, sort)] = lib.yices_new_uninterpreted_term(self.sorts[sort])
-            if bound.get(name) != sort:
-                key = name.encode()
-                if name in bound:
-                    lib.yices_remove_term_name(key)
-                lib.yices_set_term_name(term, key)
-                bound[name] = sort
+            term = lib.yices_new_uninterpreted_term(sort_id)
+            key = name.encode()
+            lib.yices_remove_term_name(key)  # planc's previous binding of the name, if any
+            lib.yices_set_term_name(term, key)
             out.append(term)
         return out
 
     def collect(self) -> None:
-        """Free the terms of finished problems once there are many; planc's variables stay."""
-        lib = self.lib
-        if lib.yices_num_terms() < GC_TERMS:
-            return
-        roots = list(self.terms.values())
-        array = (ctypes.c_int32 * len(roots))(*roots)
-        lib.yices_garbage_collect(array, len(roots), None, 0, 1)
+        """Free the terms of finished problems once there are many; named terms stay."""
+        if self.lib.yices_num_terms() >= GC_TERMS:
+            self.lib.yices_garbage_collect(None, 0, None, 0, 1)
 
     def parse(self, text: str) -> int:
         term = self.lib.yices_parse_term(text.encode("ascii"))

@@ -11,6 +11,7 @@ from strategies import small_scenes
 
 from smtlib_planner.errors import UsageError
 from smtlib_planner.grid import Grid, fewest_segments, shortest_layers
+from smtlib_planner.incremental import Decider, backend_available
 from smtlib_planner.optimize import minimize, parse_goals
 from smtlib_planner.path import length, violations
 from smtlib_planner.runner import Result, run
@@ -42,12 +43,23 @@ def _exact(scene: Scene) -> tuple[int | None, Fraction | None]:
 
 
 scenes = st.one_of(small_scenes("int"), small_scenes("real"))
+# fresh solves, or one incremental solver answering by check-sat-assuming
+MODES = st.sampled_from(["fresh", "yices", "yices-lib", "z3"])
 
 
-@settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(scenes)
-def test_fewest_segments_is_exact(scene: Scene) -> None:
-    result = minimize(scene, ["segments"], decide)
+def optimum(scene: Scene, goals: list[str], mode: str) -> Result:
+    if mode == "fresh":
+        return minimize(scene, goals, decide)
+    if not backend_available(mode):
+        pytest.skip(f"{mode} has no incremental form here")
+    with Decider(scene, goals, mode, timeout=60) as incremental:
+        return minimize(scene, goals, incremental)
+
+
+@settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(scenes, MODES)
+def test_fewest_segments_is_exact(scene: Scene, mode: str) -> None:
+    result = optimum(scene, ["segments"], mode)
     fewest, _ = _exact(scene)
     if fewest is None or fewest > scene.segments:
         assert result.status == "unsat"
@@ -57,11 +69,11 @@ def test_fewest_segments_is_exact(scene: Scene) -> None:
     assert violations(scene, result.path) == []
 
 
-@settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(scenes)
-def test_shortest_length_is_exact(scene: Scene) -> None:
+@settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(scenes, MODES)
+def test_shortest_length_is_exact(scene: Scene, mode: str) -> None:
     scene = scene._replace(max_length=None)
-    result = minimize(scene, ["length"], decide)
+    result = optimum(scene, ["length"], mode)
     _, shortest = _exact(scene)
     if shortest is None:
         assert result.status == "unsat"
@@ -75,3 +87,39 @@ def test_goals() -> None:
     for bad in ("speed", "length,length", ""):
         with pytest.raises(UsageError, match="--minimize"):
             parse_goals(bad)
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(scenes, MODES)
+def test_segments_then_length_is_exact(scene: Scene, mode: str) -> None:
+    """Fewest segments, then the shortest path among those: the grid's layer at that count."""
+    scene = scene._replace(max_length=None)
+    result = optimum(scene, ["segments", "length"], mode)
+    fewest, _ = _exact(scene)
+    if fewest is None or fewest > scene.segments:
+        assert result.status == "unsat"
+        return
+    grid = Grid(scene)
+    best = shortest_layers(grid, fewest)[-1][grid.index(scene.goal)]
+    assert result.path is not None and len(result.path) - 1 == fewest
+    assert Fraction(length(result.path)) == Fraction(int(best), grid.scale)
+
+
+def test_cli_modes_agree() -> None:
+    import json
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parent.parent
+    values = {}
+    for mode in ("incremental", "fresh"):
+        argv = [sys.executable, "-m", "smtlib_planner", "--solve", "scenes/maze.yaml", "--format", "json"]
+        argv += ["--minimize", "segments,length", "--minimize-mode", mode]
+        done = subprocess.run(argv, capture_output=True, text=True, cwd=root, timeout=300)
+        assert done.returncode == 0, done.stderr
+        report = json.loads(done.stdout)["minimize"]
+        expected_mode = mode if backend_available("yices") or mode == "fresh" else "fresh"
+        assert report["mode"] == expected_mode
+        values[mode] = (report["segments"]["value"], report["length"]["value"])
+    assert values["incremental"] == values["fresh"]

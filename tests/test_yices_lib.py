@@ -66,3 +66,14 @@ def test_a_rejected_formula_is_a_solver_error() -> None:
     job._conjunction = "(and (<= x0 o) (frobnicate x1))"
     with pytest.raises(SolverError, match="yices-lib rejected the formula"):
         lib.check(job, None)
+
+
+def test_survives_pysmt_resetting_the_shared_library() -> None:
+    """pysmt loads the same libyices and calls yices_reset, which voids every term."""
+    from smtlib_planner.yices_lib import Library
+
+    run(case(11, 1), lib, timeout=60, presolve=False)
+    Library.get().lib.yices_reset()  # what pysmt's reset_yices does
+    for i in range(10):
+        scene = case(11, i)
+        assert run(scene, lib, timeout=60, presolve=False).status == solve_grid(scene).status

@@ -1,0 +1,190 @@
+"""Incremental decisions for `--minimize`: one solver keeps the formula and what it
+learnt; each question is a `check-sat-assuming` on activation literals.
+
+The base formula is the scene's with its N (and, when length is minimised, formula (6)
+with a bound every path meets, N x the longest side, unless the scene sets L). Then:
+
+- ``e_k => vertex k = vertex k-1`` (segment k is empty) for k = 1..N, asserted once:
+  "at most s segments" assumes e_{s+1} .. e_N;
+- ``l_j => sum of len_i <= L_j``, asserted when the bound L_j is first asked for.
+
+A `decide(variant)` closure answers the same questions as a fresh solve of `variant`
+(the scene with other N or L), so `optimize` runs either way unchanged; every path it
+returns is checked against the variant by `runner.checked_path`.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from fractions import Fraction
+from typing import Protocol
+
+from .errors import SolverError
+from .runner import Result, checked_path
+from .scene import Num, Scene
+from .smtlib import const
+from .solvers import QUIET, Answer, Job, parse_answer
+
+
+class Backend(Protocol):
+    name: str
+
+    def ask(self, bools: list[str], terms: list[str], assume: list[str], timeout: float | None) -> Answer:
+        """Declare `bools`, assert `terms`, check under `assume`; values when sat."""
+
+    def close(self) -> None: ...
+
+
+class PipeBackend:
+    """An SMT-LIB2 binary kept open (no reset): declarations and assertions accumulate."""
+
+    def __init__(self, name: str, argv: list[str], job: Job, preamble: str = "") -> None:
+        from .session import PipeSession
+
+        self.name = name
+        self.job = job
+        self.session = PipeSession(name, argv)
+        self.preamble = preamble
+        self.started = False
+
+    def ask(self, bools: list[str], terms: list[str], assume: list[str], timeout: float | None) -> Answer:
+        names = self.job.names()
+        lines = [f"(declare-fun {b} () Bool)" for b in bools] + [f"(assert {t})" for t in terms]
+        lines.append(f"(check-sat-assuming ({' '.join(assume)}))")
+        lines.append(f"(get-value ({' '.join(names)}))")
+        tail = "\n".join(lines) + "\n"
+
+        def produce(write: Callable[[str], object]) -> None:
+            if not self.started:  # the base script, without its final check-sat / get-value
+                write(self.preamble)
+                write(self.job.text.rsplit("(check-sat)", 1)[0])
+            write(tail)
+
+        out = self.session.exchange(produce, timeout, reset=False)
+        self.started = True
+        try:
+            return parse_answer(self.name, out, "".join(self.session.err), 0, names)
+        except SolverError:
+            self.close()
+            raise
+
+    def close(self) -> None:
+        self.session.close()
+
+
+class LibBackend:
+    """yices in-process: one context in multi-check mode."""
+
+    name = "yices-lib"
+
+    def __init__(self, job: Job) -> None:
+        from .yices_lib import Context, Library
+
+        self.library = Library.get()
+        self.job = job
+        problem = job.problem
+        self.terms = self.library.variables(problem.variables, problem.sort)
+        self.context = Context(self.library, job.logic, incremental=True)
+        self.context.assert_formula(self.library.parse(job.conjunction))
+        self.literals: dict[str, int] = {}
+
+    def ask(self, bools: list[str], terms: list[str], assume: list[str], timeout: float | None) -> Answer:
+        for name, term in zip(bools, self.library.variables(bools, "Bool"), strict=True):
+            self.literals[name] = term
+        for text in terms:
+            self.context.assert_formula(self.library.parse(text))
+        status = self.context.check(timeout, [self.literals[a] for a in assume])
+        if status == "unsat":
+            return Answer("unsat")
+        problem = self.job.problem
+        return Answer("sat", self.context.values(problem.variables, self.terms, problem.sort))
+
+    def close(self) -> None:
+        self.context.close()
+
+
+PIPES = {"yices": ["yices-smt2", "--incremental"], "z3": ["z3", "-in"]}
+
+
+def backend_available(name: str) -> bool:
+    """Whether solver `name` has an incremental form here."""
+    import shutil
+
+    from .solvers import search_path
+
+    key = name.lower()
+    if key == "yices-lib":
+        from .yices_lib import library_path
+
+        return library_path() is not None
+    return key in PIPES and shutil.which(PIPES[key][0], path=search_path()) is not None
+
+
+def backend_for(name: str, job: Job) -> Backend | None:
+    """The incremental form of solver `name`, or None (then decisions are fresh solves)."""
+    key = name.lower()
+    if not backend_available(key):
+        return None
+    if key == "yices-lib":
+        return LibBackend(job)
+    return PipeBackend(key, PIPES[key], job, QUIET if key == "yices" else "")
+
+
+def base_scene(scene: Scene, goals: list[str]) -> Scene:
+    """The scene whose formula every question shares: length variables when needed."""
+    if "length" in goals and scene.max_length is None:
+        return scene._replace(max_length=scene.segments * max(scene.space))
+    return scene
+
+
+class Decider:
+    """`decide(variant)` by assumptions on one incremental solver."""
+
+    def __init__(self, scene: Scene, goals: list[str], name: str, timeout: float | None = None) -> None:
+        self.base = base_scene(scene, goals)
+        self.job = Job(self.base)
+        self.timeout = timeout
+        backend = backend_for(name, self.job)
+        if backend is None:
+            raise ValueError(f"solver {name} has no incremental form")
+        self.backend = backend
+        self.name = name
+        self.bounds: dict[Num, str] = {}
+        self.pending_bools: list[str] = []
+        self.pending_terms: list[str] = []
+        vertices = self.job.problem.vertices
+        for k in range(1, len(vertices)):
+            same = " ".join(f"(= {a} {b})" for a, b in zip(vertices[k], vertices[k - 1], strict=True))
+            self.pending_bools.append(f"act_e{k}")
+            self.pending_terms.append(f"(=> act_e{k} (and {same}))")
+        self.solves = 0
+
+    def close(self) -> None:
+        self.backend.close()
+
+    def __enter__(self) -> Decider:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def __call__(self, variant: Scene) -> Result:
+        t0 = time.perf_counter()
+        assume = [f"act_e{k}" for k in range(variant.segments + 1, self.base.segments + 1)]
+        limit = variant.max_length
+        if limit is not None and limit != self.base.max_length:
+            literal = self.bounds.get(limit)
+            if literal is None:
+                literal = self.bounds[limit] = f"act_l{len(self.bounds) + 1}"
+                lengths = " ".join(v for v in self.job.problem.variables if v.startswith("len"))
+                self.pending_bools.append(literal)
+                self.pending_terms.append(f"(=> {literal} (<= (+ {lengths} 0) {const(Fraction(limit))}))")
+            assume.append(literal)
+        bools, terms = self.pending_bools, self.pending_terms
+        self.pending_bools, self.pending_terms = [], []
+        answer = self.backend.ask(bools, terms, assume, self.timeout)
+        self.solves += 1
+        path = checked_path(variant, self.backend, self.job.problem, answer)
+        times = {"compile": self.job.compile_seconds, "total": time.perf_counter() - t0}
+        return Result(answer.status, self.name, self.job.logic, path, times=times)
