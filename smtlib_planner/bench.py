@@ -19,7 +19,8 @@ import os
 import statistics
 import sys
 import time
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from typing import Any
 
 from .errors import UsageError
 
@@ -167,7 +168,7 @@ def table1(
     tasks: list[Task] = [(r, (*r, 1, None), seed, name, timeout) for r in todo for seed in range(seeds)]
     outcomes: dict[Row, list[Outcome]] = {r: [] for r in todo}
     for key, status, seconds, presolved, full in run_tasks(tasks, jobs):
-        row: Row = key  # type: ignore[assignment]
+        row: Row = key
         outcomes[row].append((status, seconds, presolved, full))
         if len(outcomes[row]) == seeds:
             done[row] = summarise(row, outcomes[row], name, seeds)
@@ -178,19 +179,20 @@ def table1(
     return results
 
 
-def run_tasks(tasks: list[Task], jobs: int) -> Iterator[tuple[object, str, float, bool, float | None]]:
+def run_tasks(tasks: Sequence[Any], jobs: int, work: Callable[[Any], Any] = instance) -> Iterator[Any]:
+    """`work(task)` for every task, in order: here, or in `jobs` worker processes."""
     from tqdm import tqdm
 
     bar = tqdm(total=len(tasks), unit="scene", disable=not tasks or not sys.stderr.isatty(), file=sys.stderr)
     if jobs <= 1:
         for task in tasks:
-            yield instance(task)
+            yield work(task)
             bar.update()
     else:
         import multiprocessing
 
         with multiprocessing.get_context("spawn").Pool(jobs) as pool:
-            for outcome in pool.imap(instance, tasks, chunksize=4):
+            for outcome in pool.imap(work, tasks, chunksize=4):
                 yield outcome
                 bar.update()
     bar.close()

@@ -268,6 +268,10 @@ def selftest_command(argv: list[str]) -> int:
     return 3 if written else 0
 
 
+# peers' default rows: small to large, few and many obstacles
+PEER_ROWS = "20:4:8,40:32:12,160:8:10,160:64:14,640:16:10,640:256:16"
+
+
 def bench_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="planc bench",
@@ -276,10 +280,12 @@ def bench_parser() -> argparse.ArgumentParser:
     )
     p.add_argument(
         "what",
-        choices=("table1", "sweep-n", "sweep-d", "sweep-length"),
+        choices=("table1", "sweep-n", "sweep-d", "sweep-length", "peers"),
         help="table1; sweep-n (Figs 3-6: N = 2..20); sweep-d (Figs 7-8: d = 1..20); "
-        "sweep-length (Figs 9-10: L = 10..480)",
+        "sweep-length (Figs 9-10: L = 10..480); peers (planc, the grid planner and OMPL's "
+        "RRTConnect on Table I rows: OUT/peers.csv and .md)",
     )
+    p.add_argument("--budget", type=_seconds, default=1.0, help="peers: RRTConnect's time per scene (1 s)")
     p.add_argument("--rows", metavar="W:M:N,...", help="rows to run (default: all 42 of Table I)")
     p.add_argument("--seeds", type=int, default=100, help="scenes per row (100, as the paper)")
     p.add_argument("--solver", metavar="NAME", help="solver (default: the fastest installed)")
@@ -302,8 +308,15 @@ def bench_command(argv: list[str]) -> int:
         table1(parse_rows(args.rows), args.seeds, solver, args.jobs, args.out, args.timeout)
         print(f"wrote {os.path.join(args.out, 'table1.csv')} and {os.path.join(args.out, 'table1.md')}")
         return 0
+    if args.what == "peers":
+        from .peers import peers
+
+        rows = parse_rows(args.rows or PEER_ROWS)
+        peers(rows, args.seeds, args.budget, args.jobs, args.out)
+        print(f"wrote {os.path.join(args.out, 'peers.csv')} and {os.path.join(args.out, 'peers.md')}")
+        return 0
     if args.rows:
-        raise UsageError("--rows is for table1; each sweep has the paper's rows")
+        raise UsageError("--rows is for table1 and peers; each sweep has the paper's rows")
     from .sweeps import SWEEPS, run_sweep
 
     csv_path = run_sweep(SWEEPS[args.what], args.seeds, solver, args.jobs, args.out, args.timeout)
