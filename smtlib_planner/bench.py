@@ -155,7 +155,13 @@ def _done_rows(path: str, solver: str, seeds: int) -> dict[Row, dict[str, str]]:
 
 
 def table1(
-    rows: list[Row], seeds: int, solver: str | None, jobs: int, out_dir: str, timeout: float | None
+    rows: list[Row],
+    seeds: int,
+    solver: str | None,
+    jobs: int,
+    out_dir: str,
+    timeout: float | None,
+    scheduler: str | None = None,
 ) -> list[dict[str, str]]:
     """Run the rows not already in DIR/table1.csv; write the CSV and the markdown."""
     from .solvers import default_solver
@@ -167,7 +173,7 @@ def table1(
     todo = [r for r in rows if r not in done]
     tasks: list[Task] = [(r, (*r, 1, None), seed, name, timeout) for r in todo for seed in range(seeds)]
     outcomes: dict[Row, list[Outcome]] = {r: [] for r in todo}
-    for key, status, seconds, presolved, full in run_tasks(tasks, jobs):
+    for key, status, seconds, presolved, full in run_tasks(tasks, jobs, scheduler=scheduler):
         row: Row = key
         outcomes[row].append((status, seconds, presolved, full))
         if len(outcomes[row]) == seeds:
@@ -179,12 +185,22 @@ def table1(
     return results
 
 
-def run_tasks(tasks: Sequence[Any], jobs: int, work: Callable[[Any], Any] = instance) -> Iterator[Any]:
-    """`work(task)` for every task, in order: here, or in `jobs` worker processes."""
+def run_tasks(
+    tasks: Sequence[Any],
+    jobs: int,
+    work: Callable[[Any], Any] = instance,
+    scheduler: str | None = None,
+) -> Iterator[Any]:
+    """`work(task)` for every task: here, in `jobs` worker processes (in order), or on the
+    dask.distributed cluster at `scheduler` (as they finish)."""
     from tqdm import tqdm
 
     bar = tqdm(total=len(tasks), unit="scene", disable=not tasks or not sys.stderr.isatty(), file=sys.stderr)
-    if jobs <= 1:
+    if scheduler is not None:
+        for outcome in _on_cluster(tasks, work, scheduler):
+            yield outcome
+            bar.update()
+    elif jobs <= 1:
         for task in tasks:
             yield work(task)
             bar.update()
@@ -196,6 +212,25 @@ def run_tasks(tasks: Sequence[Any], jobs: int, work: Callable[[Any], Any] = inst
                 yield outcome
                 bar.update()
     bar.close()
+
+
+CONNECT_SECONDS = 30  # to reach a --scheduler before giving up
+
+
+def _on_cluster(tasks: Sequence[Any], work: Callable[[Any], Any], scheduler: str) -> Iterator[Any]:
+    """The tasks on a dask.distributed cluster (its workers need planc installed)."""
+    try:
+        from distributed import Client, as_completed
+    except ImportError:
+        raise UsageError("--scheduler needs dask.distributed: pip install 'planc[dask]'") from None
+    try:
+        client = Client(scheduler, timeout=CONNECT_SECONDS)  # type: ignore[no-untyped-call]
+    except (OSError, TimeoutError, ValueError) as exc:
+        raise UsageError(f"--scheduler {scheduler}: cannot connect: {exc}") from None
+    with client:
+        futures = client.map(work, list(tasks), pure=False)
+        for future in as_completed(futures):  # type: ignore[no-untyped-call]
+            yield future.result()
 
 
 def write_csv(path: str, rows: list[dict[str, str]], columns: list[str] = COLUMNS) -> None:

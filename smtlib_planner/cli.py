@@ -292,6 +292,12 @@ def bench_parser() -> argparse.ArgumentParser:
     p.add_argument("--jobs", type=int, default=1, help="worker processes (1)")
     p.add_argument("--timeout", type=_seconds, help="limit on each solver call")
     p.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    p.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        help="run the scenes on a dask.distributed cluster (e.g. tcp://host:8786) instead of "
+        "--jobs local processes; its workers need planc installed (pip install 'planc[dask]')",
+    )
     return p
 
 
@@ -305,21 +311,23 @@ def bench_command(argv: list[str]) -> int:
 
     solver = get_solver(args.solver).name if args.solver else default_solver().name
     if args.what == "table1":
-        table1(parse_rows(args.rows), args.seeds, solver, args.jobs, args.out, args.timeout)
+        table1(parse_rows(args.rows), args.seeds, solver, args.jobs, args.out, args.timeout, args.scheduler)
         print(f"wrote {os.path.join(args.out, 'table1.csv')} and {os.path.join(args.out, 'table1.md')}")
         return 0
     if args.what == "peers":
         from .peers import peers
 
         rows = parse_rows(args.rows or PEER_ROWS)
-        peers(rows, args.seeds, args.budget, args.jobs, args.out)
+        peers(rows, args.seeds, args.budget, args.jobs, args.out, args.scheduler)
         print(f"wrote {os.path.join(args.out, 'peers.csv')} and {os.path.join(args.out, 'peers.md')}")
         return 0
     if args.rows:
         raise UsageError("--rows is for table1 and peers; each sweep has the paper's rows")
     from .sweeps import SWEEPS, run_sweep
 
-    csv_path = run_sweep(SWEEPS[args.what], args.seeds, solver, args.jobs, args.out, args.timeout)
+    csv_path = run_sweep(
+        SWEEPS[args.what], args.seeds, solver, args.jobs, args.out, args.timeout, args.scheduler
+    )
     print(f"wrote {csv_path} and {csv_path[:-4]}.png")
     return 0
 

@@ -80,13 +80,15 @@ def summarise(row: Row, outs: list[dict[str, Any]], budget: float, with_ompl: bo
     return {k: (f"{v:.5f}" if isinstance(v, float) else str(v)) for k, v in values.items()}
 
 
-def peers(rows: list[Row], seeds: int, budget: float, jobs: int, out_dir: str) -> list[dict[str, str]]:
+def peers(
+    rows: list[Row], seeds: int, budget: float, jobs: int, out_dir: str, scheduler: str | None = None
+) -> list[dict[str, str]]:
     from .ompl_peer import available
 
     with_ompl = available()
     tasks: list[PeerTask] = [(r, seed, budget, with_ompl) for r in rows for seed in range(seeds)]
     outs: dict[Row, list[dict[str, Any]]] = {r: [] for r in rows}
-    for out in run_tasks(tasks, jobs, peer_instance):
+    for out in run_tasks(tasks, jobs, peer_instance, scheduler):
         outs[out["row"]].append(out)
     results = [summarise(r, outs[r], budget, with_ompl) for r in rows]
     os.makedirs(out_dir, exist_ok=True)

@@ -45,7 +45,15 @@ def _spec(sweep: Sweep, row: tuple[int, int, int], value: int) -> tuple[int, int
     return w, m, n, 1, value
 
 
-def run_sweep(sweep: Sweep, seeds: int, solver: str, jobs: int, out_dir: str, timeout: float | None) -> str:
+def run_sweep(
+    sweep: Sweep,
+    seeds: int,
+    solver: str,
+    jobs: int,
+    out_dir: str,
+    timeout: float | None,
+    scheduler: str | None = None,
+) -> str:
     """Run the sweep; returns the CSV path (the PNG lies beside it)."""
     keys = [(row, value) for row in sweep.rows for value in sweep.values]
     tasks: list[Task] = [
@@ -54,7 +62,7 @@ def run_sweep(sweep: Sweep, seeds: int, solver: str, jobs: int, out_dir: str, ti
         for seed in range(seeds)
     ]
     outcomes: dict[object, list[Outcome]] = {k: [] for k in keys}
-    for key, status, seconds, presolved, full in run_tasks(tasks, jobs):
+    for key, status, seconds, presolved, full in run_tasks(tasks, jobs, scheduler=scheduler):
         outcomes[key].append((status, seconds, presolved, full))
     table = []
     for (w, m, _), value in keys:
