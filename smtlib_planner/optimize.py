@@ -19,6 +19,7 @@ from collections.abc import Callable
 from fractions import Fraction
 from typing import Any
 
+from .errors import SolverError
 from .path import length
 from .runner import Result
 from .scene import Num, Scene
@@ -60,8 +61,25 @@ def fewest_segments(scene: Scene, best: Result, decide: Decide) -> tuple[Result,
     return best, info
 
 
-def shortest_length(scene: Scene, best: Result, decide: Decide) -> tuple[Result, dict[str, Any]]:
-    """The shortest L1 length within the scene's N, given a sat `best`."""
+def _grid_hint(scene: Scene) -> Fraction | None:
+    """The exact shortest length within N by planc's grid planner, when its grid is small
+    enough: the search asks about it (and one step below) first.  Only a hint: the
+    answers that decide are the solver's, so a wrong hint would cost solves, not
+    correctness."""
+    from .grid import GridTooLarge, solve_grid
+
+    try:
+        answer = solve_grid(scene._replace(max_length=scene.segments * max(scene.space)), timeout=5)
+    except (GridTooLarge, SolverError):
+        return None
+    return answer.length if answer.status == "sat" else None
+
+
+def shortest_length(
+    scene: Scene, best: Result, decide: Decide, hint: Fraction | None = None
+) -> tuple[Result, dict[str, Any]]:
+    """The shortest L1 length within the scene's N, given a sat `best`; `hint`, a
+    likely optimum, is asked about first, then one step below it."""
     assert best.path is not None
     scale = scene.denominator()
     # every vertex coordinate of a shortest path is a candidate coordinate (see grid.py),
@@ -71,8 +89,11 @@ def shortest_length(scene: Scene, best: Result, decide: Decide) -> tuple[Result,
     # the optimum is a multiple of 1/scale and at most the length found, so at most hi/scale
     hi = math.floor(Fraction(length(best.path)) * scale)
     solves = 0
+    probes = [] if hint is None else [int(hint * scale), int(hint * scale) - 1]
     while hi - lo > 1:
-        mid = (lo + hi) // 2
+        while probes and not lo < probes[0] < hi:
+            probes.pop(0)
+        mid = probes.pop(0) if probes else (lo + hi) // 2
         solves += 1
         result = decide(scene._replace(max_length=_exact(Fraction(mid, scale))))
         if result.status == "sat":
@@ -100,8 +121,9 @@ def _exact(v: Fraction) -> Num:
     return v.numerator if v.denominator == 1 else v
 
 
-def minimize(scene: Scene, goals: list[str], decide: Decide) -> Result:
-    """Solve, then optimise `goals` in order (segments first, then length among those)."""
+def minimize(scene: Scene, goals: list[str], decide: Decide, hints: bool = True) -> Result:
+    """Solve, then optimise `goals` in order (segments first, then length among those).
+    With `hints` the length search starts from the grid planner's optimum, when known."""
     best = decide(scene)
     if best.status != "sat":
         return best
@@ -111,6 +133,7 @@ def minimize(scene: Scene, goals: list[str], decide: Decide) -> Result:
             best, report["segments"] = fewest_segments(scene, best, decide)
             scene = scene._replace(segments=max(report["segments"]["value"], 1))
         else:
-            best, report["length"] = shortest_length(scene, best, decide)
+            hint = _grid_hint(scene) if hints else None
+            best, report["length"] = shortest_length(scene, best, decide, hint)
     best.extra["minimize"] = report
     return best

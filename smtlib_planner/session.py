@@ -68,9 +68,11 @@ class PipeSession:
             with contextlib.suppress(OSError):
                 proc.kill()
             proc.wait()
-            for stream in (proc.stdin, proc.stdout, proc.stderr):
+            if proc.stdin is not None:
                 with contextlib.suppress(OSError):
-                    stream and stream.close()
+                    proc.stdin.close()
+            # stdout and stderr are closed by their reader threads at end of file: closing
+            # them here could free a descriptor that a reader is still reading
 
     def exchange(self, produce: Produce, timeout: float | None, reset: bool = True) -> str:
         """Send one script; return what the solver printed for it.  With `reset=False`
@@ -137,14 +139,18 @@ class PipeSession:
 def _chunks(stream: IO[str], sink: queue.Queue[str | None]) -> None:
     """What the solver prints, as it arrives; None once it has closed its output."""
     fd = stream.fileno()
-    while data := os.read(fd, 1 << 16):
-        sink.put(data.decode("utf-8", errors="replace"))
-    sink.put(None)
+    try:
+        while data := os.read(fd, 1 << 16):
+            sink.put(data.decode("utf-8", errors="replace"))
+    finally:
+        sink.put(None)
+        stream.close()
 
 
 def _tail(stream: IO[str], sink: collections.deque[str]) -> None:
-    for line in stream:
-        sink.append(line)
+    with stream:
+        for line in stream:
+            sink.append(line)
 
 
 def _last(text: str) -> str:

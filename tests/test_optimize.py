@@ -123,3 +123,19 @@ def test_cli_modes_agree() -> None:
         assert report["mode"] == expected_mode
         values[mode] = (report["segments"]["value"], report["length"]["value"])
     assert values["incremental"] == values["fresh"]
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(scenes, st.sampled_from([None, "low", "high"]))
+def test_shortest_length_whatever_the_hint(scene: Scene, hint_kind: str | None) -> None:
+    """Without the grid's hint, or with a wrong one, the search still finds the optimum."""
+    from smtlib_planner.optimize import shortest_length
+
+    scene = scene._replace(max_length=None)
+    first = decide(scene)
+    _, shortest = _exact(scene)
+    if first.status != "sat" or shortest is None:
+        return
+    hint = {None: None, "low": shortest / 2, "high": shortest + 3}[hint_kind]
+    best, info = shortest_length(scene, first, decide, hint)
+    assert best.path is not None and Fraction(length(best.path)) == shortest == Fraction(info["value"])
