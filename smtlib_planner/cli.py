@@ -67,7 +67,7 @@ def build_parser() -> argparse.ArgumentParser:
         choices=("incremental", "fresh"),
         default="incremental",
         help="incremental: one solver process answers every question by check-sat-assuming "
-        "(yices, z3, yices-lib); fresh: a new solve per question (any solver; the fallback)",
+        "(yices, z3, yices-lib, cvc5); fresh: a new solve per question (any solver; the fallback)",
     )
     solve.add_argument(
         "--smooth",

@@ -104,6 +104,62 @@ class LibBackend:
         self.context.close()
 
 
+class Cvc5Backend:
+    """cvc5 in-process through its own API: one solver in incremental mode, its parser
+    fed planc's text as it grows."""
+
+    name = "cvc5"
+
+    def __init__(self, job: Job, timeout: float | None) -> None:
+        import cvc5
+
+        self.cvc5 = cvc5
+        self.job = job
+        self.tm = cvc5.TermManager()
+        self.solver = cvc5.Solver(self.tm)
+        self.solver.setOption("incremental", "true")
+        if timeout is not None:
+            self.solver.setOption("tlimit-per", str(max(1, int(timeout * 1000))))
+        self.timeout = timeout
+        self.symbols = cvc5.SymbolManager(self.tm)
+        self.parser = cvc5.InputParser(self.solver, self.symbols)
+        self.parser.setIncrementalStringInput(cvc5.InputLanguage.SMT_LIB_2_6, "planc")
+        self.started = False
+
+    def ask(self, bools: list[str], terms: list[str], assume: list[str], timeout: float | None) -> Answer:
+        names = self.job.names()
+        lines = [f"(declare-fun {b} () Bool)" for b in bools] + [f"(assert {t})" for t in terms]
+        lines.append(f"(check-sat-assuming ({' '.join(assume)}))")
+        text = "\n".join(lines) + "\n"
+        if not self.started:
+            text = self.job.text.rsplit("(check-sat)", 1)[0] + text
+            self.started = True
+        t0 = time.perf_counter()
+        printed = self._run(text)
+        late = self.timeout is not None and time.perf_counter() - t0 >= self.timeout * 0.95
+        if late and printed.lstrip().startswith("unknown"):
+            raise SolverError(f"solver cvc5 timed out after {self.timeout:g} s")
+        if printed.split()[-1:] == ["sat"]:  # the model only after sat: an error would end the input
+            printed += self._run(f"(get-value ({' '.join(names)}))\n")
+        return parse_answer(self.name, printed, "", 0, names)
+
+    def _run(self, text: str) -> str:
+        """Feed `text` to the parser; run its commands; what they print."""
+        if self.parser.done():  # cvc5 1.x ends the input after an unsat answer; symbols stay
+            self.parser.setIncrementalStringInput(self.cvc5.InputLanguage.SMT_LIB_2_6, "planc")
+        self.parser.appendIncrementalStringInput(text)
+        out = []
+        try:
+            while not (command := self.parser.nextCommand()).isNull():
+                out.append(command.invoke(self.solver, self.symbols))
+        except RuntimeError as exc:  # cvc5's API errors derive from RuntimeError
+            raise SolverError(f"solver cvc5 failed: {' '.join(str(exc).split())[:200]}") from None
+        return "".join(out)
+
+    def close(self) -> None:
+        pass  # the solver is freed with this object
+
+
 PIPES = {"yices": ["yices-smt2", "--incremental"], "z3": ["z3", "-in"]}
 
 
@@ -118,16 +174,22 @@ def backend_available(name: str) -> bool:
         from .yices_lib import library_path
 
         return library_path() is not None
+    if key == "cvc5":
+        import importlib.util
+
+        return importlib.util.find_spec("cvc5") is not None
     return key in PIPES and shutil.which(PIPES[key][0], path=search_path()) is not None
 
 
-def backend_for(name: str, job: Job) -> Backend | None:
+def backend_for(name: str, job: Job, timeout: float | None = None) -> Backend | None:
     """The incremental form of solver `name`, or None (then decisions are fresh solves)."""
     key = name.lower()
     if not backend_available(key):
         return None
     if key == "yices-lib":
         return LibBackend(job)
+    if key == "cvc5":
+        return Cvc5Backend(job, timeout)
     return PipeBackend(key, PIPES[key], job, QUIET if key == "yices" else "")
 
 
@@ -145,7 +207,7 @@ class Decider:
         self.base = base_scene(scene, goals)
         self.job = Job(self.base)
         self.timeout = timeout
-        backend = backend_for(name, self.job)
+        backend = backend_for(name, self.job, timeout)
         if backend is None:
             raise ValueError(f"solver {name} has no incremental form")
         self.backend = backend

@@ -44,7 +44,7 @@ def _exact(scene: Scene) -> tuple[int | None, Fraction | None]:
 
 scenes = st.one_of(small_scenes("int"), small_scenes("real"))
 # fresh solves, or one incremental solver answering by check-sat-assuming
-MODES = st.sampled_from(["fresh", "yices", "yices-lib", "z3"])
+MODES = st.sampled_from(["fresh", "yices", "yices-lib", "z3", "cvc5"])
 
 
 def optimum(scene: Scene, goals: list[str], mode: str) -> Result:
