@@ -25,7 +25,7 @@ def build_parser() -> argparse.ArgumentParser:
         description="Compile a box-obstacle motion-planning scene to SMT-LIB2, or solve it.",
         epilog="Exit codes: 0 path found (or compiled), 1 no path within the limits, "
         "2 bad input or usage, 3 solver failure.  More commands: planc plot SCENE RESULT.json, "
-        "planc bench table1|sweep-n|sweep-d|sweep-length, planc selftest (each with --help).",
+        "planc bench table1|sweep-n|sweep-d|sweep-length|peers, planc selftest (each with --help).",
     )
     p.add_argument("scene", metavar="SCENE", help="scene file (YAML); '-' reads standard input")
     p.add_argument(
@@ -46,9 +46,10 @@ def build_parser() -> argparse.ArgumentParser:
     solve.add_argument(
         "--solver",
         metavar="NAME",
-        help="yices, z3, cvc5 (binary when installed, else in-process), pysmt-yices, pysmt-z3, "
-        "pysmt-cvc5 (in-process), grid (exact, no SMT) or all (every installed one, "
-        "exit 3 on disagreement); default: the fastest installed",
+        help="yices, z3, cvc5 (binary when installed, else in-process), yices-lib (yices' C "
+        "library in-process), pysmt-yices, pysmt-z3, pysmt-cvc5 (in-process), grid (exact, "
+        "no SMT) or all (every installed one, exit 3 on disagreement); default: the fastest "
+        "installed",
     )
     solve.add_argument(
         "--solver-cmd", metavar='"CMD ARGS"', help="any SMT-LIB2 binary that reads the script on stdin"
