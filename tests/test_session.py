@@ -13,6 +13,7 @@ from hypothesis import strategies as st
 from strategies import small_scenes
 
 from smtlib_planner.errors import SolverError
+from smtlib_planner.generate import random_scene
 from smtlib_planner.grid import solve_grid
 from smtlib_planner.runner import run
 from smtlib_planner.scene import Scene
@@ -116,3 +117,14 @@ def test_one_process_answers_many_scenes(name: str) -> None:
 def test_sessions_agree_with_grid(scene: Scene, name: str) -> None:
     adapter = batch_solver(name)
     assert run(scene, adapter, timeout=60, presolve=False).status == solve_grid(scene).status
+
+
+def test_a_solver_that_never_reads_is_timed_out(tmp_path: Path) -> None:
+    """It neither reads its input nor answers: the deadline kills it, also mid-write."""
+    script = tmp_path / "deaf.py"
+    script.write_text("import time\ntime.sleep(60)\n")
+    adapter = SessionSolver("deaf", [sys.executable, str(script)])
+    big = random_scene((160, 160, 160), 64, 20, 0)  # 0.3 MB of script: more than a pipe holds
+    with pytest.raises(SolverError, match="timed out after 1 s"):
+        run(big, adapter, timeout=1, presolve=False)
+    assert session(adapter.name, adapter.argv).proc is None
