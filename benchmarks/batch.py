@@ -15,6 +15,7 @@ import time
 
 from _common import ROOT  # noqa: F401 - puts this checkout on the path
 
+from smtlib_planner import session
 from smtlib_planner.bench import parse_rows
 from smtlib_planner.generate import random_scene
 from smtlib_planner.runner import run
@@ -23,12 +24,31 @@ from smtlib_planner.solvers import batch_solver, get_solver
 ROWS = "10:2:6,20:4:8,40:16:10,80:32:12,160:64:14,320:128:14,640:256:16,640:512:18"
 
 
+class Coarse:
+    """The session as it was first written: a write (and flush) per 512 assertions."""
+
+    def __init__(self, adapter):  # type: ignore[no-untyped-def]
+        self.adapter = adapter
+        self.name = adapter.name
+
+    def prepare(self, job):  # type: ignore[no-untyped-def]
+        self.adapter.prepare(job)
+
+    def check(self, job, timeout):  # type: ignore[no-untyped-def]
+        before, session.FLUSH_EVERY = session.FLUSH_EVERY, 512
+        try:
+            return self.adapter.check(job, timeout)
+        finally:
+            session.FLUSH_EVERY = before
+
+
 def main() -> None:
     rows = parse_rows(sys.argv[1] if len(sys.argv) > 1 else ROWS)
     seeds = int(sys.argv[2]) if len(sys.argv) > 2 else 40
     ways = {
         "process per scene": get_solver("yices"),
         "session": batch_solver("yices"),
+        "session, 512 assertions a write": Coarse(batch_solver("yices")),
         "in-process libyices": get_solver("yices-lib"),
     }
     for adapter in ways.values():  # start the session, load the library

@@ -122,11 +122,13 @@ def write_problem(
     write: Write,
     logic: str | None = None,
     assertions: Iterable[tuple[str, Node]] | None = None,
+    chunk_size: int = CHUNK,
 ) -> str:
     """Stream the whole script to `write`; returns the logic it declared.
 
     With `assertions` (an iterator from `encode.encode_stream`) the formula is printed as
     it is built, under the given `logic`, which is then checked against the atoms printed.
+    `write` is called once per `chunk_size` assertions.
     """
     if assertions is None:
         assertions = problem.assertions
@@ -147,7 +149,7 @@ def write_problem(
             chunk.append(f"; formula ({lab})")
             label = lab
         chunk.append(f"(assert {printer(node)})")
-        if len(chunk) >= CHUNK:
+        if len(chunk) >= chunk_size:
             write("\n".join(chunk) + "\n")
             chunk = []
             printer.trim()

@@ -72,9 +72,9 @@ class Job:
             self._logic = logic_of(self.problem)
         return self._logic
 
-    def write_script(self, write: Callable[[str], object]) -> None:
+    def write_script(self, write: Callable[[str], object], chunk_size: int | None = None) -> None:
         """Send the SMT-LIB2 script to `write`: the cached text, else streamed as printed
-        (so a solver on a pipe parses while planc prints)."""
+        (so a solver on a pipe parses while planc prints), `chunk_size` assertions a call."""
         if self._text is not None:
             write(self._text)
             return
@@ -89,7 +89,8 @@ class Job:
                 problem, assertions = encode_stream(self.scene, self.encoding)
                 self._logic = declared_logic(self.scene)
                 try:
-                    write_problem(problem, header, write, self._logic, assertions)
+                    size = {"chunk_size": chunk_size} if chunk_size else {}
+                    write_problem(problem, header, write, self._logic, assertions, **size)
                 finally:  # complete only when every assertion went out
                     self._problem = problem if next(assertions, None) is None else None
             else:
