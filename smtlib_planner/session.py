@@ -20,7 +20,7 @@ import shutil
 import subprocess
 import threading
 from collections.abc import Callable
-from typing import IO
+from typing import IO, NoReturn
 
 from .errors import SolverError, SolverUnavailable
 from .solvers import Answer, Job, parse_answer, search_path
@@ -94,55 +94,61 @@ class PipeSession:
         timer = threading.Timer(timeout, expire) if timeout is not None else None
         if timer is not None:
             timer.start()
-        out: list[str] = []
-        ended = False
         try:
-            assert proc.stdin is not None
-            stdin = proc.stdin
-
-            def write(text: str) -> None:  # each piece goes out now: the solver parses as planc prints
-                stdin.write(text)
-                stdin.flush()
-
-            try:
-                produce(write)
-                write(f'\n(echo "{mark}")\n' + ("(reset)\n" if reset else ""))
-            except OSError:  # the solver stopped reading: what it printed says why
-                pass
-            # the answer ends at the line the echo prints (quoted by some solvers)
-            end = re.compile(rf'(?m)^"?{mark}"?\r?$')
-            seen = ""
-            while True:
-                chunk = self.chunks.get()
-                if chunk is None:
-                    ended = True
-                    break
-                seen += chunk
-                found = end.search(seen)
-                if found is not None:
-                    seen = seen[: found.start()]  # after it: the reply to (reset), if any
-                    break
-            out.append(seen)
+            _send(proc, produce, f'\n(echo "{mark}")\n' + ("(reset)\n" if reset else ""))
+            text, ended = self._until(mark)
         except BaseException:
             self.close()
             raise
         finally:
             if timer is not None:
                 timer.cancel()
-        text = "".join(out)
         if expired.is_set():
             self.close()
             raise SolverError(f"solver {self.name} timed out after {timeout:g} s")
-        if ended:  # the solver died: say how, from what it printed
-            returncode = proc.wait()
-            err = "".join(self.err)
-            self.close()
-            if not text.strip():
-                code = f"signal {-returncode}" if returncode < 0 else f"exit code {returncode}"
-                raise SolverError(f"solver {self.name} ended without answering ({code}){_last(err)}")
-            parse_answer(self.name, text, err, returncode if returncode < 0 else 0, [])
-            raise SolverError(f"solver {self.name} ended before its answer was complete{_last(err)}")
+        if ended:
+            self._died(proc, text)
         return text
+
+    def _until(self, mark: str) -> tuple[str, bool]:
+        """What the solver prints up to the line its echo of `mark` prints (quoted by some
+        solvers), and whether it closed its output first."""
+        end = re.compile(rf'(?m)^"?{mark}"?\r?$')
+        seen = ""
+        while (chunk := self.chunks.get()) is not None:
+            seen += chunk
+            found = end.search(seen)
+            if found is not None:
+                return seen[: found.start()], False  # after it: the reply to (reset), if any
+        return seen, True
+
+    def _died(self, proc: subprocess.Popen[str], text: str) -> NoReturn:
+        """The solver ended before the mark: say how, from what it printed."""
+        returncode = proc.wait()
+        err = "".join(self.err)
+        self.close()
+        if not text.strip():
+            code = f"signal {-returncode}" if returncode < 0 else f"exit code {returncode}"
+            raise SolverError(f"solver {self.name} ended without answering ({code}){_last(err)}")
+        parse_answer(self.name, text, err, returncode if returncode < 0 else 0, [])
+        raise SolverError(f"solver {self.name} ended before its answer was complete{_last(err)}")
+
+
+def _send(proc: subprocess.Popen[str], produce: Produce, ending: str) -> None:
+    """The script, each piece flushed at once (the solver parses as planc prints), then
+    `ending`.  A solver that stops reading is not an error here: its output says why."""
+    stdin = proc.stdin
+    assert stdin is not None
+
+    def write(text: str) -> None:
+        stdin.write(text)
+        stdin.flush()
+
+    try:
+        produce(write)
+        write(ending)
+    except OSError:
+        pass
 
 
 def _chunks(stream: IO[str], sink: queue.Queue[str | None]) -> None:
