@@ -29,6 +29,9 @@ ENCODINGS = ("shared", "paper")
 # pads the end.  It spares the solver the many equivalent ways of splitting one move,
 # which is what makes "no shorter path" proofs slow (benchmarks/turns.py measures it).
 TURNS = True
+# Formula (6) with one length variable per segment and axis (else one per segment, as
+# first written; kept for benchmarks/length_axes.py): see `_length`.
+LENGTH_PER_AXIS = True
 AXES = "xyz"
 ORIGIN = "o"
 
@@ -136,15 +139,21 @@ def _clear(sides_a: Sides, sides_b: Sides) -> Node:
 
 
 def _length(segs: list[Segment], lengths: list[str], limit: Num) -> list[Node]:
-    """Formula (6) made linear: len_i >= |b_a - a_a| on every axis, sum len_i <= L.
+    """Formula (6) made linear, per axis: len{i}{a} >= |b_a - a_a| for segment i and axis a,
+    and the sum of all of them <= L.
 
-    Exact because formula (2) lets only one coordinate change per segment, so the
-    largest |difference| is the segment's L1 length, and the sum bound lets each len_i
-    shrink to it.
+    Exact: the least sum is the path's L1 length.  One variable per segment and axis,
+    rather than one per segment bounded by every axis' difference, is what makes "no
+    shorter path" proofs fast: where the solver has not yet decided which axis a segment
+    moves along, one variable per segment would let it count a diagonal move as its
+    longest coordinate change only (50-100x slower proofs, `benchmarks/length_axes.txt`).
     """
     out = []
-    for ell, (a, b) in zip(lengths, segs, strict=True):
+    names = iter(lengths)
+    for a, b in segs:
+        ell = "" if LENGTH_PER_AXIS else next(names)
         for x, y in zip(a, b, strict=True):
+            ell = next(names) if LENGTH_PER_AXIS else ell
             out.append(lin("<=", ((1, y), (-1, x), (-1, ell)), 0))
             out.append(lin("<=", ((1, x), (-1, y), (-1, ell)), 0))
     out.append(lin("<=", tuple((1, ell) for ell in lengths), limit))
@@ -166,7 +175,10 @@ def _layout(scene: Scene, encoding: str) -> tuple[Problem, list[Segment], list[s
     else:
         segs = [(pool.vertex(f"s{i}"), pool.vertex(f"d{i}")) for i in range(1, n + 1)]
         verts = [segs[0][0]] + [b for _, b in segs]
-    lengths = [pool.scalar(f"len{i}") for i in range(1, n + 1)] if scene.max_length is not None else []
+    lengths = []
+    if scene.max_length is not None:
+        axes = AXES[: scene.dim] if LENGTH_PER_AXIS else [""]
+        lengths = [pool.scalar(f"len{i}{axis}") for i in range(1, n + 1) for axis in axes]
     sort: Sort = "Int" if scene.domain == "int" else "Real"
     return Problem(sort=sort, origin=ORIGIN, variables=pool.names, vertices=verts), segs, lengths
 
@@ -266,7 +278,7 @@ def describe(scene: Scene, encoding: str) -> list[str]:
         f"{ORIGIN} is the origin, so bounds are difference atoms (op (- v {ORIGIN}) c)",
     ]
     if scene.max_length is not None:
-        lines.append("leni >= |length of segment i|, sum of leni <= L (formula (6), linear)")
+        lines.append("lenia >= |change of axis a along segment i|, sum of them <= L (formula (6), linear)")
     return lines
 
 
