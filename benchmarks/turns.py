@@ -1,6 +1,10 @@
 """Formula (2b) (consecutive segments turn) on and off, side by side on the same scenes.
 
     python benchmarks/turns.py > benchmarks/turns.txt
+    python benchmarks/turns.py --length-per-segment > benchmarks/turns-length-per-segment.txt
+
+--length-per-segment: formula (6) as first written (one length variable per segment), the
+encoding (2b) was first measured with.
 
 1. The hard questions of --minimize length: "no path of length L* - 1 within N" on
    160^3, M = 8, N = 10 scenes (L* from the exact grid planner), yices.
@@ -35,7 +39,11 @@ def timed(scene, adapter, turns: bool):  # type: ignore[no-untyped-def]
 
 def main() -> None:
     adapter = batch_solver("yices")
-    count = int(sys.argv[1]) if len(sys.argv) > 1 else 20
+    args = sys.argv[1:]
+    if "--length-per-segment" in args:
+        args.remove("--length-per-segment")
+        encode.LENGTH_PER_AXIS = False
+    count = int(args[0]) if args else 20
     scenes = [
         s for s in (random_scene((160, 160, 160), 8, 10, seed) for seed in range(60)) if not blocked_reason(s)
     ]

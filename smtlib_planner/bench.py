@@ -1,9 +1,10 @@
 """`planc bench table1`: the paper's Table I, regenerated beside the paper's numbers.
 
 Each row draws `seeds` paper-style scenes (`generate.random_scene`) and solves them end
-to end in-process (compile, solve, decode, validate; pipe solvers start one solver
-process per instance, never a new Python).  The presolve answers instances whose start
-or goal lies in a clearance zone without a solver, so every unreachable instance is
+to end in-process (compile, solve, decode, validate), each worker through one long-lived
+solver process (`solvers.batch_solver`), never a new Python per instance.  The presolve
+answers instances whose start or goal lies in a clearance zone without a solver, so every
+unreachable instance is
 also solved on the full encoding without it (`unreach_time_full`): that is the figure to
 hold against the paper's, whose Z3 saw every formula.
 

@@ -66,8 +66,7 @@ def build_parser() -> argparse.ArgumentParser:
     solve.add_argument(
         "--minimize-mode",
         choices=("incremental", "fresh"),
-        default="incremental",
-        help="incremental: one solver process answers every question by check-sat-assuming "
+        help="incremental (default): one solver process answers every question by check-sat-assuming "
         "(yices, z3, yices-lib, cvc5); fresh: a new solve per question (any solver; the fallback)",
     )
     solve.add_argument(
@@ -120,6 +119,8 @@ def solve_command(args: argparse.Namespace) -> int:
 
         check_target(args.plot)
     goals = None
+    if args.minimize_mode and not args.minimize:
+        raise UsageError("--minimize-mode needs --minimize")
     if args.minimize:
         from .optimize import parse_goals
 
@@ -176,7 +177,7 @@ def _minimize(scene: Scene, goals: list[str], args: argparse.Namespace) -> Resul
 
     t0 = time.perf_counter()
     incremental = None
-    if not args.solver_cmd and args.encoding == "shared" and args.minimize_mode == "incremental":
+    if not args.solver_cmd and args.encoding == "shared" and args.minimize_mode != "fresh":
         from .incremental import Decider, backend_available
 
         if backend_available(adapter.name):
@@ -286,7 +287,7 @@ def bench_parser() -> argparse.ArgumentParser:
         "sweep-length (Figs 9-10: L = 10..480); peers (planc, the grid planner and OMPL's "
         "RRTConnect on Table I rows: OUT/peers.csv and .md)",
     )
-    p.add_argument("--budget", type=_seconds, default=1.0, help="peers: RRTConnect's time per scene (1 s)")
+    p.add_argument("--budget", type=_seconds, help="peers: RRTConnect's time per scene (1 s)")
     p.add_argument("--rows", metavar="W:M:N,...", help="rows to run (default: all 42 of Table I)")
     p.add_argument("--seeds", type=int, default=100, help="scenes per row (100, as the paper)")
     p.add_argument("--solver", metavar="NAME", help="solver (default: the fastest installed)")
@@ -310,6 +311,8 @@ def bench_command(argv: list[str]) -> int:
         raise UsageError("--seeds and --jobs must be >= 1")
     from .solvers import default_solver, get_solver
 
+    if args.budget is not None and args.what != "peers":
+        raise UsageError("--budget is for peers")
     solver = get_solver(args.solver).name if args.solver else default_solver().name
     if args.what == "table1":
         table1(parse_rows(args.rows), args.seeds, solver, args.jobs, args.out, args.timeout, args.scheduler)
@@ -319,7 +322,7 @@ def bench_command(argv: list[str]) -> int:
         from .peers import peers
 
         rows = parse_rows(args.rows or PEER_ROWS)
-        peers(rows, args.seeds, args.budget, args.jobs, args.out, args.scheduler)
+        peers(rows, args.seeds, args.budget or 1.0, args.jobs, args.out, args.scheduler)
         print(f"wrote {os.path.join(args.out, 'peers.csv')} and {os.path.join(args.out, 'peers.md')}")
         return 0
     if args.rows:
@@ -382,9 +385,21 @@ def main(argv: Sequence[str] | None = None) -> int:
     return _guarded(lambda: _planc(args))
 
 
+SOLVE_FLAGS = ("solver", "solver_cmd", "timeout", "format", "plot", "minimize", "minimize_mode", "smooth")
+
+
 def _planc(args: argparse.Namespace) -> int:
     if not args.solve:
-        for flag in ("solver", "solver_cmd", "timeout", "format", "plot", "minimize", "smooth"):
+        for flag in (
+            "solver",
+            "solver_cmd",
+            "timeout",
+            "format",
+            "plot",
+            "minimize",
+            "minimize_mode",
+            "smooth",
+        ):
             if getattr(args, flag) is not None:
                 raise UsageError(f"--{flag.replace('_', '-')} needs --solve")
         return compile_command(args)

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import importlib.util
 import time
+from typing import Any
 
 from .errors import SolverError, SolverUnavailable
 from .solvers import Answer, Job, parse_answer
@@ -35,15 +36,22 @@ class Cvc5ApiSolver:
             solver.setOption("tlimit-per", str(max(1, int(timeout * 1000))))
         parser = cvc5.InputParser(solver, symbols)
         parser.setStringInput(cvc5.InputLanguage.SMT_LIB_2_6, job.text, "planc")
-        outputs = []
-        t0 = time.perf_counter()
-        try:
-            while not (command := parser.nextCommand()).isNull():
-                outputs.append(command.invoke(solver, symbols))
-        except RuntimeError as exc:  # cvc5's API exceptions derive from RuntimeError
-            raise SolverError(f"solver cvc5 failed: {' '.join(str(exc).split())[:200]}") from None
-        out = "".join(outputs)
-        late = timeout is not None and time.perf_counter() - t0 >= timeout * 0.95
-        if late and out.lstrip().startswith("unknown"):
-            raise SolverError(f"solver cvc5 timed out after {timeout:g} s")
+        out = invoke_all(parser, solver, symbols, timeout)
         return parse_answer(self.name, out, "", 0, job.names())
+
+
+def invoke_all(parser: Any, solver: Any, symbols: Any, timeout: float | None) -> str:
+    """Run every command the parser has; what they print.  An API error, or `unknown`
+    at the time limit, is a `SolverError`."""
+    outputs = []
+    t0 = time.perf_counter()
+    try:
+        while not (command := parser.nextCommand()).isNull():
+            outputs.append(command.invoke(solver, symbols))
+    except RuntimeError as exc:  # cvc5's API exceptions derive from RuntimeError
+        raise SolverError(f"solver cvc5 failed: {' '.join(str(exc).split())[:200]}") from None
+    out = "".join(outputs)
+    late = timeout is not None and time.perf_counter() - t0 >= timeout * 0.95
+    if late and out.lstrip().startswith("unknown"):
+        raise SolverError(f"solver cvc5 timed out after {timeout:g} s")
+    return out

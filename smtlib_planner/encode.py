@@ -27,7 +27,8 @@ ENCODINGS = ("shared", "paper")
 # axis.  Not implied by (1)-(6), but it keeps every answer: two such segments merge into
 # one that is clear (its span lies within theirs) and no longer, and an empty segment
 # pads the end.  It spares the solver the many equivalent ways of splitting one move,
-# which is what makes "no shorter path" proofs slow (benchmarks/turns.py measures it).
+# which made "no shorter path" proofs slow with (6) per segment (9.5x); with (6) per axis
+# it measures 1.0x (benchmarks/turns.py, with and without --length-per-segment).
 TURNS = True
 # Formula (6) with one length variable per segment and axis (else one per segment, as
 # first written; kept for benchmarks/length_axes.py): see `_length`.

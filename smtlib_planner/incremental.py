@@ -36,6 +36,18 @@ class Backend(Protocol):
     def close(self) -> None: ...
 
 
+def _base(job: Job) -> str:
+    """The job's script without its final (check-sat) and (get-value ...)."""
+    return job.text.rsplit("(check-sat)", 1)[0]
+
+
+def _question(bools: list[str], terms: list[str], assume: list[str]) -> str:
+    """Declare `bools`, assert `terms`, check under the assumptions `assume`."""
+    lines = [f"(declare-fun {b} () Bool)" for b in bools] + [f"(assert {t})" for t in terms]
+    lines.append(f"(check-sat-assuming ({' '.join(assume)}))")
+    return "\n".join(lines) + "\n"
+
+
 class PipeBackend:
     """An SMT-LIB2 binary kept open (no reset): declarations and assertions accumulate."""
 
@@ -50,15 +62,12 @@ class PipeBackend:
 
     def ask(self, bools: list[str], terms: list[str], assume: list[str], timeout: float | None) -> Answer:
         names = self.job.names()
-        lines = [f"(declare-fun {b} () Bool)" for b in bools] + [f"(assert {t})" for t in terms]
-        lines.append(f"(check-sat-assuming ({' '.join(assume)}))")
-        lines.append(f"(get-value ({' '.join(names)}))")
-        tail = "\n".join(lines) + "\n"
+        tail = _question(bools, terms, assume) + f"(get-value ({' '.join(names)}))\n"
 
         def produce(write: Callable[[str], object]) -> None:
-            if not self.started:  # the base script, without its final check-sat / get-value
+            if not self.started:
                 write(self.preamble)
-                write(self.job.text.rsplit("(check-sat)", 1)[0])
+                write(_base(self.job))
             write(tail)
 
         out = self.session.exchange(produce, timeout, reset=False)
@@ -128,33 +137,23 @@ class Cvc5Backend:
 
     def ask(self, bools: list[str], terms: list[str], assume: list[str], timeout: float | None) -> Answer:
         names = self.job.names()
-        lines = [f"(declare-fun {b} () Bool)" for b in bools] + [f"(assert {t})" for t in terms]
-        lines.append(f"(check-sat-assuming ({' '.join(assume)}))")
-        text = "\n".join(lines) + "\n"
+        text = _question(bools, terms, assume)
         if not self.started:
-            text = self.job.text.rsplit("(check-sat)", 1)[0] + text
+            text = _base(self.job) + text
             self.started = True
-        t0 = time.perf_counter()
         printed = self._run(text)
-        late = self.timeout is not None and time.perf_counter() - t0 >= self.timeout * 0.95
-        if late and printed.lstrip().startswith("unknown"):
-            raise SolverError(f"solver cvc5 timed out after {self.timeout:g} s")
         if printed.split()[-1:] == ["sat"]:  # the model only after sat: an error would end the input
             printed += self._run(f"(get-value ({' '.join(names)}))\n")
         return parse_answer(self.name, printed, "", 0, names)
 
     def _run(self, text: str) -> str:
         """Feed `text` to the parser; run its commands; what they print."""
+        from .cvc5_api import invoke_all
+
         if self.parser.done():  # cvc5 1.x ends the input after an unsat answer; symbols stay
             self.parser.setIncrementalStringInput(self.cvc5.InputLanguage.SMT_LIB_2_6, "planc")
         self.parser.appendIncrementalStringInput(text)
-        out = []
-        try:
-            while not (command := self.parser.nextCommand()).isNull():
-                out.append(command.invoke(self.solver, self.symbols))
-        except RuntimeError as exc:  # cvc5's API errors derive from RuntimeError
-            raise SolverError(f"solver cvc5 failed: {' '.join(str(exc).split())[:200]}") from None
-        return "".join(out)
+        return invoke_all(self.parser, self.solver, self.symbols, self.timeout)
 
     def close(self) -> None:
         pass  # the solver is freed with this object
@@ -165,9 +164,7 @@ PIPES = {"yices": ["yices-smt2", "--incremental"], "z3": ["z3", "-in"]}
 
 def backend_available(name: str) -> bool:
     """Whether solver `name` has an incremental form here."""
-    import shutil
-
-    from .solvers import search_path
+    from .solvers import find_command
 
     key = name.lower()
     if key == "yices-lib":
@@ -178,7 +175,7 @@ def backend_available(name: str) -> bool:
         import importlib.util
 
         return importlib.util.find_spec("cvc5") is not None
-    return key in PIPES and shutil.which(PIPES[key][0], path=search_path()) is not None
+    return key in PIPES and find_command(PIPES[key][0]) is not None
 
 
 def backend_for(name: str, job: Job, timeout: float | None = None) -> Backend | None:

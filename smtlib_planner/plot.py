@@ -47,7 +47,7 @@ def _path_points(result: dict[str, Any]) -> list[list[float]]:
 
 def _smooth_points(result: dict[str, Any], points: list[list[float]]) -> list[list[float]]:
     """The smoothed path as a polyline: straight pieces and each arc sampled."""
-    import math
+    from .smooth import arc_points
 
     arcs = list((result.get("smooth") or {}).get("arcs") or [])
     if not arcs or not points:
@@ -60,12 +60,7 @@ def _smooth_points(result: dict[str, Any], points: list[list[float]]) -> list[li
             out.append(p)
             continue
         k += 1
-        c = [float(v) for v in arc["center"]]
-        s = [float(v) - ci for v, ci in zip(arc["start"], c, strict=True)]
-        e = [float(v) - ci for v, ci in zip(arc["end"], c, strict=True)]
-        for j in range(33):
-            t = math.pi / 2 * j / 32
-            out.append([ci + math.cos(t) * sk + math.sin(t) * ek for ci, sk, ek in zip(c, s, e, strict=True)])
+        out.extend(arc_points(arc["center"], arc["start"], arc["end"], 32).tolist())
     out.append(points[-1])
     return out
 

@@ -16,14 +16,13 @@ import contextlib
 import os
 import queue
 import re
-import shutil
 import subprocess
 import threading
 from collections.abc import Callable
 from typing import IO, NoReturn
 
-from .errors import SolverError, SolverUnavailable
-from .solvers import Answer, Job, parse_answer, search_path
+from .errors import SolverError
+from .solvers import Answer, Job, find_command, parse_answer, start_solver
 
 Produce = Callable[[Callable[[str], object]], None]
 # assertions per write (each write is flushed): the solver starts parsing while planc is
@@ -44,20 +43,7 @@ class PipeSession:
         self.count = 0
 
     def _start(self) -> subprocess.Popen[str]:
-        exe = shutil.which(self.argv[0], path=search_path())
-        if exe is None:
-            raise SolverUnavailable(f"solver {self.name}: command {self.argv[0]!r} not found")
-        try:
-            proc = subprocess.Popen(
-                [exe, *self.argv[1:]],
-                stdin=subprocess.PIPE,
-                stdout=subprocess.PIPE,
-                stderr=subprocess.PIPE,
-                text=True,
-                bufsize=1 << 16,
-            )
-        except OSError as exc:
-            raise SolverUnavailable(f"solver {self.name}: cannot start {exe}: {exc.strerror}") from None
+        proc = start_solver(self.name, self.argv, bufsize=1 << 16)
         self.chunks = queue.Queue()
         self.err.clear()
         threading.Thread(target=_chunks, args=(proc.stdout, self.chunks), daemon=True).start()
@@ -201,7 +187,7 @@ class SessionSolver:
         self.preamble = preamble  # sent before each script, e.g. to silence `success`
 
     def available(self) -> bool:
-        return shutil.which(self.argv[0], path=search_path()) is not None
+        return find_command(self.argv[0]) is not None
 
     def prepare(self, job: Job) -> None:
         """Nothing: the formula is encoded and printed while it streams to the solver."""

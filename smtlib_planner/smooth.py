@@ -119,17 +119,25 @@ def _segment_distance(a: Sequence[float], b: Sequence[float], lo: Any, hi: Any) 
     return float(np.sqrt((gap * gap).sum(axis=1)).min())
 
 
+def arc_points(center: Sequence[Any], start: Sequence[Any], end: Sequence[Any], samples: int) -> Any:
+    """`samples` + 1 points along the quarter circle from `start` to `end` about
+    `center`, as a (samples + 1, dim) float array."""
+    import numpy as np
+
+    c = np.array([float(v) for v in center])
+    s = np.array([float(v) for v in start]) - c
+    e = np.array([float(v) for v in end]) - c
+    t = np.linspace(0.0, math.pi / 2, samples + 1)[:, None]
+    return c + np.cos(t) * s + np.sin(t) * e
+
+
 def _arc_distance(arc: Arc, samples: int, lo: Any, hi: Any) -> float:
     """A lower bound on the distance from the arc to the nearest box: the least over
     `samples` + 1 points, minus half the arc length between two (distance is
     1-Lipschitz)."""
     import numpy as np
 
-    c = np.array([float(v) for v in arc.center])
-    s = np.array([float(v) for v in arc.start]) - c
-    e = np.array([float(v) for v in arc.end]) - c
-    t = np.linspace(0.0, math.pi / 2, samples + 1)[:, None]
-    points = c + np.cos(t) * s + np.sin(t) * e  # (samples + 1, dim)
+    points = arc_points(arc.center, arc.start, arc.end, samples)
     gap = np.maximum(np.maximum(lo[None] - points[:, None], 0.0), points[:, None] - hi[None])
     near = float(np.sqrt((gap * gap).sum(axis=2)).min())
     return max(near - (math.pi / 4) * float(arc.radius) / samples, 0.0)

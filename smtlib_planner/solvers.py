@@ -139,6 +139,30 @@ def search_path() -> str:
     return os.path.dirname(sys.executable) + os.pathsep + os.environ.get("PATH", "")
 
 
+def find_command(command: str) -> str | None:
+    """Where `command` is installed (this Python's bin folder first), or None."""
+    return shutil.which(command, path=search_path())
+
+
+def start_solver(name: str, argv: list[str], bufsize: int = -1) -> subprocess.Popen[str]:
+    """Start solver `name` as `argv` with piped text streams; `SolverUnavailable` when
+    it is not installed or cannot start."""
+    exe = find_command(argv[0])
+    if exe is None:
+        raise SolverUnavailable(f"solver {name}: command {argv[0]!r} not found")
+    try:
+        return subprocess.Popen(
+            [exe, *argv[1:]],
+            stdin=subprocess.PIPE,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            text=True,
+            bufsize=bufsize,
+        )
+    except OSError as exc:
+        raise SolverUnavailable(f"solver {name}: cannot start {exe}: {exc.strerror}") from None
+
+
 class PipeSolver:
     """Any SMT-LIB2 binary that reads a script on stdin and answers on stdout."""
 
@@ -146,11 +170,8 @@ class PipeSolver:
         self.name = name
         self.argv = argv
 
-    def executable(self) -> str | None:
-        return shutil.which(self.argv[0], path=search_path())
-
     def available(self) -> bool:
-        return self.executable() is not None
+        return find_command(self.argv[0]) is not None
 
     def prepare(self, job: Job) -> None:
         """Nothing: the formula is encoded and printed while it streams to the solver."""
@@ -170,19 +191,7 @@ class PipeSolver:
         Reader threads drain stdout and stderr while the script is written, so a solver
         that prints a lot early cannot deadlock the pipe; a timer kills it at the deadline.
         """
-        exe = self.executable()
-        if exe is None:
-            raise SolverUnavailable(f"solver {self.name}: command {self.argv[0]!r} not found")
-        try:
-            proc = subprocess.Popen(
-                [exe, *self.argv[1:]],
-                stdin=subprocess.PIPE,
-                stdout=subprocess.PIPE,
-                stderr=subprocess.PIPE,
-                text=True,
-            )
-        except OSError as exc:
-            raise SolverUnavailable(f"solver {self.name}: cannot start {exe}: {exc.strerror}") from None
+        proc = start_solver(self.name, self.argv)
         _widen_pipe(proc.stdin)
         expired = threading.Event()
 
@@ -378,9 +387,14 @@ ALIASES = {"yices-smt2": "yices", "yices2": "yices", "cvc": "cvc5", "z3-in": "z3
 ALL = "all"
 
 
+def _key(name: str) -> str:
+    """A solver name as the registry spells it (case and aliases folded)."""
+    return ALIASES.get(name.lower(), name.lower())
+
+
 def get_solver(name: str) -> Adapter:
     """The adapter registered as `name` (or an alias); `SolverUnavailable` otherwise."""
-    key = ALIASES.get(name.lower(), name.lower())
+    key = _key(name)
     if key not in REGISTRY:
         import difflib
 
@@ -410,7 +424,7 @@ BATCH: dict[str, Callable[[], Adapter]] = {
 
 def batch_solver(name: str) -> Adapter:
     """`get_solver(name)`, or its long-lived form for many scenes in one process."""
-    key = ALIASES.get(name.lower(), name.lower())
+    key = _key(name)
     if key in BATCH:
         adapter = BATCH[key]()
         if adapter.available():

@@ -43,7 +43,6 @@ def library_path() -> str | None:
 
 _SIGNATURES: dict[str, tuple[Any, list[Any]]] = {
     "yices_init": (None, []),
-    "yices_version": (None, []),
     "yices_int_type": (ctypes.c_int32, []),
     "yices_real_type": (ctypes.c_int32, []),
     "yices_bool_type": (ctypes.c_int32, []),

@@ -170,6 +170,10 @@ def test_solver_all_agrees() -> None:
         (("--solve", MAZE, "-o", "x.smt2"), 2, "cannot be combined with --solve"),
         (("--solve", MAZE, "--timeout", "-1"), 2, "must be a positive number of seconds"),
         (("--solve", MAZE, "--solver", "z3", "--solver-cmd", "z3 -in"), 2, "not both"),
+        (("--solve", MAZE, "--minimize-mode", "fresh"), 2, "--minimize-mode needs --minimize"),
+        ((MAZE, "--minimize-mode", "fresh"), 2, "--minimize-mode needs --solve"),
+        (("--solve", MAZE, "--minimize", "length", "--minimize-mode", "lazy"), 2, "invalid choice"),
+        (("bench", "table1", "--budget", "2", "--out", "x"), 2, "--budget is for peers"),
     ],
 )
 def test_solve_usage_errors(args: tuple[str, ...], code: int, phrase: str) -> None:
