@@ -6,6 +6,7 @@ import time
 from fractions import Fraction
 from typing import Any
 
+from .encode import declared_logic
 from .errors import SolverError
 from .formula import Problem
 from .path import Point, blocked_reason, decode, length, simplify, tidy, violations
@@ -73,8 +74,9 @@ def run(
     job = job or Job(scene)
     reason = blocked_reason(scene) if presolve else None
     if reason is not None:  # no solver can find a path from inside a zone
-        times = {"compile": job.compile_seconds, "solve": 0.0, "total": time.perf_counter() - t0}
-        return Result("unsat", adapter.name, _logic(adapter, job), reason=reason, times=times)
+        times = {"compile": 0.0, "solve": 0.0, "total": time.perf_counter() - t0}
+        logic = None if adapter.name == "grid" else declared_logic(scene)  # nothing is encoded
+        return Result("unsat", adapter.name, logic, reason=reason, times=times)
     adapter.prepare(job)  # compile what the adapter reads, so the solve time is the solver's
     compiled = job.compile_seconds
     t1 = time.perf_counter()
