@@ -23,7 +23,7 @@ import time
 from collections.abc import Callable, Iterator, Sequence
 from typing import Any
 
-from .errors import UsageError
+from .errors import SolverError, UsageError
 
 # W, M, N, reachable count, time, unreachable count, time, total count, time (Table I)
 PAPER = [
@@ -72,7 +72,8 @@ PAPER = [
 ]
 COLUMNS = [
     "W", "L", "H", "M", "N", "reach_count", "reach_time", "unreach_count", "unreach_time",
-    "total_count", "total_time", "presolved", "unreach_time_full", "solver", "seeds",
+    "total_count", "total_time", "presolved", "unreach_time_full", "reach_time_full",
+    "total_time_full", "solver", "seeds",
 ]  # fmt: skip
 Row = tuple[int, int, int]
 
@@ -109,14 +110,16 @@ def instance(task: Task) -> tuple[object, str, float, bool, float | None]:
     adapter = batch_solver(solver)
     scene = random_scene((w, w, w), m, n, seed, clearance=d, max_length=limit)
     t0 = time.perf_counter()
-    result = run(scene, adapter, timeout=timeout)
+    result = run(scene, adapter, timeout=timeout, direct=True)
     seconds = time.perf_counter() - t0
-    presolved = result.reason is not None
+    presolved = result.presolve is not None
     full = None
     if presolved:
         t1 = time.perf_counter()
-        run(scene, adapter, timeout=timeout, presolve=False)
+        status = run(scene, adapter, timeout=timeout, presolve=False).status
         full = time.perf_counter() - t1
+        if status != result.status:
+            raise SolverError(f"seed {seed} of {key}: presolve {result.status}, {solver} {status}")
     return key, result.status, seconds, presolved, full
 
 
@@ -125,14 +128,16 @@ def _mean(values: Sequence[float]) -> float:
 
 
 def statistics_of(outcomes: list[Outcome]) -> list[object]:
-    """reach count and mean time, unreach count and time, total, presolved, unreach time
-    on the full encoding."""
+    """reach count and mean time, unreach count and time, total, presolved; unreach,
+    reach and total time on the full encoding (no presolve)."""
     reach = [t for status, t, _, _ in outcomes if status == "sat"]
     unreach = [t for status, t, _, _ in outcomes if status != "sat"]
+    reach_full = [full if full is not None else t for status, t, _, full in outcomes if status == "sat"]
     unreach_full = [full if full is not None else t for status, t, _, full in outcomes if status != "sat"]
     every = [t for _, t, _, _ in outcomes]
     values: list[object] = [len(reach), _mean(reach), len(unreach), _mean(unreach), len(every), _mean(every)]
-    return [*values, sum(p for _, _, p, _ in outcomes), _mean(unreach_full)]
+    full_total = _mean([*reach_full, *unreach_full])
+    return [*values, sum(p for _, _, p, _ in outcomes), _mean(unreach_full), _mean(reach_full), full_total]
 
 
 def cells(columns: list[str], values: list[object]) -> dict[str, str]:
@@ -151,7 +156,7 @@ def _done_rows(path: str, solver: str, seeds: int) -> dict[Row, dict[str, str]]:
         return {
             (int(r["W"]), int(r["M"]), int(r["N"])): r
             for r in csv.DictReader(f)
-            if r.get("solver") == solver and r.get("seeds") == str(seeds)
+            if r.get("solver") == solver and r.get("seeds") == str(seeds) and set(COLUMNS) <= r.keys()
         }
 
 

@@ -15,6 +15,7 @@ from .scene import Scene, read_scene
 
 if TYPE_CHECKING:
     from .runner import Result
+    from .solvers import Adapter
 
 OVERRIDES = ("segments", "clearance", "max_length")
 
@@ -70,6 +71,13 @@ def build_parser() -> argparse.ArgumentParser:
         "(yices, z3, yices-lib, cvc5); fresh: a new solve per question (any solver; the fallback)",
     )
     solve.add_argument(
+        "--no-presolve",
+        action="store_true",
+        dest="no_presolve",
+        help="ask the solver even when the presolve knows the answer: start or goal in a "
+        "clearance zone (unsat), or a clear direct path, one segment per axis (sat)",
+    )
+    solve.add_argument(
         "--smooth",
         action="store_true",
         default=None,
@@ -110,7 +118,7 @@ def compile_command(args: argparse.Namespace) -> int:
 
 def solve_command(args: argparse.Namespace) -> int:
     from .runner import run, run_all
-    from .solvers import ALL, Job, command_solver, default_solver, get_solver, installed
+    from .solvers import ALL, Job, installed
 
     if args.solver and args.solver_cmd:
         raise UsageError("give --solver or --solver-cmd, not both")
@@ -129,16 +137,14 @@ def solve_command(args: argparse.Namespace) -> int:
             raise UsageError("--minimize works with one solver, not --solver all")
     scene = load(args)
     job = Job(scene, args.encoding)
+    presolve = not args.no_presolve
     try:
         if goals:
             result = _minimize(scene, goals, args)
-        elif args.solver_cmd:
-            result = run(scene, command_solver(args.solver_cmd), job, args.timeout)
-        elif args.solver and args.solver.lower() == ALL:
-            result = run_all(scene, installed(), args.timeout, args.encoding)
+        elif args.solver and args.solver.lower() == ALL:  # every solver asked, to compare
+            result = run_all(scene, installed(), args.timeout, args.encoding, presolve)
         else:
-            adapter = get_solver(args.solver) if args.solver else default_solver()
-            result = run(scene, adapter, job, args.timeout)
+            result = run(scene, _adapter(args), job, args.timeout, presolve, direct=presolve)
     except SolverError as exc:
         if args.format == "json":  # scripts still get a result to parse
             print_result({"status": "unknown", "error": str(exc)}, "json")
@@ -157,20 +163,23 @@ def solve_command(args: argparse.Namespace) -> int:
     return result.exit_code
 
 
+def _adapter(args: argparse.Namespace) -> Adapter:
+    """The one solver asked: --solver-cmd, --solver, else the fastest installed."""
+    from .solvers import command_solver, default_solver, get_solver
+
+    if args.solver_cmd:
+        return command_solver(args.solver_cmd)
+    return get_solver(args.solver) if args.solver else default_solver()
+
+
 def _minimize(scene: Scene, goals: list[str], args: argparse.Namespace) -> Result:
     import time
 
     from .optimize import minimize
     from .runner import run
-    from .solvers import Job, command_solver, default_solver, get_solver
+    from .solvers import Job
 
-    adapter = (
-        command_solver(args.solver_cmd)
-        if args.solver_cmd
-        else get_solver(args.solver)
-        if args.solver
-        else default_solver()
-    )
+    adapter = _adapter(args)
 
     def decide(s: Scene) -> Result:
         return run(s, adapter, Job(s, args.encoding), args.timeout)

@@ -9,7 +9,7 @@ from typing import Any
 from .encode import declared_logic
 from .errors import SolverError
 from .formula import Problem
-from .path import Point, blocked_reason, decode, length, simplify, tidy, violations
+from .path import Point, decode, length, simplify, tidy, violations
 from .scene import Num, Scene
 from .solvers import Adapter, Answer, Job
 
@@ -25,8 +25,10 @@ class Result:
         path: list[tuple[Num, ...]] | None = None,
         reason: str | None = None,
         times: dict[str, float] | None = None,
+        presolve: str | None = None,
     ) -> None:
         self.status = status
+        self.presolve = presolve  # "blocked" or "direct" when no solver was asked
         self.solver = solver
         self.logic = logic
         self.path = path
@@ -48,6 +50,8 @@ class Result:
             out["length"] = json_number(length(self.path))
         if self.reason:
             out["reason"] = self.reason
+        if self.presolve:
+            out["presolve"] = self.presolve
         out.update(self.extra)
         out["time"] = {k: round(v, 6) for k, v in self.times.items()}
         return out
@@ -65,18 +69,21 @@ def run(
     job: Job | None = None,
     timeout: float | None = None,
     presolve: bool = True,
+    direct: bool = False,
 ) -> Result:
     """Solve with one adapter; the path it returns is validated before it is reported.
 
     The presolve answers `unsat` without a solver when the start or goal lies in a
-    clearance zone; `presolve=False` asks the solver all the same (differential tests)."""
+    clearance zone; `presolve=False` asks the solver all the same (differential tests).
+    With `direct` (and `presolve`), a clear direct path (`presolve.direct_path`) is
+    the answer when there is one."""
     t0 = time.perf_counter()
+    if presolve:
+        answered = _presolved(scene, adapter, direct)
+        if answered is not None:
+            answered.times = {"compile": 0.0, "solve": 0.0, "total": time.perf_counter() - t0}
+            return answered
     job = job or Job(scene)
-    reason = blocked_reason(scene) if presolve else None
-    if reason is not None:  # no solver can find a path from inside a zone
-        times = {"compile": 0.0, "solve": 0.0, "total": time.perf_counter() - t0}
-        logic = None if adapter.name == "grid" else declared_logic(scene)  # nothing is encoded
-        return Result("unsat", adapter.name, logic, reason=reason, times=times)
     adapter.prepare(job)  # compile what the adapter reads, so the solve time is the solver's
     compiled = job.compile_seconds
     t1 = time.perf_counter()
@@ -85,6 +92,23 @@ def run(
     path = checked_path(scene, adapter, job.problem, answer)
     times = {"compile": job.compile_seconds, "solve": solve, "total": time.perf_counter() - t0}
     return Result(answer.status, adapter.name, _logic(adapter, job), path, times=times)
+
+
+def _presolved(scene: Scene, adapter: Adapter, direct: bool) -> Result | None:
+    """The presolve's answer, if it has one (nothing is encoded for it)."""
+    from .presolve import blocked_reason, direct_path
+
+    logic = None if adapter.name == "grid" else declared_logic(scene)
+    reason = blocked_reason(scene)
+    if reason is not None:  # no solver can find a path from inside a zone
+        return Result("unsat", adapter.name, logic, reason=reason, presolve="blocked")
+    path = direct_path(scene) if direct else None
+    if path is None:
+        return None
+    problems = violations(scene, path)
+    if problems:  # pragma: no cover - direct_path only joins checked-clear segments
+        raise AssertionError(f"the direct path fails the check: {problems[0]}")
+    return Result("sat", adapter.name, logic, path, presolve="direct")
 
 
 def checked_path(scene: Scene, adapter: Any, problem: Problem, answer: Answer) -> list[Point] | None:
@@ -112,7 +136,11 @@ def _logic(adapter: Adapter, job: Job) -> str | None:
 
 
 def run_all(
-    scene: Scene, adapters: list[Adapter], timeout: float | None = None, encoding: str = "shared"
+    scene: Scene,
+    adapters: list[Adapter],
+    timeout: float | None = None,
+    encoding: str = "shared",
+    presolve: bool = True,
 ) -> Result:
     """Every solver on the same compiled job; any disagreement is a solver failure."""
     from .grid import GridTooLarge
@@ -123,7 +151,7 @@ def run_all(
     job.text  # noqa: B018 - printed once, fed to every pipe solver
     for adapter in adapters:
         try:
-            results[adapter.name] = run(scene, adapter, job, timeout)
+            results[adapter.name] = run(scene, adapter, job, timeout, presolve)
         except GridTooLarge as exc:
             skipped[adapter.name] = str(exc)
     if not results:

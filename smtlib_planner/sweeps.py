@@ -32,7 +32,8 @@ SWEEPS = {
 }
 COLUMNS = [
     "W", "M", "param", "value", "reach_count", "reach_time", "unreach_count", "unreach_time",
-    "total_count", "total_time", "presolved", "unreach_time_full", "solver", "seeds",
+    "total_count", "total_time", "presolved", "unreach_time_full", "reach_time_full",
+    "total_time_full", "solver", "seeds",
 ]  # fmt: skip
 
 

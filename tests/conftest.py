@@ -1,4 +1,5 @@
-"""Shared helpers: locating solver binaries (tests that need one skip without it)."""
+"""Shared helpers: running planc, locating solver binaries (tests that need one skip
+without it)."""
 
 from __future__ import annotations
 
@@ -6,10 +7,18 @@ import os
 import shutil
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
+ROOT = Path(__file__).resolve().parent.parent
 BIN_PATH = os.path.dirname(sys.executable) + os.pathsep + os.environ.get("PATH", "")
+
+
+def planc(*args: str, stdin: str | None = None, timeout: float = 120) -> subprocess.CompletedProcess[str]:
+    """planc as a user runs it, from the repository's top folder."""
+    argv = [sys.executable, "-m", "smtlib_planner", *args]
+    return subprocess.run(argv, input=stdin, capture_output=True, text=True, cwd=ROOT, timeout=timeout)
 
 
 def solver_binary(name: str) -> str | None:

@@ -44,7 +44,7 @@ def test_table1_writes_csv_and_markdown_and_resumes(tmp_path: Path, monkeypatch:
     assert list(written[0])[:11] == CONTRACT_COLUMNS
     for r in written:
         assert int(r["reach_count"]) + int(r["unreach_count"]) == int(r["total_count"]) == 4
-        assert int(r["presolved"]) <= int(r["unreach_count"])
+        assert int(r["presolved"]) <= int(r["total_count"])
     md = (tmp_path / "table1.md").read_text()
     assert "| 10 | 2 | 6 |" in md and "(70%)" in md
 

@@ -6,18 +6,13 @@ import sys
 from pathlib import Path
 
 import pytest
+from conftest import planc
 
 from smtlib_planner.cli import main
 from smtlib_planner.smtlib import check_text
 
 ROOT = Path(__file__).resolve().parent.parent
 MAZE = str(ROOT / "scenes" / "maze.yaml")
-
-
-def planc(*args: str, stdin: str | None = None) -> subprocess.CompletedProcess[str]:
-    return subprocess.run(
-        [sys.executable, "-m", "smtlib_planner", *args], input=stdin, capture_output=True, text=True, cwd=ROOT
-    )
 
 
 def test_compile_to_stdout(capsys: pytest.CaptureFixture[str]) -> None:

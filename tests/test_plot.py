@@ -1,19 +1,12 @@
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
+from conftest import planc
 
 ROOT = Path(__file__).resolve().parent.parent
-
-
-def planc(*args: str) -> subprocess.CompletedProcess[str]:
-    return subprocess.run(
-        [sys.executable, "-m", "smtlib_planner", *args], capture_output=True, text=True, cwd=ROOT, timeout=120
-    )
 
 
 @pytest.mark.parametrize("scene", ["warehouse-aisles", "drone-building", "gridless", "sealed-room"])

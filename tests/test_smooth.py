@@ -6,11 +6,10 @@ from __future__ import annotations
 import itertools
 import json
 import math
-import subprocess
-import sys
 from fractions import Fraction
 from pathlib import Path
 
+from conftest import planc
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from strategies import small_scenes
@@ -109,11 +108,6 @@ def test_arcs_shrink_on_short_segments_and_skip_reversals() -> None:
     assert found[0].center == (Fraction(19, 2), Fraction(1, 2))
     assert arcs([(0, 0), (5, 0), (2, 0), (2, 4)], 1)[0].corner == (2, 0)  # (5, 0) reverses
     assert arcs(path, 0) == []
-
-
-def planc(*args: str) -> subprocess.CompletedProcess[str]:
-    argv = [sys.executable, "-m", "smtlib_planner", *args]
-    return subprocess.run(argv, capture_output=True, text=True, cwd=ROOT)
 
 
 def test_cli_reports_the_smoothed_path(tmp_path: Path) -> None:

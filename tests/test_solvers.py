@@ -11,7 +11,7 @@ from fractions import Fraction
 from pathlib import Path
 
 import pytest
-from conftest import solver_binary
+from conftest import planc, solver_binary
 
 from smtlib_planner.errors import SolverError, SolverUnavailable
 from smtlib_planner.pysmt_bridge import load_yices_library
@@ -55,12 +55,6 @@ def fake(tmp_path: Path, behaviour: str) -> str:
     body = textwrap.dedent(FAKES[behaviour])
     script.write_text(f"import sys\ntext = sys.stdin.read()\n{body}\n")
     return f"{sys.executable} {script}"
-
-
-def planc(*args: str) -> subprocess.CompletedProcess[str]:
-    return subprocess.run(
-        [sys.executable, "-m", "smtlib_planner", *args], capture_output=True, text=True, cwd=ROOT, timeout=60
-    )
 
 
 @pytest.mark.parametrize("behaviour", sorted(FAKES))
