@@ -105,7 +105,7 @@ Sides = tuple[Node, ...]
 
 def _sides(v: tuple[str, ...], zone_list: list[Zone]) -> list[Sides]:
     """Per zone, the atoms (v_x below, v_x above, v_y below, ...) the zone."""
-    # tuples built inline (see formula.diff): this loop makes most of a large formula
+    # tuples built inline (see formula.diff): a vertex next to the start or the goal
     out = []
     for lo, hi in zone_list:
         atoms: list[Node] = []
@@ -129,14 +129,8 @@ def _pinned_sides(point: Sequence[Num], zone_list: list[Zone]) -> list[Sides]:
 
 
 def _clear_folding(sides_a: Sides, sides_b: Sides) -> Node:
-    """`_clear` when one end is pinned: constants folded away."""
+    """Formula (5) when one end is pinned (start or goal): constants folded away."""
     return disj(conj(pair) for pair in zip(sides_a, sides_b, strict=True))
-
-
-def _clear(sides_a: Sides, sides_b: Sides) -> Node:
-    """Formula (5) for one segment and one zone: both ends on one outer side of it,
-    as (or (and a_x_below b_x_below) (and a_x_above b_x_above) ...)."""
-    return ("orand", sides_a, sides_b)
 
 
 def _length(segs: list[Segment], lengths: list[str], limit: Num) -> list[Node]:
@@ -212,14 +206,15 @@ def _assertions(
         sides[segs[-1][1]] = _pinned_sides(scene.goal, zone_list)
     pinned = set(sides)
     for a, b in segs:
+        if a not in pinned and b not in pinned:  # formula (5) as is, a node per zone
+            for lo, hi in zone_list:
+                yield "5", ("clear", a, b, ORIGIN, lo, hi)  # formula.clear, inline: the hot loop
+            continue
         for v in (a, b):
             if v not in sides:
                 sides[v] = _sides(v, zone_list)
-        clear = _clear_folding if a in pinned or b in pinned else _clear
         for za, zb in zip(sides[a], sides[b], strict=True):
-            yield "5", clear(za, zb)
-        if encoding == "shared":
-            sides.pop(a, None)  # vertex a is in no later segment
+            yield "5", _clear_folding(za, zb)
     if scene.max_length is not None:
         for node in _length(segs, lengths, scene.max_length):
             yield "6", node

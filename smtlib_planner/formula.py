@@ -5,8 +5,12 @@ Nodes are plain tuples (cheap to build by the hundred thousand, immutable, share
 - ``("diff", op, x, y, c)``: the difference atom ``x - y op c`` over variable names;
 - ``("lin", op, ((k, v), ...), c)``: the linear atom ``sum k*v op c``;
 - ``("and", a, b, ...)``, ``("or", a, b, ...)``, ``("not", a)``; `TRUE`, `FALSE`;
-- ``("orand", (x1, ..., xk), (y1, ..., yk))``: ``(or (and x1 y1) ... (and xk yk))``, the
-  shape of every clearance formula (5), whose tuples are shared between segments.
+- ``("clear", a, b, o, lo, hi)``: formula (5) for the segment from vertex ``a`` to vertex
+  ``b`` (tuples of variable names, one per axis) and the zone ``(lo, hi)``: both ends on
+  one outer side of it, ``(or (and (<= (- a_x o) lo_x) (<= (- b_x o) lo_x)) (and (>= ...
+  hi_x) ...) ...)``, axis by axis, below before above (`expand_clear`).  One node kind for
+  the formula that makes most of a large problem lets the printer use one template per
+  segment.
 
 ``op`` is one of ``<= < >= > =``.  Builders fold constants so callers need not.
 """
@@ -66,6 +70,23 @@ def disj(args: Iterable[Node]) -> Node:
     return out[0] if len(out) == 1 else ("or", *out)
 
 
+def clear(
+    a: tuple[str, ...], b: tuple[str, ...], origin: str, lo: tuple[Num, ...], hi: tuple[Num, ...]
+) -> Node:
+    """Formula (5) for segment a -> b and the open zone (lo, hi) (see the module doc)."""
+    return ("clear", a, b, origin, lo, hi)
+
+
+def expand_clear(node: Node) -> Node:
+    """A `clear` node in and/or/diff nodes, disjuncts in the order the printer writes."""
+    _, a, b, o, lo, hi = node
+    sides = []
+    for x, y, low, high in zip(a, b, lo, hi, strict=True):
+        sides.append(("and", diff("<=", x, o, low), diff("<=", y, o, low)))
+        sides.append(("and", diff(">=", x, o, high), diff(">=", y, o, high)))
+    return ("or", *sides)
+
+
 class Problem:
     """Everything a backend needs: sort, declarations, assertions and the path vertices.
 
@@ -93,9 +114,7 @@ def is_linear(node: Node) -> bool:
     tag = node[0]
     if tag == "lin":
         return True
-    if tag == "orand":
-        children = (*node[1], *node[2])
-    elif tag in _CONNECTIVES:
+    if tag in _CONNECTIVES:
         children = node[1:]
     else:
         return False

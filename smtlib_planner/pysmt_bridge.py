@@ -16,7 +16,7 @@ from fractions import Fraction
 from typing import Any
 
 from .errors import SolverError, SolverUnavailable
-from .formula import Node, Problem
+from .formula import Node, Problem, expand_clear
 from .solvers import Answer, Job
 
 _BACKENDS = ("z3", "cvc5", "yices")
@@ -72,6 +72,7 @@ class Converter:
         self.symbols = {v: mgr.Symbol(v, sort) for v in problem.variables}
         self.ops = {"<=": mgr.LE, "<": mgr.LT, ">=": mgr.GE, ">": mgr.GT, "=": mgr.Equals}
         self.memo: dict[int, Any] = {}
+        self.keep: list[Node] = []
 
     def const(self, c: int | Fraction) -> Any:
         return self.mgr.Int(int(c)) if self.integer else self.mgr.Real(Fraction(c))
@@ -95,8 +96,10 @@ class Converter:
             return mgr.And([self(a) for a in node[1:]])
         if tag == "or":
             return mgr.Or([self(a) for a in node[1:]])
-        if tag == "orand":
-            return mgr.Or([mgr.And(self(a), self(b)) for a, b in zip(node[1], node[2], strict=True)])
+        if tag == "clear":
+            expanded = expand_clear(node)
+            self.keep.append(expanded)  # its atoms' ids stay theirs while memoised
+            return self(expanded)
         if tag == "not":
             return mgr.Not(self(node[1]))
         return mgr.TRUE() if tag == "true" else mgr.FALSE()

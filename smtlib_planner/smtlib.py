@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable
 from fractions import Fraction
 
-from .formula import Node, Num, Problem, logic_of
+from .formula import Node, Num, Problem, expand_clear, logic_of
 from .sexpr import SExpr, is_numeral, parse_all
 
 Write = Callable[[str], object]
@@ -46,9 +46,10 @@ class Printer:
 
     def __init__(self) -> None:
         self.memo: dict[int, str] = {}
-        self.runs: dict[int, list[str]] = {}  # id of a shared tuple of atoms -> their texts
+        self.zone_texts: dict[tuple[int, int], tuple[str, ...]] = {}  # ids of a zone -> constants
+        self.templates: dict[tuple[tuple[str, ...], tuple[str, ...]], str] = {}  # per segment
         self.pins: list[object] = []
-        self.held = 0  # texts in memo and runs
+        self.held = 0  # texts in memo and zone_texts
         self.linear = False  # whether a general linear atom was printed
         self.consts: dict[Num, str] = {}
         self.table: dict[str, Callable[[Node], str]] = {
@@ -57,7 +58,7 @@ class Printer:
             "and": self._nary,
             "or": self._nary,
             "not": self._nary,
-            "orand": self._orand,
+            "clear": self._clear,
             "true": lambda n: "true",
             "false": lambda n: "false",
         }
@@ -83,23 +84,37 @@ class Printer:
     def trim(self) -> None:
         if self.held > MEMO_LIMIT:
             self.memo.clear()
-            self.runs.clear()
+            self.zone_texts.clear()
             self.pins.clear()
             self.held = 0
 
-    def _texts(self, nodes: tuple[Node, ...]) -> list[str]:
-        texts = self.runs.get(id(nodes))
-        if texts is None:  # the run is memoised, so its atoms need not be one by one
-            atom = self._atom
-            texts = [atom(a) if a[0] == "diff" else self(a) for a in nodes]
-            self.runs[id(nodes)] = texts
-            self.pins.append(nodes)
-            self.held += len(texts)
-        return texts
+    def _clear(self, n: Node) -> str:
+        """Formula (5): one %-template per segment, filled with one tuple per zone."""
+        _, a, b, o, lo, hi = n
+        consts = self.zone_texts.get((id(lo), id(hi)))
+        if consts is None:
+            if 0 in lo or 0 in hi:  # a zero bound prints as (op x o), not (op (- x o) 0)
+                return self(expand_clear(n))
+            consts = self.zone_texts[(id(lo), id(hi))] = tuple(
+                k for low, high in zip(lo, hi, strict=True) for k in self._twice(low) + self._twice(high)
+            )
+            self.pins.append((lo, hi))
+            self.held += 1
+        template = self.templates.get((a, b))
+        if template is None:
+            parts = [
+                f"(and ({op} (- {x} {o}) %s) ({op} (- {y} {o}) %s))"
+                for x, y in zip(a, b, strict=True)
+                for op in ("<=", ">=")
+            ]
+            template = self.templates[(a, b)] = "(or " + " ".join(parts) + ")"
+        return template % consts
 
-    def _orand(self, n: Node) -> str:
-        pairs = zip(self._texts(n[1]), self._texts(n[2]), strict=True)
-        return "(or " + " ".join([f"(and {a} {b})" for a, b in pairs]) + ")"
+    def _twice(self, c: Num) -> tuple[str, str]:
+        k = self.consts.get(c)
+        if k is None:
+            k = self.consts[c] = const(c)
+        return (k, k)
 
     def _lin(self, n: Node) -> str:
         _, op, terms, c = n

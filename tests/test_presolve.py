@@ -2,6 +2,7 @@ from __future__ import annotations
 
 import itertools
 import json
+from pathlib import Path
 
 from conftest import planc
 from hypothesis import given, settings
@@ -85,9 +86,11 @@ def test_run_answers_direct_paths_without_a_solver_only_when_asked() -> None:
     assert solved.status == "sat" and solved.presolve is None
 
 
-def test_cli_reports_the_presolve_and_no_presolve_asks_the_solver(tmp_path) -> None:  # type: ignore[no-untyped-def]
+def test_cli_reports_the_presolve_and_no_presolve_asks_the_solver(tmp_path: Path) -> None:
     scene = tmp_path / "wall.yaml"
-    scene.write_text("space: [10, 10]\nstart: [0, 0]\ngoal: [10, 10]\nobstacles: [[[3, -1], [6, 6]]]\nsegments: 4\n")
+    scene.write_text(
+        "space: [10, 10]\nstart: [0, 0]\ngoal: [10, 10]\nobstacles: [[[3, -1], [6, 6]]]\nsegments: 4\n"
+    )
     direct = json.loads(planc("--solve", str(scene), "--format", "json").stdout)
     assert direct["presolve"] == "direct" and direct["path"] == [[0, 0], [0, 10], [10, 10]]
     asked = json.loads(planc("--solve", str(scene), "--format", "json", "--no-presolve").stdout)

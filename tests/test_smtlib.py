@@ -4,7 +4,7 @@ from fractions import Fraction
 
 import pytest
 
-from smtlib_planner.formula import FALSE, TRUE, conj, diff, disj
+from smtlib_planner.formula import FALSE, TRUE, clear, conj, diff, disj, expand_clear
 from smtlib_planner.sexpr import SExprError, parse_all, to_number
 from smtlib_planner.smtlib import Printer, check_text, const
 
@@ -30,6 +30,23 @@ def test_atom_shapes() -> None:
     assert p(diff(">=", "x1", "o", 0)) == "(>= x1 o)"
     assert p(("lin", "<=", ((1, "x1"), (-1, "x0"), (-1, "len1")), 0)) == "(<= x1 (+ x0 len1))"
     assert p(("lin", "<=", ((1, "len1"), (1, "len2")), 12)) == "(<= (+ len1 len2) 12)"
+
+
+@pytest.mark.parametrize(
+    ("lo", "hi"),
+    [
+        pytest.param((2, 3, 4), (7, 8, 9), id="int"),
+        pytest.param((0, 3, -1), (7, 0, 9), id="zero-and-negative"),
+        pytest.param((Fraction(1, 2), 3, 4), (Fraction(-7, 2), 8, 9), id="fractions"),
+    ],
+)
+def test_clear_template_prints_its_expansion(lo: tuple[object, ...], hi: tuple[object, ...]) -> None:
+    node = clear(("x1", "y1", "z1"), ("x2", "y2", "z2"), "o", lo, hi)  # type: ignore[arg-type]
+    by_template, generic = Printer(), Printer()
+    assert by_template(node) == generic(expand_clear(node))
+    assert by_template(node) == by_template(node)  # from the memo
+    text = Printer()(clear(("x1",), ("x2",), "o", (5,), (9,)))
+    assert text == "(or (and (<= (- x1 o) 5) (<= (- x2 o) 5)) (and (>= (- x1 o) 9) (>= (- x2 o) 9)))"
 
 
 def test_builders_fold_constants() -> None:
