@@ -68,9 +68,15 @@ def _clear(p: Point, q: Point, zones: list[tuple[list[Num], list[Num]]]) -> bool
 
 def _hits(p: Point, q: Point, zones: list[tuple[list[Num], list[Num]]]) -> list[int]:
     """Indices of the zones that the closed box spanned by p and q meets."""
-    seg_lo = [min(a, b) for a, b in zip(p, q, strict=True)]
-    seg_hi = [max(a, b) for a, b in zip(p, q, strict=True)]
-    return [j for j, (lo, hi) in enumerate(zones) if _meets(seg_lo, seg_hi, lo, hi)]
+    box = [(a, b) if a <= b else (b, a) for a, b in zip(p, q, strict=True)]
+    out = []
+    for j, (lo, hi) in enumerate(zones):  # `_meets`, written out: the validator's inner loop
+        for (a, b), low, high in zip(box, lo, hi, strict=True):
+            if not (low < high and a < high and b > low):
+                break
+        else:
+            out.append(j)
+    return out
 
 
 def _straight(a: Point, b: Point, c: Point) -> bool:
@@ -102,9 +108,9 @@ def _meets(seg_lo: Sequence[Num], seg_hi: Sequence[Num], lo: Sequence[Num], hi: 
     return all(l < h and a < h and b > l for a, b, l, h in zip(seg_lo, seg_hi, lo, hi, strict=True))
 
 
-def blocker(scene: Scene, point: Point) -> int | None:
+def blocker(scene: Scene, point: Point, zones: list[tuple[list[Num], list[Num]]] | None = None) -> int | None:
     """Index of the first obstacle whose clearance zone contains `point`, if any."""
-    hits = _hits(point, point, _zones(scene))
+    hits = _hits(point, point, _zones(scene) if zones is None else zones)
     return hits[0] if hits else None
 
 
@@ -118,7 +124,7 @@ def violations(scene: Scene, path: Sequence[Point]) -> list[str]:
     for p in path:
         if len(p) != scene.dim or any(not 0 <= v <= w for v, w in zip(p, scene.space, strict=True)):
             problems.append(f"vertex {list(p)} lies outside the space")
-        if scene.domain == "int" and any(Fraction(v).denominator != 1 for v in p):
+        if scene.domain == "int" and any(not isinstance(v, int) and Fraction(v).denominator != 1 for v in p):
             problems.append(f"vertex {list(p)} is not on the integer grid")
     segs = list(itertools.pairwise(path))
     zones = _zones(scene)
@@ -138,10 +144,11 @@ def violations(scene: Scene, path: Sequence[Point]) -> list[str]:
     return problems
 
 
-def blocked_reason(scene: Scene) -> str | None:
+def blocked_reason(scene: Scene, zones: list[tuple[list[Num], list[Num]]] | None = None) -> str | None:
     """Why no path can exist before any solving: the start or goal is in a zone."""
+    zones = _zones(scene) if zones is None else zones
     for what, point in (("start", scene.start), ("goal", scene.goal)):
-        j = blocker(scene, point)
+        j = blocker(scene, point, zones)
         if j is not None:
             box = scene.obstacles[j]
             return f"the {what} {_show(point)} lies in the clearance zone of {box.label(j)}"

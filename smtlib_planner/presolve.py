@@ -17,13 +17,32 @@ from __future__ import annotations
 import itertools
 
 from .path import Point, _hits, _zones, blocked_reason, length
-from .scene import Scene
+from .scene import Num, Scene
 
-__all__ = ["blocked_reason", "direct_path"]
+__all__ = ["blocked_reason", "direct_path", "presolve"]
+
+
+def presolve(scene: Scene, direct: bool = True) -> tuple[str, str | list[Point]] | None:
+    """("unsat", why) when the start or goal is blocked, ("sat", path) for a direct path
+    (with `direct`), else None: a solver must answer."""
+    zones = _zones(scene)
+    reason = blocked_reason(scene, zones)
+    if reason is not None:
+        return "unsat", reason
+    path = _direct(scene, zones) if direct else None
+    return None if path is None else ("sat", path)
 
 
 def direct_path(scene: Scene) -> list[Point] | None:
-    """A clear path from start to goal moving along each differing axis once, or None.
+    """A clear path from start to goal moving along each differing axis once, or None."""
+    zones = _zones(scene)
+    if _hits(scene.start, scene.start, zones) or _hits(scene.goal, scene.goal, zones):
+        return None
+    return _direct(scene, zones)
+
+
+def _direct(scene: Scene, zones: list[tuple[list[Num], list[Num]]]) -> list[Point] | None:
+    """`direct_path` where start and goal are known to be clear of `zones`.
 
     Tries the axis orders in turn; a segment shared by several orders is tested once.
     Only paths within N segments and within L are returned."""
@@ -32,9 +51,6 @@ def direct_path(scene: Scene) -> list[Point] | None:
     if len(moving) > scene.segments:
         return None
     if scene.max_length is not None and length([start, goal]) > scene.max_length:  # the L1 distance
-        return None
-    zones = _zones(scene)
-    if _hits(start, start, zones) or _hits(goal, goal, zones):
         return None
     clear: dict[tuple[Point, int], bool] = {}  # (from, axis) -> the move to the goal's value is clear
     for order in itertools.permutations(moving):

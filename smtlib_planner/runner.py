@@ -96,19 +96,19 @@ def run(
 
 def _presolved(scene: Scene, adapter: Adapter, direct: bool) -> Result | None:
     """The presolve's answer, if it has one (nothing is encoded for it)."""
-    from .presolve import blocked_reason, direct_path
+    from .presolve import presolve
 
-    logic = None if adapter.name == "grid" else declared_logic(scene)
-    reason = blocked_reason(scene)
-    if reason is not None:  # no solver can find a path from inside a zone
-        return Result("unsat", adapter.name, logic, reason=reason, presolve="blocked")
-    path = direct_path(scene) if direct else None
-    if path is None:
+    answered = presolve(scene, direct)
+    if answered is None:
         return None
-    problems = violations(scene, path)
-    if problems:  # pragma: no cover - direct_path only joins checked-clear segments
+    logic = None if adapter.name == "grid" else declared_logic(scene)
+    status, found = answered
+    if isinstance(found, str):  # no solver can find a path from inside a zone
+        return Result(status, adapter.name, logic, reason=found, presolve="blocked")
+    problems = violations(scene, found)
+    if problems:  # pragma: no cover - the direct path only joins checked-clear segments
         raise AssertionError(f"the direct path fails the check: {problems[0]}")
-    return Result("sat", adapter.name, logic, path, presolve="direct")
+    return Result(status, adapter.name, logic, found, presolve="direct")
 
 
 def checked_path(scene: Scene, adapter: Any, problem: Problem, answer: Answer) -> list[Point] | None:
