@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable
 from fractions import Fraction
 
-from .formula import Node, Num, Problem, expand_clear, logic_of
+from .formula import Node, Num, Problem, logic_of
 from .sexpr import SExpr, is_numeral, parse_all
 
 Write = Callable[[str], object]
@@ -46,8 +46,8 @@ class Printer:
 
     def __init__(self) -> None:
         self.memo: dict[int, str] = {}
-        self.zone_texts: dict[tuple[int, int], tuple[str, ...]] = {}  # ids of a zone -> constants
-        self.templates: dict[tuple[tuple[str, ...], tuple[str, ...]], str] = {}  # per segment
+        self.zone_texts: dict[tuple[int, int], tuple[tuple[bool, ...], tuple[str, ...]]] = {}
+        self.templates: dict[tuple[tuple[str, ...], tuple[str, ...], tuple[bool, ...]], str] = {}
         self.pins: list[object] = []
         self.held = 0  # texts in memo and zone_texts
         self.linear = False  # whether a general linear atom was printed
@@ -89,25 +89,29 @@ class Printer:
             self.held = 0
 
     def _clear(self, n: Node) -> str:
-        """Formula (5): one %-template per segment, filled with one tuple per zone."""
+        """Formula (5): one %-template per segment (and pattern of zero bounds, which
+        print as (op x o)), filled with one tuple of constants per zone."""
         _, a, b, o, lo, hi = n
-        consts = self.zone_texts.get((id(lo), id(hi)))
-        if consts is None:
-            if 0 in lo or 0 in hi:  # a zero bound prints as (op x o), not (op (- x o) 0)
-                return self(expand_clear(n))
-            consts = self.zone_texts[(id(lo), id(hi))] = tuple(
-                k for low, high in zip(lo, hi, strict=True) for k in self._twice(low) + self._twice(high)
-            )
+        zone = self.zone_texts.get((id(lo), id(hi)))
+        if zone is None:
+            bounds = [c for low, high in zip(lo, hi, strict=True) for c in (low, high)]
+            zeros = tuple(c == 0 for c in bounds)
+            consts = tuple(k for c in bounds if c != 0 for k in self._twice(c))
+            zone = self.zone_texts[(id(lo), id(hi))] = (zeros, consts)
             self.pins.append((lo, hi))
             self.held += 1
-        template = self.templates.get((a, b))
+        zeros, consts = zone
+        template = self.templates.get((a, b, zeros))
         if template is None:
-            parts = [
-                f"(and ({op} (- {x} {o}) %s) ({op} (- {y} {o}) %s))"
-                for x, y in zip(a, b, strict=True)
-                for op in ("<=", ">=")
-            ]
-            template = self.templates[(a, b)] = "(or " + " ".join(parts) + ")"
+            parts = []
+            for i, (x, y, op) in enumerate(
+                (x, y, op) for x, y in zip(a, b, strict=True) for op in ("<=", ">=")
+            ):
+                if zeros[i]:
+                    parts.append(f"(and ({op} {x} {o}) ({op} {y} {o}))")
+                else:
+                    parts.append(f"(and ({op} (- {x} {o}) %s) ({op} (- {y} {o}) %s))")
+            template = self.templates[(a, b, zeros)] = "(or " + " ".join(parts) + ")"
         return template % consts
 
     def _twice(self, c: Num) -> tuple[str, str]:
