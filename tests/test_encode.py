@@ -1,15 +1,18 @@
 from __future__ import annotations
 
 import io
+from fractions import Fraction
 
 import pytest
 from bruteforce import feasible
 from conftest import SOLVER_CMDS, first_word, run_solver
 from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 from strategies import tiny_int_scenes
 
+from smtlib_planner import encode as encode_module
 from smtlib_planner.compile import emit
-from smtlib_planner.encode import encode, zones
+from smtlib_planner.encode import Zone, encode, outermost, zones
 from smtlib_planner.formula import logic_of
 from smtlib_planner.scene import Box, Scene, load_scene
 from smtlib_planner.smtlib import check_text
@@ -41,6 +44,51 @@ def test_flat_box_without_clearance_is_no_obstacle() -> None:
     thick = Scene(space=(10, 10), start=(0, 5), goal=(10, 5), obstacles=(wall,), segments=1, clearance=1)
     assert zones(thick) == [((4, -1), (6, 11))]
     assert not feasible(thick)
+
+
+def test_zones_inside_another_are_dropped() -> None:
+    big, small, twin = Box((2, 2), (8, 8)), Box((4, 4), (5, 5)), Box((2, 2), (8, 8))
+    scene = Scene(space=(10, 10), start=(0, 0), goal=(10, 10), obstacles=(small, big, twin), segments=3)
+    assert zones(scene) == [((1, 1), (9, 9))]  # small lies inside big; twin equals big
+    assert feasible(scene)  # the brute force sees every obstacle
+    text = script(scene, "shared")
+    assert "(- x1 o) 3)" not in text and "(- x1 o) 6)" not in text  # nothing of small's zone
+
+
+@st.composite
+def zone_lists(draw: st.DrawFn) -> list[Zone]:
+    """Zones on a small grid in 2D or 3D (so many nest or repeat), some fractional."""
+    dim = draw(st.sampled_from([2, 3]))
+    coordinate = st.sampled_from([0, 1, 2, 3, 4, Fraction(5, 2), -1])
+    out = []
+    for _ in range(draw(st.integers(0, 90))):
+        spans = [sorted(draw(st.lists(coordinate, min_size=2, max_size=2, unique=True))) for _ in range(dim)]
+        out.append((tuple(a for a, _ in spans), tuple(b for _, b in spans)))
+    return out
+
+
+def _inside(inner: Zone, outer: Zone) -> bool:
+    return all(o <= i for o, i in zip(outer[0], inner[0], strict=True)) and all(
+        i <= o for o, i in zip(outer[1], inner[1], strict=True)
+    )
+
+
+@settings(max_examples=300, deadline=None)
+@given(zone_lists())
+def test_outermost_keeps_exactly_the_zones_inside_no_other(zone_list: list[Zone]) -> None:
+    """By definition, pair by pair; the numpy path (beyond 64 zones) as well."""
+    expected = [
+        z
+        for i, z in enumerate(zone_list)
+        if not any(_inside(z, w) and (w != z or j < i) for j, w in enumerate(zone_list) if j != i)
+    ]
+    assert outermost(zone_list) == expected
+    before = encode_module.SMALL_ZONE_COUNT
+    try:  # the other path on the same list
+        encode_module.SMALL_ZONE_COUNT = 0 if len(zone_list) <= before else 10**9
+        assert outermost(zone_list) == expected
+    finally:
+        encode_module.SMALL_ZONE_COUNT = before
 
 
 @pytest.mark.parametrize(
