@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import itertools
 from collections.abc import Iterator, Sequence
+from typing import Any
 
 from .formula import FALSE, TRUE, Node, Problem, Sort, conj, diff, disj, lin
 from .scene import Num, Scene
@@ -121,7 +122,7 @@ def _inside_earlier_numpy(ordered: list[Zone], chunk: int = 64) -> set[int]:
 
     values = [v for lo, hi in ordered for v in (*lo, *hi)]
     exact = all(isinstance(v, int) and abs(v) < 1 << 62 for v in values)
-    table = np.array(values, dtype=np.int64 if exact else object).reshape(len(ordered), 2, -1)
+    table: Any = np.array(values, dtype=np.int64 if exact else object).reshape(len(ordered), 2, -1)
     lows, highs = table[:, 0, :], table[:, 1, :]
     kept = np.zeros(0, dtype=np.intp)
     out: set[int] = set()
