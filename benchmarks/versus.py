@@ -11,6 +11,8 @@ speed drifts, so only side-by-side rounds are compared.
 
 from __future__ import annotations
 
+import csv
+import io
 import os
 import subprocess
 import sys
@@ -35,7 +37,24 @@ def run(label: str, checkout: str, argv: list[str]) -> None:
         for name in sorted(os.listdir(out)):
             if name.endswith((".csv", ".txt")):
                 with open(os.path.join(out, name)) as f:
-                    print(f"### {name}\n{f.read()}", end="", flush=True)
+                    text = f.read()
+                if name == "table1.csv":
+                    print(table1_summary(text))
+                print(f"### {name}\n{text}", end="", flush=True)
+
+
+def table1_summary(text: str) -> str:
+    """Per row: mean total s per instance end to end, and solver-only on the full encoding
+    (an older table1.csv has only the unreachable instances' solver-only column)."""
+    lines = []
+    for r in csv.DictReader(io.StringIO(text)):
+        full = r.get("total_time_full")
+        if full is None:
+            n, reach = int(r["total_count"]), int(r["reach_count"])
+            full = str((reach * float(r["reach_time"]) + (n - reach) * float(r["unreach_time_full"])) / n)
+        row = f"{r['W']}/{r['M']}/{r['N']}"
+        lines.append(f"{row}: total {float(r['total_time']):.4f}, solver-only {float(full):.4f}")
+    return "\n".join(lines)
 
 
 def main() -> None:
