@@ -250,28 +250,34 @@ def write_csv(path: str, rows: list[dict[str, str]], columns: list[str] = COLUMN
 
 
 def markdown(results: list[dict[str, str]]) -> str:
-    """Each row beside the paper's (in parentheses) and the ratio of total times."""
+    """Each row beside the paper's (in parentheses): end to end as planc runs, then the
+    solver alone on the full encoding of every instance, each with its ratio to the paper."""
     paper = {(w, m, n): rest for w, m, n, *rest in PAPER}
     lines = [
-        "| W=L=H | M | N | reachable (paper) | reach time s (paper) | unreach time s, "
-        "no presolve (paper) | total time s (paper) | paper / planc |",
-        "|---|---|---|---|---|---|---|---|",
+        "| W=L=H | M | N | reachable (paper) | reach time s (paper) | unreach time s (paper) | "
+        "total time s (paper) | paper / planc | solver only: reach / unreach / total s | "
+        "paper / solver only |",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in results:
         row = (int(r["W"]), int(r["M"]), int(r["N"]))
         p = paper.get(row)
-        total = float(r["total_time"])
+        total, full = float(r["total_time"]), float(r["total_time_full"])
         share = 100 * int(r["reach_count"]) / int(r["total_count"])
         cells: list[str] = [f"{share:.0f}%", f"{float(r['reach_time']):.4f}"]
-        cells += [f"{float(r['unreach_time_full']):.4f}", f"{total:.4f}"]
+        cells += [f"{float(r['unreach_time']):.4f}", f"{total:.4f}"]
+        solver_only = " / ".join(f"{float(r[k]):.4f}" for k in ("reach_time_full", "unreach_time_full"))
+        ratios = ["-", "-"]
         if p is not None:
             reach_count, reach_time, _, unreach_time, _, total_time = p
-            theirs: list[object] = [reach_count, reach_time, unreach_time, total_time]
-            theirs[0] = f"{reach_count}%"  # the paper ran 100 seeds per row
+            theirs: list[object] = [f"{reach_count}%", reach_time, unreach_time, total_time]
             cells = [f"{mine} ({paper_value})" for mine, paper_value in zip(cells, theirs, strict=True)]
-            ratio = total_time / total if total > 0 else 0.0
-            cells.append(f"{ratio:.0f}x" if ratio >= 10 else f"{ratio:.1f}x")
-        else:
-            cells.append("-")
+            ratios = [_ratio(total_time, total), _ratio(total_time, full)]
+        cells += [ratios[0], f"{solver_only} / {full:.4f}", ratios[1]]
         lines.append(f"| {row[0]} | {row[1]} | {row[2]} | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
+
+
+def _ratio(theirs: float, mine: float) -> str:
+    ratio = theirs / mine if mine > 0 else 0.0
+    return f"{ratio:.0f}x" if ratio >= 10 else f"{ratio:.1f}x"
