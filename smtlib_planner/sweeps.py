@@ -77,37 +77,43 @@ def run_sweep(
 
 
 def plot_sweep(sweep: Sweep, table: list[dict[str, str]], path: str) -> None:
-    """Reachable count and mean times against the swept parameter, a line per row."""
+    """Reachable count and mean times against the swept parameter, a colour per row:
+    solid (dotted, dash-dotted) lines the solver alone on the full encoding (the paper's
+    measure), dashed planc end to end with its presolve."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    panels = [("reach_count", "reachable benchmarks")]
+    Curve = tuple[str, str, str]  # column, line style, label
+    panels: list[tuple[str, list[Curve]]] = [("reachable benchmarks", [("reach_count", "-", "")])]
     if sweep.param == "N":
-        panels += [("reach_time", "time, reachable (s)"), ("unreach_time_full", "time, unreachable (s)")]
-        panels += [("total_time", "time, all (s)")]
+        panels += [
+            ("time, reachable (s)", [("reach_time_full", "-", ""), ("reach_time", "--", " end to end")]),
+            ("time, unreachable (s)", [("unreach_time_full", "-", "")]),
+            ("time, all (s)", [("total_time_full", "-", ""), ("total_time", "--", " end to end")]),
+        ]
     else:
-        panels += [("total_time", "time (s)")]
+        curves = [("total_time_full", "-", ": all"), ("reach_time_full", ":", ": reachable")]
+        curves += [("unreach_time_full", "-.", ": unreachable"), ("total_time", "--", ": all, end to end")]
+        panels += [("time (s)", curves)]
     fig, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 3.6), squeeze=False)
-    for ax, (column, label) in zip(axes[0], panels, strict=True):
-        for row in sweep.rows:
+    for ax, (label, panel) in zip(axes[0], panels, strict=True):
+        for colour, row in enumerate(sweep.rows):
             mine = [r for r in table if (int(r["W"]), int(r["M"])) == row[:2]]
             xs = [int(r["value"]) for r in mine]
-            ys = [float(r[column]) for r in mine]
-            split = sweep.param != "N" and column == "total_time"
-            name = f"{row[0]}^3, M={row[1]}"
-            ax.plot(xs, ys, marker="o", markersize=3, label=f"{name}: all" if split else name)
-            if split:
-                ax.plot(xs, [float(r["reach_time"]) for r in mine], linestyle="--", label="reachable")
-                ax.plot(xs, [float(r["unreach_time_full"]) for r in mine], linestyle=":", label="unreachable")
+            for column, style, suffix in panel:
+                ys = [float(r[column]) for r in mine]
+                name = f"{row[0]}^3, M={row[1]}{suffix}"
+                ax.plot(xs, ys, linestyle=style, color=f"C{colour}", marker="o", markersize=2, label=name)
         ax.set_xlabel(
             {"N": "path segments N", "d": "minimum separation d", "L": "path length L"}[sweep.param]
         )
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=7)
-    fig.suptitle(f"planc {sweep.name} ({sweep.figures} of the paper), solver {table[0]['solver']}")
+        ax.legend(fontsize=6)
+    title = f"planc {sweep.name} ({sweep.figures} of the paper), solver {table[0]['solver']}"
+    fig.suptitle(title + ": dashed end to end, the others solver only")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
