@@ -17,6 +17,7 @@ difference atoms ``(op (- x o) c)`` and the text stays in QF_IDL/QF_RDL.
 from __future__ import annotations
 
 import itertools
+import operator
 from collections.abc import Iterator, Sequence
 from typing import Any
 
@@ -76,7 +77,7 @@ def zones(scene: Scene) -> list[Zone]:
     return outermost(out)
 
 
-SMALL_ZONE_COUNT = 64  # up to this many zones, `outermost` tests in Python (no numpy)
+SMALL_ZONE_COUNT = 2000  # up to this many zones `outermost` needs no numpy (its import: 0.1 s)
 
 
 def outermost(zone_list: list[Zone]) -> list[Zone]:
@@ -98,15 +99,19 @@ def outermost(zone_list: list[Zone]) -> list[Zone]:
 
 
 def _inside_earlier(ordered: list[Zone]) -> set[int]:
-    """Positions k of zones inside some zone at a position before k."""
+    """Positions k of zones inside some zone at a position before k (tested against the
+    kept ones only: a dropped zone's container is kept or inside a kept one).
+
+    A zone is a key (lo..., -hi...): zone k lies inside zone j exactly when j's key is
+    <= k's everywhere, one `all(map(le, ...))` in C per pair."""
     out = set()
+    kept: list[tuple[Num, ...]] = []
     for k, (lo, hi) in enumerate(ordered):
-        for outer_lo, outer_hi in ordered[:k]:
-            if all(a <= b for a, b in zip(outer_lo, lo, strict=True)) and all(
-                b <= a for a, b in zip(outer_hi, hi, strict=True)
-            ):
-                out.add(k)
-                break
+        key = (*lo, *(-v for v in hi))
+        if any(all(map(operator.le, outer, key)) for outer in kept):
+            out.add(k)
+        else:
+            kept.append(key)
     return out
 
 

@@ -76,7 +76,7 @@ def _inside(inner: Zone, outer: Zone) -> bool:
 @settings(max_examples=300, deadline=None)
 @given(zone_lists())
 def test_outermost_keeps_exactly_the_zones_inside_no_other(zone_list: list[Zone]) -> None:
-    """By definition, pair by pair; the numpy path (beyond 64 zones) as well."""
+    """By definition, pair by pair; the numpy path (beyond SMALL_ZONE_COUNT zones) as well."""
     expected = [
         z
         for i, z in enumerate(zone_list)
