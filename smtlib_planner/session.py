@@ -25,10 +25,14 @@ from .errors import SolverError
 from .solvers import Answer, Job, find_command, parse_answer, start_solver
 
 Produce = Callable[[Callable[[str], object]], None]
-# assertions per write (each write is flushed): the solver starts parsing while planc is
-# still printing; 16 beat 512 by 8-22% end to end, small rows to large (measured side by
-# side, 2026-12-12)
+# assertions per write, and characters written before a flush: the solver starts parsing
+# while planc is still printing; 16 assertions a flush beat 512 by 8-22% end to end, small
+# rows to large (measured side by side, 2026-12-12), and a flush per write beats one per
+# 4 kB by 0-9% even on small scripts (`benchmarks/flush.txt`)
 FLUSH_EVERY = 16
+FLUSH_BYTES = 1
+# the line that each script's (echo "planc-K") prints, quoted by some solvers
+_MARK = re.compile(r'(?m)^"?(planc-\d+)"?\r?$')
 
 
 class PipeSession:
@@ -99,13 +103,12 @@ class PipeSession:
     def _until(self, mark: str) -> tuple[str, bool]:
         """What the solver prints up to the line its echo of `mark` prints (quoted by some
         solvers), and whether it closed its output first."""
-        end = re.compile(rf'(?m)^"?{mark}"?\r?$')
         seen = ""
         while (chunk := self.chunks.get()) is not None:
             seen += chunk
-            found = end.search(seen)
-            if found is not None:
-                return seen[: found.start()], False  # after it: the reply to (reset), if any
+            for found in _MARK.finditer(seen):
+                if found.group(1) == mark:
+                    return seen[: found.start()], False  # after it: the reply to (reset), if any
         return seen, True
 
     def _died(self, proc: subprocess.Popen[str], text: str) -> NoReturn:
@@ -121,18 +124,25 @@ class PipeSession:
 
 
 def _send(proc: subprocess.Popen[str], produce: Produce, ending: str) -> None:
-    """The script, each piece flushed at once (the solver parses as planc prints), then
+    """The script, flushed each `FLUSH_BYTES` (the solver parses as planc prints), then
     `ending`.  A solver that stops reading is not an error here: its output says why."""
     stdin = proc.stdin
     assert stdin is not None
 
+    pending = 0
+
     def write(text: str) -> None:
+        nonlocal pending
         stdin.write(text)
-        stdin.flush()
+        pending += len(text)
+        if pending >= FLUSH_BYTES:
+            stdin.flush()
+            pending = 0
 
     try:
         produce(write)
-        write(ending)
+        stdin.write(ending)
+        stdin.flush()
     except OSError:
         pass
 
