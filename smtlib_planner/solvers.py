@@ -166,9 +166,10 @@ def start_solver(name: str, argv: list[str], bufsize: int = -1) -> subprocess.Po
 class PipeSolver:
     """Any SMT-LIB2 binary that reads a script on stdin and answers on stdout."""
 
-    def __init__(self, name: str, argv: list[str]) -> None:
+    def __init__(self, name: str, argv: list[str], preamble: str = "") -> None:
         self.name = name
         self.argv = argv
+        self.preamble = preamble  # solver options sent before the script (see Z3_OPTIONS)
 
     def available(self) -> bool:
         return find_command(self.argv[0]) is not None
@@ -177,7 +178,12 @@ class PipeSolver:
         """Nothing: the formula is encoded and printed while it streams to the solver."""
 
     def check(self, job: Job, timeout: float | None) -> Answer:
-        return self.run(job.write_script, job.names, timeout)
+        def produce(write: Callable[[str], object]) -> None:
+            if self.preamble:
+                write(self.preamble)
+            job.write_script(write)
+
+        return self.run(produce, job.names, timeout)
 
     def run(
         self,
@@ -372,9 +378,15 @@ def _cvc5_api() -> Adapter:
 
 # Fastest first, as measured by benchmarks/solvers.py (see BENCHMARKS in README).
 PREFERENCE = ("yices", "z3", "cvc5")
+QUIET = "(set-option :print-success false)\n"
+# z3's strategy for QF_IDL and QF_LIA first tries rewriting bounded integers into Booleans
+# and the like, which costs more than it saves on planc's formulas: its SMT core alone takes
+# 0.70-0.92x the time, 1.0x on the largest (benchmarks/z3_tactic.txt); a global option: it
+# outlives (reset).  Known to z3 >= 4.12 (checked on 4.12.6), the least we install.
+Z3_OPTIONS = "(set-option :tactic.default_tactic smt)\n"
 REGISTRY: dict[str, Callable[[], Adapter]] = {
     "yices": lambda: FallbackSolver(PipeSolver("yices", ["yices-smt2"]), lambda: _pysmt("yices")),
-    "z3": lambda: FallbackSolver(PipeSolver("z3", ["z3", "-in"]), lambda: _pysmt("z3")),
+    "z3": lambda: FallbackSolver(PipeSolver("z3", ["z3", "-in"], Z3_OPTIONS), lambda: _pysmt("z3")),
     # the cvc5 wheel has no binary: its own API reads the same text, in-process
     "cvc5": lambda: FallbackSolver(PipeSolver("cvc5", ["cvc5", "--lang=smt2"]), _cvc5_api),
     "yices-lib": _yices_lib,
@@ -411,14 +423,13 @@ def _session(name: str, argv: list[str], preamble: str = "") -> Adapter:
     return SessionSolver(name, argv, preamble)
 
 
-QUIET = "(set-option :print-success false)\n"
 # What a harness that solves many scenes in one process runs for a solver's name: the
 # same solver without a process start per scene (benchmarks/batch.py measures each).
 BATCH: dict[str, Callable[[], Adapter]] = {
     # interactive: reads each command as it arrives (batch mode waits for the end of
     # input); it would print `success` after every command, hence the option
     "yices": lambda: _session("yices", ["yices-smt2", "--interactive"], QUIET),
-    "z3": lambda: _session("z3", ["z3", "-in"]),
+    "z3": lambda: _session("z3", ["z3", "-in"], Z3_OPTIONS),
 }
 
 

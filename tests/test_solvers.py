@@ -155,3 +155,17 @@ def test_grid_honours_the_timeout() -> None:
     scene = small_boxes_scene(200, 120, 16, seed=1)
     with pytest.raises(SolverError, match=r"grid timed out after 0\.001 s"):
         run(scene, GridSolver(), timeout=0.001)
+
+
+def test_pipe_solver_sends_its_preamble_first(tmp_path: Path) -> None:
+    """z3 gets `tactic.default_tactic smt` before planc's text; the text itself stays pure."""
+    from smtlib_planner.scene import read_scene
+    from smtlib_planner.solvers import Z3_OPTIONS, Job, PipeSolver
+
+    seen = tmp_path / "stdin.txt"
+    script = tmp_path / "record.py"
+    script.write_text(f"import sys\nopen({str(seen)!r}, 'w').write(sys.stdin.read())\nprint('unsat')\n")
+    job = Job(read_scene(MAZE))
+    answer = PipeSolver("recorder", [sys.executable, str(script)], Z3_OPTIONS).check(job, timeout=30)
+    assert answer.status == "unsat"
+    assert seen.read_text() == Z3_OPTIONS + job.text and "tactic" not in job.text
