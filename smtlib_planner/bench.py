@@ -1,16 +1,17 @@
 """`planc bench table1`: the paper's Table I, regenerated beside the paper's numbers.
 
 Each row draws `seeds` paper-style scenes (`generate.random_scene`) and solves them end
-to end in-process (compile, solve, decode, validate), each worker through one long-lived
-solver process (`solvers.batch_solver`), never a new Python per instance.  The presolve
-answers instances whose start or goal lies in a clearance zone without a solver, so every
-unreachable instance is
-also solved on the full encoding without it (`unreach_time_full`): that is the figure to
-hold against the paper's, whose Z3 saw every formula.
+to end in-process as `planc --solve` does (presolve, compile, solve, decode, validate),
+each worker through one long-lived solver process (`solvers.batch_solver`), never a new
+Python per instance.  The presolve answers instances whose start or goal lies in a
+clearance zone, and those with a clear direct path, without a solver; every such
+instance is solved again on the full encoding without it (the `*_time_full` columns, which
+must agree): those are the figures to hold against the paper's, whose Z3 saw every formula.
 
 Output: DIR/table1.csv (the contract's columns, then `presolved`, `unreach_time_full`,
-`solver`, `seeds`) and DIR/table1.md (each row beside the paper's).  A rerun skips the
-rows already in the CSV for the same solver and seed count.
+`reach_time_full`, `total_time_full`, `solver`, `seeds`) and DIR/table1.md (each row
+beside the paper's).  A rerun skips the rows already in the CSV for the same solver and
+seed count.
 """
 
 from __future__ import annotations
