@@ -16,6 +16,7 @@ difference atoms ``(op (- x o) c)`` and the text stays in QF_IDL/QF_RDL.
 
 from __future__ import annotations
 
+import functools
 import itertools
 import operator
 from collections.abc import Iterator, Sequence
@@ -255,23 +256,31 @@ def _layout(scene: Scene, encoding: str) -> tuple[Problem, list[Segment], list[s
     return Problem(sort=sort, origin=ORIGIN, variables=pool.names, vertices=verts), segs, lengths
 
 
+@functools.lru_cache(maxsize=64)
+def _shape(
+    encoding: str, segs: tuple[Segment, ...], space: tuple[Num, ...], turns: bool
+) -> tuple[tuple[str, Node], ...]:
+    """Formulas (1), (2), (2b) and (3): they depend on N, the space and the names only,
+    so scenes of one shape (a Table I row) share them, built once."""
+    out: list[tuple[str, Node]] = []
+    ends = [v for seg in segs for v in seg] if encoding == "paper" else [segs[0][0]] + [b for _, b in segs]
+    out.extend(("1", _bounds(v, space)) for v in ends)
+    same = [_same(a, b) for a, b in segs]
+    out.extend(("2", _one_axis(agree)) for agree in same)
+    if encoding == "shared" and turns:
+        for first, then in itertools.pairwise(same):
+            out.extend(("2b", disj([first[axis], then[axis]])) for axis in range(len(space)))
+    if encoding == "paper":
+        for (_, prev_end), (start, _) in itertools.pairwise(segs):
+            out.append(("3", conj(diff("=", x, y, 0) for x, y in zip(start, prev_end, strict=True))))
+    return tuple(out)
+
+
 def _assertions(
     scene: Scene, encoding: str, segs: list[Segment], lengths: list[str]
 ) -> Iterator[tuple[str, Node]]:
     """Formulas (1)-(6), labelled by formula, in the order they are printed."""
-    ends = [v for seg in segs for v in seg] if encoding == "paper" else [segs[0][0]] + [b for _, b in segs]
-    for v in ends:
-        yield "1", _bounds(v, scene.space)
-    same = [_same(a, b) for a, b in segs]
-    for agree in same:
-        yield "2", _one_axis(agree)
-    if encoding == "shared" and TURNS:
-        for first, then in itertools.pairwise(same):
-            for axis in range(scene.dim):
-                yield "2b", disj([first[axis], then[axis]])
-    if encoding == "paper":
-        for (_, prev_end), (start, _) in itertools.pairwise(segs):
-            yield "3", conj(diff("=", x, y, 0) for x, y in zip(start, prev_end, strict=True))
+    yield from _shape(encoding, tuple(segs), tuple(scene.space), TURNS)
     yield "4", _pinned(segs[0][0], scene.start)
     yield "4", _pinned(segs[-1][1], scene.goal)
     zone_list = zones(scene)

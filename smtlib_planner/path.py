@@ -17,11 +17,11 @@ from .scene import Num, Scene
 Point = tuple[Num, ...]
 
 
-def _exact(v: Fraction) -> Num:
+def _exact(v: Num) -> Num:
     return v.numerator if v.denominator == 1 else v
 
 
-def decode(problem: Problem, values: Mapping[str, Fraction]) -> list[Point]:
+def decode(problem: Problem, values: Mapping[str, Num]) -> list[Point]:
     """The path vertices of a model: each variable minus the origin, repeats removed."""
     origin = values[problem.origin]
     points = [tuple(_exact(values[name] - origin) for name in vertex) for vertex in problem.vertices]

@@ -123,11 +123,12 @@ def checked_path(scene: Scene, adapter: Any, problem: Problem, answer: Answer) -
         if discard is not None:  # a long-lived solver that lied once is not asked again
             discard()
         raise SolverError(f"solver {adapter.name} returned a path that fails the check: {problems[0]}")
-    path = tidy(scene, path)
-    problems = violations(scene, path)
-    if problems:  # pragma: no cover - tidy only joins checked-clear segments
-        raise AssertionError(f"tidy broke a valid path: {problems[0]}")
-    return path
+    tidied = tidy(scene, path)
+    if tidied != path:  # shortcuts taken: checked again
+        problems = violations(scene, tidied)
+        if problems:  # pragma: no cover - tidy only joins checked-clear segments
+            raise AssertionError(f"tidy broke a valid path: {problems[0]}")
+    return tidied
 
 
 def _logic(adapter: Adapter, job: Job) -> str | None:

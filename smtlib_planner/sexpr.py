@@ -59,13 +59,14 @@ def is_numeral(e: SExpr) -> bool:
     return isinstance(e, str) and _NUMERAL.match(e) is not None
 
 
-def to_number(e: SExpr) -> Fraction:
-    """Value of a constant term: 5, 5.0, (- n), (/ a b), and z3's (- (/ 7.0 2.0))."""
+def to_number(e: SExpr) -> int | Fraction:
+    """Value of a constant term: 5, 5.0, (- n), (/ a b), and z3's (- (/ 7.0 2.0)); an int
+    when it is whole (models are mostly integers, and ints are cheaper to decode)."""
     if isinstance(e, str):
         if e.isascii() and e.isdigit():
-            return Fraction(int(e))
+            return int(e)
         if _DECIMAL.match(e):
-            return Fraction(e)
+            return _whole(Fraction(e))
         raise SExprError(f"not a number: {e!r}")
     if len(e) == 2 and e[0] == "-":
         return -to_number(e[1])
@@ -73,5 +74,9 @@ def to_number(e: SExpr) -> Fraction:
         den = to_number(e[2])
         if den == 0:
             raise SExprError("division by zero in a model value")
-        return to_number(e[1]) / den
+        return _whole(Fraction(to_number(e[1])) / den)
     raise SExprError(f"not a number: {e!r}")
+
+
+def _whole(v: Fraction) -> int | Fraction:
+    return v.numerator if v.denominator == 1 else v

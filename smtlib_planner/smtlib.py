@@ -135,6 +135,14 @@ class Printer:
         return f"({n[0]} {' '.join([get(id(a)) or table[a[0]](a) for a in n[1:]])})"
 
 
+# Formulas (1), (2), (2b) and (3) depend only on N, the space and the variable names, so
+# many scenes share them (all of a Table I row): their lines are kept by value, across
+# scripts.  They hold no linear atoms, so the printer's `linear` flag needs nothing of them.
+SHAPE_LABELS = frozenset(("1", "2", "2b", "3"))
+SHAPE_LIMIT = 1 << 14
+_SHAPE_LINES: dict[Node, str] = {}
+
+
 def write_problem(
     problem: Problem,
     header: Iterable[str],
@@ -163,11 +171,20 @@ def write_problem(
     printer = Printer()
     chunk: list[str] = []
     label = None
+    lines = _SHAPE_LINES
     for lab, node in assertions:
         if lab != label:
             chunk.append(f"; formula ({lab})")
             label = lab
-        chunk.append(f"(assert {printer(node)})")
+        if lab in SHAPE_LABELS:  # the same text in every scene of its shape: printed once
+            line = lines.get(node)
+            if line is None:
+                if len(lines) > SHAPE_LIMIT:
+                    lines.clear()
+                line = lines[node] = f"(assert {Printer()(node)})"
+            chunk.append(line)
+        else:
+            chunk.append(f"(assert {printer(node)})")
         if len(chunk) >= chunk_size:
             write("\n".join(chunk) + "\n")
             chunk = []

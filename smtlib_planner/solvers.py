@@ -18,13 +18,12 @@ import subprocess
 import sys
 import threading
 import time
-from collections.abc import Callable
-from fractions import Fraction
+from collections.abc import Callable, Mapping
 from typing import Any, Protocol
 
 from .errors import SolverError, SolverUnavailable, UsageError
 from .formula import Problem, logic_of
-from .scene import Scene
+from .scene import Num, Scene
 from .sexpr import SExpr, SExprError, parse_all, to_number
 
 
@@ -36,11 +35,11 @@ class Answer:
     def __init__(
         self,
         status: str,
-        values: dict[str, Fraction] | None = None,
+        values: Mapping[str, Num] | None = None,
         path: list[tuple[Any, ...]] | None = None,
     ) -> None:
         self.status = status
-        self.values = values or {}
+        self.values: Mapping[str, Num] = values or {}
         self.path = path  # set by adapters that plan directly
 
 
@@ -297,8 +296,8 @@ def parse_answer(name: str, out: str, err: str, returncode: int, names: list[str
     return Answer("sat", _model(name, rest[0], names))
 
 
-def _model(name: str, response: SExpr, names: list[str]) -> dict[str, Fraction]:
-    values: dict[str, Fraction] = {}
+def _model(name: str, response: SExpr, names: list[str]) -> dict[str, Num]:
+    values: dict[str, Num] = {}
     try:
         if not isinstance(response, list):
             raise SExprError("not a list of pairs")
