@@ -16,6 +16,7 @@ seed count.
 
 from __future__ import annotations
 
+import collections
 import csv
 import os
 import statistics
@@ -100,28 +101,68 @@ Task = tuple[object, Spec, int, str, float | None]  # key, spec, seed, solver, t
 Outcome = tuple[str, float, bool, float | None]  # status, seconds, presolved, solver-only seconds
 
 
-def instance(task: Task) -> tuple[object, str, float, bool, float | None]:
-    """Solve seed `seed` of a spec: (key, status, seconds end to end, presolved,
-    solver-only seconds on the full encoding for a presolved instance)."""
+def _scene(task: Task) -> Any:
     from .generate import random_scene
+
+    _, (w, m, n, d, limit), seed, _, _ = task
+    return random_scene((w, w, w), m, n, seed, clearance=d, max_length=limit)
+
+
+def instance(task: Task) -> tuple[object, int, str, float, bool]:
+    """Seed `seed` of a spec as `planc --solve` runs it: (key, seed, status, seconds end
+    to end, whether the presolve answered)."""
     from .runner import run
     from .solvers import batch_solver
 
-    key, (w, m, n, d, limit), seed, solver, timeout = task
-    adapter = batch_solver(solver)
-    scene = random_scene((w, w, w), m, n, seed, clearance=d, max_length=limit)
+    key, _, seed, solver, timeout = task
+    adapter, scene = batch_solver(solver), _scene(task)
     t0 = time.perf_counter()
     result = run(scene, adapter, timeout=timeout, direct=True)
-    seconds = time.perf_counter() - t0
-    presolved = result.presolve is not None
-    full = None
-    if presolved:
-        t1 = time.perf_counter()
-        status = run(scene, adapter, timeout=timeout, presolve=False).status
-        full = time.perf_counter() - t1
-        if status != result.status:
-            raise SolverError(f"seed {seed} of {key}: presolve {result.status}, {solver} {status}")
-    return key, result.status, seconds, presolved, full
+    return key, seed, result.status, time.perf_counter() - t0, result.presolve is not None
+
+
+def solver_only(task: Task) -> tuple[object, int, str, float]:
+    """The same instance solved on the full encoding, no presolve: (key, seed, status,
+    seconds)."""
+    from .runner import run
+    from .solvers import batch_solver
+
+    key, _, seed, solver, timeout = task
+    adapter, scene = batch_solver(solver), _scene(task)
+    t0 = time.perf_counter()
+    status = run(scene, adapter, timeout=timeout, presolve=False).status
+    return key, seed, status, time.perf_counter() - t0
+
+
+def measure(
+    tasks: list[Task], jobs: int, scheduler: str | None = None
+) -> Iterator[tuple[object, list[Outcome]]]:
+    """Every task as planc runs it, then each presolved one again, solver only (two
+    passes, so no end-to-end time is taken while another worker's solver-only run holds
+    a core); yields each key with its outcomes once both passes are done for it."""
+    first: dict[tuple[object, int], tuple[str, float, bool]] = {}
+    for key, seed, status, seconds, presolved in run_tasks(tasks, jobs, instance, scheduler):
+        first[(key, seed)] = (status, seconds, presolved)
+    again = [t for t in tasks if first[(t[0], t[2])][2]]
+    pending = collections.Counter(t[0] for t in again)
+    seeds: dict[object, list[int]] = collections.defaultdict(list)
+    for key, _, seed, _, _ in tasks:
+        seeds[key].append(seed)
+    full: dict[tuple[object, int], float] = {}
+
+    def outcomes(key: object) -> list[Outcome]:
+        return [(*first[(key, s)], full.get((key, s))) for s in seeds[key]]
+
+    for key in seeds:
+        if not pending[key]:
+            yield key, outcomes(key)
+    for key, seed, status, seconds in run_tasks(again, jobs, solver_only, scheduler):
+        if status != first[(key, seed)][0]:
+            raise SolverError(f"seed {seed} of {key}: presolve {first[(key, seed)][0]}, solver {status}")
+        full[(key, seed)] = seconds
+        pending[key] -= 1
+        if not pending[key]:
+            yield key, outcomes(key)
 
 
 def _mean(values: Sequence[float]) -> float:
@@ -179,13 +220,10 @@ def table1(
     done = _done_rows(csv_path, name, seeds)
     todo = [r for r in rows if r not in done]
     tasks: list[Task] = [(r, (*r, 1, None), seed, name, timeout) for r in todo for seed in range(seeds)]
-    outcomes: dict[Row, list[Outcome]] = {r: [] for r in todo}
-    for key, status, seconds, presolved, full in run_tasks(tasks, jobs, scheduler=scheduler):
-        row: Row = key
-        outcomes[row].append((status, seconds, presolved, full))
-        if len(outcomes[row]) == seeds:
-            done[row] = summarise(row, outcomes[row], name, seeds)
-            write_csv(csv_path, [done[r] for r in rows if r in done])  # resumable after each row
+    for key, outcomes in measure(tasks, jobs, scheduler):
+        row: Row = key  # type: ignore[assignment]
+        done[row] = summarise(row, outcomes, name, seeds)
+        write_csv(csv_path, [done[r] for r in rows if r in done])  # resumable after each row
     results = [done[r] for r in rows]
     with open(os.path.join(out_dir, "table1.md"), "w") as f:
         f.write(markdown(results))
@@ -195,7 +233,7 @@ def table1(
 def run_tasks(
     tasks: Sequence[Any],
     jobs: int,
-    work: Callable[[Any], Any] = instance,
+    work: Callable[[Any], Any],
     scheduler: str | None = None,
 ) -> Iterator[Any]:
     """`work(task)` for every task: here, in `jobs` worker processes (in order), or on the

@@ -11,7 +11,7 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass
 
-from .bench import Outcome, Task, cells, run_tasks, statistics_of, write_csv
+from .bench import Outcome, Task, cells, measure, statistics_of, write_csv
 
 
 @dataclass(frozen=True)
@@ -62,9 +62,7 @@ def run_sweep(
         for row, value in keys
         for seed in range(seeds)
     ]
-    outcomes: dict[object, list[Outcome]] = {k: [] for k in keys}
-    for key, status, seconds, presolved, full in run_tasks(tasks, jobs, scheduler=scheduler):
-        outcomes[key].append((status, seconds, presolved, full))
+    outcomes: dict[object, list[Outcome]] = dict(measure(tasks, jobs, scheduler))
     table = []
     for (w, m, _), value in keys:
         values = [w, m, sweep.param, value, *statistics_of(outcomes[((w, m, _), value)]), solver, seeds]

@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 
 from smtlib_planner import bench
-from smtlib_planner.errors import UsageError
+from smtlib_planner.errors import SolverError, UsageError
 
 CONTRACT_COLUMNS = [
     "W",
@@ -50,7 +50,7 @@ def test_table1_writes_csv_and_markdown_and_resumes(tmp_path: Path, monkeypatch:
 
     calls = []
     monkeypatch.setattr(
-        bench, "instance", lambda task: calls.append(task) or ((10, 2, 6), "sat", 0.0, False, None)
+        bench, "instance", lambda task: calls.append(task) or ((10, 2, 6), task[2], "sat", 0.0, False)
     )
     again = bench.table1(rows, seeds=4, solver="yices", jobs=1, out_dir=str(tmp_path), timeout=60)
     assert calls == [] and again == results  # finished rows are skipped
@@ -63,4 +63,19 @@ def test_counts_follow_the_grid_planner() -> None:
 
     outcomes = [bench.instance(((20, 4, 8), (20, 4, 8, 1, None), seed, "yices", 60)) for seed in range(6)]
     expected = [solve_grid(random_scene((20, 20, 20), 4, 8, seed)).status for seed in range(6)]
-    assert [o[1] for o in outcomes] == expected
+    assert [o[2] for o in outcomes] == expected
+
+
+def test_measure_times_presolved_instances_again_and_checks_their_answers(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """Pass 2 solves exactly the presolved instances, solver only; answers must agree."""
+    tasks = [((20, 2, 6), (20, 2, 6, 1, None), seed, "yices", 60) for seed in range(12)]
+    [(key, outcomes)] = list(bench.measure(tasks, jobs=1))
+    assert key == (20, 2, 6) and len(outcomes) == 12
+    presolved = [o for o in outcomes if o[2]]
+    assert presolved and all(o[3] is not None and o[3] > 0 for o in presolved)
+    assert all(o[3] is None for o in outcomes if not o[2])
+    monkeypatch.setattr(bench, "solver_only", lambda task: (task[0], task[2], "unknown", 0.0))
+    with pytest.raises(SolverError, match=r"presolve (sat|unsat), solver unknown"):
+        list(bench.measure(tasks, jobs=1))
