@@ -4,8 +4,9 @@
 
 Per row: instances with the start or goal blocked, instances with both free, how many of
 those yices finds reachable (on the full encoding, no presolve), how many a direct path
-answers, and the mean seconds of the presolve itself (blocked test, direct-path search and
-the path check) beside the mean solver-only time of the instances it answers.
+answers and how many a path with one detour, and the mean seconds of the presolve itself
+(blocked test, path search and the path check) beside the mean solver-only time of the
+instances it answers.
 """
 
 from __future__ import annotations
@@ -26,10 +27,10 @@ def main() -> None:
     seeds = int(sys.argv[1]) if len(sys.argv) > 1 else 100
     adapter = batch_solver("yices")
     print(f"# {seeds} seeds per Table I row; yices on the full encoding decides reachability")
-    print("| W | M | N | blocked | free | free and reachable | direct path | presolve s | solver-only s |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("| W | M | N | blocked | free | reachable | direct | detour | presolve s | solver-only s |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for w, m, n, *_ in PAPER:
-        blocked = free = reachable = direct = 0
+        blocked = free = reachable = direct = detour = 0
         presolve_times, solver_times = [], []
         for seed in range(seeds):
             scene = random_scene((w, w, w), m, n, seed, clearance=1)
@@ -48,7 +49,8 @@ def main() -> None:
             free += 1
             reachable += full.status == "sat"
             direct += quick.presolve == "direct"
-        cells = [blocked, free, reachable, direct]
+            detour += quick.presolve == "detour"
+        cells = [blocked, free, reachable, direct, detour]
         cells += [f"{statistics.mean(presolve_times):.6f}", f"{statistics.mean(solver_times):.4f}"]
         print(f"| {w} | {m} | {n} | " + " | ".join(map(str, cells)) + " |", flush=True)
 

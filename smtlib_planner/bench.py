@@ -141,7 +141,8 @@ def measure(
     passes, so no end-to-end time is taken while another worker's solver-only run holds
     a core); yields each key with its outcomes once both passes are done for it."""
     first: dict[tuple[object, int], tuple[str, float, bool]] = {}
-    for key, seed, status, seconds, presolved in run_tasks(tasks, jobs, instance, scheduler):
+    solver = tasks[0][3] if tasks else None
+    for key, seed, status, seconds, presolved in run_tasks(tasks, jobs, instance, scheduler, solver):
         first[(key, seed)] = (status, seconds, presolved)
     again = [t for t in tasks if first[(t[0], t[2])][2]]
     pending = collections.Counter(t[0] for t in again)
@@ -156,7 +157,7 @@ def measure(
     for key in seeds:
         if not pending[key]:
             yield key, outcomes(key)
-    for key, seed, status, seconds in run_tasks(again, jobs, solver_only, scheduler):
+    for key, seed, status, seconds in run_tasks(again, jobs, solver_only, scheduler, solver):
         if status != first[(key, seed)][0]:
             raise SolverError(f"seed {seed} of {key}: presolve {first[(key, seed)][0]}, solver {status}")
         full[(key, seed)] = seconds
@@ -230,15 +231,31 @@ def table1(
     return results
 
 
+def warm_up(solver: str) -> None:
+    """Import what an instance needs and start `solver`'s long-lived process, once per
+    worker before any instance is timed: a worker's first instance would otherwise pay
+    for both (9-15 ms, measured)."""
+    from .generate import random_scene
+    from .runner import run
+    from .solvers import batch_solver
+
+    run(random_scene((10, 10, 10), 2, 6, 0, clearance=1), batch_solver(solver), presolve=False)
+
+
 def run_tasks(
     tasks: Sequence[Any],
     jobs: int,
     work: Callable[[Any], Any],
     scheduler: str | None = None,
+    solver: str | None = None,
 ) -> Iterator[Any]:
     """`work(task)` for every task: here, in `jobs` worker processes (in order), or on the
-    dask.distributed cluster at `scheduler` (as they finish)."""
+    dask.distributed cluster at `scheduler` (as they finish).  With `solver`, each local
+    worker is warmed up first (`warm_up`)."""
     from tqdm import tqdm
+
+    if solver is not None and scheduler is None and tasks and jobs <= 1:
+        warm_up(solver)
 
     bar = tqdm(total=len(tasks), unit="scene", disable=not tasks or not sys.stderr.isatty(), file=sys.stderr)
     if scheduler is not None:
@@ -252,7 +269,8 @@ def run_tasks(
     else:
         import multiprocessing
 
-        with multiprocessing.get_context("spawn").Pool(jobs) as pool:
+        setup = {"initializer": warm_up, "initargs": (solver,)} if solver is not None else {}
+        with multiprocessing.get_context("spawn").Pool(jobs, **setup) as pool:  # type: ignore[arg-type]
             for outcome in pool.imap(work, tasks, chunksize=4):
                 yield outcome
                 bar.update()

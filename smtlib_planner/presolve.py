@@ -1,10 +1,11 @@
 """Answers found before a solver is asked; each is as final as a solver's, and reported
-as a presolve (``"presolve": "blocked" | "direct"`` in the result).
+as a presolve (``"presolve": "blocked" | "direct" | "detour"`` in the result).
 
 - ``blocked``: the start or goal lies in a clearance zone, so no path exists (`unsat`);
 - ``direct``: a path with one segment per axis on which the start and goal differ, the
   axes in some order, is clear: a path of at most ``dim`` segments and the least L1 length
-  there is (`sat`).  It is re-checked by `path.violations` like any solver's path.
+  there is (`sat`); else one detour first (`_detour`, a bounded search).  Either path is
+  re-checked by `path.violations` like any solver's path.
 
 Nothing here proves `unsat` beyond ``blocked``: every other proof comes from a solver.
 On the paper's random scenes a direct path answers most reachable instances of the
@@ -22,15 +23,21 @@ from .scene import Num, Scene
 __all__ = ["blocked_reason", "direct_path", "presolve"]
 
 
-def presolve(scene: Scene, direct: bool = True) -> tuple[str, str | list[Point]] | None:
-    """("unsat", why) when the start or goal is blocked, ("sat", path) for a direct path
-    (with `direct`), else None: a solver must answer."""
+def presolve(scene: Scene, direct: bool = True) -> tuple[str, str, str | list[Point]] | None:
+    """("unsat", "blocked", why) when the start or goal is blocked; with `direct`,
+    ("sat", "direct" or "detour", path) when such a path is clear; else None: a solver
+    must answer."""
     zones = _zones(scene)
     reason = blocked_reason(scene, zones)
     if reason is not None:
-        return "unsat", reason
-    path = _direct(scene, zones) if direct else None
-    return None if path is None else ("sat", path)
+        return "unsat", "blocked", reason
+    if not direct:
+        return None
+    path = _direct(scene, zones)
+    if path is not None:
+        return "sat", "direct", path
+    path = _detour(scene, zones)
+    return None if path is None else ("sat", "detour", path)
 
 
 def direct_path(scene: Scene) -> list[Point] | None:
@@ -67,3 +74,41 @@ def _direct(scene: Scene, zones: list[tuple[list[Num], list[Num]]]) -> list[Poin
         else:
             return path
     return None
+
+
+DETOUR_CHECKS = 48  # segment tests `_detour` may spend before leaving the scene to a solver
+
+
+def _detour(scene: Scene, zones: list[tuple[list[Num], list[Num]]]) -> list[Point] | None:
+    """A clear path that first moves along one axis to a candidate coordinate (a face of a
+    zone, a wall, the goal's), then takes a direct path: one segment more than `_direct`
+    at most.  Nearest candidates first; gives up after `DETOUR_CHECKS` segment tests, so it
+    costs little where it fails (many obstacles), and a solver decides."""
+    start, goal = tuple(scene.start), tuple(scene.goal)
+    if scene.segments < 2:
+        return None
+    checks = 0
+    for k in range(scene.dim):
+        values: set[Num] = {0, scene.space[k], goal[k]}
+        values.update(v for lo, hi in zones for v in (lo[k], hi[k]) if 0 <= v <= scene.space[k])
+        values.discard(start[k])
+        for value in sorted(values, key=lambda v: _gap(v, start[k])):
+            if checks >= DETOUR_CHECKS:
+                return None
+            step = _gap(value, start[k])
+            if scene.max_length is not None and step > scene.max_length:
+                continue
+            via = (*start[:k], value, *start[k + 1 :])
+            checks += 1
+            if _hits(start, via, zones):
+                continue
+            left = None if scene.max_length is None else scene.max_length - step
+            rest = _direct(scene._replace(start=via, segments=scene.segments - 1, max_length=left), zones)
+            checks += 2 * scene.dim
+            if rest is not None:
+                return [start, *rest]
+    return None
+
+
+def _gap(a: Num, b: Num) -> Num:
+    return a - b if a >= b else b - a

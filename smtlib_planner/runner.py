@@ -28,7 +28,7 @@ class Result:
         presolve: str | None = None,
     ) -> None:
         self.status = status
-        self.presolve = presolve  # "blocked" or "direct" when no solver was asked
+        self.presolve = presolve  # "blocked", "direct" or "detour" when no solver was asked
         self.solver = solver
         self.logic = logic
         self.path = path
@@ -75,8 +75,8 @@ def run(
 
     The presolve answers `unsat` without a solver when the start or goal lies in a
     clearance zone; `presolve=False` asks the solver all the same (differential tests).
-    With `direct` (and `presolve`), a clear direct path (`presolve.direct_path`) is
-    the answer when there is one."""
+    With `direct` (and `presolve`), a clear direct path, or one with a detour
+    (`presolve.presolve`), is the answer when there is one."""
     t0 = time.perf_counter()
     if presolve:
         answered = _presolved(scene, adapter, direct)
@@ -102,13 +102,13 @@ def _presolved(scene: Scene, adapter: Adapter, direct: bool) -> Result | None:
     if answered is None:
         return None
     logic = None if adapter.name == "grid" else declared_logic(scene)
-    status, found = answered
+    status, kind, found = answered
     if isinstance(found, str):  # no solver can find a path from inside a zone
-        return Result(status, adapter.name, logic, reason=found, presolve="blocked")
+        return Result(status, adapter.name, logic, reason=found, presolve=kind)
     problems = violations(scene, found)
-    if problems:  # pragma: no cover - the direct path only joins checked-clear segments
-        raise AssertionError(f"the direct path fails the check: {problems[0]}")
-    return Result(status, adapter.name, logic, found, presolve="direct")
+    if problems:  # pragma: no cover - the presolve only joins checked-clear segments
+        raise AssertionError(f"the {kind} path fails the check: {problems[0]}")
+    return Result(status, adapter.name, logic, found, presolve=kind)
 
 
 def checked_path(scene: Scene, adapter: Any, problem: Problem, answer: Answer) -> list[Point] | None:

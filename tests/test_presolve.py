@@ -9,7 +9,7 @@ from hypothesis import given, settings
 
 from smtlib_planner.grid import solve_grid
 from smtlib_planner.path import length, violations
-from smtlib_planner.presolve import direct_path
+from smtlib_planner.presolve import direct_path, presolve
 from smtlib_planner.runner import run
 from smtlib_planner.scene import Box, Scene
 from smtlib_planner.solvers import Answer, Job, get_solver
@@ -33,6 +33,32 @@ def test_no_direct_path_when_every_order_is_blocked() -> None:
     boxed = WALL._replace(obstacles=(Box((3, -1), (6, 6)), Box((-1, 5), (1, 8))))
     assert direct_path(boxed) is None
     assert solve_grid(boxed).path == [(0, 0), (2, 0), (2, 10), (10, 10)]  # not a direct path
+
+
+def test_one_detour_when_no_direct_path() -> None:
+    boxed = WALL._replace(obstacles=(Box((3, -1), (6, 6)), Box((-1, 5), (1, 8))))
+    assert presolve(boxed) == ("sat", "detour", [(0, 0), (2, 0), (2, 10), (10, 10)])
+    assert presolve(boxed._replace(segments=2)) is None  # the detour needs 3 segments
+    assert presolve(boxed._replace(max_length=19)) is None  # and is 24 long (L1 distance 20)
+    assert presolve(boxed, direct=False) is None
+    result = run(boxed, NeverAsked(), direct=True)
+    assert result.presolve == "detour" and result.path == [(0, 0), (2, 0), (2, 10), (10, 10)]
+
+
+@settings(max_examples=300, deadline=None)
+@given(small_scenes(max_boxes=6))
+def test_presolve_answers_only_what_is_true(scene: Scene) -> None:
+    """blocked: no path at all; a path: valid, and the grid planner agrees."""
+    answer = presolve(scene)
+    if answer is None:
+        return
+    status, kind, found = answer
+    assert status == solve_grid(scene).status
+    if kind == "blocked":
+        assert isinstance(found, str) and status == "unsat"
+    else:
+        assert isinstance(found, list) and not violations(scene, found)
+        assert len(found) - 1 <= scene.dim + (kind == "detour")
 
 
 def _orders_by_hand(scene: Scene) -> list[list[tuple[object, ...]]]:
