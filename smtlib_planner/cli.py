@@ -75,7 +75,8 @@ def build_parser() -> argparse.ArgumentParser:
         action="store_true",
         dest="no_presolve",
         help="ask the solver even when the presolve knows the answer: start or goal in a "
-        "clearance zone (unsat), or a clear direct path, one segment per axis (sat)",
+        "clearance zone (unsat), or a clear direct path, one segment per axis, or one with a "
+        "detour (sat)",
     )
     solve.add_argument(
         "--smooth",
