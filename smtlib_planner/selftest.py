@@ -3,9 +3,9 @@
 Random scenes of every kind (2D/3D, int/real, d = 0, flat boxes, boxes on the walls or
 against each other, start = goal, huge coordinates, with and without L) are solved by
 every installed SMT solver with both encodings, without the presolve, and compared with
-`grid.solve_grid`.  Every path is validated.  A disagreement is shrunk to a minimal
-scene (dropping obstacles, segments and the length limit while it persists) and written
-out as a scene file.
+`grid.solve_grid`; the presolve's own answers are compared too.  Every path is
+validated.  A disagreement is shrunk to a minimal scene (dropping obstacles, segments and
+the length limit while it persists) and written out as a scene file.
 """
 
 from __future__ import annotations
@@ -77,6 +77,7 @@ def random_case(rng: random.Random) -> Scene:
 def disagreements(scene: Scene, solver_names: Sequence[str], timeout: float) -> list[str]:
     """How the solvers and encodings differ from the grid planner on `scene` ([] if not)."""
     from .grid import solve_grid
+    from .presolve import presolve
     from .runner import run
     from .solvers import Job, get_solver
 
@@ -91,6 +92,9 @@ def disagreements(scene: Scene, solver_names: Sequence[str], timeout: float) -> 
                 status = f"error ({exc})"
             if status != expected:
                 found.append(f"{name}/{encoding}: {status}, grid: {expected}")
+    answered = presolve(scene)  # its answers too: blocked, a direct path or a detour
+    if answered is not None and answered[0] != expected:
+        found.append(f"presolve ({answered[1]}): {answered[0]}, grid: {expected}")
     return found
 
 

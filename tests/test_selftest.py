@@ -47,6 +47,16 @@ def test_disagreement_is_shrunk_and_written(tmp_path: Path, monkeypatch: pytest.
         assert solve_grid(small).status == "sat"
 
 
+def test_a_wrong_presolve_answer_is_a_disagreement(monkeypatch: pytest.MonkeyPatch) -> None:
+    from smtlib_planner import presolve
+    from smtlib_planner.selftest import disagreements
+
+    scene = next(s for s in (case(3, i) for i in range(50)) if solve_grid(s).status == "sat")
+    assert disagreements(scene, [], 60) == []
+    monkeypatch.setattr(presolve, "presolve", lambda scene: ("unsat", "blocked", "made up"))
+    assert disagreements(scene, [], 60) == ["presolve (blocked): unsat, grid: sat"]
+
+
 def test_cases_cover_the_corner_kinds() -> None:
     scenes = [case(0, i) for i in range(400)]
     assert any(s.clearance == 0 for s in scenes)
