@@ -1,4 +1,5 @@
-"""`planc --solve --solver yices` against `yices-smt2` alone on planc's emitted text.
+"""`planc --solve --no-presolve --solver yices` against `yices-smt2` alone on planc's
+emitted text (without --no-presolve, planc finds a direct path here and asks no solver).
 
     python benchmarks/solve_ratio.py > benchmarks/solve_ratio.txt
 
@@ -56,7 +57,9 @@ def main() -> None:
         for _ in range(ROUNDS):
             t, a = timed([yices, smt2_path])
             runs["yices-smt2"].append(t)
-            t, a2 = timed([*PLANC, "--solve", "--solver", "yices", scene_path, "--format", "json"])
+            t, a2 = timed(
+                [*PLANC, "--solve", "--no-presolve", "--solver", "yices", scene_path, "--format", "json"]
+            )
             runs["planc"].append(t)
             answers.add((a, a2))
     print(f"# {scene.name}: 640^3, M=512 small boxes, N=18; {ROUNDS} interleaved rounds")
