@@ -338,3 +338,22 @@ def markdown(results: list[dict[str, str]]) -> str:
 def _ratio(theirs: float, mine: float) -> str:
     ratio = theirs / mine if mine > 0 else 0.0
     return f"{ratio:.0f}x" if ratio >= 10 else f"{ratio:.1f}x"
+
+
+def summary(results: list[dict[str, str]]) -> str:
+    """One line for the terminal: how the rows compare with the paper's total times."""
+    paper = {(w, m, n): rest[-1] for w, m, n, *rest in PAPER}
+    ratios = []
+    for r in results:
+        theirs = paper.get((int(r["W"]), int(r["M"]), int(r["N"])))
+        mine, full = float(r["total_time"]), float(r["total_time_full"])
+        if theirs is not None and mine > 0 and full > 0:
+            ratios.append((theirs / mine, theirs / full))
+    if not ratios:
+        return f"{len(results)} rows, none of them in the paper's Table I"
+    ends, fulls = [a for a, _ in ratios], [b for _, b in ratios]
+    tenfold = sum(a >= 10 for a in ends)
+    return (
+        f"{len(ratios)} rows of the paper's: end to end {min(ends):.1f}-{max(ends):.1f}x its speed "
+        f"({tenfold} at 10x or more), solver only {min(fulls):.2f}-{max(fulls):.2f}x"
+    )

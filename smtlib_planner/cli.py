@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import os
 import sys
+import time
 from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from typing import TYPE_CHECKING
@@ -315,7 +316,7 @@ def bench_parser() -> argparse.ArgumentParser:
 
 def bench_command(argv: list[str]) -> int:
     args = bench_parser().parse_args(argv)
-    from .bench import parse_rows, table1
+    from .bench import parse_rows, summary, table1
 
     if args.seeds < 1 or args.jobs < 1:
         raise UsageError("--seeds and --jobs must be >= 1")
@@ -325,8 +326,12 @@ def bench_command(argv: list[str]) -> int:
         raise UsageError("--budget is for peers")
     solver = get_solver(args.solver).name if args.solver else default_solver().name
     if args.what == "table1":
-        table1(parse_rows(args.rows), args.seeds, solver, args.jobs, args.out, args.timeout, args.scheduler)
+        t0 = time.perf_counter()
+        results = table1(
+            parse_rows(args.rows), args.seeds, solver, args.jobs, args.out, args.timeout, args.scheduler
+        )
         print(f"wrote {os.path.join(args.out, 'table1.csv')} and {os.path.join(args.out, 'table1.md')}")
+        print(f"{summary(results)}; {time.perf_counter() - t0:.1f} s wall")
         return 0
     if args.what == "peers":
         from .peers import peers

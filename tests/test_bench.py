@@ -45,6 +45,8 @@ def test_table1_writes_csv_and_markdown_and_resumes(tmp_path: Path, monkeypatch:
     for r in written:
         assert int(r["reach_count"]) + int(r["unreach_count"]) == int(r["total_count"]) == 4
         assert int(r["presolved"]) <= int(r["total_count"])
+    line = bench.summary(written)
+    assert line.startswith("2 rows of the paper's: end to end ") and "solver only" in line
     md = (tmp_path / "table1.md").read_text()
     assert "| 10 | 2 | 6 |" in md and "(70%)" in md
 
