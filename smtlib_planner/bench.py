@@ -135,15 +135,19 @@ def solver_only(task: Task) -> tuple[object, int, str, float]:
 
 
 def measure(
-    tasks: list[Task], jobs: int, scheduler: str | None = None
+    tasks: list[Task], jobs: int, scheduler: str | None = None, clock: dict[str, float] | None = None
 ) -> Iterator[tuple[object, list[Outcome]]]:
     """Every task as planc runs it, then each presolved one again, solver only (two
     passes, so no end-to-end time is taken while another worker's solver-only run holds
-    a core); yields each key with its outcomes once both passes are done for it."""
+    a core); yields each key with its outcomes once both passes are done for it.  The
+    wall seconds of each pass go into `clock` ("planc", "solver only")."""
+    clock = {} if clock is None else clock
     first: dict[tuple[object, int], tuple[str, float, bool]] = {}
     solver = tasks[0][3] if tasks else None
+    t0 = time.perf_counter()
     for key, seed, status, seconds, presolved in run_tasks(tasks, jobs, instance, scheduler, solver):
         first[(key, seed)] = (status, seconds, presolved)
+    clock["planc"] = time.perf_counter() - t0
     again = [t for t in tasks if first[(t[0], t[2])][2]]
     pending = collections.Counter(t[0] for t in again)
     seeds: dict[object, list[int]] = collections.defaultdict(list)
@@ -157,6 +161,7 @@ def measure(
     for key in seeds:
         if not pending[key]:
             yield key, outcomes(key)
+    t1 = time.perf_counter()
     for key, seed, status, seconds in run_tasks(again, jobs, solver_only, scheduler, solver):
         if status != first[(key, seed)][0]:
             raise SolverError(f"seed {seed} of {key}: presolve {first[(key, seed)][0]}, solver {status}")
@@ -164,6 +169,7 @@ def measure(
         pending[key] -= 1
         if not pending[key]:
             yield key, outcomes(key)
+    clock["solver only"] = time.perf_counter() - t1
 
 
 def _mean(values: Sequence[float]) -> float:
@@ -211,8 +217,10 @@ def table1(
     out_dir: str,
     timeout: float | None,
     scheduler: str | None = None,
+    clock: dict[str, float] | None = None,
 ) -> list[dict[str, str]]:
-    """Run the rows not already in DIR/table1.csv; write the CSV and the markdown."""
+    """Run the rows not already in DIR/table1.csv; write the CSV and the markdown (and
+    each pass's wall seconds into `clock`, see `measure`)."""
     from .solvers import default_solver
 
     name = solver or default_solver().name
@@ -221,7 +229,7 @@ def table1(
     done = _done_rows(csv_path, name, seeds)
     todo = [r for r in rows if r not in done]
     tasks: list[Task] = [(r, (*r, 1, None), seed, name, timeout) for r in todo for seed in range(seeds)]
-    for key, outcomes in measure(tasks, jobs, scheduler):
+    for key, outcomes in measure(tasks, jobs, scheduler, clock):
         row: Row = key  # type: ignore[assignment]
         done[row] = summarise(row, outcomes, name, seeds)
         write_csv(csv_path, [done[r] for r in rows if r in done])  # resumable after each row

@@ -326,12 +326,11 @@ def bench_command(argv: list[str]) -> int:
         raise UsageError("--budget is for peers")
     solver = get_solver(args.solver).name if args.solver else default_solver().name
     if args.what == "table1":
-        t0 = time.perf_counter()
-        results = table1(
-            parse_rows(args.rows), args.seeds, solver, args.jobs, args.out, args.timeout, args.scheduler
-        )
+        t0, clock, rows = time.perf_counter(), dict[str, float](), parse_rows(args.rows)
+        results = table1(rows, args.seeds, solver, args.jobs, args.out, args.timeout, args.scheduler, clock)
         print(f"wrote {os.path.join(args.out, 'table1.csv')} and {os.path.join(args.out, 'table1.md')}")
-        print(f"{summary(results)}; {time.perf_counter() - t0:.1f} s wall")
+        passes = "".join(f", {name} {seconds:.1f} s" for name, seconds in clock.items())
+        print(f"{summary(results)}; {time.perf_counter() - t0:.1f} s wall{passes}")
         return 0
     if args.what == "peers":
         from .peers import peers
