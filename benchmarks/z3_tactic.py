@@ -8,15 +8,12 @@ outlives `(reset)`); answers compared.
 
 from __future__ import annotations
 
-import statistics
 import sys
-import time
 
-from _common import ROOT  # noqa: F401 - puts this checkout on the path
+from _common import side_by_side, warm
 
 from smtlib_planner.bench import parse_rows
 from smtlib_planner.generate import random_scene
-from smtlib_planner.runner import run
 from smtlib_planner.session import SessionSolver
 from smtlib_planner.solvers import Z3_OPTIONS, batch_solver
 
@@ -29,25 +26,15 @@ def main() -> None:
     planc = batch_solver("z3")
     assert getattr(planc, "preamble", None) == Z3_OPTIONS, "planc's z3 session sends the option"
     ways = {"default strategy": SessionSolver("z3", ["z3", "-in", "-smt2"]), "SMT core (planc)": planc}
-    for adapter in ways.values():
-        run(random_scene((10, 10, 10), 2, 6, 0, clearance=1), adapter, presolve=False)
+    warm(ways)
     print(f"z3 session, {seeds} seeds per row (and with L = 3W), mean s per instance (ratio to default)")
     print("| W | M | N | L | " + " | ".join(ways) + " |")
     print("|---|---|---|---|" + "---|" * len(ways))
     for w, m, n in rows:
         for limit in (None, 3 * w):
-            times: dict[str, list[float]] = {k: [] for k in ways}
-            for seed in range(seeds):
-                scene = random_scene((w, w, w), m, n, seed, clearance=1, max_length=limit)
-                statuses = set()
-                for name, adapter in ways.items() if seed % 2 else reversed(ways.items()):
-                    t0 = time.perf_counter()
-                    statuses.add(run(scene, adapter, presolve=False).status)
-                    times[name].append(time.perf_counter() - t0)
-                assert len(statuses) == 1, (w, m, n, limit, seed, statuses)
-            base = statistics.mean(times["default strategy"])
-            cells = [f"{statistics.mean(t):.4f} ({statistics.mean(t) / base:.2f})" for t in times.values()]
-            print(f"| {w} | {m} | {n} | {limit or '-'} | " + " | ".join(cells) + " |", flush=True)
+            scenes = (random_scene((w, w, w), m, n, s, clearance=1, max_length=limit) for s in range(seeds))
+            cells = side_by_side(ways, scenes, presolve=False)
+            print(f"| {w} | {m} | {n} | {limit or '-'} | {cells} |", flush=True)
 
 
 if __name__ == "__main__":

@@ -4,9 +4,10 @@ Each row draws `seeds` paper-style scenes (`generate.random_scene`) and solves t
 to end in-process as `planc --solve` does (presolve, compile, solve, decode, validate),
 each worker through one long-lived solver process (`solvers.batch_solver`), never a new
 Python per instance.  The presolve answers instances whose start or goal lies in a
-clearance zone, and those with a clear direct path, without a solver; every such
-instance is solved again on the full encoding without it (the `*_time_full` columns, which
-must agree): those are the figures to hold against the paper's, whose Z3 saw every formula.
+clearance zone, and those with a clear direct path or one with a detour, without a
+solver; every such instance is solved again on the full encoding without it, in a second
+pass (the `*_time_full` columns, which must agree): those are the figures to hold against
+the paper's, whose Z3 saw every formula.
 
 Output: DIR/table1.csv (the contract's columns, then `presolved`, `unreach_time_full`,
 `reach_time_full`, `total_time_full`, `solver`, `seeds`) and DIR/table1.md (each row

@@ -70,7 +70,7 @@ def _hits(p: Point, q: Point, zones: list[tuple[list[Num], list[Num]]]) -> list[
     """Indices of the zones that the closed box spanned by p and q meets."""
     box = [(a, b) if a <= b else (b, a) for a, b in zip(p, q, strict=True)]
     out = []
-    for j, (lo, hi) in enumerate(zones):  # `_meets`, written out: the validator's inner loop
+    for j, (lo, hi) in enumerate(zones):  # an empty (flat) zone meets nothing
         for (a, b), low, high in zip(box, lo, hi, strict=True):
             if not (low < high and a < high and b > low):
                 break
@@ -100,12 +100,6 @@ def _zones(scene: Scene) -> list[tuple[list[Num], list[Num]]]:
     """Every obstacle's open clearance box (lo - d, hi + d), empty ones included."""
     d = scene.clearance
     return [([v - d for v in box.lo], [v + d for v in box.hi]) for box in scene.obstacles]
-
-
-def _meets(seg_lo: Sequence[Num], seg_hi: Sequence[Num], lo: Sequence[Num], hi: Sequence[Num]) -> bool:
-    """Does the closed box [seg_lo, seg_hi] meet the open box (lo, hi)?  (An open box
-    that is flat on some axis is empty and meets nothing.)"""
-    return all(l < h and a < h and b > l for a, b, l, h in zip(seg_lo, seg_hi, lo, hi, strict=True))
 
 
 def blocker(scene: Scene, point: Point, zones: list[tuple[list[Num], list[Num]]] | None = None) -> int | None:

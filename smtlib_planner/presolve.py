@@ -20,8 +20,6 @@ import itertools
 from .path import Point, _hits, _zones, blocked_reason, length
 from .scene import Num, Scene
 
-__all__ = ["blocked_reason", "direct_path", "presolve"]
-
 
 def presolve(scene: Scene, direct: bool = True) -> tuple[str, str, str | list[Point]] | None:
     """("unsat", "blocked", why) when the start or goal is blocked; with `direct`,

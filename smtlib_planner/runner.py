@@ -91,7 +91,7 @@ def run(
     solve = time.perf_counter() - t1 - (job.compile_seconds - compiled)  # minus in-process conversion
     path = checked_path(scene, adapter, job.problem, answer)
     times = {"compile": job.compile_seconds, "solve": solve, "total": time.perf_counter() - t0}
-    return Result(answer.status, adapter.name, _logic(adapter, job), path, times=times)
+    return Result(answer.status, adapter.name, _logic(adapter, scene), path, times=times)
 
 
 def _presolved(scene: Scene, adapter: Adapter, direct: bool) -> Result | None:
@@ -101,7 +101,7 @@ def _presolved(scene: Scene, adapter: Adapter, direct: bool) -> Result | None:
     answered = presolve(scene, direct)
     if answered is None:
         return None
-    logic = None if adapter.name == "grid" else declared_logic(scene)
+    logic = _logic(adapter, scene)
     status, kind, found = answered
     if isinstance(found, str):  # no solver can find a path from inside a zone
         return Result(status, adapter.name, logic, reason=found, presolve=kind)
@@ -131,9 +131,10 @@ def checked_path(scene: Scene, adapter: Any, problem: Problem, answer: Answer) -
     return tidied
 
 
-def _logic(adapter: Adapter, job: Job) -> str | None:
-    """The SMT logic the adapter was given (none for the grid planner)."""
-    return None if adapter.name == "grid" else job.logic
+def _logic(adapter: Adapter, scene: Scene) -> str | None:
+    """The SMT logic the adapter was given (none for the grid planner); the streamed
+    printer checks that the formula is in it."""
+    return None if adapter.name == "grid" else declared_logic(scene)
 
 
 def run_all(

@@ -25,12 +25,11 @@ from .errors import SolverError
 from .solvers import Answer, Job, find_command, parse_answer, start_solver
 
 Produce = Callable[[Callable[[str], object]], None]
-# assertions per write, and characters written before a flush: the solver starts parsing
-# while planc is still printing; 16 assertions a flush beat 512 by 8-22% end to end, small
-# rows to large (measured side by side, 2026-12-12), and a flush per write beats one per
-# 4 kB by 0-9% even on small scripts (`benchmarks/flush.txt`)
+# assertions per write, each write flushed: the solver starts parsing while planc is
+# still printing; 16 assertions a flush beat 512 by 8-22% end to end, small rows to large
+# (measured side by side, 2026-12-12), and a flush per write beats one per 4 kB by 0-9%
+# even on small scripts (`benchmarks/flush.txt`)
 FLUSH_EVERY = 16
-FLUSH_BYTES = 1
 # the line that each script's (echo "planc-K") prints, quoted by some solvers
 _MARK = re.compile(r'(?m)^"?(planc-\d+)"?\r?$')
 
@@ -124,25 +123,18 @@ class PipeSession:
 
 
 def _send(proc: subprocess.Popen[str], produce: Produce, ending: str) -> None:
-    """The script, flushed each `FLUSH_BYTES` (the solver parses as planc prints), then
+    """The script, each piece flushed at once (the solver parses as planc prints), then
     `ending`.  A solver that stops reading is not an error here: its output says why."""
     stdin = proc.stdin
     assert stdin is not None
 
-    pending = 0
-
     def write(text: str) -> None:
-        nonlocal pending
         stdin.write(text)
-        pending += len(text)
-        if pending >= FLUSH_BYTES:
-            stdin.flush()
-            pending = 0
+        stdin.flush()
 
     try:
         produce(write)
-        stdin.write(ending)
-        stdin.flush()
+        write(ending)
     except OSError:
         pass
 

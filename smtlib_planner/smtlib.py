@@ -66,14 +66,17 @@ class Printer:
     def __call__(self, node: Node) -> str:
         return self.table[node[0]](node)
 
+    def _const(self, c: Num) -> str:
+        k = self.consts.get(c)
+        if k is None:
+            k = self.consts[c] = const(c)
+        return k
+
     def _atom(self, n: Node) -> str:
         _, op, x, y, c = n
         if c == 0:
             return f"({op} {x} {y})"
-        k = self.consts.get(c)
-        if k is None:
-            k = self.consts[c] = const(c)
-        return f"({op} (- {x} {y}) {k})"
+        return f"({op} (- {x} {y}) {self._const(c)})"
 
     def _diff(self, n: Node) -> str:
         text = self.memo[id(n)] = self._atom(n)
@@ -96,29 +99,22 @@ class Printer:
         if zone is None:
             bounds = [c for low, high in zip(lo, hi, strict=True) for c in (low, high)]
             zeros = tuple(c == 0 for c in bounds)
-            consts = tuple(k for c in bounds if c != 0 for k in self._twice(c))
+            consts = tuple(k for c in bounds if c != 0 for k in (self._const(c),) * 2)
             zone = self.zone_texts[(id(lo), id(hi))] = (zeros, consts)
             self.pins.append((lo, hi))
             self.held += 1
         zeros, consts = zone
         template = self.templates.get((a, b, zeros))
         if template is None:
-            parts = []
-            for i, (x, y, op) in enumerate(
-                (x, y, op) for x, y in zip(a, b, strict=True) for op in ("<=", ">=")
-            ):
-                if zeros[i]:
-                    parts.append(f"(and ({op} {x} {o}) ({op} {y} {o}))")
-                else:
-                    parts.append(f"(and ({op} (- {x} {o}) %s) ({op} (- {y} {o}) %s))")
+            sides = [(x, y, op) for x, y in zip(a, b, strict=True) for op in ("<=", ">=")]
+            parts = [
+                f"(and ({op} {x} {o}) ({op} {y} {o}))"
+                if zero
+                else f"(and ({op} (- {x} {o}) %s) ({op} (- {y} {o}) %s))"
+                for (x, y, op), zero in zip(sides, zeros, strict=True)
+            ]
             template = self.templates[(a, b, zeros)] = "(or " + " ".join(parts) + ")"
         return template % consts
-
-    def _twice(self, c: Num) -> tuple[str, str]:
-        k = self.consts.get(c)
-        if k is None:
-            k = self.consts[c] = const(c)
-        return (k, k)
 
     def _lin(self, n: Node) -> str:
         _, op, terms, c = n
