@@ -74,6 +74,7 @@ def build_parser() -> argparse.ArgumentParser:
     solve.add_argument(
         "--no-presolve",
         action="store_true",
+        default=None,
         dest="no_presolve",
         help="ask the solver even when the presolve knows the answer: start or goal in a "
         "clearance zone (unsat), or a clear direct path, one segment per axis, or one with a "
@@ -399,21 +400,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     return _guarded(lambda: _planc(args))
 
 
-SOLVE_FLAGS = ("solver", "solver_cmd", "timeout", "format", "plot", "minimize", "minimize_mode", "smooth")
+SOLVE_FLAGS = (
+    "solver", "solver_cmd", "timeout", "format", "plot", "minimize", "minimize_mode", "smooth", "no_presolve",
+)  # fmt: skip
 
 
 def _planc(args: argparse.Namespace) -> int:
     if not args.solve:
-        for flag in (
-            "solver",
-            "solver_cmd",
-            "timeout",
-            "format",
-            "plot",
-            "minimize",
-            "minimize_mode",
-            "smooth",
-        ):
+        for flag in SOLVE_FLAGS:
             if getattr(args, flag) is not None:
                 raise UsageError(f"--{flag.replace('_', '-')} needs --solve")
         return compile_command(args)

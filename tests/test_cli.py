@@ -167,6 +167,7 @@ def test_solver_all_agrees() -> None:
         (("--solve", MAZE, "--solver", "z3", "--solver-cmd", "z3 -in"), 2, "not both"),
         (("--solve", MAZE, "--minimize-mode", "fresh"), 2, "--minimize-mode needs --minimize"),
         ((MAZE, "--minimize-mode", "fresh"), 2, "--minimize-mode needs --solve"),
+        ((MAZE, "--no-presolve"), 2, "--no-presolve needs --solve"),
         (("--solve", MAZE, "--minimize", "length", "--minimize-mode", "lazy"), 2, "invalid choice"),
         (("bench", "table1", "--budget", "2", "--out", "x"), 2, "--budget is for peers"),
     ],
