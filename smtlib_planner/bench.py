@@ -243,7 +243,7 @@ def table1(
 def warm_up(solver: str) -> None:
     """Import what an instance needs and start `solver`'s long-lived process, once per
     worker before any instance is timed: a worker's first instance would otherwise pay
-    for both (9-15 ms, measured)."""
+    for both (`benchmarks/costs.txt`: a session's first script)."""
     from .generate import random_scene
     from .runner import run
     from .solvers import batch_solver
