@@ -1,6 +1,6 @@
 """Where an instance's time goes: the pieces BENCHMARKS.md quotes, each measured alone.
 
-    python benchmarks/costs.py > benchmarks/costs.txt
+    python benchmarks/costs.py > benchmarks/records/costs.txt
 
 Means over the same scenes: 100 of Table I's 20^3, M = 2, N = 6 row for the small
 figures, 20 of 640^3, M = 512, N = 18 for the large ones.
@@ -16,11 +16,15 @@ from typing import Any
 
 from _common import ROOT  # noqa: F401 - puts this checkout on the path
 
-from smtlib_planner.encode import encode, zones
-from smtlib_planner.generate import random_scene
-from smtlib_planner.path import blocked_reason
-from smtlib_planner.runner import checked_path, run
-from smtlib_planner.solvers import Job, batch_solver, find_command, parse_answer
+from smtlib_planner.plan.path import blocked_reason
+from smtlib_planner.plan.runner import checked_path, run
+from smtlib_planner.scene.generate import random_scene
+from smtlib_planner.smt.encode import encode
+from smtlib_planner.smt.zones import zones
+from smtlib_planner.solvers.answer import parse_answer
+from smtlib_planner.solvers.base import Job
+from smtlib_planner.solvers.process import find_command
+from smtlib_planner.solvers.registry import batch_solver
 
 QUIET = "(set-option :print-success false)\n"
 

@@ -1,6 +1,6 @@
 """Emission time of the paper's largest Table I instance (640^3, M=512, N=18).
 
-    python benchmarks/emit.py > benchmarks/emit.txt
+    python benchmarks/emit.py > benchmarks/records/emit.txt
 
 Reports the best of REPEAT runs: in-process (encode + print to a string buffer, both
 encodings) and end to end (`planc scene.yaml -o out.smt2`, a fresh Python each time).
@@ -17,9 +17,10 @@ import time
 
 from _common import PLANC, planc_env, warm_up
 
-from smtlib_planner.compile import emit
-from smtlib_planner.generate import random_scene, scene_to_yaml
-from smtlib_planner.scene import read_scene
+from smtlib_planner.scene.generate import random_scene, scene_to_yaml
+from smtlib_planner.scene.load import read_scene
+from smtlib_planner.smt.compile import emit
+from smtlib_planner.smt.encode import EncodeOptions
 
 REPEAT = 7
 
@@ -50,7 +51,7 @@ def main() -> None:
             def run(encoding: str = encoding, buf: io.StringIO = buf) -> None:
                 buf.seek(0)
                 buf.truncate()
-                emit(loaded, buf, encoding)
+                emit(loaded, buf, EncodeOptions(encoding))
 
             t = best(run)
             size = len(buf.getvalue())

@@ -1,6 +1,6 @@
 """Compile scenes of 10,000 to 100,000 obstacles: time and peak memory grow with size.
 
-    python benchmarks/large_compile.py > benchmarks/large_compile.txt
+    python benchmarks/large_compile.py > benchmarks/records/large_compile.txt
 
 Each row runs `planc scene.yaml -o out.smt2` once as a fresh process and reads its peak
 resident memory from the OS (ru_maxrss of the child).
@@ -16,7 +16,7 @@ import time
 
 from _common import PLANC, planc_env, warm_up
 
-from smtlib_planner.generate import random_scene, scene_to_yaml
+from smtlib_planner.scene.generate import random_scene, scene_to_yaml
 
 SIZES = (10_000, 50_000, 100_000)
 SEGMENTS = 10

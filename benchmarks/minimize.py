@@ -1,6 +1,6 @@
 """`--minimize` against one plain solve, per solver, fresh and incremental, on paper-style scenes.
 
-    python benchmarks/minimize.py [--scenes K] [SOLVER ...] > benchmarks/minimize.txt
+    python benchmarks/minimize.py [--scenes K] [SOLVER ...] > benchmarks/records/minimize.txt
 
 100 scenes of the Table I row 160^3, M = 8, N = 10 (generate.random_scene seeds 0..99);
 presolved scenes (start or goal in a zone) take no solver time and are left out.  Per
@@ -19,12 +19,13 @@ import time
 
 from _common import ROOT  # noqa: F401 - puts this checkout first on sys.path
 
-from smtlib_planner.generate import random_scene
-from smtlib_planner.incremental import Decider, backend_available
-from smtlib_planner.optimize import minimize
-from smtlib_planner.path import blocked_reason
-from smtlib_planner.runner import run
-from smtlib_planner.solvers import Job, get_solver
+from smtlib_planner.plan.decider import Decider
+from smtlib_planner.plan.optimize import minimize
+from smtlib_planner.plan.path import blocked_reason
+from smtlib_planner.plan.runner import run
+from smtlib_planner.scene.generate import random_scene
+from smtlib_planner.solvers.base import Job
+from smtlib_planner.solvers.registry import get_solver, has_incremental
 
 SEEDS = 100
 ARGS = sys.argv[1:]
@@ -64,7 +65,7 @@ def main() -> None:
                 t0 = time.perf_counter()
                 fresh = minimize(scene, [goal], decide)
                 times.setdefault(f"{goal} fresh", []).append(time.perf_counter() - t0)
-                if not backend_available(name):
+                if not has_incremental(name):
                     continue
                 t0 = time.perf_counter()
                 with Decider(scene, [goal], name, timeout=120) as incremental:

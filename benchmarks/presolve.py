@@ -1,6 +1,6 @@
 """How much of Table I the presolve answers, and what it costs per instance.
 
-    python benchmarks/presolve.py [SEEDS] > benchmarks/presolve.txt     (default 100 seeds)
+    python benchmarks/presolve.py [SEEDS] > benchmarks/records/presolve.txt     (default 100 seeds)
 
 Per row: instances with the start or goal blocked, instances with both free, how many of
 those yices finds reachable (on the full encoding, no presolve), how many a direct path
@@ -17,10 +17,10 @@ import time
 
 from _common import ROOT  # noqa: F401 - puts this checkout on the path
 
-from smtlib_planner.bench import PAPER
-from smtlib_planner.generate import random_scene
-from smtlib_planner.runner import run
-from smtlib_planner.solvers import batch_solver
+from smtlib_planner.bench.table1 import PAPER
+from smtlib_planner.plan.runner import run
+from smtlib_planner.scene.generate import random_scene
+from smtlib_planner.solvers.registry import batch_solver
 
 
 def main() -> None:

@@ -1,7 +1,7 @@
 """`planc --solve --no-presolve --solver yices` against `yices-smt2` alone on planc's
 emitted text (without --no-presolve, planc finds a direct path here and asks no solver).
 
-    python benchmarks/solve_ratio.py > benchmarks/solve_ratio.txt
+    python benchmarks/solve_ratio.py > benchmarks/records/solve_ratio.txt
 
 The scene: 640^3 with 512 small boxes that leave start and goal free, N = 18
 (generate.small_boxes_scene, seed 0).  Both commands run ROUNDS times, interleaved,
@@ -21,9 +21,9 @@ import time
 
 from _common import PLANC, planc_env, warm_up
 
-from smtlib_planner.compile import emit_file
-from smtlib_planner.generate import scene_to_yaml, small_boxes_scene
-from smtlib_planner.solvers import search_path
+from smtlib_planner.scene.generate import scene_to_yaml, small_boxes_scene
+from smtlib_planner.smt.compile import emit_file
+from smtlib_planner.solvers.process import search_path
 
 ROUNDS = 15
 

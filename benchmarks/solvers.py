@@ -1,6 +1,6 @@
 """Which installed solver is fastest on planc's formulas (this sets solvers.PREFERENCE).
 
-    python benchmarks/solvers.py > benchmarks/solvers.txt
+    python benchmarks/solvers.py > benchmarks/records/solvers.txt
 
 Paper-style random scenes (generate.random_scene) at three Table I rows, the first SEEDS
 whose start and goal are free (others are answered by the presolve without a solver),
@@ -16,10 +16,10 @@ import time
 
 from _common import ROOT  # noqa: F401 - puts this checkout first on sys.path
 
-from smtlib_planner.generate import random_scene, small_boxes_scene
-from smtlib_planner.path import blocked_reason
-from smtlib_planner.runner import run
-from smtlib_planner.solvers import get_solver
+from smtlib_planner.plan.path import blocked_reason
+from smtlib_planner.plan.runner import run
+from smtlib_planner.scene.generate import random_scene, small_boxes_scene
+from smtlib_planner.solvers.registry import get_solver
 
 ROWS = [((40, 40, 40), 8, 10), ((160, 160, 160), 32, 12), ((640, 640, 640), 128, 14)]
 SEEDS = 10

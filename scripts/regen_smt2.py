@@ -13,8 +13,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))  # this checkout's planc
 
-from smtlib_planner.compile import emit
-from smtlib_planner.scene import read_scene
+from smtlib_planner.scene.load import read_scene
+from smtlib_planner.smt.compile import emit
 
 ROOT = Path(__file__).resolve().parent.parent
 

@@ -1,6 +1,14 @@
-"""One exception tree: the CLI turns each into one line and an exit code."""
+"""The whole exception tree: the CLI turns each error into its line(s) and an exit code.
+
+Errors carry records (a `SceneProblem` knows its file, line, column and field) and are
+formatted at the edge, so a caller can act on the fields and the CLI on the text.
+"""
 
 from __future__ import annotations
+
+from typing import NamedTuple
+
+MAX_SHOWN = 25  # scene problems printed before "... and N more"
 
 
 class PlancError(Exception):
@@ -13,12 +21,42 @@ class UsageError(PlancError):
     """A bad command line."""
 
 
-class SceneError(PlancError):
-    """A malformed scene file; carries every problem found, each located."""
+class SceneProblem(NamedTuple):
+    """One located problem of a scene: ``source:line:col: field: message``.
 
-    def __init__(self, problems: list[str]) -> None:
-        super().__init__("\n".join(problems))
+    `line` 0 means no position (a command-line override, a file that cannot be read);
+    `field` names the scene field (``obstacles[3].lo``) or the flag (``--segments``)."""
+
+    source: str
+    line: int
+    col: int
+    field: str
+    message: str
+
+    def __str__(self) -> str:
+        where = f"{self.source}:{self.line}:{self.col}" if self.line else self.source
+        return ": ".join(part for part in (where, self.field, self.message) if part)
+
+
+class SceneError(PlancError):
+    """A malformed scene: every problem found, each located."""
+
+    def __init__(self, problems: list[SceneProblem], omitted: int = 0) -> None:
         self.problems = problems
+        self.omitted = omitted  # problems found beyond those kept (a reader keeps a bounded list)
+        super().__init__("\n".join(self.lines()))
+
+    def lines(self, maximum: int = MAX_SHOWN) -> list[str]:
+        """The first `maximum` problems, then how many more there are."""
+        shown = [str(p) for p in self.problems[:maximum]]
+        more = len(self.problems[maximum:]) + self.omitted
+        if more:
+            shown.append(f"... and {more} more")
+        return shown
+
+
+class SExprError(ValueError):
+    """Text that is not a sequence of balanced s-expressions (or not a number)."""
 
 
 class SolverError(PlancError):
@@ -29,3 +67,11 @@ class SolverError(PlancError):
 
 class SolverUnavailable(SolverError):
     """The named solver is not installed or not known."""
+
+
+class GridTooLarge(SolverError):
+    """The grid planner's compressed grid would not fit its memory bound."""
+
+
+class StdoutClosed(Exception):
+    """Whoever reads planc's standard output has gone away (not an error of planc's)."""

@@ -14,7 +14,9 @@ from fractions import Fraction
 from typing import Any
 
 from .errors import UsageError
-from .scene import Num, Scene
+from .numbers import Num
+from .plan.smooth import arc_points
+from .scene.model import Scene
 
 FORMATS = (".png", ".svg")
 
@@ -47,8 +49,6 @@ def _path_points(result: dict[str, Any]) -> list[list[float]]:
 
 def _smooth_points(result: dict[str, Any], points: list[list[float]]) -> list[list[float]]:
     """The smoothed path as a polyline: straight pieces and each arc sampled."""
-    from .smooth import arc_points
-
     arcs = list((result.get("smooth") or {}).get("arcs") or [])
     if not arcs or not points:
         return []

@@ -6,7 +6,7 @@ from fractions import Fraction
 
 from hypothesis import strategies as st
 
-from smtlib_planner.scene import Box, Scene
+from smtlib_planner.scene.model import Box, Scene
 
 
 @st.composite

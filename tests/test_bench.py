@@ -5,7 +5,9 @@ from pathlib import Path
 
 import pytest
 
-from smtlib_planner import bench
+from smtlib_planner.bench import table1 as bench
+from smtlib_planner.bench import tasks
+from smtlib_planner.bench.tasks import Solved, Spec, Task
 from smtlib_planner.errors import SolverError, UsageError
 
 CONTRACT_COLUMNS = [
@@ -37,7 +39,7 @@ def test_parse_rows() -> None:
 
 def test_table1_writes_csv_and_markdown_and_resumes(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     rows = [(10, 2, 6), (20, 4, 8)]
-    results = bench.table1(rows, seeds=4, solver="yices", jobs=1, out_dir=str(tmp_path), timeout=60)
+    results = bench.table1(rows, str(tmp_path), seeds=4, solver="yices", jobs=1, timeout=60)
     with open(tmp_path / "table1.csv", newline="") as f:
         written = list(csv.DictReader(f))
     assert [r["W"] for r in written] == ["10", "20"] and written == results
@@ -52,32 +54,32 @@ def test_table1_writes_csv_and_markdown_and_resumes(tmp_path: Path, monkeypatch:
 
     calls = []
     monkeypatch.setattr(
-        bench, "instance", lambda task: calls.append(task) or ((10, 2, 6), task[2], "sat", 0.0, False)
+        tasks, "instance", lambda task: calls.append(task) or Solved((10, 2, 6), task.seed, "sat", 0.0, False)
     )
-    again = bench.table1(rows, seeds=4, solver="yices", jobs=1, out_dir=str(tmp_path), timeout=60)
+    again = bench.table1(rows, str(tmp_path), seeds=4, solver="yices", jobs=1, timeout=60)
     assert calls == [] and again == results  # finished rows are skipped
 
 
 def test_counts_follow_the_grid_planner() -> None:
     """Reachability in the table is what the exact planner says for the same scenes."""
-    from smtlib_planner.generate import random_scene
-    from smtlib_planner.grid import solve_grid
+    from smtlib_planner.scene.generate import random_scene
+    from smtlib_planner.solvers.grid import solve_grid
 
-    outcomes = [bench.instance(((20, 4, 8), (20, 4, 8, 1, None), seed, "yices", 60)) for seed in range(6)]
+    outcomes = [tasks.instance(Task((20, 4, 8), Spec(20, 4, 8), seed, "yices", 60)) for seed in range(6)]
     expected = [solve_grid(random_scene((20, 20, 20), 4, 8, seed)).status for seed in range(6)]
-    assert [o[2] for o in outcomes] == expected
+    assert [o.status for o in outcomes] == expected
 
 
 def test_measure_times_presolved_instances_again_and_checks_their_answers(
     monkeypatch: pytest.MonkeyPatch,
 ) -> None:
     """Pass 2 solves exactly the presolved instances, solver only; answers must agree."""
-    tasks = [((20, 2, 6), (20, 2, 6, 1, None), seed, "yices", 60) for seed in range(12)]
-    [(key, outcomes)] = list(bench.measure(tasks, jobs=1))
+    todo = [Task((20, 2, 6), Spec(20, 2, 6), seed, "yices", 60) for seed in range(12)]
+    [(key, outcomes)] = list(tasks.measure(todo, jobs=1))
     assert key == (20, 2, 6) and len(outcomes) == 12
-    presolved = [o for o in outcomes if o[2]]
-    assert presolved and all(o[3] is not None and o[3] > 0 for o in presolved)
-    assert all(o[3] is None for o in outcomes if not o[2])
-    monkeypatch.setattr(bench, "solver_only", lambda task: (task[0], task[2], "unknown", 0.0))
+    presolved = [o for o in outcomes if o.presolved]
+    assert presolved and all(o.full is not None and o.full > 0 for o in presolved)
+    assert all(o.full is None for o in outcomes if not o.presolved)
+    monkeypatch.setattr(tasks, "solver_only", lambda task: Solved(task.key, task.seed, "unknown", 0.0, False))
     with pytest.raises(SolverError, match=r"presolve (sat|unsat), solver unknown"):
-        list(bench.measure(tasks, jobs=1))
+        list(tasks.measure(todo, jobs=1))

@@ -9,7 +9,7 @@ import pytest
 from conftest import planc
 
 from smtlib_planner.cli import main
-from smtlib_planner.smtlib import check_text
+from smtlib_planner.smt.check import check_text
 
 ROOT = Path(__file__).resolve().parent.parent
 MAZE = str(ROOT / "scenes" / "maze.yaml")

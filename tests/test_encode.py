@@ -10,17 +10,18 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from strategies import tiny_int_scenes
 
-from smtlib_planner import encode as encode_module
-from smtlib_planner.compile import emit
-from smtlib_planner.encode import Zone, encode, outermost, zones
-from smtlib_planner.formula import logic_of
-from smtlib_planner.scene import Box, Scene, load_scene
-from smtlib_planner.smtlib import check_text
+from smtlib_planner.scene.load import load_scene
+from smtlib_planner.scene.model import Box, Scene
+from smtlib_planner.smt.check import check_text
+from smtlib_planner.smt.compile import emit
+from smtlib_planner.smt.encode import EncodeOptions, encode
+from smtlib_planner.smt.formula import logic_of
+from smtlib_planner.smt.zones import SMALL_ZONE_COUNT, Zone, outermost, zones
 
 
 def script(scene: Scene, encoding: str) -> str:
     out = io.StringIO()
-    emit(scene, out, encoding)
+    emit(scene, out, EncodeOptions(encoding))
     return out.getvalue()
 
 
@@ -83,12 +84,8 @@ def test_outermost_keeps_exactly_the_zones_inside_no_other(zone_list: list[Zone]
         if not any(_inside(z, w) and (w != z or j < i) for j, w in enumerate(zone_list) if j != i)
     ]
     assert outermost(zone_list) == expected
-    before = encode_module.SMALL_ZONE_COUNT
-    try:  # the other path on the same list
-        encode_module.SMALL_ZONE_COUNT = 0 if len(zone_list) <= before else 10**9
-        assert outermost(zone_list) == expected
-    finally:
-        encode_module.SMALL_ZONE_COUNT = before
+    other = 0 if len(zone_list) <= SMALL_ZONE_COUNT else 10**9  # the other path on the same list
+    assert outermost(zone_list, small=other) == expected
 
 
 @pytest.mark.parametrize(
@@ -101,7 +98,7 @@ def test_logic_follows_the_contract_table(domain: str, length: int | None, logic
         text += f"max_length: {length}\n"
     scene = load_scene(text)
     for encoding in ("shared", "paper"):
-        assert logic_of(encode(scene, encoding)) == logic
+        assert logic_of(encode(scene, EncodeOptions(encoding))) == logic
         emitted = script(scene, encoding)
         assert f"(set-logic {logic})" in emitted
         assert check_text(emitted) == []
@@ -109,6 +106,6 @@ def test_logic_follows_the_contract_table(domain: str, length: int | None, logic
 
 def test_paper_encoding_keeps_formula_3() -> None:
     scene = load_scene("space: [4, 4, 4]\nstart: [0, 0, 0]\ngoal: [4, 4, 4]\nsegments: 3\n")
-    labels = [label for label, _ in encode(scene, "paper").assertions]
+    labels = [label for label, _ in encode(scene, EncodeOptions("paper")).assertions]
     assert labels.count("3") == 2  # segments 2 and 3 start where the previous one ends
-    assert "3" not in [label for label, _ in encode(scene, "shared").assertions]
+    assert "3" not in [label for label, _ in encode(scene, EncodeOptions("shared")).assertions]

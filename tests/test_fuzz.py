@@ -11,9 +11,9 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from smtlib_planner.compile import emit
 from smtlib_planner.errors import SceneError
-from smtlib_planner.scene import load_scene
+from smtlib_planner.scene.load import load_scene
+from smtlib_planner.smt.compile import emit
 
 ROOT = Path(__file__).resolve().parent.parent
 VALID = [p.read_text() for p in sorted((ROOT / "scenes").glob("*.yaml"))]
@@ -77,8 +77,8 @@ def _outcome(text: str) -> None:
     try:
         scene = load_scene(text, "fuzz.yaml")
     except SceneError as exc:
-        assert exc.problems and all(p.startswith("fuzz.yaml:") or p.startswith("--") for p in exc.problems)
-        assert all("\n" not in p for p in exc.problems)
+        assert exc.lines() and all(p.startswith("fuzz.yaml:") or p.startswith("--") for p in exc.lines())
+        assert all("\n" not in p for p in exc.lines())
         return
     if len(scene.obstacles) * scene.segments <= 20_000:
         emit(scene, io.StringIO())

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 from conftest import SOLVER_CMDS, first_word, run_solver
 
-from smtlib_planner.smtlib import check_text
+from smtlib_planner.smt.check import check_text
 
 ROOT = Path(__file__).resolve().parent.parent
 SCENES = sorted((ROOT / "scenes").glob("*.yaml"))

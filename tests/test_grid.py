@@ -7,9 +7,11 @@ from bruteforce import shortest_within
 from hypothesis import HealthCheck, given, settings
 from strategies import tiny_int_scenes
 
-from smtlib_planner.grid import Grid, GridTooLarge, fewest_segments, shortest_layers, solve_grid
-from smtlib_planner.path import length, violations
-from smtlib_planner.scene import Box, Scene, load_scene
+from smtlib_planner.errors import GridTooLarge
+from smtlib_planner.plan.path import length, violations
+from smtlib_planner.scene.load import load_scene
+from smtlib_planner.scene.model import Box, Scene
+from smtlib_planner.solvers.grid import Grid, fewest_segments, shortest_layers, solve_grid
 
 
 @settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])

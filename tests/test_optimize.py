@@ -10,13 +10,14 @@ from hypothesis import strategies as st
 from strategies import small_scenes
 
 from smtlib_planner.errors import UsageError
-from smtlib_planner.grid import Grid, fewest_segments, shortest_layers
-from smtlib_planner.incremental import Decider, backend_available
-from smtlib_planner.optimize import minimize, parse_goals
-from smtlib_planner.path import length, violations
-from smtlib_planner.runner import Result, run
-from smtlib_planner.scene import Scene
-from smtlib_planner.solvers import Job, get_solver
+from smtlib_planner.plan.decider import Decider
+from smtlib_planner.plan.optimize import minimize, parse_goals
+from smtlib_planner.plan.path import length, violations
+from smtlib_planner.plan.runner import Result, run
+from smtlib_planner.scene.model import Scene
+from smtlib_planner.solvers.base import Job
+from smtlib_planner.solvers.grid import Grid, fewest_segments, shortest_layers
+from smtlib_planner.solvers.registry import get_solver, has_incremental
 
 YICES = get_solver("yices")
 
@@ -50,7 +51,7 @@ MODES = st.sampled_from(["fresh", "yices", "yices-lib", "z3", "cvc5"])
 def optimum(scene: Scene, goals: list[str], mode: str) -> Result:
     if mode == "fresh":
         return minimize(scene, goals, decide)
-    if not backend_available(mode):
+    if not has_incremental(mode):
         pytest.skip(f"{mode} has no incremental form here")
     with Decider(scene, goals, mode, timeout=60) as incremental:
         return minimize(scene, goals, incremental)
@@ -119,7 +120,7 @@ def test_cli_modes_agree() -> None:
         done = subprocess.run(argv, capture_output=True, text=True, cwd=root, timeout=300)
         assert done.returncode == 0, done.stderr
         report = json.loads(done.stdout)["minimize"]
-        expected_mode = mode if backend_available("yices") or mode == "fresh" else "fresh"
+        expected_mode = mode if has_incremental("yices") or mode == "fresh" else "fresh"
         assert report["mode"] == expected_mode
         values[mode] = (report["segments"]["value"], report["length"]["value"])
     assert values["incremental"] == values["fresh"]
@@ -129,7 +130,7 @@ def test_cli_modes_agree() -> None:
 @given(scenes, st.sampled_from([None, "low", "high"]))
 def test_shortest_length_whatever_the_hint(scene: Scene, hint_kind: str | None) -> None:
     """Without the grid's hint, or with a wrong one, the search still finds the optimum."""
-    from smtlib_planner.optimize import shortest_length
+    from smtlib_planner.plan.optimize import shortest_length
 
     scene = scene._replace(max_length=None)
     first = decide(scene)

@@ -4,9 +4,9 @@ from fractions import Fraction
 
 import pytest
 
-from smtlib_planner.formula import Problem
-from smtlib_planner.path import blocked_reason, decode, length, simplify, tidy, violations
-from smtlib_planner.scene import Box, Scene
+from smtlib_planner.plan.path import blocked_reason, decode, length, simplify, tidy, violations
+from smtlib_planner.scene.model import Box, Scene
+from smtlib_planner.smt.formula import Problem
 
 WALL = Box((4, 0), (6, 7), name="wall", line=9)
 SCENE = Scene(space=(10, 10), start=(0, 0), goal=(10, 0), obstacles=(WALL,), segments=3, clearance=1)

@@ -10,10 +10,10 @@ from pathlib import Path
 
 import pytest
 
-from smtlib_planner.encode import zones
-from smtlib_planner.generate import random_scene
-from smtlib_planner.ompl_peer import available, path_is_clear, plan, segment_hits_zone
-from smtlib_planner.scene import Box, Scene
+from smtlib_planner.bench.ompl_peer import available, path_is_clear, plan, segment_hits_zone
+from smtlib_planner.scene.generate import random_scene
+from smtlib_planner.scene.model import Box, Scene
+from smtlib_planner.smt.zones import zones
 
 ROOT = Path(__file__).resolve().parent.parent
 needs_ompl = pytest.mark.skipif(not available(), reason="the ompl extra is not installed")

@@ -7,13 +7,14 @@ from pathlib import Path
 from conftest import planc
 from hypothesis import given, settings
 
-from smtlib_planner.grid import solve_grid
-from smtlib_planner.path import length, violations
-from smtlib_planner.presolve import direct_path, presolve
-from smtlib_planner.runner import run
-from smtlib_planner.scene import Box, Scene
-from smtlib_planner.solvers import Answer, Job, get_solver
-from tests.strategies import small_scenes
+from smtlib_planner.plan.path import length, violations
+from smtlib_planner.plan.presolve import direct_path, presolve
+from smtlib_planner.plan.runner import run
+from smtlib_planner.scene.model import Box, Scene
+from smtlib_planner.solvers.base import Answer, Job
+from smtlib_planner.solvers.grid import solve_grid
+from smtlib_planner.solvers.registry import get_solver
+from strategies import small_scenes
 
 WALL = Scene(space=(10, 10), start=(0, 0), goal=(10, 10), obstacles=(Box((3, -1), (6, 6)),), segments=4)
 
@@ -89,6 +90,10 @@ def test_direct_path_is_valid_shortest_and_found_whenever_one_exists(scene: Scen
 
 class NeverAsked:
     name = "never-asked"
+    uses_smt = True
+
+    def discard(self) -> None:
+        pass
 
     def available(self) -> bool:
         return True

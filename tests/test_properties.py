@@ -8,10 +8,12 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from strategies import small_scenes
 
-from smtlib_planner.grid import solve_grid
-from smtlib_planner.runner import run
-from smtlib_planner.scene import Scene
-from smtlib_planner.solvers import Job, get_solver
+from smtlib_planner.plan.runner import run
+from smtlib_planner.scene.model import Scene
+from smtlib_planner.smt.encode import EncodeOptions
+from smtlib_planner.solvers.base import Job
+from smtlib_planner.solvers.grid import solve_grid
+from smtlib_planner.solvers.registry import get_solver
 
 PIPE = ["yices", "z3", "cvc5"]  # cvc5: its binary, or its own API on the same text
 INPROCESS = ["pysmt-yices", "pysmt-z3", "pysmt-cvc5"]
@@ -21,7 +23,7 @@ scenes = st.one_of(small_scenes("int"), small_scenes("real"))
 def _agree(scene: Scene, names: list[str], encodings: tuple[str, ...]) -> None:
     expected = solve_grid(scene).status
     for encoding in encodings:
-        job = Job(scene, encoding)
+        job = Job(scene, EncodeOptions(encoding))
         for name in names:
             adapter = get_solver(name)
             if not adapter.available():

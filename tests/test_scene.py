@@ -4,8 +4,8 @@ from fractions import Fraction
 
 import pytest
 
-from smtlib_planner.errors import SceneError
-from smtlib_planner.scene import load_scene
+from smtlib_planner.errors import SceneError, SceneProblem
+from smtlib_planner.scene.load import load_scene
 
 BASE = "space: [10, 10]\nstart: [0, 0]\ngoal: [10, 10]\nsegments: 4\n"
 
@@ -13,7 +13,7 @@ BASE = "space: [10, 10]\nstart: [0, 0]\ngoal: [10, 10]\nsegments: 4\n"
 def scene_err(text: str) -> list[str]:
     with pytest.raises(SceneError) as info:
         load_scene(text, "s.yaml")
-    return info.value.problems
+    return info.value.lines()
 
 
 @pytest.mark.parametrize(
@@ -212,7 +212,7 @@ def test_all_problems_reported() -> None:
 def test_override_errors_name_the_flag() -> None:
     with pytest.raises(SceneError) as info:
         load_scene(BASE, "s.yaml", {"segments": "zero", "clearance": "-1"})
-    assert info.value.problems == [
+    assert info.value.lines() == [
         "--segments: must be a number, got 'zero'",
         "--clearance: must be >= 0, got -1",
     ]
@@ -235,3 +235,23 @@ def test_alias_bomb_is_harmless() -> None:
 def test_anchors_are_allowed_for_reuse() -> None:
     scene = load_scene("space: &s [10, 10]\nstart: [0, 0]\ngoal: *s\nsegments: 2\n")
     assert scene.goal == (10, 10)
+
+
+def test_problems_are_records_with_their_fields() -> None:
+    with pytest.raises(SceneError) as info:
+        load_scene("space: [10, 10]\nstart: [0, 0]\ngoal: [10, 10]\nsegments: 0\n", "s.yaml")
+    assert info.value.problems == [
+        SceneProblem("s.yaml", 4, 11, "segments", "must be between 1 and 10000, got 0")
+    ]
+
+
+def test_past_the_cap_the_rest_are_counted() -> None:
+    """Every problem is found; the message shows 25 and says how many more there are."""
+    boxes = "".join(f"  - [[{i}, 5], [{i}, 4]]\n" for i in range(40))  # lo > hi on axis y, 40 times
+    with pytest.raises(SceneError) as info:
+        load_scene(BASE + "obstacles:\n" + boxes, "s.yaml")
+    assert len(info.value.problems) == 40
+    lines = info.value.lines()
+    assert len(lines) == 26 and lines[-1] == "... and 15 more"
+    assert lines[0] == "s.yaml:6:5: obstacles[0]: lo > hi on axis y (5 > 4)"
+    assert str(info.value).splitlines() == lines

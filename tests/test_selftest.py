@@ -4,11 +4,12 @@ from pathlib import Path
 
 import pytest
 
-from smtlib_planner import solvers
-from smtlib_planner.grid import solve_grid
-from smtlib_planner.scene import read_scene
-from smtlib_planner.selftest import case, selftest
-from smtlib_planner.solvers import Answer, Job
+from smtlib_planner.bench.selftest import case, selftest
+from smtlib_planner.plan.presolve import Presolved
+from smtlib_planner.scene.load import read_scene
+from smtlib_planner.solvers import registry
+from smtlib_planner.solvers.base import Answer, Job
+from smtlib_planner.solvers.grid import solve_grid
 
 
 def test_small_selftest_agrees(tmp_path: Path) -> None:
@@ -21,6 +22,10 @@ class Liar:
     """Claims every scene is unsat."""
 
     name = "liar"
+    uses_smt = True
+
+    def discard(self) -> None:
+        pass
 
     def available(self) -> bool:
         return True
@@ -33,8 +38,8 @@ class Liar:
 
 
 def test_disagreement_is_shrunk_and_written(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setitem(solvers.REGISTRY, "liar", Liar)
-    counts, written = selftest(20, seed=3, out_dir=str(tmp_path), solver_names=["liar"], progress=False)
+    monkeypatch.setitem(registry.SPECS, "liar", registry.SolverSpec("liar", inprocess=Liar))
+    counts, written = selftest(20, str(tmp_path), seed=3, solver_names=["liar"], progress=False)
     assert counts["disagree"] == len(written) > 0
     for path in written:
         text = Path(path).read_text()
@@ -48,12 +53,12 @@ def test_disagreement_is_shrunk_and_written(tmp_path: Path, monkeypatch: pytest.
 
 
 def test_a_wrong_presolve_answer_is_a_disagreement(monkeypatch: pytest.MonkeyPatch) -> None:
-    from smtlib_planner import presolve
-    from smtlib_planner.selftest import disagreements
+    from smtlib_planner.bench import selftest as module
+    from smtlib_planner.bench.selftest import disagreements
 
     scene = next(s for s in (case(3, i) for i in range(50)) if solve_grid(s).status == "sat")
     assert disagreements(scene, [], 60) == []
-    monkeypatch.setattr(presolve, "presolve", lambda scene: ("unsat", "blocked", "made up"))
+    monkeypatch.setattr(module, "presolve", lambda scene: Presolved("unsat", "blocked", "made up"))
     assert disagreements(scene, [], 60) == ["presolve (blocked): unsat, grid: sat"]
 
 

@@ -12,14 +12,16 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from strategies import small_scenes
 
+from smtlib_planner.bench.selftest import case
 from smtlib_planner.errors import SolverError
-from smtlib_planner.generate import random_scene
-from smtlib_planner.grid import solve_grid
-from smtlib_planner.runner import run
-from smtlib_planner.scene import Scene
-from smtlib_planner.selftest import case
-from smtlib_planner.session import SessionSolver, session
-from smtlib_planner.solvers import BATCH, batch_solver
+from smtlib_planner.plan.runner import run
+from smtlib_planner.scene.generate import random_scene
+from smtlib_planner.scene.model import Scene
+from smtlib_planner.solvers.grid import solve_grid
+from smtlib_planner.solvers.process import SessionSolver, session
+from smtlib_planner.solvers.registry import SPECS, batch_solver
+
+BATCH = sorted(name for name, spec in SPECS.items() if spec.session is not None)
 
 # An interactive fake: reads each script up to planc's (echo "planc-K"), then behaves.
 PROLOGUE = """
@@ -97,7 +99,7 @@ def test_after_a_failure_the_next_script_gets_a_new_process(tmp_path: Path) -> N
     assert run(SAT_SCENE, adapter, timeout=30, presolve=False).status == "sat"
 
 
-@pytest.mark.parametrize("name", sorted(BATCH))
+@pytest.mark.parametrize("name", BATCH)
 def test_one_process_answers_many_scenes(name: str) -> None:
     adapter = batch_solver(name)
     if not isinstance(adapter, SessionSolver):
@@ -113,7 +115,7 @@ def test_one_process_answers_many_scenes(name: str) -> None:
 
 
 @settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(st.one_of(small_scenes("int"), small_scenes("real")), st.sampled_from(sorted(BATCH)))
+@given(st.one_of(small_scenes("int"), small_scenes("real")), st.sampled_from(BATCH))
 def test_sessions_agree_with_grid(scene: Scene, name: str) -> None:
     adapter = batch_solver(name)
     assert run(scene, adapter, timeout=60, presolve=False).status == solve_grid(scene).status

@@ -14,9 +14,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from strategies import small_scenes
 
-from smtlib_planner.grid import solve_grid
-from smtlib_planner.scene import Box, Scene
-from smtlib_planner.smooth import arcs, smooth
+from smtlib_planner.plan.smooth import arcs, smooth
+from smtlib_planner.scene.model import Box, Scene
+from smtlib_planner.solvers.grid import solve_grid
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -130,7 +130,7 @@ def test_smooth_needs_solve() -> None:
 
 def test_many_random_scenes_get_arcs_and_keep_clearance() -> None:
     """Not vacuous: the selftest's random scenes give paths with arcs."""
-    from smtlib_planner.selftest import case
+    from smtlib_planner.bench.selftest import case
 
     smoothed = 0
     for i in range(400):

@@ -4,9 +4,11 @@ from fractions import Fraction
 
 import pytest
 
-from smtlib_planner.formula import FALSE, TRUE, clear, conj, diff, disj, expand_clear
-from smtlib_planner.sexpr import SExprError, parse_all, to_number
-from smtlib_planner.smtlib import Printer, check_text, const
+from smtlib_planner.errors import SExprError
+from smtlib_planner.smt.check import check_text
+from smtlib_planner.smt.formula import FALSE, TRUE, clear, conj, diff, disj, expand_clear
+from smtlib_planner.smt.printer import Printer, const
+from smtlib_planner.smt.sexpr import parse_all, to_number
 
 
 @pytest.mark.parametrize(

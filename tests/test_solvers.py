@@ -14,8 +14,9 @@ import pytest
 from conftest import planc, solver_binary
 
 from smtlib_planner.errors import SolverError, SolverUnavailable
-from smtlib_planner.pysmt_bridge import load_yices_library
-from smtlib_planner.solvers import default_solver, get_solver, parse_answer
+from smtlib_planner.solvers.answer import parse_answer
+from smtlib_planner.solvers.pysmt_bridge import load_yices_library
+from smtlib_planner.solvers.registry import default_solver, get_solver
 
 ROOT = Path(__file__).resolve().parent.parent
 MAZE = str(ROOT / "scenes" / "maze.yaml")
@@ -148,9 +149,9 @@ def test_a_scene_cannot_choose_programs_or_paths(tmp_path: Path, key: str) -> No
 
 
 def test_grid_honours_the_timeout() -> None:
-    from smtlib_planner.generate import small_boxes_scene
-    from smtlib_planner.runner import run
-    from smtlib_planner.solvers import GridSolver
+    from smtlib_planner.plan.runner import run
+    from smtlib_planner.scene.generate import small_boxes_scene
+    from smtlib_planner.solvers.grid import GridSolver
 
     scene = small_boxes_scene(200, 120, 16, seed=1)
     with pytest.raises(SolverError, match=r"grid timed out after 0\.001 s"):
@@ -159,8 +160,9 @@ def test_grid_honours_the_timeout() -> None:
 
 def test_pipe_solver_sends_its_preamble_first(tmp_path: Path) -> None:
     """z3 gets `tactic.default_tactic smt` before planc's text; the text itself stays pure."""
-    from smtlib_planner.scene import read_scene
-    from smtlib_planner.solvers import Z3_OPTIONS, Job, PipeSolver
+    from smtlib_planner.scene.load import read_scene
+    from smtlib_planner.solvers.base import Job
+    from smtlib_planner.solvers.registry import Z3_OPTIONS, PipeSolver
 
     seen = tmp_path / "stdin.txt"
     script = tmp_path / "record.py"

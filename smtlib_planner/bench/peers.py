@@ -1,0 +1,141 @@
+"""`planc bench peers`: planc beside what a user might pick instead, on the same scenes.
+
+Per Table I row and seed: planc (yices, a proof either way), the exact grid planner
+(no SMT), and OMPL's RRTConnect with a time budget (when the ompl extra is installed).
+RRTConnect plans straight segments in any direction with no limit on their number, so
+it may find a path where planc proves none within N axis-parallel segments (counted
+apart), and when it finds nothing it has proved nothing: the budget is what it spends.
+
+Output: DIR/peers.csv and DIR/peers.md.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import os
+import statistics
+import time
+from typing import Any, NamedTuple
+
+from ..errors import GridTooLarge
+from ..plan.runner import run
+from ..scene.generate import random_scene
+from ..solvers.grid import solve_grid
+from ..solvers.registry import batch_solver
+from . import ompl_peer
+from .table1 import Row
+from .tasks import run_tasks
+
+COLUMNS = [
+    "W", "M", "N", "seeds", "planc_reach", "planc_time", "grid_time",
+    "ompl_found_reach", "ompl_time_found", "ompl_time_missed", "ompl_found_unreach",
+    "ompl_invalid", "ompl_segments", "budget",
+]  # fmt: skip
+
+
+class PeerTask(NamedTuple):
+    row: Row
+    seed: int
+    budget: float  # OMPL's seconds per scene
+    with_ompl: bool
+
+
+def peer_instance(task: PeerTask) -> dict[str, Any]:
+    (w, m, n), seed, budget, with_ompl = task
+    scene = random_scene((w, w, w), m, n, seed, clearance=1)
+    t0 = time.perf_counter()
+    status = run(scene, batch_solver("yices")).status
+    out: dict[str, Any] = {"row": (w, m, n), "status": status, "planc": time.perf_counter() - t0}
+    t0 = time.perf_counter()
+    try:
+        if solve_grid(scene).status != status:
+            raise AssertionError(f"grid and planc disagree on {scene.name}")
+        out["grid"] = time.perf_counter() - t0
+    except GridTooLarge:
+        out["grid"] = math.nan
+    if with_ompl:
+        answer = ompl_peer.plan(scene, budget, seed=seed + 1)
+        out.update(found=answer.found, ompl=answer.seconds, valid=answer.valid)
+        out["segments"] = len(answer.path) - 1 if answer.path else None
+    return out
+
+
+def _mean(values: list[float]) -> float:
+    values = [v for v in values if not math.isnan(v)]
+    return statistics.mean(values) if values else math.nan
+
+
+def summarise(row: Row, outs: list[dict[str, Any]], budget: float, with_ompl: bool) -> dict[str, str]:
+    reach = [o for o in outs if o["status"] == "sat"]
+    values: dict[str, Any] = {
+        "W": row[0], "M": row[1], "N": row[2], "seeds": len(outs), "planc_reach": len(reach),
+        "planc_time": _mean([o["planc"] for o in outs]), "grid_time": _mean([o["grid"] for o in outs]),
+    }  # fmt: skip
+    if with_ompl:
+        found = [o for o in outs if o["found"]]
+        values.update(
+            ompl_found_reach=sum(1 for o in reach if o["found"]),
+            ompl_time_found=_mean([o["ompl"] for o in found]),
+            ompl_time_missed=_mean([o["ompl"] for o in outs if not o["found"]]),
+            ompl_found_unreach=sum(1 for o in found if o["status"] != "sat"),
+            ompl_invalid=sum(1 for o in found if not o["valid"]),
+            ompl_segments=_mean([float(o["segments"]) for o in found]),
+            budget=budget,
+        )
+    return {k: (f"{v:.5f}" if isinstance(v, float) else str(v)) for k, v in values.items()}
+
+
+def peers(
+    rows: list[Row],
+    out_dir: str,
+    *,
+    seeds: int = 100,
+    budget: float = 1.0,
+    jobs: int = 1,
+    scheduler: str | None = None,
+) -> list[dict[str, str]]:
+    with_ompl = ompl_peer.available()
+    tasks = [PeerTask(r, seed, budget, with_ompl) for r in rows for seed in range(seeds)]
+    outs: dict[Row, list[dict[str, Any]]] = {r: [] for r in rows}
+    for out in run_tasks(tasks, peer_instance, jobs=jobs, scheduler=scheduler):
+        outs[out["row"]].append(out)
+    results = [summarise(r, outs[r], budget, with_ompl) for r in rows]
+    os.makedirs(out_dir, exist_ok=True)
+    with open(os.path.join(out_dir, "peers.csv"), "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=COLUMNS, restval="")
+        writer.writeheader()
+        writer.writerows(results)
+    with open(os.path.join(out_dir, "peers.md"), "w") as f:
+        f.write(markdown(results, with_ompl))
+    return results
+
+
+def markdown(results: list[dict[str, str]], with_ompl: bool) -> str:
+    head = "| W=L=H | M | N | planc reachable (proved) | planc s | grid s |"
+    rule = "|---|---|---|---|---|---|"
+    if with_ompl:
+        head += " RRTConnect found / reachable | s when found | s when not |"
+        head += " found where planc proves none within N |"
+        rule += "---|---|---|---|"
+    lines = [head, rule]
+    for r in results:
+        cells = [
+            r["W"],
+            r["M"],
+            r["N"],
+            f"{r['planc_reach']}/{r['seeds']}",
+            _s(r["planc_time"]),
+            _s(r["grid_time"]),
+        ]
+        if with_ompl:
+            invalid = f" ({r['ompl_invalid']} failed the exact check)" if r["ompl_invalid"] != "0" else ""
+            cells += [f"{r['ompl_found_reach']}/{r['planc_reach']}{invalid}", _s(r["ompl_time_found"])]
+            cells += [_s(r["ompl_time_missed"]), r["ompl_found_unreach"]]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def _s(text: str) -> str:
+    value = float(text)
+    return "-" if math.isnan(value) else f"{value:.4f}"

@@ -1,0 +1,219 @@
+"""One task runner for every command that runs many scenes, and the paper-style instances.
+
+`run_tasks(tasks, work)` calls `work(task)` for each task: here (in order), in `jobs`
+worker processes (in order), or on a dask.distributed cluster (as they finish).  Each
+local worker keeps its long-lived solver session across tasks (`warm_up` starts it).
+
+An instance is seed `seed` of a `Spec` (Section IV of the paper), solved as `planc
+--solve` runs it (`instance`) and again on the full encoding without the presolve
+(`solver_only`) when the presolve answered it: the figure to hold against the paper's.
+"""
+
+from __future__ import annotations
+
+import collections
+import csv
+import os
+import statistics
+import sys
+import time
+from collections.abc import Callable, Iterator, Sequence
+from typing import Any, NamedTuple
+
+from ..errors import SolverError, UsageError
+from ..plan.runner import run
+from ..scene.generate import random_scene
+from ..scene.model import Scene
+from ..solvers.registry import batch_solver
+
+
+class Spec(NamedTuple):
+    """A row of scenes: W = L = H, M boxes, N segments, clearance d, length limit L."""
+
+    width: int
+    obstacles: int
+    segments: int
+    clearance: int = 1
+    max_length: int | None = None
+
+
+class Task(NamedTuple):
+    key: object  # what the outcomes are grouped by (a Table I row, a sweep's point)
+    spec: Spec
+    seed: int
+    solver: str
+    timeout: float | None
+
+
+class Solved(NamedTuple):
+    """A task as planc runs it (`instance`) or solver only (`solver_only`, presolved False)."""
+
+    key: object
+    seed: int
+    status: str
+    seconds: float
+    presolved: bool
+
+
+class Outcome(NamedTuple):
+    status: str
+    seconds: float  # end to end
+    presolved: bool
+    full: float | None  # solver-only seconds on the full encoding, when presolved
+
+
+def scene_of(task: Task) -> Scene:
+    w, m, n, d, limit = task.spec
+    return random_scene((w, w, w), m, n, task.seed, clearance=d, max_length=limit)
+
+
+def instance(task: Task) -> Solved:
+    """The task as `planc --solve` runs it, end to end (presolve, compile, solve, check)."""
+    adapter, scene = batch_solver(task.solver), scene_of(task)
+    t0 = time.perf_counter()
+    result = run(scene, adapter, timeout=task.timeout, direct=True)
+    return Solved(task.key, task.seed, result.status, time.perf_counter() - t0, result.presolve is not None)
+
+
+def solver_only(task: Task) -> Solved:
+    """The same instance solved on the full encoding, no presolve."""
+    adapter, scene = batch_solver(task.solver), scene_of(task)
+    t0 = time.perf_counter()
+    status = run(scene, adapter, timeout=task.timeout, presolve=False).status
+    return Solved(task.key, task.seed, status, time.perf_counter() - t0, False)
+
+
+def measure(
+    tasks: list[Task], jobs: int, scheduler: str | None = None, clock: dict[str, float] | None = None
+) -> Iterator[tuple[object, list[Outcome]]]:
+    """Every task as planc runs it, then each presolved one again, solver only (two
+    passes, so no end-to-end time is taken while another worker's solver-only run holds
+    a core); yields each key with its outcomes once both passes are done for it.  The
+    wall seconds of each pass go into `clock` ("planc", "solver only")."""
+    clock = {} if clock is None else clock
+    first: dict[tuple[object, int], Solved] = {}
+    solver = tasks[0].solver if tasks else None
+    t0 = time.perf_counter()
+    for done in run_tasks(tasks, instance, jobs=jobs, scheduler=scheduler, solver=solver):
+        first[(done.key, done.seed)] = done
+    clock["planc"] = time.perf_counter() - t0
+    again = [t for t in tasks if first[(t.key, t.seed)].presolved]
+    pending = collections.Counter(t.key for t in again)
+    seeds: dict[object, list[int]] = collections.defaultdict(list)
+    for task in tasks:
+        seeds[task.key].append(task.seed)
+    full: dict[tuple[object, int], float] = {}
+
+    def outcomes(key: object) -> list[Outcome]:
+        return [Outcome(*first[(key, s)][2:], full.get((key, s))) for s in seeds[key]]
+
+    for key in seeds:
+        if not pending[key]:
+            yield key, outcomes(key)
+    t1 = time.perf_counter()
+    for done in run_tasks(again, solver_only, jobs=jobs, scheduler=scheduler, solver=solver):
+        planc = first[(done.key, done.seed)]
+        if done.status != planc.status:
+            raise SolverError(
+                f"seed {done.seed} of {done.key}: presolve {planc.status}, solver {done.status}"
+            )
+        full[(done.key, done.seed)] = done.seconds
+        pending[done.key] -= 1
+        if not pending[done.key]:
+            yield done.key, outcomes(done.key)
+    clock["solver only"] = time.perf_counter() - t1
+
+
+def _mean(values: Sequence[float]) -> float:
+    return statistics.mean(values) if values else 0.0
+
+
+def statistics_of(outcomes: list[Outcome]) -> list[object]:
+    """reach count and mean time, unreach count and time, total, presolved; unreach,
+    reach and total time on the full encoding (no presolve)."""
+    reach = [o.seconds for o in outcomes if o.status == "sat"]
+    unreach = [o.seconds for o in outcomes if o.status != "sat"]
+    reach_full = [o.seconds if o.full is None else o.full for o in outcomes if o.status == "sat"]
+    unreach_full = [o.seconds if o.full is None else o.full for o in outcomes if o.status != "sat"]
+    every = [o.seconds for o in outcomes]
+    values: list[object] = [len(reach), _mean(reach), len(unreach), _mean(unreach), len(every), _mean(every)]
+    full_total = _mean([*reach_full, *unreach_full])
+    return [*values, sum(o.presolved for o in outcomes), _mean(unreach_full), _mean(reach_full), full_total]
+
+
+def cells(columns: list[str], values: list[object]) -> dict[str, str]:
+    return {k: (f"{v:.5f}" if isinstance(v, float) else str(v)) for k, v in zip(columns, values, strict=True)}
+
+
+def warm_up(solver: str) -> None:
+    """Start `solver`'s long-lived process (and import what an instance needs), once per
+    worker before any instance is timed: a worker's first instance would otherwise pay
+    for both (`benchmarks/costs.py`: a session's first script)."""
+    run(random_scene((10, 10, 10), 2, 6, 0, clearance=1), batch_solver(solver), presolve=False)
+
+
+def run_tasks(
+    tasks: Sequence[Any],
+    work: Callable[[Any], Any],
+    *,
+    jobs: int = 1,
+    scheduler: str | None = None,
+    solver: str | None = None,
+) -> Iterator[Any]:
+    """`work(task)` for every task: here, in `jobs` worker processes (in order), or on the
+    dask.distributed cluster at `scheduler` (as they finish).  With `solver`, each local
+    worker is warmed up first (`warm_up`).  A progress bar on a terminal."""
+    from tqdm import tqdm
+
+    if solver is not None and scheduler is None and tasks and jobs <= 1:
+        warm_up(solver)
+    bar = tqdm(total=len(tasks), unit="scene", disable=not tasks or not sys.stderr.isatty(), file=sys.stderr)
+    if scheduler is not None:
+        outcomes = _on_cluster(tasks, work, scheduler)
+    elif jobs <= 1:
+        outcomes = map(work, tasks)
+    else:
+        outcomes = _in_pool(tasks, work, jobs, solver)
+    for outcome in outcomes:
+        yield outcome
+        bar.update()
+    bar.close()
+
+
+def _in_pool(
+    tasks: Sequence[Any], work: Callable[[Any], Any], jobs: int, solver: str | None
+) -> Iterator[Any]:
+    import multiprocessing
+
+    setup = {"initializer": warm_up, "initargs": (solver,)} if solver is not None else {}
+    with multiprocessing.get_context("spawn").Pool(jobs, **setup) as pool:  # type: ignore[arg-type]
+        yield from pool.imap(work, tasks, chunksize=4)
+
+
+CONNECT_SECONDS = 30  # to reach a --scheduler before giving up
+
+
+def _on_cluster(tasks: Sequence[Any], work: Callable[[Any], Any], scheduler: str) -> Iterator[Any]:
+    """The tasks on a dask.distributed cluster (its workers need planc installed)."""
+    try:
+        from distributed import Client, as_completed
+    except ImportError:
+        raise UsageError("--scheduler needs dask.distributed: pip install 'planc[dask]'") from None
+    try:
+        client = Client(scheduler, timeout=CONNECT_SECONDS)  # type: ignore[no-untyped-call]
+    except (OSError, TimeoutError, ValueError) as exc:
+        raise UsageError(f"--scheduler {scheduler}: cannot connect: {exc}") from None
+    with client:
+        futures = client.map(work, list(tasks), pure=False)
+        for future in as_completed(futures):  # type: ignore[no-untyped-call]
+            yield future.result()
+
+
+def write_csv(path: str, rows: list[dict[str, str]], columns: list[str]) -> None:
+    """Write through a temporary file, so an interrupted run leaves the last good table."""
+    tmp = path + ".tmp"
+    with open(tmp, "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=columns)
+        writer.writeheader()
+        writer.writerows(rows)
+    os.replace(tmp, path)

@@ -1,0 +1,97 @@
+"""`planc bench table1|sweep-n|sweep-d|sweep-length|peers`: the paper's results, regenerated."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import time
+
+from ..errors import UsageError
+from .common import seconds
+
+DESCRIPTION = (
+    "Regenerate the paper's Table I (OUT/table1.csv and OUT/table1.md, each row beside the "
+    "paper's numbers) or Figures 3-10 (OUT/sweep-*.csv and .png)."
+)
+# peers' default rows: small to large, few and many obstacles
+PEER_ROWS = "20:4:8,40:32:12,160:8:10,160:64:14,640:16:10,640:256:16"
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "what",
+        choices=("table1", "sweep-n", "sweep-d", "sweep-length", "peers"),
+        help="table1; sweep-n (Figs 3-6: N = 2..20); sweep-d (Figs 7-8: d = 1..20); "
+        "sweep-length (Figs 9-10: L = 10..480); peers (planc, the grid planner and OMPL's "
+        "RRTConnect on Table I rows: OUT/peers.csv and .md)",
+    )
+    p.add_argument("--budget", type=seconds, help="peers: RRTConnect's time per scene (1 s)")
+    p.add_argument("--rows", metavar="W:M:N,...", help="rows to run (default: all 42 of Table I)")
+    p.add_argument("--seeds", type=int, default=100, help="scenes per row (100, as the paper)")
+    p.add_argument("--solver", metavar="NAME", help="solver (default: the fastest installed)")
+    p.add_argument("--jobs", type=int, default=1, help="worker processes (1)")
+    p.add_argument("--timeout", type=seconds, help="limit on each solver call")
+    p.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    p.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        help="run the scenes on a dask.distributed cluster (e.g. tcp://host:8786) instead of "
+        "--jobs local processes; its workers need planc installed (pip install 'planc[dask]')",
+    )
+
+
+def run(args: argparse.Namespace) -> int:
+    from ..bench.table1 import parse_rows
+    from ..solvers.registry import default_solver, get_solver
+
+    if args.seeds < 1 or args.jobs < 1:
+        raise UsageError("--seeds and --jobs must be >= 1")
+    if args.budget is not None and args.what != "peers":
+        raise UsageError("--budget is for peers")
+    if args.rows and args.what not in ("table1", "peers"):
+        raise UsageError("--rows is for table1 and peers; each sweep has the paper's rows")
+    solver = get_solver(args.solver).name if args.solver else default_solver().name
+    if args.what == "table1":
+        return _table1(args, parse_rows(args.rows), solver)
+    if args.what == "peers":
+        from ..bench.peers import peers
+
+        rows = parse_rows(args.rows or PEER_ROWS)
+        budget = args.budget or 1.0
+        peers(rows, args.out, seeds=args.seeds, budget=budget, jobs=args.jobs, scheduler=args.scheduler)
+        print(f"wrote {os.path.join(args.out, 'peers.csv')} and {os.path.join(args.out, 'peers.md')}")
+        return 0
+    from ..bench.sweeps import SWEEPS, run_sweep
+
+    sweep = SWEEPS[args.what]
+    csv_path = run_sweep(
+        sweep,
+        args.out,
+        solver=solver,
+        seeds=args.seeds,
+        jobs=args.jobs,
+        timeout=args.timeout,
+        scheduler=args.scheduler,
+    )
+    print(f"wrote {csv_path} and {csv_path[:-4]}.png")
+    return 0
+
+
+def _table1(args: argparse.Namespace, rows: list[tuple[int, int, int]], solver: str) -> int:
+    from ..bench.table1 import summary, table1
+
+    t0, clock = time.perf_counter(), dict[str, float]()
+    results = table1(
+        rows,
+        args.out,
+        seeds=args.seeds,
+        solver=solver,
+        jobs=args.jobs,
+        timeout=args.timeout,
+        scheduler=args.scheduler,
+        clock=clock,
+    )
+    print(f"wrote {os.path.join(args.out, 'table1.csv')} and {os.path.join(args.out, 'table1.md')}")
+    passes = "".join(f", {name} {s:.1f} s" for name, s in clock.items())
+    print(f"{summary(results)}; {time.perf_counter() - t0:.1f} s wall{passes}")
+    return 0

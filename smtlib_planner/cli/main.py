@@ -1,0 +1,113 @@
+"""`planc`: the default command (compile or solve a scene) and the named commands.
+
+A first word that names a command runs it (`planc bench table1 ...`), unless a file of
+that name exists: `planc bench` compiles a scene file called `bench` (as does
+`planc ./bench` always).  Everything else is the default command, `planc SCENE ...`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import os
+import sys
+from collections.abc import Callable, Sequence
+from types import ModuleType
+from typing import NamedTuple
+
+from .. import __version__
+from ..errors import PlancError, SceneError, StdoutClosed
+
+
+class Command(NamedTuple):
+    module: str  # a module of this package with add_arguments(parser) and run(args)
+    help: str
+
+
+COMMANDS = {
+    "bench": Command("bench", "the paper's Table I and Figures 3-10, and planc beside other planners"),
+    "selftest": Command("selftest", "every installed solver against the exact grid planner"),
+    "plot": Command("plot", "draw a scene and a result saved as JSON"),
+}
+EPILOG = (
+    "Exit codes: 0 path found (or compiled), 1 no path within the limits, 2 bad input or usage, "
+    "3 solver failure.  More commands: planc plot SCENE RESULT.json, "
+    "planc bench table1|sweep-n|sweep-d|sweep-length|peers, planc selftest (each with --help)."
+)
+
+
+def _module(name: str) -> ModuleType:
+    return importlib.import_module(f"{__package__}.{name}")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The default command's parser: `planc SCENE [-o OUT]`, `planc --solve SCENE ...`."""
+    p = argparse.ArgumentParser(
+        prog="planc",
+        description="Compile a box-obstacle motion-planning scene to SMT-LIB2, or solve it.",
+        epilog=EPILOG,
+    )
+    _module("planc").add_arguments(p)
+    p.add_argument("--version", action="version", version=f"planc {__version__}")
+    p.set_defaults(command="planc")
+    return p
+
+
+def commands_parser() -> argparse.ArgumentParser:
+    """`planc COMMAND ...`: one subparser per named command."""
+    p = argparse.ArgumentParser(prog="planc", epilog=EPILOG)
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    for name, command in COMMANDS.items():
+        module = _module(command.module)
+        description = getattr(module, "DESCRIPTION", command.help)
+        parser = sub.add_parser(
+            name, help=command.help, description=description, epilog=getattr(module, "EPILOG", None)
+        )
+        module.add_arguments(parser)
+    return p
+
+
+def parse(argv: list[str]) -> argparse.Namespace:
+    """Which command, and its arguments (argparse exits on --help or a usage error)."""
+    if argv and argv[0] in COMMANDS and not os.path.isfile(argv[0]):
+        return commands_parser().parse_args(argv)
+    return build_parser().parse_args(argv)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    try:
+        args = parse(argv)
+    except SystemExit as exc:  # argparse: --help/--version (0) or a usage error (2)
+        return int(exc.code or 0)
+    name = COMMANDS[args.command].module if args.command in COMMANDS else "planc"
+    return _guarded(lambda: int(_module(name).run(args)))
+
+
+def report(error: PlancError) -> None:
+    """One line per problem on stderr, each starting with its location or 'planc:'."""
+    if isinstance(error, SceneError):
+        for line in error.lines():
+            print(line, file=sys.stderr)
+    else:
+        print(f"planc: {error}", file=sys.stderr)
+
+
+def _guarded(command: Callable[[], int]) -> int:
+    """Run a command; every planc error becomes its line(s) on stderr and its exit code."""
+    try:
+        return command()
+    except PlancError as exc:
+        report(exc)
+        return exc.exit_code
+    except StdoutClosed:  # `planc scene.yaml | head`: the reader left, not an error
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())  # so the exit-time flush stays quiet
+        return 0
+    except KeyboardInterrupt:
+        print("planc: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,215 @@
+"""`planc SCENE [-o OUT]` compiles a scene to SMT-LIB2; `planc --solve SCENE` plans."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from typing import TYPE_CHECKING
+
+from ..errors import SolverError, UsageError
+from ..scene.load import read_scene
+from ..scene.model import Scene
+from ..smt.encode import EncodeOptions
+from .common import print_result, seconds, stdout_guard
+
+if TYPE_CHECKING:
+    from ..plan.runner import Result
+    from ..solvers.base import Adapter
+
+OVERRIDES = ("segments", "clearance", "max_length")
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("scene", metavar="SCENE", help="scene file (YAML); '-' reads standard input")
+    p.add_argument(
+        "-o", "--output", metavar="OUT.smt2", help="write the SMT-LIB2 script here (default: stdout)"
+    )
+    p.add_argument(
+        "--encoding",
+        choices=("shared", "paper"),
+        default="shared",
+        help="shared: N+1 vertex variables (default); paper: the paper's letter, "
+        "source and destination per segment joined by formula (3)",
+    )
+    p.add_argument("--segments", metavar="N", help="override the scene's segment limit N")
+    p.add_argument("--clearance", metavar="D", help="override the scene's clearance d")
+    p.add_argument("--max-length", metavar="L", dest="max_length", help="override the scene's length limit L")
+    p.add_argument("--solve", action="store_true", help="solve the scene and print the checked path")
+    group = p.add_argument_group("solving (planc --solve SCENE)")
+    dests = [action.dest for action in _solve_arguments(group)]
+    p.set_defaults(solve_flags=dests)  # given without --solve: a usage error
+
+
+def _solve_arguments(group: argparse._ArgumentGroup) -> list[argparse.Action]:
+    """The flags that only --solve takes; every default None, so a given one is seen."""
+    add = group.add_argument
+    return [
+        add(
+            "--solver",
+            metavar="NAME",
+            help="yices, z3, cvc5 (binary when installed, else in-process), yices-lib (yices' C "
+            "library in-process), pysmt-yices, pysmt-z3, pysmt-cvc5 (in-process), grid (exact, "
+            "no SMT) or all (every installed one, exit 3 on disagreement); default: the fastest installed",
+        ),
+        add("--solver-cmd", metavar='"CMD ARGS"', help="any SMT-LIB2 binary that reads the script on stdin"),
+        add("--timeout", metavar="SECONDS", type=seconds, help="limit on each solver call"),
+        add("--format", choices=("yaml", "json"), help="result format (default yaml)"),
+        add("--plot", metavar="FILE.png|FILE.svg", help="also draw the scene and the path"),
+        add(
+            "--minimize",
+            metavar="GOALS",
+            help="segments (fewest, within N), length (shortest, within N) or segments,length; "
+            "the result proves the optimum with an unsat answer just below it",
+        ),
+        add(
+            "--minimize-mode",
+            choices=("incremental", "fresh"),
+            help="incremental (default): one solver process answers every question by "
+            "check-sat-assuming (yices, z3, yices-lib, cvc5); fresh: a new solve per question "
+            "(any solver; the fallback)",
+        ),
+        add(
+            "--no-presolve",
+            action="store_true",
+            default=None,
+            dest="no_presolve",
+            help="ask the solver even when the presolve knows the answer: start or goal in a "
+            "clearance zone (unsat), or a clear direct path, one segment per axis, or one with a "
+            "detour (sat)",
+        ),
+        add(
+            "--smooth",
+            action="store_true",
+            default=None,
+            help="replace each turn by a circular arc of radius d (less where segments are short); "
+            "reports the arcs and the clearance the smoothed path keeps",
+        ),
+    ]
+
+
+def run(args: argparse.Namespace) -> int:
+    if not args.solve:
+        for dest in args.solve_flags:
+            if getattr(args, dest) is not None:
+                raise UsageError(f"--{dest.replace('_', '-')} needs --solve")
+        return compile_scene(args)
+    if args.output:
+        raise UsageError("-o writes the SMT-LIB2 script; it cannot be combined with --solve")
+    return solve(args)
+
+
+def load(args: argparse.Namespace) -> Scene:
+    overrides = {k: getattr(args, k) for k in OVERRIDES if getattr(args, k) is not None}
+    return read_scene(args.scene, overrides)
+
+
+def compile_scene(args: argparse.Namespace) -> int:
+    from ..smt.compile import emit, emit_file
+
+    scene = load(args)
+    options = EncodeOptions(args.encoding)
+    if args.output:
+        emit_file(scene, args.output, options)
+    else:
+        with stdout_guard():
+            emit(scene, sys.stdout, options)
+            sys.stdout.flush()
+    return 0
+
+
+def _check_solve_flags(args: argparse.Namespace) -> list[str] | None:
+    """Usage errors of the solve flags, found before any work; the goals to minimise."""
+    from ..solvers.registry import ALL
+
+    if args.solver and args.solver_cmd:
+        raise UsageError("give --solver or --solver-cmd, not both")
+    if args.plot:
+        from ..plot import check_target
+
+        check_target(args.plot)
+    if args.minimize_mode and not args.minimize:
+        raise UsageError("--minimize-mode needs --minimize")
+    if not args.minimize:
+        return None
+    from ..plan.optimize import parse_goals
+
+    if args.solver and args.solver.lower() == ALL:
+        raise UsageError("--minimize works with one solver, not --solver all")
+    return parse_goals(args.minimize)
+
+
+def solve(args: argparse.Namespace) -> int:
+    from ..plan.runner import run as run_scene
+    from ..plan.runner import run_all
+    from ..solvers.base import Job
+    from ..solvers.registry import ALL, installed
+
+    goals = _check_solve_flags(args)
+    scene = load(args)
+    options = EncodeOptions(args.encoding)
+    presolve = not args.no_presolve
+    try:
+        if goals:
+            result = _minimize(scene, goals, args)
+        elif args.solver and args.solver.lower() == ALL:  # every solver asked, to compare
+            result = run_all(scene, installed(), args.timeout, options, presolve)
+        else:
+            result = run_scene(
+                scene, _adapter(args), Job(scene, options), args.timeout, presolve, direct=presolve
+            )
+    except SolverError as exc:
+        if args.format == "json":  # scripts still get a result to parse
+            print_result({"status": "unknown", "error": str(exc)}, "json")
+        raise
+    if args.smooth and result.path is not None:
+        from ..numbers import json_number
+        from ..plan.smooth import smooth
+
+        result.extra["smooth"] = smooth(scene, result.path).to_dict(json_number)
+    out = result.to_dict(exact=scene.domain == "real")
+    if args.plot:
+        from ..plot import plot
+
+        plot(scene, out, args.plot)
+    print_result(out, args.format)
+    return result.exit_code
+
+
+def _adapter(args: argparse.Namespace) -> Adapter:
+    """The one solver asked: --solver-cmd, --solver, else the fastest installed."""
+    from ..solvers.registry import command_solver, default_solver, get_solver
+
+    if args.solver_cmd:
+        return command_solver(args.solver_cmd)
+    return get_solver(args.solver) if args.solver else default_solver()
+
+
+def _minimize(scene: Scene, goals: list[str], args: argparse.Namespace) -> Result:
+    import time
+
+    from ..plan.decider import Decider
+    from ..plan.optimize import minimize
+    from ..plan.runner import run as run_scene
+    from ..solvers.base import Job
+    from ..solvers.registry import has_incremental
+
+    adapter = _adapter(args)
+    options = EncodeOptions(args.encoding)
+
+    def decide(s: Scene) -> Result:
+        return run_scene(s, adapter, Job(s, options), args.timeout)
+
+    t0 = time.perf_counter()
+    incremental = None
+    wanted = not args.solver_cmd and args.encoding == "shared" and args.minimize_mode != "fresh"
+    if wanted and has_incremental(adapter.name):
+        incremental = Decider(scene, goals, adapter.name, args.timeout)
+    try:
+        result = minimize(scene, goals, incremental or decide)
+    finally:
+        if incremental is not None:
+            incremental.close()
+    if "minimize" in result.extra:
+        result.extra["minimize"]["seconds"] = round(time.perf_counter() - t0, 6)
+        result.extra["minimize"]["mode"] = "incremental" if incremental else "fresh"
+    return result

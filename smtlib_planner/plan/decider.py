@@ -1,0 +1,88 @@
+"""Incremental decisions for `--minimize`: one solver keeps the formula and what it
+learnt; each question is a `check-sat-assuming` on activation literals.
+
+The base formula is the scene's with its N (and, when length is minimised, formula (6)
+with a bound every path meets, N x the longest side, unless the scene sets L). Then:
+
+- ``e_k => vertex k = vertex k-1`` (segment k is empty) for k = 1..N, asserted once:
+  "at most s segments" assumes e_{s+1} .. e_N;
+- ``l_j => sum of len_i <= L_j``, asserted when the bound L_j is first asked for.
+
+A `decide(variant)` closure answers the same questions as a fresh solve of `variant`
+(the scene with other N or L), so `optimize` runs either way unchanged; every path it
+returns is checked against the variant by `runner.checked_path`.  The solver is
+the registry's incremental form of the named one (`registry.incremental_solver`).
+"""
+
+from __future__ import annotations
+
+import time
+
+from ..numbers import Num
+from ..scene.model import Scene
+from ..smt.formula import Node, boolean, conj, diff, implies, lin
+from ..solvers.base import Job
+from ..solvers.registry import incremental_solver
+from .runner import Result, checked_path
+
+
+def base_scene(scene: Scene, goals: list[str]) -> Scene:
+    """The scene whose formula every question shares: length variables when needed."""
+    if "length" in goals and scene.max_length is None:
+        return scene._replace(max_length=scene.segments * max(scene.space))
+    return scene
+
+
+class Decider:
+    """`decide(variant)` by assumptions on one incremental solver."""
+
+    def __init__(self, scene: Scene, goals: list[str], name: str, timeout: float | None = None) -> None:
+        self.base = base_scene(scene, goals)
+        self.job = Job(self.base)
+        self.timeout = timeout
+        solver = incremental_solver(name, self.job, timeout)
+        if solver is None:
+            raise ValueError(f"solver {name} has no incremental form")
+        self.solver = solver
+        self.name = name
+        self.bounds: dict[Num, str] = {}
+        self.pending_bools: list[str] = []
+        self.pending_nodes: list[Node] = []
+        vertices = self.job.problem.vertices
+        for k in range(1, len(vertices)):
+            same = conj(diff("=", a, b, 0) for a, b in zip(vertices[k], vertices[k - 1], strict=True))
+            self._declare(f"act_e{k}", same)
+        self.solves = 0
+
+    def _declare(self, literal: str, node: Node) -> None:
+        """A new activation literal that implies `node`, sent with the next question."""
+        self.pending_bools.append(literal)
+        self.pending_nodes.append(implies(boolean(literal), node))
+
+    def close(self) -> None:
+        self.solver.close()
+
+    def __enter__(self) -> Decider:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def __call__(self, variant: Scene) -> Result:
+        t0 = time.perf_counter()
+        assume = [f"act_e{k}" for k in range(variant.segments + 1, self.base.segments + 1)]
+        limit = variant.max_length
+        if limit is not None and limit != self.base.max_length:
+            literal = self.bounds.get(limit)
+            if literal is None:
+                literal = self.bounds[limit] = f"act_l{len(self.bounds) + 1}"
+                total = lin("<=", [(1, v) for v in self.job.problem.lengths], limit)
+                self._declare(literal, total)
+            assume.append(literal)
+        bools, nodes = self.pending_bools, self.pending_nodes
+        self.pending_bools, self.pending_nodes = [], []
+        answer = self.solver.ask(bools, nodes, assume, self.timeout)
+        self.solves += 1
+        path = checked_path(variant, self.solver.name, self.job.problem, answer)
+        times = {"compile": self.job.compile_seconds, "total": time.perf_counter() - t0}
+        return Result(answer.status, self.name, self.job.logic, path, times=times)

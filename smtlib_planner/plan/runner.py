@@ -1,0 +1,162 @@
+"""Solve a scene with one solver (or all), decode and re-check the path: the result."""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+from ..errors import GridTooLarge, SolverError
+from ..numbers import Num, json_number
+from ..scene.model import Point, Scene
+from ..smt.encode import SHARED, EncodeOptions, declared_logic
+from ..smt.formula import Problem
+from ..solvers.base import Adapter, Answer, Job
+from .path import decode, length, simplify, tidy, violations
+from .presolve import presolve as presolve_scene
+
+
+class Result:
+    """What `planc --solve` reports (see the contract's JSON result)."""
+
+    def __init__(
+        self,
+        status: str,
+        solver: str,
+        logic: str | None,
+        path: list[tuple[Num, ...]] | None = None,
+        reason: str | None = None,
+        times: dict[str, float] | None = None,
+        presolve: str | None = None,
+    ) -> None:
+        self.status = status
+        self.presolve = presolve  # "blocked", "direct" or "detour" when no solver was asked
+        self.solver = solver
+        self.logic = logic
+        self.path = path
+        self.reason = reason
+        self.times = times or {}
+        self.extra: dict[str, Any] = {}
+
+    @property
+    def exit_code(self) -> int:
+        return 0 if self.status == "sat" else 1
+
+    def to_dict(self, exact: bool) -> dict[str, Any]:
+        out: dict[str, Any] = {"status": self.status, "solver": self.solver, "logic": self.logic}
+        if self.path is not None:
+            out["path"] = [[json_number(v) for v in p] for p in self.path]
+            if exact:
+                out["path_exact"] = [[str(v) for v in p] for p in self.path]
+            out["segments"] = len(self.path) - 1
+            out["length"] = json_number(length(self.path))
+        if self.reason:
+            out["reason"] = self.reason
+        if self.presolve:
+            out["presolve"] = self.presolve
+        out.update(self.extra)
+        out["time"] = {k: round(v, 6) for k, v in self.times.items()}
+        return out
+
+
+def run(
+    scene: Scene,
+    adapter: Adapter,
+    job: Job | None = None,
+    timeout: float | None = None,
+    presolve: bool = True,
+    direct: bool = False,
+) -> Result:
+    """Solve with one adapter; the path it returns is validated before it is reported.
+
+    The presolve answers `unsat` without a solver when the start or goal lies in a
+    clearance zone; `presolve=False` asks the solver all the same (differential tests).
+    With `direct` (and `presolve`), a clear direct path, or one with a detour
+    (`presolve.presolve`), is the answer when there is one."""
+    t0 = time.perf_counter()
+    if presolve:
+        answered = _presolved(scene, adapter, direct)
+        if answered is not None:
+            answered.times = {"compile": 0.0, "solve": 0.0, "total": time.perf_counter() - t0}
+            return answered
+    job = job or Job(scene)
+    adapter.prepare(job)  # compile what the adapter reads, so the solve time is the solver's
+    compiled = job.compile_seconds
+    t1 = time.perf_counter()
+    answer = adapter.check(job, timeout)
+    solve = time.perf_counter() - t1 - (job.compile_seconds - compiled)  # minus in-process conversion
+    path = checked_path(scene, adapter.name, job.problem, answer, adapter.discard)
+    times = {"compile": job.compile_seconds, "solve": solve, "total": time.perf_counter() - t0}
+    return Result(answer.status, adapter.name, _logic(adapter, scene), path, times=times)
+
+
+def _presolved(scene: Scene, adapter: Adapter, direct: bool) -> Result | None:
+    """The presolve's answer, if it has one (nothing is encoded for it)."""
+    answered = presolve_scene(scene, direct)
+    if answered is None:
+        return None
+    logic = _logic(adapter, scene)
+    status, kind, found = answered
+    if isinstance(found, str):  # no solver can find a path from inside a zone
+        return Result(status, adapter.name, logic, reason=found, presolve=kind)
+    problems = violations(scene, found)
+    if problems:  # pragma: no cover - the presolve only joins checked-clear segments
+        raise AssertionError(f"the {kind} path fails the check: {problems[0]}")
+    return Result(status, adapter.name, logic, found, presolve=kind)
+
+
+def checked_path(
+    scene: Scene, name: str, problem: Problem, answer: Answer, discard: Any = None
+) -> list[Point] | None:
+    """The path of a sat answer, validated against `scene`, detours shortcut, validated
+    again; a path that fails is a `SolverError` from solver `name` (and `discard()` is
+    called: a long-lived solver that lied once is not asked again)."""
+    if answer.status != "sat":
+        return None
+    path = simplify(answer.path) if answer.path is not None else decode(problem, answer.values)
+    problems = violations(scene, path)
+    if problems:
+        if discard is not None:
+            discard()
+        raise SolverError(f"solver {name} returned a path that fails the check: {problems[0]}")
+    tidied = tidy(scene, path)
+    if tidied != path:  # shortcuts taken: checked again
+        problems = violations(scene, tidied)
+        if problems:  # pragma: no cover - tidy only joins checked-clear segments
+            raise AssertionError(f"tidy broke a valid path: {problems[0]}")
+    return tidied
+
+
+def _logic(adapter: Adapter, scene: Scene) -> str | None:
+    """The SMT logic the adapter was given (none for a planner without SMT); the
+    streamed printer checks that the formula is in it."""
+    return declared_logic(scene) if adapter.uses_smt else None
+
+
+def run_all(
+    scene: Scene,
+    adapters: list[Adapter],
+    timeout: float | None = None,
+    options: EncodeOptions = SHARED,
+    presolve: bool = True,
+) -> Result:
+    """Every solver on the same compiled job; any disagreement is a solver failure."""
+    job = Job(scene, options)
+    results: dict[str, Result] = {}
+    skipped: dict[str, str] = {}
+    job.text  # noqa: B018 - printed once, fed to every pipe solver
+    for adapter in adapters:
+        try:
+            results[adapter.name] = run(scene, adapter, job, timeout, presolve)
+        except GridTooLarge as exc:
+            skipped[adapter.name] = str(exc)
+    if not results:
+        raise SolverError("no solver could answer: " + "; ".join(skipped.values()))
+    statuses = {name: r.status for name, r in results.items()}
+    if len(set(statuses.values())) > 1:
+        shown = ", ".join(f"{n} {s}" for n, s in statuses.items())
+        raise SolverError(f"solvers disagree: {shown}")
+    first = next(iter(results.values()))
+    first.extra["agreement"] = statuses
+    if skipped:
+        first.extra["skipped"] = skipped
+    return first

@@ -1,0 +1,183 @@
+"""Scene files -> validated `Scene`s: every problem collected, located, then raised as one
+`SceneError` (see `../shared/CONTRACT.md`, "Scene file")."""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Mapping
+from typing import NamedTuple
+
+from ..errors import SceneError, SceneProblem
+from ..numbers import Num
+from .compose import YNode, compose
+from .model import Box, Domain, Point, Scene
+from .reader import Reader, parse_number
+
+KEYS = ("name", "space", "start", "goal", "obstacles", "clearance", "segments", "max_length", "domain")
+OBSTACLE_KEYS = ("lo", "hi", "name")
+MAX_SEGMENTS = 10_000
+
+
+class Field(NamedTuple):
+    """A number read from a --flag (which wins) or from the file: its value (None when
+    absent or wrong), the name to report it by, and its node (None for a flag)."""
+
+    value: Num | None
+    name: str
+    node: YNode | None
+
+
+def load_scene(text: str, source: str = "<scene>", overrides: Mapping[str, str] | None = None) -> Scene:
+    """Validate a scene; `overrides` maps segments/clearance/max_length to CLI text."""
+    root = compose(text, source)
+    r = Reader(source)
+    fields = r.mapping(root, "scene", KEYS)
+    domain = _domain(r, fields)
+    integer = domain == "int"
+    for key in ("space", "start", "goal"):
+        if key not in fields:
+            r.fail(root, key, "missing (required)")
+    space = _space(r, fields, integer)
+    ends = {key: _end(r, fields, key, integer, space) for key in ("start", "goal") if key in fields}
+    obstacles = _obstacles(r, fields.get("obstacles"), integer, len(space) if space else None)
+    limits = _limits(r, root, fields, overrides or {}, integer)
+    name = r.text(fields["name"], "name") if "name" in fields else None
+    error = r.error()
+    if error is not None:
+        raise error
+    segments, clearance, max_length = limits
+    assert space is not None and segments is not None
+    return Scene(
+        space=space,
+        start=ends["start"] or (),
+        goal=ends["goal"] or (),
+        obstacles=tuple(obstacles),
+        segments=int(segments),
+        clearance=1 if clearance is None else clearance,
+        max_length=max_length,
+        domain=domain,
+        name=name,
+        source=source,
+    )
+
+
+def _domain(r: Reader, fields: dict[str, YNode]) -> Domain:
+    if "domain" not in fields:
+        return "int"
+    value = r.text(fields["domain"], "domain")
+    if value in ("int", "real"):
+        return "int" if value == "int" else "real"
+    if value is not None:
+        r.fail(fields["domain"], "domain", f"must be 'int' or 'real', got {value!r}")
+    return "int"
+
+
+def _space(r: Reader, fields: dict[str, YNode], integer: bool) -> Point | None:
+    if "space" not in fields:
+        return None
+    space = r.vector(fields["space"], "space", integer, None)
+    if space is not None and any(w <= 0 for w in space):
+        r.fail(fields["space"], "space", "every size must be > 0")
+    return space
+
+
+def _end(r: Reader, fields: dict[str, YNode], key: str, integer: bool, space: Point | None) -> Point | None:
+    point = r.vector(fields[key], key, integer, len(space) if space else None)
+    if (
+        point is not None
+        and space is not None
+        and not all(0 <= p <= w for p, w in zip(point, space, strict=True))
+    ):
+        r.fail(fields[key], key, f"{list(point)} lies outside the space {list(space)}")
+    return point
+
+
+def _obstacles(r: Reader, node: YNode | None, integer: bool, dim: int | None) -> list[Box]:
+    if node is None or not r.check_tag(node, "obstacles"):
+        return []
+    if node.kind != "seq":
+        r.fail(node, "obstacles", "must be a list")
+        return []
+    if dim is None:
+        return []
+    boxes = (_obstacle(r, item, f"obstacles[{i}]", integer, dim) for i, item in enumerate(node.value))
+    return [box for box in boxes if box is not None]
+
+
+def _obstacle(r: Reader, node: YNode, field: str, integer: bool, dim: int) -> Box | None:
+    if not r.check_tag(node, field):
+        return None
+    name = None
+    if node.kind == "map":
+        fields = r.mapping(node, field, OBSTACLE_KEYS)
+        for key in ("lo", "hi"):
+            if key not in fields:
+                r.fail(node, field, f"missing {key!r}")
+        lo = r.vector(fields["lo"], f"{field}.lo", integer, dim) if "lo" in fields else None
+        hi = r.vector(fields["hi"], f"{field}.hi", integer, dim) if "hi" in fields else None
+        if "name" in fields:
+            name = r.text(fields["name"], f"{field}.name")
+    elif node.kind == "seq" and len(node.value) == 2:
+        lo = r.vector(node.value[0], f"{field}[0]", integer, dim)
+        hi = r.vector(node.value[1], f"{field}[1]", integer, dim)
+    else:
+        r.fail(node, field, "must be {lo: [...], hi: [...]} or [[lo...], [hi...]]")
+        return None
+    if lo is None or hi is None:
+        return None
+    bad = [i for i in range(dim) if lo[i] > hi[i]]
+    if bad:
+        r.fail(node, field, f"lo > hi on axis {'xyz'[bad[0]]} ({lo[bad[0]]} > {hi[bad[0]]})")
+        return None
+    return Box(lo, hi, name, node.line)
+
+
+def _limits(
+    r: Reader, root: YNode, fields: dict[str, YNode], overrides: Mapping[str, str], integer: bool
+) -> tuple[Num | None, Num | None, Num | None]:
+    """segments, clearance and max_length, each checked against its range."""
+    segments = _number(r, fields, overrides, "segments", True)
+    if segments.value is None and segments.name == "segments" and "segments" not in fields:
+        r.fail(root, "segments", "missing (required; or give --segments N)")
+    elif segments.value is not None and not 1 <= segments.value <= MAX_SEGMENTS:
+        r.fail(segments.node, segments.name, f"must be between 1 and {MAX_SEGMENTS}, got {segments.value}")
+    clearance = _number(r, fields, overrides, "clearance", integer)
+    if clearance.value is not None and clearance.value < 0:
+        r.fail(clearance.node, clearance.name, f"must be >= 0, got {clearance.value}")
+    max_length = _number(r, fields, overrides, "max_length", integer)
+    if max_length.value is not None and max_length.value < 0:
+        r.fail(max_length.node, max_length.name, f"must be >= 0, got {max_length.value}")
+    return segments.value, clearance.value, max_length.value
+
+
+def _number(
+    r: Reader, fields: dict[str, YNode], overrides: Mapping[str, str], key: str, integer: bool
+) -> Field:
+    if key in overrides:
+        flag = "--" + key.replace("_", "-")
+        try:
+            return Field(parse_number(str(overrides[key]), integer), flag, None)
+        except ValueError as exc:
+            r.fail(None, flag, str(exc))
+            return Field(None, flag, None)
+    if key not in fields:
+        return Field(None, key, None)
+    return Field(r.number(fields[key], key, integer), key, fields[key])
+
+
+def read_scene(path: str, overrides: Mapping[str, str] | None = None) -> Scene:
+    """Load a scene file; '-' reads standard input."""
+    if path == "-":
+        data, source = sys.stdin.buffer.read(), "<stdin>"
+    else:
+        source = path
+        try:
+            with open(path, "rb") as f:
+                data = f.read()
+        except OSError as exc:
+            raise SceneError([SceneProblem(path, 0, 0, "", f"cannot read: {exc.strerror or exc}")]) from None
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise SceneError([SceneProblem(source, 1, 1, "", f"not UTF-8 text (byte {exc.start})")]) from None
+    return load_scene(text, source, overrides)

@@ -1,0 +1,66 @@
+"""The scene model: an axis-aligned box obstacle and a validated planning problem."""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+from typing import Literal, NamedTuple
+
+from ..numbers import Num
+
+Point = tuple[Num, ...]
+Domain = Literal["int", "real"]
+Zone = tuple[Point, Point]
+
+
+# NamedTuple rather than dataclass: immutable all the same, and `dataclasses` (through
+# `inspect`) would add ~13 ms to every start of planc.
+class Box(NamedTuple):
+    """An axis-aligned obstacle [lo, hi] (closed; its clearance zone is open)."""
+
+    lo: Point
+    hi: Point
+    name: str | None = None
+    line: int = 0
+
+    def label(self, index: int) -> str:
+        """Human name of obstacle `index` (0-based) for messages."""
+        where = f" at line {self.line}" if self.line else ""
+        named = f" ({self.name})" if self.name else ""
+        return f"obstacle {index + 1}{named}{where}"
+
+    def zone(self, clearance: Num) -> Zone:
+        """The open box (lo - d, hi + d) that no point of a path may enter (formula (5));
+        empty on an axis where d = 0 and the box is flat."""
+        return tuple(v - clearance for v in self.lo), tuple(v + clearance for v in self.hi)
+
+
+class Scene(NamedTuple):
+    """A validated planning problem; coordinates are int (domain int) or Fraction."""
+
+    space: Point
+    start: Point
+    goal: Point
+    obstacles: tuple[Box, ...]
+    segments: int
+    clearance: Num = 1
+    max_length: Num | None = None
+    domain: Domain = "int"
+    name: str | None = None
+    source: str = "<scene>"
+
+    @property
+    def dim(self) -> int:
+        return len(self.space)
+
+    def zones(self) -> list[Zone]:
+        """Every obstacle's clearance zone, in the obstacles' order (empty ones included)."""
+        d = self.clearance
+        return [box.zone(d) for box in self.obstacles]
+
+    def denominator(self) -> int:
+        """The common denominator of every number of the scene (1 for int scenes)."""
+        numbers: list[Num] = [*self.space, *self.start, *self.goal, self.clearance]
+        for box in self.obstacles:
+            numbers += [*box.lo, *box.hi]
+        return math.lcm(*(Fraction(v).denominator for v in numbers))

@@ -1,0 +1,119 @@
+"""A strict checker of emitted SMT-LIB2 text: every command and atom held to the letter
+of its declared logic (the SMT-LIB logic definitions), independently of the printer."""
+
+from __future__ import annotations
+
+from .printer import ATOM_KIND
+from .sexpr import SExpr, is_numeral, parse_all, show
+
+_REL = ("<", "<=", ">", ">=", "=", "distinct")
+_BOOL = ("and", "or", "not", "=>", "xor")
+
+
+class _Checker:
+    def __init__(self, logic: str, sorts: dict[str, str]) -> None:
+        self.logic = logic
+        self.sorts = sorts
+        self.num_sort = "Int" if logic in ("QF_IDL", "QF_LIA") else "Real"
+
+    def var(self, e: SExpr) -> bool:
+        return isinstance(e, str) and self.sorts.get(e) == self.num_sort
+
+    def dl_const(self, e: SExpr) -> bool:
+        """n or (- n); in QF_RDL also (/ n m) and (/ (- n) m) with m != 0."""
+        if _signed_numeral(e):
+            return True
+        if self.logic != "QF_RDL" or not (isinstance(e, list) and len(e) == 3 and e[0] == "/"):
+            return False
+        return _signed_numeral(e[1]) and is_numeral(e[2]) and int(str(e[2])) != 0
+
+    def dl_atom(self, e: list[SExpr]) -> bool:
+        if len(e) != 3:
+            return False
+        lhs, rhs = e[1], e[2]
+        if self.var(lhs) and self.var(rhs):
+            return True
+        diff = isinstance(lhs, list) and len(lhs) == 3 and lhs[0] == "-"
+        return diff and self.var(lhs[1]) and self.var(lhs[2]) and self.dl_const(rhs)
+
+    def lin_term(self, e: SExpr) -> bool:
+        if isinstance(e, str):
+            return self.var(e) or is_numeral(e)
+        if not e:
+            return False
+        head, args = e[0], e[1:]
+        if head in ("+", "-") and args:
+            return all(self.lin_term(a) for a in args)
+        if head == "*" and len(args) == 2:
+            consts = [a for a in args if self.is_const(a)]
+            return bool(consts) and all(self.lin_term(a) for a in args)
+        return self.num_sort == "Real" and head == "/" and self.is_const(e)
+
+    def is_const(self, e: SExpr) -> bool:
+        if isinstance(e, str):
+            return is_numeral(e)
+        return bool(e) and e[0] in ("-", "/") and all(self.is_const(a) for a in e[1:])
+
+    def formula(self, e: SExpr, problems: list[str], where: str) -> None:
+        if isinstance(e, str):
+            if e not in ("true", "false") and self.sorts.get(e) != "Bool":
+                problems.append(f"{where}: {e!r} is not a Boolean")
+            return
+        if not e or not isinstance(e[0], str):
+            problems.append(f"{where}: malformed formula")
+            return
+        if e[0] in _BOOL:
+            for a in e[1:]:
+                self.formula(a, problems, where)
+            return
+        if e[0] not in _REL:
+            problems.append(f"{where}: {e[0]!r} is not allowed in {self.logic}")
+            return
+        dl = self.logic in ("QF_IDL", "QF_RDL")
+        ok = self.dl_atom(e) if dl else len(e) == 3 and all(self.lin_term(a) for a in e[1:])
+        if not ok:
+            problems.append(f"{where}: atom {show(e, 10**6)} breaks {self.logic}")
+
+
+def _signed_numeral(e: SExpr) -> bool:
+    return is_numeral(e) or (isinstance(e, list) and len(e) == 2 and e[0] == "-" and is_numeral(e[1]))
+
+
+def check_text(text: str) -> list[str]:
+    """Problems of an emitted script against the letter of its logic; [] when clean."""
+    problems: list[str] = []
+    commands = parse_all(text)
+    heads = [c[0] if isinstance(c, list) and c else None for c in commands]
+    if "set-logic" not in heads:
+        return ["no set-logic command"]
+    logic_at = heads.index("set-logic")
+    logic = str(commands[logic_at][1])
+    if logic not in ATOM_KIND:
+        return [f"unexpected logic {logic}"]
+    models = ["set-option", ":produce-models", "true"]
+    if models not in commands[:logic_at]:
+        problems.append("(set-option :produce-models true) must come before set-logic")
+    sorts: dict[str, str] = {}
+    checker = _Checker(logic, sorts)
+    for i, cmd in enumerate(commands):
+        if not isinstance(cmd, list) or not cmd:
+            problems.append(f"command {i + 1}: not a command")
+            continue
+        if cmd[0] == "declare-fun" and len(cmd) == 4 and cmd[2] == []:
+            sorts[str(cmd[1])] = str(cmd[3])
+        elif cmd[0] == "declare-const" and len(cmd) == 3:
+            sorts[str(cmd[1])] = str(cmd[2])
+        elif cmd[0] == "assert" and len(cmd) == 2:
+            checker.formula(cmd[1], problems, f"assert {i + 1}")
+        elif cmd[0] == "get-value" and len(cmd) == 2 and isinstance(cmd[1], list):
+            unknown = [v for v in cmd[1] if not checker.var(v)]
+            if unknown:
+                problems.append(f"get-value of undeclared {unknown[:3]}")
+        elif cmd[0] not in ("set-option", "set-logic", "set-info", "check-sat", "exit"):
+            problems.append(f"command {i + 1}: unexpected {cmd[0]!r}")
+    bad_sorts = sorted({s for s in sorts.values() if s not in (checker.num_sort, "Bool")})
+    if bad_sorts:
+        problems.append(f"{logic} declares sorts {bad_sorts}")
+    if heads[-2:] != ["check-sat", "get-value"]:  # the contract: answer, then the vertices
+        problems.append("the script must end with (check-sat) (get-value ...)")
+    return problems

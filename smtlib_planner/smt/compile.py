@@ -1,0 +1,59 @@
+"""Scene -> SMT-LIB2 script, streamed to a file or a stream; atomic file output."""
+
+from __future__ import annotations
+
+import gc
+import os
+from collections.abc import Iterator
+from contextlib import contextmanager
+from typing import TextIO
+
+from ..scene.model import Scene
+from .encode import SHARED, EncodeOptions, declared_logic, describe, encode, encode_stream
+from .formula import Problem
+from .printer import write_problem
+
+
+@contextmanager
+def no_gc() -> Iterator[None]:
+    """Pause the cycle collector: encoding allocates ~10^5 acyclic tuples, and the
+    collector's passes over them would cost as much as the encoding itself."""
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was_enabled:
+            gc.enable()
+
+
+def build(scene: Scene, options: EncodeOptions = SHARED) -> Problem:
+    with no_gc():
+        return encode(scene, options)
+
+
+def emit(scene: Scene, stream: TextIO, options: EncodeOptions = SHARED) -> str:
+    """Write the script for `scene` to `stream` as it is built; returns its logic.
+
+    Assertions are printed and dropped one by one, so memory stays proportional to one
+    vertex's clearance atoms, not to the whole formula."""
+    with no_gc():
+        problem, assertions = encode_stream(scene, options, keep=False)
+        header = describe(scene, options)
+        return write_problem(problem, header, stream.write, declared_logic(scene), assertions)
+
+
+def emit_file(scene: Scene, path: str, options: EncodeOptions = SHARED) -> str:
+    """Write the script to `path` atomically: a temporary file renamed into place."""
+    import tempfile  # 8 ms to import: only when writing a file
+
+    folder = os.path.dirname(os.path.abspath(path))
+    fd, tmp = tempfile.mkstemp(prefix=".planc-", suffix=".smt2", dir=folder)
+    try:
+        with os.fdopen(fd, "w", encoding="ascii", newline="\n") as out:
+            logic = emit(scene, out, options)
+        os.replace(tmp, path)
+    except BaseException:
+        os.unlink(tmp)
+        raise
+    return logic

@@ -1,0 +1,277 @@
+"""Scene -> formula: the paper's formulas (1)-(6) for N axis-parallel segments.
+
+Two encodings give the same answers:
+
+- ``shared`` (default): N+1 path vertices per axis; segment i runs from vertex i-1 to
+  vertex i, so the joining equalities (3) become sharing, the clearance atoms of a
+  vertex are reused by both segments that meet there, and the clearance atoms of the
+  start and goal (known by (4)) are folded to constants.  Formula (2b) breaks a
+  symmetry: consecutive segments turn (see `EncodeOptions`).
+- ``paper``: the paper's letter: a source and a destination vertex per segment, joined
+  by the equalities (3).
+
+Every coordinate is a variable minus the origin ``o``, so bounds against constants are
+difference atoms ``(op (- x o) c)`` and the text stays in QF_IDL/QF_RDL.
+"""
+
+from __future__ import annotations
+
+import functools
+import itertools
+from collections.abc import Iterator, Sequence
+from typing import NamedTuple
+
+from ..numbers import Num, show_point
+from ..scene.model import Scene, Zone
+from .formula import FALSE, TRUE, Node, Problem, Sort, conj, diff, disj, lin
+from .zones import zones
+
+ENCODINGS = ("shared", "paper")
+
+
+class EncodeOptions(NamedTuple):
+    """Which encoding of the same formulas: every option gives the same answers.
+
+    `turns`: formula (2b), shared encoding only: no two consecutive segments both move
+    along one axis.  Not implied by (1)-(6), but it keeps every answer: two such segments
+    merge into one that is clear (its span lies within theirs) and no longer, and an
+    empty segment pads the end.  It spares the solver the many equivalent ways of
+    splitting one move (see BENCHMARKS.md, Decisions)."""
+
+    encoding: str = "shared"  # "shared" or "paper" (see the module doc)
+    turns: bool = True
+
+
+SHARED = EncodeOptions()  # the default
+AXES = "xyz"
+ORIGIN = "o"
+
+
+class VarPool:
+    """Stable SMT names per (vertex, axis): ``x3`` is axis x of vertex 3.  The problem
+    keeps them per path vertex (`Problem.vertices`), so decoding reads them back."""
+
+    def __init__(self, dim: int) -> None:
+        self.dim = dim
+        self.names: list[str] = [ORIGIN]
+
+    def vertex(self, tag: str) -> tuple[str, ...]:
+        names = tuple(f"{AXES[a]}{tag}" for a in range(self.dim))
+        self.names.extend(names)
+        return names
+
+    def scalar(self, name: str) -> str:
+        self.names.append(name)
+        return name
+
+
+def _bounds(v: tuple[str, ...], space: Sequence[Num]) -> Node:
+    """Formula (1) for one vertex: 0 <= v_a <= W_a."""
+    parts = []
+    for name, w in zip(v, space, strict=True):
+        parts.append(diff(">=", name, ORIGIN, 0))
+        parts.append(diff("<=", name, ORIGIN, w))
+    return conj(parts)
+
+
+def _pinned(v: tuple[str, ...], point: Sequence[Num]) -> Node:
+    """Formula (4): a vertex equals the start or the goal."""
+    return conj(diff("=", name, ORIGIN, p) for name, p in zip(v, point, strict=True))
+
+
+def _same(a: tuple[str, ...], b: tuple[str, ...]) -> list[Node]:
+    """Per axis, the atom "a and b agree on this coordinate"."""
+    return [diff("=", x, y, 0) for x, y in zip(a, b, strict=True)]
+
+
+def _one_axis(same: list[Node]) -> Node:
+    """Formula (2): the segment keeps all but (at most) one coordinate (`same` per axis)."""
+    if len(same) == 2:
+        return disj(same)
+    return disj(conj(pair) for pair in ((same[0], same[1]), (same[1], same[2]), (same[0], same[2])))
+
+
+Sides = tuple[Node, ...]
+
+
+def _sides(v: tuple[str, ...], zone_list: list[Zone]) -> list[Sides]:
+    """Per zone, the atoms (v_x below, v_x above, v_y below, ...) the zone."""
+    # tuples built inline (see formula.diff): a vertex next to the start or the goal
+    out = []
+    for lo, hi in zone_list:
+        atoms: list[Node] = []
+        for k, name in enumerate(v):
+            atoms.append(("diff", "<=", name, ORIGIN, lo[k]))
+            atoms.append(("diff", ">=", name, ORIGIN, hi[k]))
+        out.append(tuple(atoms))
+    return out
+
+
+def _pinned_sides(point: Sequence[Num], zone_list: list[Zone]) -> list[Sides]:
+    """`_sides` of a vertex whose value is known: each atom folded to TRUE or FALSE."""
+    out = []
+    for lo, hi in zone_list:
+        atoms: list[Node] = []
+        for k, p in enumerate(point):
+            atoms.append(TRUE if p <= lo[k] else FALSE)
+            atoms.append(TRUE if p >= hi[k] else FALSE)
+        out.append(tuple(atoms))
+    return out
+
+
+def _clear_folding(sides_a: Sides, sides_b: Sides) -> Node:
+    """Formula (5) when one end is pinned (start or goal): constants folded away."""
+    return disj(conj(pair) for pair in zip(sides_a, sides_b, strict=True))
+
+
+def _length(segs: list[Segment], lengths: list[str], limit: Num) -> list[Node]:
+    """Formula (6) made linear, per axis: len{i}{a} >= |b_a - a_a| for segment i and axis a,
+    and the sum of all of them <= L.
+
+    Exact: the least sum is the path's L1 length.  One variable per segment and axis,
+    rather than one per segment bounded by every axis' difference, is what makes "no
+    shorter path" proofs fast: where the solver has not yet decided which axis a segment
+    moves along, one variable per segment would let it count a diagonal move as its
+    longest coordinate change only (50-100x slower proofs; BENCHMARKS.md, Decisions).
+    """
+    out = []
+    names = iter(lengths)
+    for a, b in segs:
+        for x, y in zip(a, b, strict=True):
+            ell = next(names)
+            out.append(lin("<=", ((1, y), (-1, x), (-1, ell)), 0))
+            out.append(lin("<=", ((1, x), (-1, y), (-1, ell)), 0))
+    out.append(lin("<=", tuple((1, ell) for ell in lengths), limit))
+    return out
+
+
+Segment = tuple[tuple[str, ...], tuple[str, ...]]
+
+
+def _layout(scene: Scene, encoding: str) -> tuple[Problem, list[Segment]]:
+    """The declarations: every variable, the path vertices, the segments' end points."""
+    if encoding not in ENCODINGS:
+        raise ValueError(f"unknown encoding {encoding!r}")
+    pool = VarPool(scene.dim)
+    n = scene.segments
+    if encoding == "shared":
+        verts = [pool.vertex(str(i)) for i in range(n + 1)]
+        segs = list(itertools.pairwise(verts))
+    else:
+        segs = [(pool.vertex(f"s{i}"), pool.vertex(f"d{i}")) for i in range(1, n + 1)]
+        verts = [segs[0][0]] + [b for _, b in segs]
+    lengths = []
+    if scene.max_length is not None:
+        lengths = [pool.scalar(f"len{i}{axis}") for i in range(1, n + 1) for axis in AXES[: scene.dim]]
+    sort: Sort = "Int" if scene.domain == "int" else "Real"
+    return Problem(sort, ORIGIN, pool.names, verts, lengths), segs
+
+
+@functools.lru_cache(maxsize=64)
+def _shape(
+    encoding: str, segs: tuple[Segment, ...], space: tuple[Num, ...], turns: bool
+) -> tuple[tuple[str, Node], ...]:
+    """Formulas (1), (2), (2b) and (3): they depend on N, the space and the names only,
+    so scenes of one shape (a Table I row) share them, built once."""
+    out: list[tuple[str, Node]] = []
+    ends = [v for seg in segs for v in seg] if encoding == "paper" else [segs[0][0]] + [b for _, b in segs]
+    out.extend(("1", _bounds(v, space)) for v in ends)
+    same = [_same(a, b) for a, b in segs]
+    out.extend(("2", _one_axis(agree)) for agree in same)
+    if encoding == "shared" and turns:
+        for first, then in itertools.pairwise(same):
+            out.extend(("2b", disj([first[axis], then[axis]])) for axis in range(len(space)))
+    if encoding == "paper":
+        for (_, prev_end), (start, _) in itertools.pairwise(segs):
+            out.append(("3", conj(diff("=", x, y, 0) for x, y in zip(start, prev_end, strict=True))))
+    return tuple(out)
+
+
+def _assertions(
+    scene: Scene, options: EncodeOptions, problem: Problem, segs: list[Segment]
+) -> Iterator[tuple[str, Node]]:
+    """Formulas (1)-(6), labelled by formula, in the order they are printed."""
+    encoding = options.encoding
+    yield from _shape(encoding, tuple(segs), tuple(scene.space), options.turns)
+    yield "4", _pinned(segs[0][0], scene.start)
+    yield "4", _pinned(segs[-1][1], scene.goal)
+    zone_list = zones(scene)
+    sides: dict[tuple[str, ...], list[Sides]] = {}
+    if encoding == "shared":
+        # The start and goal vertices are constants (formula (4)): their clearance atoms
+        # are folded, which halves the first and last segments' formulas.
+        sides[segs[0][0]] = _pinned_sides(scene.start, zone_list)
+        sides[segs[-1][1]] = _pinned_sides(scene.goal, zone_list)
+    pinned = set(sides)
+    for a, b in segs:
+        if a not in pinned and b not in pinned:  # formula (5) as is, a node per zone
+            for lo, hi in zone_list:
+                yield "5", ("clear", a, b, ORIGIN, lo, hi)  # formula.clear, inline: the hot loop
+            continue
+        for v in (a, b):
+            if v not in sides:
+                sides[v] = _sides(v, zone_list)
+        for za, zb in zip(sides[a], sides[b], strict=True):
+            yield "5", _clear_folding(za, zb)
+    if scene.max_length is not None:
+        for node in _length(segs, list(problem.lengths), scene.max_length):
+            yield "6", node
+
+
+def encode(scene: Scene, options: EncodeOptions = SHARED) -> Problem:
+    """Build the formula of `scene` with its N, d and optional L."""
+    problem, segs = _layout(scene, options.encoding)
+    problem.assertions.extend(_assertions(scene, options, problem, segs))
+    return problem
+
+
+def encode_stream(
+    scene: Scene, options: EncodeOptions = SHARED, keep: bool = True
+) -> tuple[Problem, Iterator[tuple[str, Node]]]:
+    """The problem's declarations now and its assertions as they are built, so a printer
+    can send text to a solver before the encoding is done.  With `keep` each assertion
+    is also stored: once the iterator is exhausted the problem is complete."""
+    problem, segs = _layout(scene, options.encoding)
+    assertions = _assertions(scene, options, problem, segs)
+    if not keep:
+        return problem, assertions
+
+    def kept() -> Iterator[tuple[str, Node]]:
+        store = problem.assertions.append
+        for item in assertions:
+            store(item)
+            yield item
+
+    return problem, kept()
+
+
+def declared_logic(scene: Scene) -> str:
+    """The logic `encode` produces: linear atoms exactly when a length limit is given.
+
+    Used to print a streamed script's header before the formula exists; the streaming
+    code checks it against `formula.logic_of` once the formula is complete."""
+    if scene.domain == "int":
+        return "QF_IDL" if scene.max_length is None else "QF_LIA"
+    return "QF_RDL" if scene.max_length is None else "QF_LRA"
+
+
+def describe(scene: Scene, options: EncodeOptions) -> list[str]:
+    """Header lines: what the scene is and what each variable means."""
+    encoding = options.encoding
+    axes = ", ".join(AXES[: scene.dim])
+    vertex = "i = 0..N (vertex 0 is the start, N the goal)"
+    if encoding == "paper":
+        vertex = "si / di = source / destination of segment i = 1..N"
+    lines = [
+        f"scene: {scene.name or '(unnamed)'} from {scene.source}",
+        f"space {show_point(scene.space)}, start {show_point(scene.start)}, goal {show_point(scene.goal)}, "
+        f"{len(scene.obstacles)} obstacles, domain {scene.domain}",
+        f"N = {scene.segments} segments, clearance d = {scene.clearance}, "
+        f"max_length L = {scene.max_length if scene.max_length is not None else 'none'}, "
+        f"encoding {encoding}",
+        f"variables: {axes} + vertex tag ({vertex}); coordinate = variable - {ORIGIN}",
+        f"{ORIGIN} is the origin, so bounds are difference atoms (op (- v {ORIGIN}) c)",
+    ]
+    if scene.max_length is not None:
+        lines.append("lenia >= |change of axis a along segment i|, sum of them <= L (formula (6), linear)")
+    return lines

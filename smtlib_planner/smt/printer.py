@@ -1,0 +1,232 @@
+"""Formula -> SMT-LIB2 text, built directly (no generic printer), streamed as it is built.
+
+The printer is a table with one entry per node kind plus one function for constants.
+`check.check_text` re-reads the emitted text and holds it to the letter of its logic.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable, Sequence
+from fractions import Fraction
+
+from ..numbers import Num
+from .formula import Node, Problem, logic_of
+
+Write = Callable[[str], object]
+CHUNK = 512
+
+
+def const(c: Num) -> str:
+    """A constant as SMT-LIB writes it: 5, (- 5), (/ 7 2), (/ (- 7) 2)."""
+    if isinstance(c, Fraction) and c.denominator != 1:
+        num = str(c.numerator) if c.numerator >= 0 else f"(- {-c.numerator})"
+        return f"(/ {num} {c.denominator})"
+    c = int(c)
+    return str(c) if c >= 0 else f"(- {-c})"
+
+
+def _sum(terms: list[tuple[Num, str]]) -> str:
+    parts = [v if k == 1 else f"(* {const(k)} {v})" for k, v in terms]
+    if not parts:
+        return "0"
+    return parts[0] if len(parts) == 1 else f"(+ {' '.join(parts)})"
+
+
+MEMO_LIMIT = 1 << 20  # texts held by the memo before it is cleared (~80 MB at most)
+
+
+class Printer:
+    """Prints nodes; atoms shared between assertions are printed once.
+
+    The memo is keyed by id(), the cheapest key; `pins` holds every memoised node so no
+    id can be reused by a new node while its entry exists (a streamed formula drops its
+    nodes as it goes).  `trim` bounds the memo: forgetting only costs reprinting.
+    """
+
+    def __init__(self) -> None:
+        self.memo: dict[int, str] = {}
+        self.zone_texts: dict[tuple[int, int], tuple[tuple[bool, ...], tuple[str, ...]]] = {}
+        self.templates: dict[tuple[tuple[str, ...], tuple[str, ...], tuple[bool, ...]], str] = {}
+        self.pins: list[object] = []
+        self.held = 0  # texts in memo and zone_texts
+        self.linear = False  # whether a general linear atom was printed
+        self.consts: dict[Num, str] = {}
+        self.table: dict[str, Callable[[Node], str]] = {
+            "diff": self._diff,
+            "lin": self._lin,
+            "and": self._nary,
+            "or": self._nary,
+            "not": self._nary,
+            "=>": self._nary,
+            "bool": lambda n: str(n[1]),
+            "clear": self._clear,
+            "true": lambda n: "true",
+            "false": lambda n: "false",
+        }
+
+    def __call__(self, node: Node) -> str:
+        return self.table[node[0]](node)
+
+    def _const(self, c: Num) -> str:
+        k = self.consts.get(c)
+        if k is None:
+            k = self.consts[c] = const(c)
+        return k
+
+    def _atom(self, n: Node) -> str:
+        _, op, x, y, c = n
+        if c == 0:
+            return f"({op} {x} {y})"
+        return f"({op} (- {x} {y}) {self._const(c)})"
+
+    def _diff(self, n: Node) -> str:
+        text = self.memo[id(n)] = self._atom(n)
+        self.pins.append(n)
+        self.held += 1
+        return text
+
+    def trim(self) -> None:
+        if self.held > MEMO_LIMIT:
+            self.memo.clear()
+            self.zone_texts.clear()
+            self.pins.clear()
+            self.held = 0
+
+    def _clear(self, n: Node) -> str:
+        """Formula (5): one %-template per segment (and pattern of zero bounds, which
+        print as (op x o)), filled with one tuple of constants per zone."""
+        _, a, b, o, lo, hi = n
+        zone = self.zone_texts.get((id(lo), id(hi)))
+        if zone is None:
+            bounds = [c for low, high in zip(lo, hi, strict=True) for c in (low, high)]
+            zeros = tuple(c == 0 for c in bounds)
+            consts = tuple(k for c in bounds if c != 0 for k in (self._const(c),) * 2)
+            zone = self.zone_texts[(id(lo), id(hi))] = (zeros, consts)
+            self.pins.append((lo, hi))
+            self.held += 1
+        zeros, consts = zone
+        template = self.templates.get((a, b, zeros))
+        if template is None:
+            sides = [(x, y, op) for x, y in zip(a, b, strict=True) for op in ("<=", ">=")]
+            parts = [
+                f"(and ({op} {x} {o}) ({op} {y} {o}))"
+                if zero
+                else f"(and ({op} (- {x} {o}) %s) ({op} (- {y} {o}) %s))"
+                for (x, y, op), zero in zip(sides, zeros, strict=True)
+            ]
+            template = self.templates[(a, b, zeros)] = "(or " + " ".join(parts) + ")"
+        return template % consts
+
+    def _lin(self, n: Node) -> str:
+        _, op, terms, c = n
+        self.linear = True
+        left = [(k, v) for k, v in terms if k > 0]
+        right = [(-k, v) for k, v in terms if k < 0]
+        rhs = _sum(right)
+        if c != 0:
+            rhs = const(c) if not right else f"(+ {rhs} {const(c)})"
+        return f"({op} {_sum(left)} {rhs})"
+
+    def _nary(self, n: Node) -> str:
+        get, table = self.memo.get, self.table
+        return f"({n[0]} {' '.join([get(id(a)) or table[a[0]](a) for a in n[1:]])})"
+
+
+# Formulas (1), (2), (2b) and (3) depend only on N, the space and the variable names, so
+# many scenes share them (all of a Table I row): their lines are kept by value, across
+# scripts.  They hold no linear atoms, so the printer's `linear` flag needs nothing of them.
+SHAPE_LABELS = frozenset(("1", "2", "2b", "3"))
+SHAPE_LIMIT = 1 << 14
+_SHAPE_LINES: dict[Node, str] = {}
+
+
+def write_problem(
+    problem: Problem,
+    header: Iterable[str],
+    write: Write,
+    logic: str | None = None,
+    assertions: Iterable[tuple[str, Node]] | None = None,
+    chunk_size: int = CHUNK,
+    ending: bool = True,
+) -> str:
+    """Stream the whole script to `write`; returns the logic it declared.
+
+    With `assertions` (an iterator from `encode.encode_stream`) the formula is printed as
+    it is built, under the given `logic`, which is then checked against the atoms printed.
+    `write` is called once per `chunk_size` assertions.  Without `ending` the script
+    stops before its (check-sat): the base of incremental questions (`question`).
+    """
+    if assertions is None:
+        assertions = problem.assertions
+        logic = logic or logic_of(problem)
+    elif logic is None:
+        raise ValueError("a streamed formula needs its logic declared up front")
+    head = [f"; {_comment(line)}" for line in header]
+    head.append(f"; logic {logic}: every atom is {ATOM_KIND[logic]}")
+    head.append("(set-option :produce-models true)")
+    head.append(f"(set-logic {logic})")
+    head.extend(f"(declare-fun {v} () {problem.sort})" for v in problem.variables)
+    write("\n".join(head) + "\n")
+    printer = Printer()
+    chunk: list[str] = []
+    label = None
+    lines = _SHAPE_LINES
+    for lab, node in assertions:
+        if lab != label:
+            chunk.append(f"; formula ({lab})")
+            label = lab
+        if lab in SHAPE_LABELS:  # the same text in every scene of its shape: printed once
+            line = lines.get(node)
+            if line is None:
+                if len(lines) > SHAPE_LIMIT:
+                    lines.clear()
+                line = lines[node] = f"(assert {Printer()(node)})"
+            chunk.append(line)
+        else:
+            chunk.append(f"(assert {printer(node)})")
+        if len(chunk) >= chunk_size:
+            write("\n".join(chunk) + "\n")
+            chunk = []
+            printer.trim()
+    if ending:
+        chunk.append("(check-sat)")
+        chunk.append(get_value(problem.names()))
+    write("\n".join(chunk) + "\n")
+    if printer.linear != (logic in ("QF_LIA", "QF_LRA")):
+        raise AssertionError(
+            f"declared {logic} but printed {'linear' if printer.linear else 'difference'} atoms"
+        )
+    return logic
+
+
+def get_value(names: Sequence[str]) -> str:
+    return f"(get-value ({' '.join(names)}))"
+
+
+def question(bools: Sequence[str], nodes: Sequence[Node], assume: Sequence[str]) -> str:
+    """Declare the Boolean variables `bools`, assert `nodes`, check under `assume`."""
+    printer = Printer()
+    lines = [f"(declare-fun {b} () Bool)" for b in bools]
+    lines += [f"(assert {printer(node)})" for node in nodes]
+    lines.append(f"(check-sat-assuming ({' '.join(assume)}))")
+    return "\n".join(lines) + "\n"
+
+
+def conjunction(problem: Problem) -> str:
+    """Every assertion in one term, (and ...): what solvers that read terms parse."""
+    printer = Printer()
+    return "(and " + " ".join([printer(node) for _, node in problem.assertions]) + ")"
+
+
+def _comment(line: str) -> str:
+    """One ASCII comment line, whatever a scene name contains."""
+    flat = " ".join(line.splitlines())
+    return flat.encode("ascii", "backslashreplace").decode("ascii")
+
+
+ATOM_KIND = {
+    "QF_IDL": "a difference atom over Int",
+    "QF_RDL": "a difference atom over Real",
+    "QF_LIA": "linear over Int",
+    "QF_LRA": "linear over Real",
+}

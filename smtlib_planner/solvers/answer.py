@@ -1,0 +1,72 @@
+"""Reading what a solver printed for `check-sat` + `get-value`: anything doubtful is a
+`SolverError`, never an answer."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from ..errors import SExprError, SolverError
+from ..numbers import Num
+from ..smt.sexpr import SExpr, parse_all, show, to_number
+from .base import Answer
+
+
+def last_line(text: str) -> str:
+    """': <the last non-blank line>' of a solver's output, for messages ('' if none)."""
+    lines = [line.strip() for line in text.splitlines() if line.strip()]
+    return f": {lines[-1][:200]}" if lines else ""
+
+
+def _is_error(item: SExpr) -> bool:
+    return isinstance(item, list) and bool(item) and item[0] == "error"
+
+
+def parse_answer(name: str, out: str, err: str, returncode: int, names: Sequence[str]) -> Answer:
+    """The answer in `out` with the values of `names` when sat."""
+    if returncode < 0:
+        raise SolverError(f"solver {name} crashed (signal {-returncode}){last_line(err)}")
+    try:
+        items = parse_all(out)
+    except SExprError as exc:
+        raise SolverError(f"solver {name} printed unreadable output ({exc}){last_line(out)}") from None
+    at = None
+    for i, item in enumerate(items):
+        if _is_error(item):
+            raise SolverError(f"solver {name} reported an error before answering: {show(item)}")
+        if item in ("sat", "unsat", "unknown"):
+            at = i
+            break
+        if item != "success":
+            first = next(line for line in out.splitlines() if line.strip())
+            raise SolverError(f"solver {name} printed {first.strip()[:120]!r} instead of an answer")
+    if at is None:
+        raise SolverError(f"solver {name} gave no answer (exit code {returncode}){last_line(err or out)}")
+    item = items[at]
+    if item == "unknown":
+        raise SolverError(f"solver {name} answered unknown")
+    if item == "unsat":
+        return Answer("unsat")
+    rest = items[at + 1 :]
+    if not rest or _is_error(rest[0]):
+        detail = show(rest[0]) if rest else "nothing after sat"
+        raise SolverError(f"solver {name} answered sat but gave no model ({detail})")
+    if returncode != 0:
+        raise SolverError(f"solver {name} answered sat but exited with code {returncode}{last_line(err)}")
+    return Answer("sat", _model(name, rest[0], names))
+
+
+def _model(name: str, response: SExpr, names: Sequence[str]) -> dict[str, Num]:
+    values: dict[str, Num] = {}
+    try:
+        if not isinstance(response, list):
+            raise SExprError("not a list of pairs")
+        for pair in response:
+            if not (isinstance(pair, list) and len(pair) == 2 and isinstance(pair[0], str)):
+                raise SExprError(f"not a (name value) pair: {show(pair)}")
+            values[pair[0]] = to_number(pair[1])
+    except SExprError as exc:
+        raise SolverError(f"solver {name} gave an unreadable model: {exc}") from None
+    missing = [n for n in names if n not in values]
+    if missing:
+        raise SolverError(f"solver {name} gave no value for {', '.join(missing[:3])}")
+    return values

@@ -1,0 +1,140 @@
+"""What every adapter shares: the job it is given, the answer it returns, its protocol.
+
+Adapters import this module, `answer` and `process`, never the registry above them.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Mapping, Sequence
+from typing import Protocol
+
+from ..numbers import Num
+from ..scene.model import Point, Scene
+from ..smt.compile import build, no_gc
+from ..smt.encode import SHARED, EncodeOptions, declared_logic, describe, encode_stream
+from ..smt.formula import Node, Problem, logic_of
+from ..smt.printer import CHUNK, conjunction, write_problem
+
+Write = Callable[[str], object]
+
+
+class Answer:
+    """A solver's verdict; `values` maps variable names to exact values when sat."""
+
+    __slots__ = ("path", "status", "values")
+
+    def __init__(
+        self,
+        status: str,
+        values: Mapping[str, Num] | None = None,
+        path: list[Point] | None = None,
+    ) -> None:
+        self.status = status
+        self.values: Mapping[str, Num] = values or {}
+        self.path = path  # set by adapters that plan directly
+
+
+class Job:
+    """A scene to solve; the formula and the text are built once, when first asked for,
+    and the time spent building them is counted in `compile_seconds`."""
+
+    def __init__(self, scene: Scene, options: EncodeOptions = SHARED) -> None:
+        self.scene = scene
+        self.options = options
+        self._problem: Problem | None = None
+        self._text: str | None = None
+        self._logic: str | None = None
+        self._conjunction: str | None = None
+        self.compile_seconds = 0.0
+
+    @property
+    def problem(self) -> Problem:
+        if self._problem is None:
+            t0 = time.perf_counter()
+            self._problem = build(self.scene, self.options)
+            self.compile_seconds += time.perf_counter() - t0
+        return self._problem
+
+    @property
+    def logic(self) -> str:
+        if self._logic is None:
+            self._logic = logic_of(self.problem)
+        return self._logic
+
+    def write_script(self, write: Write, chunk_size: int | None = None, ending: bool = True) -> None:
+        """Send the SMT-LIB2 script to `write`: the cached text, else streamed as printed
+        (so a solver on a pipe parses while planc prints), `chunk_size` assertions a call.
+        Without `ending`, the script stops before its (check-sat)."""
+        if self._text is not None and ending:
+            write(self._text)
+            return
+        t0 = time.perf_counter()
+        size = chunk_size or CHUNK
+        with no_gc():
+            header = describe(self.scene, self.options)
+            if self._problem is None:  # encode while printing; the problem is kept for decoding
+                problem, assertions = encode_stream(self.scene, self.options)
+                self._logic = declared_logic(self.scene)
+                try:
+                    write_problem(problem, header, write, self._logic, assertions, size, ending)
+                finally:  # complete only when every assertion went out
+                    self._problem = problem if next(assertions, None) is None else None
+            else:
+                write_problem(self._problem, header, write, self.logic, None, size, ending)
+        self.compile_seconds += time.perf_counter() - t0
+
+    @property
+    def conjunction(self) -> str:
+        """The formula alone as one term, (and ...), for solvers that parse terms."""
+        if self._conjunction is None:
+            problem = self.problem
+            t0 = time.perf_counter()
+            self._conjunction = conjunction(problem)
+            self.compile_seconds += time.perf_counter() - t0
+        return self._conjunction
+
+    @property
+    def text(self) -> str:
+        """The whole script, built once and kept (for several solvers on one job)."""
+        if self._text is None:
+            parts: list[str] = []
+            self.write_script(parts.append)
+            self._text = "".join(parts)
+        return self._text
+
+    def names(self) -> list[str]:
+        """The variables whose values give the path."""
+        return self.problem.names()
+
+
+class Adapter(Protocol):
+    """One way of running one solver (see `registry` for which exist)."""
+
+    name: str
+    uses_smt: bool  # False for planners that answer without SMT (the grid): no logic to report
+
+    def available(self) -> bool: ...
+
+    def prepare(self, job: Job) -> None:
+        """Build (and time, as compile) what `check` will read."""
+
+    def check(self, job: Job, timeout: float | None) -> Answer: ...
+
+    def discard(self) -> None:
+        """Forget any long-lived state: its last answer failed a check."""
+
+
+class Incremental(Protocol):
+    """One solver that keeps a job's formula and what it learnt across questions: each
+    question declares Boolean variables, asserts formulas over them, and checks under
+    assumptions (check-sat-assuming)."""
+
+    name: str
+
+    def ask(
+        self, bools: Sequence[str], nodes: Sequence[Node], assume: Sequence[str], timeout: float | None
+    ) -> Answer:
+        """Declare `bools`, assert `nodes`, check under `assume`; values when sat."""
+
+    def close(self) -> None: ...
