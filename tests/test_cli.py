@@ -198,3 +198,29 @@ def test_minimize_segments_and_length() -> None:
     assert rc == 1
     done = planc("--solve", MAZE, "--minimize", "speed")
     assert done.returncode == 2 and "--minimize: 'speed'" in done.stderr
+
+
+def test_a_scene_file_named_like_a_command_compiles(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    (tmp_path / "bench").write_text(Path(MAZE).read_text())
+    monkeypatch.chdir(tmp_path)
+    assert main(["bench"]) == 0
+    assert "; scene: switchback-maze from bench" in capsys.readouterr().out
+    (tmp_path / "bench").unlink()  # without the file, the word is the command
+    assert main(["bench", "table1", "--budget", "2", "--out", "x"]) == 2
+    assert "--budget is for peers" in capsys.readouterr().err
+
+
+def test_every_solve_flag_needs_solve(capsys: pytest.CaptureFixture[str]) -> None:
+    """The list of solve-only flags comes from the parser, so none is missed."""
+    from smtlib_planner.cli.main import build_parser
+
+    group = next(g for g in build_parser()._action_groups if g.title and g.title.startswith("solving"))
+    flags = [a.option_strings[-1] for a in group._group_actions]
+    assert "--smooth" in flags and "--no-presolve" in flags and len(flags) >= 9
+    values = {"--smooth": [], "--no-presolve": [], "--timeout": ["1"], "--format": ["json"]}
+    values["--minimize-mode"] = ["fresh"]
+    for flag in flags:
+        assert main([MAZE, flag, *values.get(flag, ["x"])]) == 2, flag
+        assert f"{flag} needs --solve" in capsys.readouterr().err, flag

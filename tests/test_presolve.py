@@ -6,6 +6,7 @@ from pathlib import Path
 
 from conftest import planc
 from hypothesis import given, settings
+from strategies import small_scenes
 
 from smtlib_planner.plan.path import length, violations
 from smtlib_planner.plan.presolve import direct_path, presolve
@@ -14,7 +15,6 @@ from smtlib_planner.scene.model import Box, Scene
 from smtlib_planner.solvers.base import Answer, Job
 from smtlib_planner.solvers.grid import solve_grid
 from smtlib_planner.solvers.registry import get_solver
-from strategies import small_scenes
 
 WALL = Scene(space=(10, 10), start=(0, 0), goal=(10, 10), obstacles=(Box((3, -1), (6, 6)),), segments=4)
 

@@ -161,13 +161,34 @@ def write_problem(
         logic = logic or logic_of(problem)
     elif logic is None:
         raise ValueError("a streamed formula needs its logic declared up front")
+    write("\n".join(_head(problem, header, logic)) + "\n")
+    printer = Printer()
+    chunk = _assert_lines(assertions, printer, write, chunk_size)
+    if ending:
+        chunk.append("(check-sat)")
+        chunk.append(get_value(problem.names()))
+    write("\n".join(chunk) + "\n")
+    if printer.linear != (logic in ("QF_LIA", "QF_LRA")):
+        raise AssertionError(
+            f"declared {logic} but printed {'linear' if printer.linear else 'difference'} atoms"
+        )
+    return logic
+
+
+def _head(problem: Problem, header: Iterable[str], logic: str) -> list[str]:
+    """Comments, options, the logic and the declarations."""
     head = [f"; {_comment(line)}" for line in header]
     head.append(f"; logic {logic}: every atom is {ATOM_KIND[logic]}")
     head.append("(set-option :produce-models true)")
     head.append(f"(set-logic {logic})")
     head.extend(f"(declare-fun {v} () {problem.sort})" for v in problem.variables)
-    write("\n".join(head) + "\n")
-    printer = Printer()
+    return head
+
+
+def _assert_lines(
+    assertions: Iterable[tuple[str, Node]], printer: Printer, write: Write, chunk_size: int
+) -> list[str]:
+    """Print the assertions, `chunk_size` lines per `write`; returns the lines not yet written."""
     chunk: list[str] = []
     label = None
     lines = _SHAPE_LINES
@@ -188,15 +209,7 @@ def write_problem(
             write("\n".join(chunk) + "\n")
             chunk = []
             printer.trim()
-    if ending:
-        chunk.append("(check-sat)")
-        chunk.append(get_value(problem.names()))
-    write("\n".join(chunk) + "\n")
-    if printer.linear != (logic in ("QF_LIA", "QF_LRA")):
-        raise AssertionError(
-            f"declared {logic} but printed {'linear' if printer.linear else 'difference'} atoms"
-        )
-    return logic
+    return chunk
 
 
 def get_value(names: Sequence[str]) -> str:
