@@ -26,7 +26,11 @@ def warm_up() -> None:
     """One run that writes the bytecode caches, so timed runs do not compile."""
     subprocess.run([*PLANC, "--version"], env=planc_env(), check=True, capture_output=True)
     subprocess.run(
-        [sys.executable, "-c", "import smtlib_planner.plan.runner, smtlib_planner.smt.compile, smtlib_planner.cli.planc"],
+        [
+            sys.executable,
+            "-c",
+            "import smtlib_planner.plan.runner, smtlib_planner.smt.compile, smtlib_planner.cli.planc",
+        ],
         env=planc_env(),
         check=True,
     )

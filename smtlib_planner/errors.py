@@ -60,9 +60,20 @@ class SExprError(ValueError):
 
 
 class SolverError(PlancError):
-    """A solver that failed: missing, crashed, timed out, unknown, error or lied."""
+    """A solver that failed: missing, crashed, timed out, unknown, error or lied.
+
+    `detail` is the solver's own words (its `(error ...)` text, its stderr), bounded,
+    printed under the one-line message."""
 
     exit_code = 3
+
+    def __init__(self, message: str, detail: str = "") -> None:
+        super().__init__(message)
+        self.message = message
+        self.detail = detail
+
+    def lines(self) -> list[str]:
+        return [self.message, *("  " + line for line in self.detail.splitlines())]
 
 
 class SolverUnavailable(SolverError):
@@ -71,6 +82,10 @@ class SolverUnavailable(SolverError):
 
 class GridTooLarge(SolverError):
     """The grid planner's compressed grid would not fit its memory bound."""
+
+
+class Terminated(BaseException):
+    """planc got SIGTERM: unwinds like an interrupt, so every solver it started ends."""
 
 
 class StdoutClosed(Exception):

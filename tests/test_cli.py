@@ -219,7 +219,13 @@ def test_every_solve_flag_needs_solve(capsys: pytest.CaptureFixture[str]) -> Non
     group = next(g for g in build_parser()._action_groups if g.title and g.title.startswith("solving"))
     flags = [a.option_strings[-1] for a in group._group_actions]
     assert "--smooth" in flags and "--no-presolve" in flags and len(flags) >= 9
-    values = {"--smooth": [], "--no-presolve": [], "--timeout": ["1"], "--format": ["json"]}
+    values = {
+        "--smooth": [],
+        "--no-presolve": [],
+        "--timeout": ["1"],
+        "--format": ["json"],
+        "--memory": ["9"],
+    }
     values["--minimize-mode"] = ["fresh"]
     for flag in flags:
         assert main([MAZE, flag, *values.get(flag, ["x"])]) == 2, flag

@@ -25,7 +25,7 @@ LAYERS = [
     ["cli"],
 ]
 # what an adapter may import from its own folder: the base, never the registry above it
-ADAPTERS = ["yices_lib", "cvc5_api", "pysmt_bridge", "grid", "process", "answer", "base"]
+ADAPTERS = ["yices_lib", "cvc5_api", "pysmt_bridge", "grid", "process", "session", "answer", "base"]
 ADAPTER_IMPORTS = {"base", "answer", "process"}
 
 

@@ -18,8 +18,8 @@ from smtlib_planner.plan.runner import run
 from smtlib_planner.scene.generate import random_scene
 from smtlib_planner.scene.model import Scene
 from smtlib_planner.solvers.grid import solve_grid
-from smtlib_planner.solvers.process import SessionSolver, session
 from smtlib_planner.solvers.registry import SPECS, batch_solver
+from smtlib_planner.solvers.session import SessionSolver, session
 
 BATCH = sorted(name for name, spec in SPECS.items() if spec.session is not None)
 

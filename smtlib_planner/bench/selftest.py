@@ -29,6 +29,7 @@ from ..smt.encode import EncodeOptions
 from ..solvers.base import Job
 from ..solvers.grid import solve_grid
 from ..solvers.registry import default_names, get_solver
+from .tasks import worker_setup
 
 ENCODINGS = (EncodeOptions("shared"), EncodeOptions("paper"))
 
@@ -170,7 +171,7 @@ def selftest(
     if jobs > 1:
         import multiprocessing
 
-        pool = multiprocessing.get_context("spawn").Pool(jobs)
+        pool = multiprocessing.get_context("spawn").Pool(jobs, worker_setup, (None,))
     try:
         results = pool.imap_unordered(check_one, tasks, chunksize=20) if pool else map(check_one, tasks)
         for done, (outcome, path) in enumerate(results, 1):

@@ -24,6 +24,7 @@ from ..errors import SolverError, UsageError
 from ..plan.runner import run
 from ..scene.generate import random_scene
 from ..scene.model import Scene
+from ..solvers.process import end_all
 from ..solvers.registry import batch_solver
 
 
@@ -185,9 +186,22 @@ def _in_pool(
 ) -> Iterator[Any]:
     import multiprocessing
 
-    setup = {"initializer": warm_up, "initargs": (solver,)} if solver is not None else {}
-    with multiprocessing.get_context("spawn").Pool(jobs, **setup) as pool:  # type: ignore[arg-type]
+    with multiprocessing.get_context("spawn").Pool(jobs, worker_setup, (solver,)) as pool:
         yield from pool.imap(work, tasks, chunksize=4)
+
+
+def worker_setup(solver: str | None) -> None:
+    """A worker process's start: SIGTERM (the pool's end) ends its solvers' process groups
+    too, which would otherwise outlive it; then `warm_up`."""
+    import signal
+
+    def end(signum: int, frame: Any) -> None:
+        end_all()
+        os._exit(128 + signum)
+
+    signal.signal(signal.SIGTERM, end)
+    if solver is not None:
+        warm_up(solver)
 
 
 CONNECT_SECONDS = 30  # to reach a --scheduler before giving up

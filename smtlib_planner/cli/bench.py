@@ -7,7 +7,7 @@ import os
 import time
 
 from ..errors import UsageError
-from .common import seconds
+from .common import seconds, solver_signals
 
 DESCRIPTION = (
     "Regenerate the paper's Table I (OUT/table1.csv and OUT/table1.md, each row beside the "
@@ -41,6 +41,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    with solver_signals():
+        return _run(args)
+
+
+def _run(args: argparse.Namespace) -> int:
     from ..bench.table1 import parse_rows
     from ..solvers.registry import default_solver, get_solver
 

@@ -6,8 +6,9 @@ import argparse
 import sys
 from collections.abc import Iterator
 from contextlib import contextmanager
+from typing import Any
 
-from ..errors import StdoutClosed
+from ..errors import StdoutClosed, Terminated
 
 
 def seconds(text: str) -> float:
@@ -18,6 +19,17 @@ def seconds(text: str) -> float:
         raise argparse.ArgumentTypeError(f"not a number of seconds: {text!r}") from None
     if not value > 0 or value == float("inf"):
         raise argparse.ArgumentTypeError(f"must be a positive number of seconds: {text!r}")
+    return value
+
+
+def megabytes(text: str) -> int:
+    """An argparse type: a whole number of megabytes, at least 1."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a whole number of megabytes: {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1 MB: {text!r}")
     return value
 
 
@@ -43,3 +55,23 @@ def stdout_guard() -> Iterator[None]:
         yield
     except BrokenPipeError:
         raise StdoutClosed() from None
+
+
+@contextmanager
+def solver_signals() -> Iterator[None]:
+    """While solvers may run: SIGTERM unwinds planc like Ctrl-C (`Terminated`), so the
+    `finally` blocks end every solver's process group (only the main thread can set it)."""
+    import signal
+
+    def terminate(signum: int, frame: Any) -> None:
+        raise Terminated()
+
+    try:
+        previous = signal.signal(signal.SIGTERM, terminate)
+    except ValueError:  # called from another thread: leave signals alone
+        yield
+        return
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)

@@ -16,7 +16,7 @@ from types import ModuleType
 from typing import NamedTuple
 
 from .. import __version__
-from ..errors import PlancError, SceneError, StdoutClosed
+from ..errors import PlancError, SceneError, SolverError, StdoutClosed, Terminated
 
 
 class Command(NamedTuple):
@@ -36,6 +36,24 @@ EPILOG = (
 )
 
 
+class Formatter(argparse.HelpFormatter):
+    """argparse's help formatter with the terminal's width asked once, not once per
+    argument added (each ask imported `shutil` and cost ~0.5 ms at every start)."""
+
+    width: int | None = None
+
+    def __init__(self, prog: str) -> None:
+        if Formatter.width is None:
+            try:
+                columns = (
+                    int(os.environ.get("COLUMNS", "")) or os.get_terminal_size(sys.stderr.fileno()).columns
+                )
+            except (ValueError, OSError):
+                columns = 80
+            Formatter.width = max(columns - 2, 20)
+        super().__init__(prog, width=Formatter.width)
+
+
 def _module(name: str) -> ModuleType:
     return importlib.import_module(f"{__package__}.{name}")
 
@@ -46,6 +64,7 @@ def build_parser() -> argparse.ArgumentParser:
         prog="planc",
         description="Compile a box-obstacle motion-planning scene to SMT-LIB2, or solve it.",
         epilog=EPILOG,
+        formatter_class=Formatter,
     )
     _module("planc").add_arguments(p)
     p.add_argument("--version", action="version", version=f"planc {__version__}")
@@ -55,13 +74,14 @@ def build_parser() -> argparse.ArgumentParser:
 
 def commands_parser() -> argparse.ArgumentParser:
     """`planc COMMAND ...`: one subparser per named command."""
-    p = argparse.ArgumentParser(prog="planc", epilog=EPILOG)
+    p = argparse.ArgumentParser(prog="planc", epilog=EPILOG, formatter_class=Formatter)
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for name, command in COMMANDS.items():
         module = _module(command.module)
         description = getattr(module, "DESCRIPTION", command.help)
+        epilog = getattr(module, "EPILOG", None)
         parser = sub.add_parser(
-            name, help=command.help, description=description, epilog=getattr(module, "EPILOG", None)
+            name, help=command.help, description=description, epilog=epilog, formatter_class=Formatter
         )
         module.add_arguments(parser)
     return p
@@ -85,16 +105,30 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 def report(error: PlancError) -> None:
-    """One line per problem on stderr, each starting with its location or 'planc:'."""
+    """One line per problem on stderr, each starting with its location or 'planc:'; a
+    solver's own words indented below its line."""
     if isinstance(error, SceneError):
-        for line in error.lines():
-            print(line, file=sys.stderr)
+        lines = error.lines()
+    elif isinstance(error, SolverError):
+        lines = error.lines()
+        lines[0] = f"planc: {lines[0]}"
     else:
-        print(f"planc: {error}", file=sys.stderr)
+        lines = [f"planc: {error}"]
+    for line in lines:
+        print(line, file=sys.stderr)
+
+
+def _end_solvers() -> None:
+    """End every solver process group still running (only if any could have started)."""
+    process = sys.modules.get("smtlib_planner.solvers.process")
+    if process is not None:
+        process.end_all()
 
 
 def _guarded(command: Callable[[], int]) -> int:
-    """Run a command; every planc error becomes its line(s) on stderr and its exit code."""
+    """Run a command; every planc error becomes its line(s) on stderr and its exit code.
+    SIGINT and SIGTERM (see `common.solver_signals`) end planc with 130 and 143, and
+    every solver it started with it."""
     try:
         return command()
     except PlancError as exc:
@@ -105,8 +139,13 @@ def _guarded(command: Callable[[], int]) -> int:
         os.dup2(devnull, sys.stdout.fileno())  # so the exit-time flush stays quiet
         return 0
     except KeyboardInterrupt:
+        _end_solvers()
         print("planc: interrupted", file=sys.stderr)
         return 130
+    except Terminated:
+        _end_solvers()
+        print("planc: terminated", file=sys.stderr)
+        return 143
 
 
 if __name__ == "__main__":

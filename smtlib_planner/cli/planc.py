@@ -9,8 +9,7 @@ from typing import TYPE_CHECKING
 from ..errors import SolverError, UsageError
 from ..scene.load import read_scene
 from ..scene.model import Scene
-from ..smt.encode import EncodeOptions
-from .common import print_result, seconds, stdout_guard
+from .common import megabytes, print_result, seconds, solver_signals, stdout_guard
 
 if TYPE_CHECKING:
     from ..plan.runner import Result
@@ -53,6 +52,12 @@ def _solve_arguments(group: argparse._ArgumentGroup) -> list[argparse.Action]:
         ),
         add("--solver-cmd", metavar='"CMD ARGS"', help="any SMT-LIB2 binary that reads the script on stdin"),
         add("--timeout", metavar="SECONDS", type=seconds, help="limit on each solver call"),
+        add(
+            "--memory",
+            metavar="MB",
+            type=megabytes,
+            help="limit on the solver's address space (a solver binary: set in its process only)",
+        ),
         add("--format", choices=("yaml", "json"), help="result format (default yaml)"),
         add("--plot", metavar="FILE.png|FILE.svg", help="also draw the scene and the path"),
         add(
@@ -95,7 +100,8 @@ def run(args: argparse.Namespace) -> int:
         return compile_scene(args)
     if args.output:
         raise UsageError("-o writes the SMT-LIB2 script; it cannot be combined with --solve")
-    return solve(args)
+    with solver_signals():
+        return solve(args)
 
 
 def load(args: argparse.Namespace) -> Scene:
@@ -105,6 +111,7 @@ def load(args: argparse.Namespace) -> Scene:
 
 def compile_scene(args: argparse.Namespace) -> int:
     from ..smt.compile import emit, emit_file
+    from ..smt.encode import EncodeOptions
 
     scene = load(args)
     options = EncodeOptions(args.encoding)
@@ -141,25 +148,27 @@ def _check_solve_flags(args: argparse.Namespace) -> list[str] | None:
 def solve(args: argparse.Namespace) -> int:
     from ..plan.runner import run as run_scene
     from ..plan.runner import run_all
+    from ..smt.encode import EncodeOptions
     from ..solvers.base import Job
     from ..solvers.registry import ALL, installed
 
     goals = _check_solve_flags(args)
-    scene = load(args)
-    options = EncodeOptions(args.encoding)
-    presolve = not args.no_presolve
+    every = bool(args.solver) and args.solver.lower() == ALL
     try:
-        if goals:
-            result = _minimize(scene, goals, args)
-        elif args.solver and args.solver.lower() == ALL:  # every solver asked, to compare
+        adapter = None if every else _adapter(args)  # a named solver is checked before anything else
+        scene = load(args)
+        options = EncodeOptions(args.encoding)
+        presolve = not args.no_presolve
+        if adapter is None:  # every solver asked, to compare
             result = run_all(scene, installed(), args.timeout, options, presolve)
+        elif goals:
+            result = _minimize(scene, goals, adapter, args)
         else:
-            result = run_scene(
-                scene, _adapter(args), Job(scene, options), args.timeout, presolve, direct=presolve
-            )
+            result = run_scene(scene, adapter, Job(scene, options), args.timeout, presolve, direct=presolve)
     except SolverError as exc:
         if args.format == "json":  # scripts still get a result to parse
-            print_result({"status": "unknown", "error": str(exc)}, "json")
+            failed: dict[str, object] = {"status": "unknown", "error": exc.message}
+            print_result(failed | ({"detail": exc.detail} if exc.detail else {}), "json")
         raise
     if args.smooth and result.path is not None:
         from ..numbers import json_number
@@ -176,24 +185,34 @@ def solve(args: argparse.Namespace) -> int:
 
 
 def _adapter(args: argparse.Namespace) -> Adapter:
-    """The one solver asked: --solver-cmd, --solver, else the fastest installed."""
+    """The one solver asked (--solver-cmd, --solver, else the fastest installed), checked
+    to be installed: `SolverUnavailable` (exit 3) otherwise."""
+    from ..errors import SolverUnavailable
+    from ..solvers.process import check_command
     from ..solvers.registry import command_solver, default_solver, get_solver
 
     if args.solver_cmd:
-        return command_solver(args.solver_cmd)
-    return get_solver(args.solver) if args.solver else default_solver()
+        command = command_solver(args.solver_cmd, memory_mb=args.memory)
+        check_command(command.name, command.argv)
+        return command
+    if not args.solver:
+        return default_solver(memory_mb=args.memory)
+    adapter = get_solver(args.solver, memory_mb=args.memory)
+    if not adapter.available():
+        raise SolverUnavailable(f"solver {adapter.name} is not installed")
+    return adapter
 
 
-def _minimize(scene: Scene, goals: list[str], args: argparse.Namespace) -> Result:
+def _minimize(scene: Scene, goals: list[str], adapter: Adapter, args: argparse.Namespace) -> Result:
     import time
 
     from ..plan.decider import Decider
     from ..plan.optimize import minimize
     from ..plan.runner import run as run_scene
+    from ..smt.encode import EncodeOptions
     from ..solvers.base import Job
     from ..solvers.registry import has_incremental
 
-    adapter = _adapter(args)
     options = EncodeOptions(args.encoding)
 
     def decide(s: Scene) -> Result:

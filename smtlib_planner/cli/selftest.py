@@ -6,7 +6,7 @@ from __future__ import annotations
 import argparse
 
 from ..errors import UsageError
-from .common import seconds
+from .common import seconds, solver_signals
 
 DESCRIPTION = (
     "Differential test: random scenes, every installed SMT solver and both encodings against "
@@ -26,6 +26,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    with solver_signals():
+        return _run(args)
+
+
+def _run(args: argparse.Namespace) -> int:
     from ..bench.selftest import selftest
     from ..solvers.registry import spec_of
 

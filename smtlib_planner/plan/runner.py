@@ -14,6 +14,8 @@ from ..solvers.base import Adapter, Answer, Job
 from .path import decode, length, simplify, tidy, violations
 from .presolve import presolve as presolve_scene
 
+PRESOLVE = "presolve"  # the result's `solver` when the presolve answered and no solver ran
+
 
 class Result:
     """What `planc --solve` reports (see the contract's JSON result)."""
@@ -97,11 +99,11 @@ def _presolved(scene: Scene, adapter: Adapter, direct: bool) -> Result | None:
     logic = _logic(adapter, scene)
     status, kind, found = answered
     if isinstance(found, str):  # no solver can find a path from inside a zone
-        return Result(status, adapter.name, logic, reason=found, presolve=kind)
+        return Result(status, PRESOLVE, logic, reason=found, presolve=kind)
     problems = violations(scene, found)
     if problems:  # pragma: no cover - the presolve only joins checked-clear segments
         raise AssertionError(f"the {kind} path fails the check: {problems[0]}")
-    return Result(status, adapter.name, logic, found, presolve=kind)
+    return Result(status, PRESOLVE, logic, found, presolve=kind)
 
 
 def checked_path(

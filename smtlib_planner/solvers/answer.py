@@ -1,5 +1,5 @@
 """Reading what a solver printed for `check-sat` + `get-value`: anything doubtful is a
-`SolverError`, never an answer."""
+`SolverError`, never an answer, and it carries the solver's own words."""
 
 from __future__ import annotations
 
@@ -10,11 +10,30 @@ from ..numbers import Num
 from ..smt.sexpr import SExpr, parse_all, show, to_number
 from .base import Answer
 
+DETAIL_LINES = 20
+DETAIL_CHARS = 2000
+
 
 def last_line(text: str) -> str:
     """': <the last non-blank line>' of a solver's output, for messages ('' if none)."""
     lines = [line.strip() for line in text.splitlines() if line.strip()]
     return f": {lines[-1][:200]}" if lines else ""
+
+
+def bounded(*texts: str) -> str:
+    """What a solver said (several streams, in order): at most `DETAIL_LINES` non-blank
+    lines and `DETAIL_CHARS` characters, then how many lines were left out."""
+    lines = [line.rstrip() for text in texts for line in text.splitlines() if line.strip()]
+    kept: list[str] = []
+    room = DETAIL_CHARS
+    for line in lines:
+        if len(kept) == DETAIL_LINES or room <= 0:
+            break
+        kept.append(line[:room])
+        room -= len(kept[-1])
+    if len(lines) > len(kept):
+        kept.append(f"... ({len(lines) - len(kept)} more lines)")
+    return "\n".join(kept)
 
 
 def _is_error(item: SExpr) -> bool:
@@ -24,34 +43,44 @@ def _is_error(item: SExpr) -> bool:
 def parse_answer(name: str, out: str, err: str, returncode: int, names: Sequence[str]) -> Answer:
     """The answer in `out` with the values of `names` when sat."""
     if returncode < 0:
-        raise SolverError(f"solver {name} crashed (signal {-returncode}){last_line(err)}")
+        raise SolverError(f"solver {name} crashed (signal {-returncode}){last_line(err)}", bounded(err))
     try:
         items = parse_all(out)
     except SExprError as exc:
-        raise SolverError(f"solver {name} printed unreadable output ({exc}){last_line(out)}") from None
+        message = f"solver {name} printed unreadable output ({exc}){last_line(out)}"
+        raise SolverError(message, bounded(out, err)) from None
     at = None
     for i, item in enumerate(items):
         if _is_error(item):
-            raise SolverError(f"solver {name} reported an error before answering: {show(item)}")
+            errors = "\n".join(show(e, DETAIL_CHARS) for e in items[i:] if _is_error(e))
+            message = f"solver {name} reported an error before answering: {show(item)}"
+            raise SolverError(message, bounded(errors, err))
         if item in ("sat", "unsat", "unknown"):
             at = i
             break
         if item != "success":
             first = next(line for line in out.splitlines() if line.strip())
-            raise SolverError(f"solver {name} printed {first.strip()[:120]!r} instead of an answer")
+            message = f"solver {name} printed {first.strip()[:120]!r} instead of an answer"
+            raise SolverError(message, bounded(out, err))
     if at is None:
-        raise SolverError(f"solver {name} gave no answer (exit code {returncode}){last_line(err or out)}")
-    item = items[at]
-    if item == "unknown":
-        raise SolverError(f"solver {name} answered unknown")
-    if item == "unsat":
+        message = f"solver {name} gave no answer (exit code {returncode}){last_line(err or out)}"
+        raise SolverError(message, bounded(err, out))
+    return _verdict(name, items[at:], err, returncode, names)
+
+
+def _verdict(name: str, items: list[SExpr], err: str, returncode: int, names: Sequence[str]) -> Answer:
+    """`items` starts with sat, unsat or unknown; the model follows a sat."""
+    if items[0] == "unknown":
+        raise SolverError(f"solver {name} answered unknown", bounded(err))
+    if items[0] == "unsat":
         return Answer("unsat")
-    rest = items[at + 1 :]
+    rest = items[1:]
     if not rest or _is_error(rest[0]):
         detail = show(rest[0]) if rest else "nothing after sat"
-        raise SolverError(f"solver {name} answered sat but gave no model ({detail})")
+        raise SolverError(f"solver {name} answered sat but gave no model ({detail})", bounded(err))
     if returncode != 0:
-        raise SolverError(f"solver {name} answered sat but exited with code {returncode}{last_line(err)}")
+        message = f"solver {name} answered sat but exited with code {returncode}{last_line(err)}"
+        raise SolverError(message, bounded(err))
     return Answer("sat", _model(name, rest[0], names))
 
 

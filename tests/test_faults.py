@@ -1,0 +1,201 @@
+"""The fault matrix: solvers wrapped in shell scripts that fork children, as people run
+solvers on clusters.  Each case asserts planc's exit code, that it ended within a bound
+of its --timeout, and that no process of the case is left: every child carries a marker
+unique to the test in its command line; leftovers are found by it, ended by pid, and
+fail the test."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+import uuid
+from pathlib import Path
+
+import pytest
+from conftest import ROOT
+
+from smtlib_planner.errors import SolverError
+from smtlib_planner.scene.load import read_scene
+from smtlib_planner.solvers.base import Job
+from smtlib_planner.solvers.process import OUTPUT_LIMIT
+from smtlib_planner.solvers.session import SessionSolver
+
+MAZE = str(ROOT / "scenes" / "maze.yaml")  # needs a solver (no direct path)
+BLOCKED = str(ROOT / "scenes" / "start-blocked.yaml")  # presolved: unsat
+PLANC = [sys.executable, "-m", "smtlib_planner"]
+
+
+def marked(marker: str) -> list[int]:
+    """The pids of live processes whose command line holds `marker`."""
+    found = []
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            try:
+                cmdline = Path(f"/proc/{entry}/cmdline").read_bytes()
+            except OSError:
+                continue
+            if marker.encode() in cmdline:
+                found.append(int(entry))
+    return found
+
+
+def assert_none_left(marker: str) -> None:
+    deadline = time.monotonic() + 2  # a killed child may take a moment to go
+    while marked(marker) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    left = marked(marker)
+    for pid in left:  # end only this case's processes, by pid
+        os.kill(pid, signal.SIGKILL)
+    assert not left, f"processes of the case outlived planc: {left}"
+
+
+@pytest.fixture
+def marker() -> str:
+    return f"planc-fault-{uuid.uuid4().hex}"
+
+
+def wrapper(tmp_path: Path, body: str, name: str = "wrap.sh") -> str:
+    """A `#!/bin/sh` solver; `$CHILD` in `body` is a command that sleeps, marked."""
+    script = tmp_path / name
+    script.write_text("#!/bin/sh\n" + body + "\n")
+    script.chmod(0o755)
+    return str(script)
+
+
+def child(marker: str, seconds: int = 120) -> str:
+    return f"{sys.executable} -c 'import time; time.sleep({seconds})' {marker}"
+
+
+def planc(*args: str, timeout: float = 60) -> tuple[subprocess.CompletedProcess[str], float]:
+    t0 = time.monotonic()
+    done = subprocess.run([*PLANC, *args], capture_output=True, text=True, cwd=ROOT, timeout=timeout)
+    return done, time.monotonic() - t0
+
+
+def test_a_hang_in_a_forked_child_ends_at_the_timeout(tmp_path: Path, marker: str) -> None:
+    solver = wrapper(tmp_path, child(marker))  # the shell waits for its child
+    done, seconds = planc("--solve", MAZE, "--solver-cmd", solver, "--timeout", "2")
+    assert done.returncode == 3 and "timed out after 2 s" in done.stderr, done.stderr
+    assert seconds < 2 + 5
+    assert_none_left(marker)
+
+
+def test_a_child_left_holding_stdout_does_not_hold_planc(tmp_path: Path, marker: str) -> None:
+    """The shell answers and exits; its background child keeps stdout open."""
+    solver = wrapper(tmp_path, f"cat > /dev/null\n{child(marker)} &\necho unsat")
+    done, seconds = planc("--solve", MAZE, "--solver-cmd", solver)
+    assert done.returncode == 1 and "status: unsat" in done.stdout, done.stderr
+    assert seconds < 10
+    assert_none_left(marker)
+
+
+@pytest.mark.parametrize(("signum", "code"), [(signal.SIGTERM, 143), (signal.SIGINT, 130)])
+def test_a_signal_to_planc_ends_the_solver_group(tmp_path: Path, marker: str, signum: int, code: int) -> None:
+    solver = wrapper(tmp_path, child(marker))
+    proc = subprocess.Popen(
+        [*PLANC, "--solve", MAZE, "--solver-cmd", solver],
+        cwd=ROOT,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+    )
+    deadline = time.monotonic() + 20
+    while not marked(marker) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert marked(marker), "the solver's child never started"
+    t0 = time.monotonic()
+    proc.send_signal(signum)
+    _, err = proc.communicate(timeout=20)
+    assert proc.returncode == code, err
+    assert time.monotonic() - t0 < 5
+    assert_none_left(marker)
+
+
+def test_a_multi_line_error_reaches_the_user_whole_and_bounded(tmp_path: Path, marker: str) -> None:
+    lines = "".join(f"echo 'stderr line {i}: the reason, in detail' >&2\n" for i in range(1, 101))
+    body = f"cat > /dev/null\necho '(error \"Parse Error: <stdin>:3.12: not declared\")'\n{lines}exit 1"
+    done, _ = planc("--solve", MAZE, "--solver-cmd", wrapper(tmp_path, body), "--timeout", "10")
+    assert done.returncode == 3
+    err = done.stderr.splitlines()
+    assert err[0].startswith("planc: solver wrap.sh reported an error before answering: (error"), err[0]
+    assert '  (error "Parse Error: <stdin>:3.12: not declared")' in err
+    assert "  stderr line 1: the reason, in detail" in err
+    assert len(err) <= 1 + 20 + 1 and err[-1].startswith("  ... (") and "more lines)" in err[-1]
+    assert len(done.stderr) < 3000
+
+
+def test_a_known_solver_invoked_without_its_stdin_flag_is_named(tmp_path: Path) -> None:
+    body = "cat > /dev/null\necho '(error \"Parse Error: Symbol switchback not declared as a type\")'\nexit 1"
+    cvc5 = wrapper(tmp_path, body, name="cvc5")
+    done, _ = planc("--solve", MAZE, "--solver-cmd", cvc5)
+    assert done.returncode == 3
+    assert "cvc5 reads SMT-LIB2 on stdin only with --lang smt2" in done.stderr.splitlines()[0]
+
+
+@pytest.mark.parametrize("scene", [BLOCKED, "direct"])
+@pytest.mark.parametrize("flag", [("--solver-cmd", "/nonexistent/solver"), ("--solver", "no-such-solver")])
+def test_a_missing_solver_fails_even_when_the_presolve_could_answer(
+    tmp_path: Path, scene: str, flag: tuple[str, str]
+) -> None:
+    if scene == "direct":
+        scene = str(tmp_path / "open.yaml")
+        Path(scene).write_text("space: [10, 10]\nstart: [0, 0]\ngoal: [10, 10]\nsegments: 2\n")
+    done, _ = planc("--solve", scene, *flag)
+    assert done.returncode == 3, done.stdout
+    assert done.stdout == "" and done.stderr.startswith("planc: "), done.stderr
+    good, _ = planc("--solve", scene, "--format", "json")  # no solver named: the presolve answers
+    assert good.returncode in (0, 1) and '"solver": "presolve"' in good.stdout
+
+
+def test_the_memory_limit_holds_in_the_solver_only(tmp_path: Path, marker: str) -> None:
+    grab = f"{sys.executable} -c 'x = bytearray(1 << 30)' {marker}"  # 1 GiB
+    solver = wrapper(tmp_path, f"cat > /dev/null\n{grab}\necho sat")
+    done, _ = planc("--solve", MAZE, "--solver-cmd", solver, "--memory", "200", "--timeout", "30")
+    assert done.returncode == 3, done.stdout + done.stderr
+    assert "--memory 200 MB" in done.stderr.splitlines()[0] and "MemoryError" in done.stderr
+    assert_none_left(marker)
+    free, _ = planc("--solve", MAZE, "--solver", "yices", "--memory", "200")  # a real solver fits
+    assert free.returncode == 0, free.stderr
+
+
+def test_endless_output_is_stopped_and_planc_stays_small(tmp_path: Path) -> None:
+    solver = wrapper(tmp_path, "exec yes 'garbage, and more garbage'")
+    proc = subprocess.Popen(
+        [*PLANC, "--solve", MAZE, "--solver-cmd", solver, "--timeout", "60"],
+        cwd=ROOT,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+    )
+    assert proc.stderr is not None
+    err = proc.stderr.read().decode()
+    _, status, usage = os.wait4(proc.pid, 0)
+    assert os.waitstatus_to_exitcode(status) == 3
+    assert f"printed more than {OUTPUT_LIMIT >> 20} MB; stopped" in err
+    assert usage.ru_maxrss < 200_000  # KiB: planc kept 16 MB of it, not all
+
+
+@pytest.mark.parametrize(
+    ("body", "phrase"),
+    [
+        ("exec 0<&-\nsleep 0.2\nexit 0", "gave no answer (exit code 0)"),
+        ("exec 0<&-\nsleep 0.2\necho sat", "answered sat but gave no model"),
+        ("head -c 10 > /dev/null\nexit 0", "gave no answer (exit code 0)"),
+    ],
+    ids=["close-stdin-exit-0", "close-stdin-sat", "read-a-little"],
+)
+def test_a_solver_that_closes_early_or_says_nothing_is_a_failure(
+    tmp_path: Path, body: str, phrase: str
+) -> None:
+    done, _ = planc("--solve", MAZE, "--solver-cmd", wrapper(tmp_path, body), "--timeout", "10")
+    assert done.returncode == 3 and phrase in done.stderr, done.stderr
+
+
+def test_a_session_ends_its_whole_group(tmp_path: Path, marker: str) -> None:
+    """The benchmark workers' long-lived sessions: a timeout ends the group too."""
+    solver = wrapper(tmp_path, child(marker))
+    adapter = SessionSolver("wrapped", [solver])
+    with pytest.raises(SolverError, match="timed out after 1 s"):
+        adapter.check(Job(read_scene(MAZE)), timeout=1)
+    assert_none_left(marker)
