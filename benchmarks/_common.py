@@ -29,7 +29,7 @@ def warm_up() -> None:
         [
             sys.executable,
             "-c",
-            "import smtlib_planner.plan.runner, smtlib_planner.smt.compile, smtlib_planner.cli.planc",
+            "import smtlib_planner.planner.runner, smtlib_planner.smt.compile, smtlib_planner.cli.planc",
         ],
         env=planc_env(),
         check=True,

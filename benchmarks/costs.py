@@ -16,8 +16,8 @@ from typing import Any
 
 from _common import ROOT  # noqa: F401 - puts this checkout on the path
 
-from smtlib_planner.plan.path import blocked_reason
-from smtlib_planner.plan.runner import checked_path, run
+from smtlib_planner.planner.path import blocked_reason
+from smtlib_planner.planner.runner import checked_path, run
 from smtlib_planner.scene.generate import random_scene
 from smtlib_planner.smt.encode import encode
 from smtlib_planner.smt.zones import zones

@@ -17,7 +17,7 @@ import time
 
 from _common import PLANC, planc_env, warm_up
 
-from smtlib_planner.scene.generate import random_scene, scene_to_yaml
+from smtlib_planner.scene.generate import random_scene
 from smtlib_planner.scene.load import read_scene
 from smtlib_planner.smt.compile import emit
 from smtlib_planner.smt.encode import EncodeOptions
@@ -39,7 +39,7 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "table1-640-M512.yaml")
         with open(path, "w") as f:
-            f.write(scene_to_yaml(scene))
+            f.write(scene.to_yaml())
         loaded = read_scene(path)
         size = 0
         print(f"# {platform.python_implementation()} {platform.python_version()}, {os.cpu_count()} cores")

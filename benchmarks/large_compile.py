@@ -16,7 +16,7 @@ import time
 
 from _common import PLANC, planc_env, warm_up
 
-from smtlib_planner.scene.generate import random_scene, scene_to_yaml
+from smtlib_planner.scene.generate import random_scene
 
 SIZES = (10_000, 50_000, 100_000)
 SEGMENTS = 10
@@ -32,7 +32,7 @@ def main() -> None:
             scene_path = os.path.join(tmp, f"m{m}.yaml")
             out = os.path.join(tmp, f"m{m}.smt2")
             with open(scene_path, "w") as f:
-                f.write(scene_to_yaml(random_scene((1000, 1000, 1000), m, SEGMENTS, seed=0)))
+                f.write(random_scene((1000, 1000, 1000), m, SEGMENTS, seed=0).to_yaml())
             before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
             t0 = time.perf_counter()
             subprocess.run([*PLANC, scene_path, "-o", out], env=planc_env(), check=True)

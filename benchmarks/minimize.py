@@ -19,10 +19,10 @@ import time
 
 from _common import ROOT  # noqa: F401 - puts this checkout first on sys.path
 
-from smtlib_planner.plan.decider import Decider
-from smtlib_planner.plan.optimize import minimize
-from smtlib_planner.plan.path import blocked_reason
-from smtlib_planner.plan.runner import run
+from smtlib_planner.planner.decider import Decider
+from smtlib_planner.planner.optimize import minimize
+from smtlib_planner.planner.path import blocked_reason
+from smtlib_planner.planner.runner import run
 from smtlib_planner.scene.generate import random_scene
 from smtlib_planner.solvers.base import Job
 from smtlib_planner.solvers.registry import get_solver, has_incremental

@@ -21,7 +21,7 @@ import time
 
 from _common import PLANC, planc_env, warm_up
 
-from smtlib_planner.scene.generate import scene_to_yaml, small_boxes_scene
+from smtlib_planner.scene.generate import small_boxes_scene
 from smtlib_planner.smt.compile import emit_file
 from smtlib_planner.solvers.process import search_path
 
@@ -50,7 +50,7 @@ def main() -> None:
         scene_path = os.path.join(tmp, "hard.yaml")
         smt2_path = os.path.join(tmp, "hard.smt2")
         with open(scene_path, "w") as f:
-            f.write(scene_to_yaml(scene))
+            f.write(scene.to_yaml())
         emit_file(scene, smt2_path)
         runs: dict[str, list[float]] = {"yices-smt2": [], "planc": []}
         answers = set()

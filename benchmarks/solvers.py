@@ -16,8 +16,8 @@ import time
 
 from _common import ROOT  # noqa: F401 - puts this checkout first on sys.path
 
-from smtlib_planner.plan.path import blocked_reason
-from smtlib_planner.plan.runner import run
+from smtlib_planner.planner.path import blocked_reason
+from smtlib_planner.planner.runner import run
 from smtlib_planner.scene.generate import random_scene, small_boxes_scene
 from smtlib_planner.solvers.registry import get_solver
 

@@ -1,3 +1,63 @@
-"""planc: complete, solver-backed motion planning among box obstacles (SMT-LIB2 compiler)."""
+"""planc: complete, solver-backed motion planning among box obstacles (SMT-LIB2 compiler).
+
+    import smtlib_planner as planc
+    scene = planc.load_scene("scenes/maze.yaml")      # or a mapping of the scene's fields
+    result = planc.plan(scene, solver="yices")         # result.status, .path, .to_dict()
+    text = planc.compile_scene(scene)                  # the SMT-LIB2 script
+
+The names below are imported on first use, so `planc scene.yaml` does not pay for them.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
 
 __version__ = "0.1.0"
+
+if TYPE_CHECKING:
+    from .api import compile_scene, load_scene, plan, solver_for
+    from .errors import PlancError, SceneError, SceneProblem, SolverError, SolverUnavailable, UsageError
+    from .planner.runner import Result
+    from .scene.model import Box, Scene
+
+_EXPORTS = {
+    "load_scene": "api",
+    "plan": "api",
+    "compile_scene": "api",
+    "solver_for": "api",
+    "Result": "planner.runner",
+    "Scene": "scene.model",
+    "Box": "scene.model",
+    "PlancError": "errors",
+    "SceneError": "errors",
+    "SceneProblem": "errors",
+    "SolverError": "errors",
+    "SolverUnavailable": "errors",
+    "UsageError": "errors",
+}
+__all__ = [
+    "Box",
+    "PlancError",
+    "Result",
+    "Scene",
+    "SceneError",
+    "SceneProblem",
+    "SolverError",
+    "SolverUnavailable",
+    "UsageError",
+    "__version__",
+    "compile_scene",
+    "load_scene",
+    "plan",
+    "solver_for",
+]
+
+
+def __getattr__(name: str) -> Any:
+    if name not in _EXPORTS:
+        raise AttributeError(f"module 'smtlib_planner' has no attribute {name!r}")
+    import importlib
+
+    value = getattr(importlib.import_module(f".{_EXPORTS[name]}", __name__), name)
+    globals()[name] = value  # the next access is a plain lookup
+    return value

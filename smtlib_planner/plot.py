@@ -15,7 +15,7 @@ from typing import Any
 
 from .errors import UsageError
 from .numbers import Num
-from .plan.smooth import arc_points
+from .planner.smooth import arc_points
 from .scene.model import Scene
 
 FORMATS = (".png", ".svg")

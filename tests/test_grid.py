@@ -8,7 +8,7 @@ from hypothesis import HealthCheck, given, settings
 from strategies import tiny_int_scenes
 
 from smtlib_planner.errors import GridTooLarge
-from smtlib_planner.plan.path import length, violations
+from smtlib_planner.planner.path import length, violations
 from smtlib_planner.scene.load import load_scene
 from smtlib_planner.scene.model import Box, Scene
 from smtlib_planner.solvers.grid import Grid, fewest_segments, shortest_layers, solve_grid

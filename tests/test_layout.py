@@ -20,8 +20,8 @@ LAYERS = [
     ["scene"],
     ["smt"],
     ["solvers"],
-    ["plan"],
-    ["bench", "plot"],
+    ["planner"],
+    ["bench", "plot", "api"],
     ["cli"],
 ]
 # what an adapter may import from its own folder: the base, never the registry above it
@@ -72,8 +72,8 @@ def test_the_graph_is_read_from_every_module() -> None:
     g = graph()
     assert "smtlib_planner.solvers.registry" in g
     assert "smtlib_planner.solvers.base" in g["smtlib_planner.solvers.registry"]
-    # function-level imports count: the CLI imports the runner inside a function
-    assert "smtlib_planner.plan.runner" in g["smtlib_planner.cli.planc"]
+    # function-level imports count: the CLI imports the API inside a function
+    assert "smtlib_planner.api" in g["smtlib_planner.cli.planc"]
 
 
 def _cycle(g: dict[str, set[str]]) -> list[str] | None:
@@ -96,6 +96,12 @@ def _cycle(g: dict[str, set[str]]) -> list[str] | None:
         if node not in state and (found := visit(node)):
             return found
     return None
+
+
+def test_every_folder_is_a_package() -> None:
+    """A folder without __init__.py is left out by `pip install .` (packages.find)."""
+    folders = {p.parent for p in PACKAGE.rglob("*.py")}
+    assert all((folder / "__init__.py").exists() for folder in folders), sorted(map(str, folders))
 
 
 def test_no_import_cycle() -> None:

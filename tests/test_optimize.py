@@ -10,10 +10,10 @@ from hypothesis import strategies as st
 from strategies import small_scenes
 
 from smtlib_planner.errors import UsageError
-from smtlib_planner.plan.decider import Decider
-from smtlib_planner.plan.optimize import minimize, parse_goals
-from smtlib_planner.plan.path import length, violations
-from smtlib_planner.plan.runner import Result, run
+from smtlib_planner.planner.decider import Decider
+from smtlib_planner.planner.optimize import minimize, parse_goals
+from smtlib_planner.planner.path import length, violations
+from smtlib_planner.planner.runner import Result, run
 from smtlib_planner.scene.model import Scene
 from smtlib_planner.solvers.base import Job
 from smtlib_planner.solvers.grid import Grid, fewest_segments, shortest_layers
@@ -130,7 +130,7 @@ def test_cli_modes_agree() -> None:
 @given(scenes, st.sampled_from([None, "low", "high"]))
 def test_shortest_length_whatever_the_hint(scene: Scene, hint_kind: str | None) -> None:
     """Without the grid's hint, or with a wrong one, the search still finds the optimum."""
-    from smtlib_planner.plan.optimize import shortest_length
+    from smtlib_planner.planner.optimize import shortest_length
 
     scene = scene._replace(max_length=None)
     first = decide(scene)

@@ -4,7 +4,7 @@ from fractions import Fraction
 
 import pytest
 
-from smtlib_planner.plan.path import blocked_reason, decode, length, simplify, tidy, violations
+from smtlib_planner.planner.path import blocked_reason, decode, length, simplify, tidy, violations
 from smtlib_planner.scene.model import Box, Scene
 from smtlib_planner.smt.formula import Problem
 

@@ -8,9 +8,9 @@ from conftest import planc
 from hypothesis import given, settings
 from strategies import small_scenes
 
-from smtlib_planner.plan.path import length, violations
-from smtlib_planner.plan.presolve import direct_path, presolve
-from smtlib_planner.plan.runner import run
+from smtlib_planner.planner.path import length, violations
+from smtlib_planner.planner.presolve import direct_path, presolve
+from smtlib_planner.planner.runner import run
 from smtlib_planner.scene.model import Box, Scene
 from smtlib_planner.solvers.base import Answer, Job
 from smtlib_planner.solvers.grid import solve_grid

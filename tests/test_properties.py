@@ -8,7 +8,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from strategies import small_scenes
 
-from smtlib_planner.plan.runner import run
+from smtlib_planner.planner.runner import run
 from smtlib_planner.scene.model import Scene
 from smtlib_planner.smt.encode import EncodeOptions
 from smtlib_planner.solvers.base import Job

@@ -5,7 +5,7 @@ from pathlib import Path
 import pytest
 
 from smtlib_planner.bench.selftest import case, selftest
-from smtlib_planner.plan.presolve import Presolved
+from smtlib_planner.planner.presolve import Presolved
 from smtlib_planner.scene.load import read_scene
 from smtlib_planner.solvers import registry
 from smtlib_planner.solvers.base import Answer, Job

@@ -14,7 +14,7 @@ from strategies import small_scenes
 
 from smtlib_planner.bench.selftest import case
 from smtlib_planner.errors import SolverError
-from smtlib_planner.plan.runner import run
+from smtlib_planner.planner.runner import run
 from smtlib_planner.scene.generate import random_scene
 from smtlib_planner.scene.model import Scene
 from smtlib_planner.solvers.grid import solve_grid

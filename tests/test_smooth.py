@@ -14,7 +14,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from strategies import small_scenes
 
-from smtlib_planner.plan.smooth import arcs, smooth
+from smtlib_planner.planner.smooth import arcs, smooth
 from smtlib_planner.scene.model import Box, Scene
 from smtlib_planner.solvers.grid import solve_grid
 

@@ -149,7 +149,7 @@ def test_a_scene_cannot_choose_programs_or_paths(tmp_path: Path, key: str) -> No
 
 
 def test_grid_honours_the_timeout() -> None:
-    from smtlib_planner.plan.runner import run
+    from smtlib_planner.planner.runner import run
     from smtlib_planner.scene.generate import small_boxes_scene
     from smtlib_planner.solvers.grid import GridSolver
 

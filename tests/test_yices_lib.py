@@ -10,7 +10,7 @@ from strategies import small_scenes
 
 from smtlib_planner.bench.selftest import case
 from smtlib_planner.errors import SolverError
-from smtlib_planner.plan.runner import run
+from smtlib_planner.planner.runner import run
 from smtlib_planner.scene.model import Scene
 from smtlib_planner.smt.encode import EncodeOptions
 from smtlib_planner.solvers.base import Job

@@ -32,6 +32,7 @@ class PeerAnswer(NamedTuple):
     path: list[Point] | None
     seconds: float
     valid: bool  # the exact re-check of a found path (True when nothing was found)
+    status: int = 0  # OMPL's PlannerStatus (e.g. 1 invalid start: inside an obstacle's zone)
 
 
 def available() -> bool:
@@ -108,7 +109,7 @@ def plan(scene: Scene, budget: float, seed: int | None = None) -> PeerAnswer:
     info.setStateValidityCheckingResolution(min(step / extent, 0.001))
     setup.setPlanner(og.RRTConnect(info))
     t0 = time.perf_counter()
-    setup.solve(budget)
+    status = int(setup.solve(budget).getStatus().value)
     found = bool(setup.haveExactSolutionPath())
     path = None
     if found:
@@ -117,4 +118,4 @@ def plan(scene: Scene, budget: float, seed: int | None = None) -> PeerAnswer:
         path = [tuple(solution.getState(i)[k] for k in range(dim)) for i in range(solution.getStateCount())]
     seconds = time.perf_counter() - t0
     del setup, info, space, bounds, start, goal  # release OMPL's objects before the next plan
-    return PeerAnswer(found, path, seconds, path_is_clear(scene, path) if path else True)
+    return PeerAnswer(found, path, seconds, path_is_clear(scene, path) if path else True, status)

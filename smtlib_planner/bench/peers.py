@@ -12,6 +12,7 @@ Output: DIR/peers.csv and DIR/peers.md.
 from __future__ import annotations
 
 import csv
+import itertools
 import math
 import os
 import statistics
@@ -19,11 +20,13 @@ import time
 from typing import Any, NamedTuple
 
 from ..errors import GridTooLarge
-from ..plan.runner import run
+from ..planner.path import length as path_length
+from ..planner.runner import run
 from ..scene.generate import random_scene
 from ..solvers.grid import solve_grid
 from ..solvers.registry import batch_solver
 from . import ompl_peer
+from .ompl_log import ABORT, APPROXIMATE, EXACT, Run, status_of, write_log
 from .table1 import Row
 from .tasks import run_tasks
 
@@ -45,20 +48,56 @@ def peer_instance(task: PeerTask) -> dict[str, Any]:
     (w, m, n), seed, budget, with_ompl = task
     scene = random_scene((w, w, w), m, n, seed, clearance=1)
     t0 = time.perf_counter()
-    status = run(scene, batch_solver("yices")).status
-    out: dict[str, Any] = {"row": (w, m, n), "status": status, "planc": time.perf_counter() - t0}
+    result = run(scene, batch_solver("yices"))
+    status = result.status
+    out: dict[str, Any] = {
+        "row": (w, m, n),
+        "seed": seed,
+        "status": status,
+        "planc": time.perf_counter() - t0,
+    }
+    out["planc_path"] = (result.segments, None if result.length is None else float(result.length))
     t0 = time.perf_counter()
     try:
-        if solve_grid(scene).status != status:
+        answer = solve_grid(scene)
+        if answer.status != status:
             raise AssertionError(f"grid and planc disagree on {scene.name}")
         out["grid"] = time.perf_counter() - t0
+        out["grid_path"] = (
+            (len(answer.path) - 1, float(path_length(answer.path))) if answer.path else (None, None)
+        )
     except GridTooLarge:
         out["grid"] = math.nan
     if with_ompl:
-        answer = ompl_peer.plan(scene, budget, seed=seed + 1)
-        out.update(found=answer.found, ompl=answer.seconds, valid=answer.valid)
-        out["segments"] = len(answer.path) - 1 if answer.path else None
+        found = ompl_peer.plan(scene, budget, seed=seed + 1)
+        out.update(found=found.found, ompl=found.seconds, valid=found.valid, ompl_status=found.status)
+        out["segments"] = len(found.path) - 1 if found.path else None
+        out["ompl_length"] = (
+            sum(math.dist(p, q) for p, q in itertools.pairwise(found.path)) if found.path else None
+        )
     return out
+
+
+def log_runs(outs: list[dict[str, Any]], with_ompl: bool) -> dict[str, list[Run]]:
+    """Each instance's outcome per planner, as OMPL's benchmark log has runs."""
+    planners: dict[str, list[Run]] = {"planc_yices": [], "grid": []}
+    if with_ompl:
+        planners["geometric_RRTConnect"] = []
+    for o in outs:
+        (w, m, n), seed = o["row"], o["seed"]
+        instance = (w, m, n, 1, None, seed)
+        status = status_of(o["status"])
+        segments, length = o["planc_path"]
+        planners["planc_yices"].append(Run(o["planc"], status, segments, length, instance))
+        grid = status if not math.isnan(o["grid"]) else ABORT
+        segments, length = o.get("grid_path", (None, None))
+        planners["grid"].append(Run(o["grid"], grid, segments, length, instance))
+        if with_ompl:
+            found = (EXACT if o["valid"] else APPROXIMATE) if o["found"] else o["ompl_status"]
+            planners["geometric_RRTConnect"].append(
+                Run(o["ompl"], found, o["segments"], o["ompl_length"], instance)
+            )
+    return planners
 
 
 def _mean(values: list[float]) -> float:
@@ -94,12 +133,29 @@ def peers(
     budget: float = 1.0,
     jobs: int = 1,
     scheduler: str | None = None,
+    ompl_log: str | None = None,
 ) -> list[dict[str, str]]:
+    """planc, the grid planner and RRTConnect on the same scenes: DIR/peers.csv and .md,
+    and with `ompl_log` every run of the three in OMPL's benchmark log format."""
     with_ompl = ompl_peer.available()
     tasks = [PeerTask(r, seed, budget, with_ompl) for r in rows for seed in range(seeds)]
     outs: dict[Row, list[dict[str, Any]]] = {r: [] for r in rows}
+    t0 = time.perf_counter()
     for out in run_tasks(tasks, peer_instance, jobs=jobs, scheduler=scheduler):
         outs[out["row"]].append(out)
+    if ompl_log is not None:
+        every = [o for r in rows for o in sorted(outs[r], key=lambda o: o["seed"])]
+        shown = ",".join(f"{w}:{m}:{n}" for w, m, n in rows)
+        setup = f"planc bench peers: Table I rows (W:M:N) {shown}, {seeds} seeds, RRTConnect {budget:g} s"
+        planners = log_runs(every, with_ompl)
+        write_log(
+            ompl_log,
+            "planc-peers",
+            planners,
+            setup=setup,
+            time_limit=budget,
+            total_time=time.perf_counter() - t0,
+        )
     results = [summarise(r, outs[r], budget, with_ompl) for r in rows]
     os.makedirs(out_dir, exist_ok=True)
     with open(os.path.join(out_dir, "peers.csv"), "w", newline="") as f:

@@ -21,9 +21,8 @@ from typing import NamedTuple
 
 from ..errors import PlancError
 from ..numbers import Num, exact
-from ..plan.presolve import presolve
-from ..plan.runner import run
-from ..scene.generate import scene_to_yaml
+from ..planner.presolve import presolve
+from ..planner.runner import run
 from ..scene.model import Box, Scene
 from ..smt.encode import EncodeOptions
 from ..solvers.base import Job
@@ -147,7 +146,7 @@ def check_one(task: Check) -> tuple[str, str | None]:
     path = os.path.join(out_dir, f"disagreement-{seed}-{index}.yaml")
     note = "".join(f"# {line}\n" for line in disagreements(small, names, timeout) or found)
     with open(path, "w") as f:
-        f.write(note + _yaml_or_repr(small, scene_to_yaml))
+        f.write(note + _yaml_or_repr(small))
     return "disagree", path
 
 
@@ -188,8 +187,8 @@ def selftest(
     return counts, sorted(written)
 
 
-def _yaml_or_repr(scene: Scene, to_yaml: Callable[[Scene], str]) -> str:
+def _yaml_or_repr(scene: Scene) -> str:
     try:
-        return to_yaml(scene)
+        return scene.to_yaml()
     except ValueError:  # a fraction with no finite decimal form
         return f"# {scene!r}\n"

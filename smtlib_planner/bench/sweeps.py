@@ -9,9 +9,11 @@ shaped like the paper's: reachable count, then mean time per instance.
 from __future__ import annotations
 
 import os
+import time
 from typing import NamedTuple
 
-from .tasks import Outcome, Spec, Task, cells, measure, statistics_of, write_csv
+from .ompl_log import write_log
+from .tasks import Outcome, Solved, Spec, Task, cells, measure, ompl_runs, statistics_of, write_csv
 
 
 class Sweep(NamedTuple):
@@ -54,15 +56,26 @@ def run_sweep(
     jobs: int = 1,
     timeout: float | None = None,
     scheduler: str | None = None,
+    ompl_log: str | None = None,
 ) -> str:
-    """Run the sweep; returns the CSV path (the PNG lies beside it)."""
+    """Run the sweep; returns the CSV path (the PNG lies beside it).  With `ompl_log`,
+    every instance also in OMPL's benchmark log format."""
     keys = [(row, value) for row in sweep.rows for value in sweep.values]
     tasks = [
         Task((row, value), _spec(sweep, row, value), seed, solver, timeout)
         for row, value in keys
         for seed in range(seeds)
     ]
-    outcomes: dict[object, list[Outcome]] = dict(measure(tasks, jobs, scheduler))
+    runs: list[tuple[Task, Solved]] = []
+    t0 = time.perf_counter()
+    outcomes: dict[object, list[Outcome]] = dict(measure(tasks, jobs, scheduler, None, runs))
+    if ompl_log is not None:
+        setup = f"planc bench {sweep.name}: {sweep.figures} of the paper, {sweep.param} swept"
+        planners = {f"planc_{solver}": ompl_runs(runs)}
+        total = time.perf_counter() - t0
+        write_log(
+            ompl_log, f"planc-{sweep.name}", planners, setup=setup, time_limit=timeout or 0, total_time=total
+        )
     table = []
     for (w, m, _), value in keys:
         values = [w, m, sweep.param, value, *statistics_of(outcomes[((w, m, _), value)]), solver, seeds]

@@ -19,10 +19,12 @@ from __future__ import annotations
 
 import csv
 import os
+import time
 
 from ..errors import UsageError
 from ..solvers.registry import default_solver
-from .tasks import Outcome, Spec, Task, cells, measure, statistics_of, write_csv
+from .ompl_log import write_log
+from .tasks import Outcome, Solved, Spec, Task, cells, measure, ompl_runs, statistics_of, write_csv
 
 # W, M, N, reachable count, time, unreachable count, time, total count, time (Table I)
 PAPER = [
@@ -119,22 +121,38 @@ def table1(
     timeout: float | None = None,
     scheduler: str | None = None,
     clock: dict[str, float] | None = None,
+    ompl_log: str | None = None,
 ) -> list[dict[str, str]]:
     """Run the rows not already in DIR/table1.csv; write the CSV and the markdown (and
-    each pass's wall seconds into `clock`, see `tasks.measure`)."""
+    each pass's wall seconds into `clock`, see `tasks.measure`); with `ompl_log`, also
+    this run's instances in OMPL's benchmark log format."""
     name = solver or default_solver().name
     os.makedirs(out_dir, exist_ok=True)
     csv_path = os.path.join(out_dir, "table1.csv")
     done = _done_rows(csv_path, name, seeds)
     todo = [r for r in rows if r not in done]
     tasks = [Task(r, Spec(*r), seed, name, timeout) for r in todo for seed in range(seeds)]
-    for key, outcomes in measure(tasks, jobs, scheduler, clock):
+    runs: list[tuple[Task, Solved]] = []
+    t0 = time.perf_counter()
+    for key, outcomes in measure(tasks, jobs, scheduler, clock, runs):
         row: Row = key  # type: ignore[assignment]
         done[row] = summarise(row, outcomes, name, seeds)
         write_csv(csv_path, [done[r] for r in rows if r in done], COLUMNS)  # resumable after each row
     results = [done[r] for r in rows]
     with open(os.path.join(out_dir, "table1.md"), "w") as f:
         f.write(markdown(results))
+    if ompl_log is not None:
+        shown = ",".join(f"{w}:{m}:{n}" for w, m, n in todo)
+        setup = f"planc bench table1: the paper's Table I rows (W:M:N) {shown}"
+        planners = {f"planc_{name}": ompl_runs(runs)}
+        write_log(
+            ompl_log,
+            "planc-table1",
+            planners,
+            setup=setup,
+            time_limit=timeout or 0,
+            total_time=time.perf_counter() - t0,
+        )
     return results
 
 

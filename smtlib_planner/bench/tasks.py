@@ -21,11 +21,12 @@ from collections.abc import Callable, Iterator, Sequence
 from typing import Any, NamedTuple
 
 from ..errors import SolverError, UsageError
-from ..plan.runner import run
+from ..planner.runner import run
 from ..scene.generate import random_scene
 from ..scene.model import Scene
-from ..solvers.process import end_all
+from ..solvers.process import kill_all
 from ..solvers.registry import batch_solver
+from . import ompl_log
 
 
 class Spec(NamedTuple):
@@ -47,13 +48,16 @@ class Task(NamedTuple):
 
 
 class Solved(NamedTuple):
-    """A task as planc runs it (`instance`) or solver only (`solver_only`, presolved False)."""
+    """A task as planc runs it (`instance`) or solver only (`solver_only`, presolved False),
+    with the path's segments and L1 length when it found one."""
 
     key: object
     seed: int
     status: str
     seconds: float
     presolved: bool
+    segments: int | None = None
+    length: float | None = None
 
 
 class Outcome(NamedTuple):
@@ -73,7 +77,11 @@ def instance(task: Task) -> Solved:
     adapter, scene = batch_solver(task.solver), scene_of(task)
     t0 = time.perf_counter()
     result = run(scene, adapter, timeout=task.timeout, direct=True)
-    return Solved(task.key, task.seed, result.status, time.perf_counter() - t0, result.presolve is not None)
+    seconds = time.perf_counter() - t0
+    length = None if result.length is None else float(result.length)
+    return Solved(
+        task.key, task.seed, result.status, seconds, result.presolve is not None, result.segments, length
+    )
 
 
 def solver_only(task: Task) -> Solved:
@@ -85,12 +93,17 @@ def solver_only(task: Task) -> Solved:
 
 
 def measure(
-    tasks: list[Task], jobs: int, scheduler: str | None = None, clock: dict[str, float] | None = None
+    tasks: list[Task],
+    jobs: int,
+    scheduler: str | None = None,
+    clock: dict[str, float] | None = None,
+    runs: list[tuple[Task, Solved]] | None = None,
 ) -> Iterator[tuple[object, list[Outcome]]]:
     """Every task as planc runs it, then each presolved one again, solver only (two
     passes, so no end-to-end time is taken while another worker's solver-only run holds
     a core); yields each key with its outcomes once both passes are done for it.  The
-    wall seconds of each pass go into `clock` ("planc", "solver only")."""
+    wall seconds of each pass go into `clock` ("planc", "solver only"); each task with
+    its first pass's outcome into `runs` (for `ompl_log`)."""
     clock = {} if clock is None else clock
     first: dict[tuple[object, int], Solved] = {}
     solver = tasks[0].solver if tasks else None
@@ -98,6 +111,8 @@ def measure(
     for done in run_tasks(tasks, instance, jobs=jobs, scheduler=scheduler, solver=solver):
         first[(done.key, done.seed)] = done
     clock["planc"] = time.perf_counter() - t0
+    if runs is not None:
+        runs.extend((t, first[(t.key, t.seed)]) for t in tasks)
     again = [t for t in tasks if first[(t.key, t.seed)].presolved]
     pending = collections.Counter(t.key for t in again)
     seeds: dict[object, list[int]] = collections.defaultdict(list)
@@ -106,7 +121,7 @@ def measure(
     full: dict[tuple[object, int], float] = {}
 
     def outcomes(key: object) -> list[Outcome]:
-        return [Outcome(*first[(key, s)][2:], full.get((key, s))) for s in seeds[key]]
+        return [Outcome(*first[(key, s)][2:5], full.get((key, s))) for s in seeds[key]]
 
     for key in seeds:
         if not pending[key]:
@@ -196,7 +211,7 @@ def worker_setup(solver: str | None) -> None:
     import signal
 
     def end(signum: int, frame: Any) -> None:
-        end_all()
+        kill_all()  # no wait here: the signal may have come in the middle of one
         os._exit(128 + signum)
 
     signal.signal(signal.SIGTERM, end)
@@ -231,3 +246,15 @@ def write_csv(path: str, rows: list[dict[str, str]], columns: list[str]) -> None
         writer.writeheader()
         writer.writerows(rows)
     os.replace(tmp, path)
+
+
+def ompl_runs(runs: list[tuple[Task, Solved]]) -> list[ompl_log.Run]:
+    """The first pass's runs (planc end to end) as OMPL's benchmark log has them."""
+    out = []
+    for task, done in runs:
+        w, m, n, d, limit = task.spec
+        instance = (w, m, n, d, limit, task.seed)
+        out.append(
+            ompl_log.Run(done.seconds, ompl_log.status_of(done.status), done.segments, done.length, instance)
+        )
+    return out

@@ -33,6 +33,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--timeout", type=seconds, help="limit on each solver call")
     p.add_argument("--out", required=True, metavar="DIR", help="output folder")
     p.add_argument(
+        "--ompl-log",
+        metavar="FILE",
+        help="also write this run's instances in OMPL's benchmark log format (one planner per "
+        "solver or peer; ompl_benchmark_statistics.py reads it for Planner Arena)",
+    )
+    p.add_argument(
         "--scheduler",
         metavar="ADDRESS",
         help="run the scenes on a dask.distributed cluster (e.g. tcp://host:8786) instead of "
@@ -63,7 +69,10 @@ def _run(args: argparse.Namespace) -> int:
 
         rows = parse_rows(args.rows or PEER_ROWS)
         budget = args.budget or 1.0
-        peers(rows, args.out, seeds=args.seeds, budget=budget, jobs=args.jobs, scheduler=args.scheduler)
+        peers(
+            rows, args.out, seeds=args.seeds, budget=budget, jobs=args.jobs, scheduler=args.scheduler,
+            ompl_log=args.ompl_log,
+        )  # fmt: skip
         print(f"wrote {os.path.join(args.out, 'peers.csv')} and {os.path.join(args.out, 'peers.md')}")
         return 0
     from ..bench.sweeps import SWEEPS, run_sweep
@@ -77,6 +86,7 @@ def _run(args: argparse.Namespace) -> int:
         jobs=args.jobs,
         timeout=args.timeout,
         scheduler=args.scheduler,
+        ompl_log=args.ompl_log,
     )
     print(f"wrote {csv_path} and {csv_path[:-4]}.png")
     return 0
@@ -95,6 +105,7 @@ def _table1(args: argparse.Namespace, rows: list[tuple[int, int, int]], solver: 
         timeout=args.timeout,
         scheduler=args.scheduler,
         clock=clock,
+        ompl_log=args.ompl_log,
     )
     print(f"wrote {os.path.join(args.out, 'table1.csv')} and {os.path.join(args.out, 'table1.md')}")
     passes = "".join(f", {name} {s:.1f} s" for name, s in clock.items())

@@ -4,16 +4,11 @@ from __future__ import annotations
 
 import argparse
 import sys
-from typing import TYPE_CHECKING
 
 from ..errors import SolverError, UsageError
 from ..scene.load import read_scene
 from ..scene.model import Scene
 from .common import megabytes, print_result, seconds, solver_signals, stdout_guard
-
-if TYPE_CHECKING:
-    from ..plan.runner import Result
-    from ..solvers.base import Adapter
 
 OVERRIDES = ("segments", "clearance", "max_length")
 
@@ -138,7 +133,7 @@ def _check_solve_flags(args: argparse.Namespace) -> list[str] | None:
         raise UsageError("--minimize-mode needs --minimize")
     if not args.minimize:
         return None
-    from ..plan.optimize import parse_goals
+    from ..planner.optimize import parse_goals
 
     if args.solver and args.solver.lower() == ALL:
         raise UsageError("--minimize works with one solver, not --solver all")
@@ -146,89 +141,28 @@ def _check_solve_flags(args: argparse.Namespace) -> list[str] | None:
 
 
 def solve(args: argparse.Namespace) -> int:
-    from ..plan.runner import run as run_scene
-    from ..plan.runner import run_all
+    """`planc --solve`: the Python API's plan, its result printed (and drawn)."""
+    from .. import api
     from ..smt.encode import EncodeOptions
-    from ..solvers.base import Job
-    from ..solvers.registry import ALL, installed
 
     goals = _check_solve_flags(args)
-    every = bool(args.solver) and args.solver.lower() == ALL
     try:
-        adapter = None if every else _adapter(args)  # a named solver is checked before anything else
+        adapter = api.solver_for(args.solver, args.solver_cmd, args.memory)  # checked before anything else
         scene = load(args)
-        options = EncodeOptions(args.encoding)
-        presolve = not args.no_presolve
-        if adapter is None:  # every solver asked, to compare
-            result = run_all(scene, installed(), args.timeout, options, presolve)
-        elif goals:
-            result = _minimize(scene, goals, adapter, args)
-        else:
-            result = run_scene(scene, adapter, Job(scene, options), args.timeout, presolve, direct=presolve)
+        incremental = not args.solver_cmd and args.minimize_mode != "fresh"
+        result = api.plan_loaded(
+            scene, adapter, goals or [], EncodeOptions(args.encoding), timeout=args.timeout,
+            smooth=bool(args.smooth), presolve=not args.no_presolve, incremental=incremental,
+        )  # fmt: skip
     except SolverError as exc:
         if args.format == "json":  # scripts still get a result to parse
             failed: dict[str, object] = {"status": "unknown", "error": exc.message}
             print_result(failed | ({"detail": exc.detail} if exc.detail else {}), "json")
         raise
-    if args.smooth and result.path is not None:
-        from ..numbers import json_number
-        from ..plan.smooth import smooth
-
-        result.extra["smooth"] = smooth(scene, result.path).to_dict(json_number)
-    out = result.to_dict(exact=scene.domain == "real")
+    out = result.to_dict()
     if args.plot:
         from ..plot import plot
 
         plot(scene, out, args.plot)
     print_result(out, args.format)
     return result.exit_code
-
-
-def _adapter(args: argparse.Namespace) -> Adapter:
-    """The one solver asked (--solver-cmd, --solver, else the fastest installed), checked
-    to be installed: `SolverUnavailable` (exit 3) otherwise."""
-    from ..errors import SolverUnavailable
-    from ..solvers.process import check_command
-    from ..solvers.registry import command_solver, default_solver, get_solver
-
-    if args.solver_cmd:
-        command = command_solver(args.solver_cmd, memory_mb=args.memory)
-        check_command(command.name, command.argv)
-        return command
-    if not args.solver:
-        return default_solver(memory_mb=args.memory)
-    adapter = get_solver(args.solver, memory_mb=args.memory)
-    if not adapter.available():
-        raise SolverUnavailable(f"solver {adapter.name} is not installed")
-    return adapter
-
-
-def _minimize(scene: Scene, goals: list[str], adapter: Adapter, args: argparse.Namespace) -> Result:
-    import time
-
-    from ..plan.decider import Decider
-    from ..plan.optimize import minimize
-    from ..plan.runner import run as run_scene
-    from ..smt.encode import EncodeOptions
-    from ..solvers.base import Job
-    from ..solvers.registry import has_incremental
-
-    options = EncodeOptions(args.encoding)
-
-    def decide(s: Scene) -> Result:
-        return run_scene(s, adapter, Job(s, options), args.timeout)
-
-    t0 = time.perf_counter()
-    incremental = None
-    wanted = not args.solver_cmd and args.encoding == "shared" and args.minimize_mode != "fresh"
-    if wanted and has_incremental(adapter.name):
-        incremental = Decider(scene, goals, adapter.name, args.timeout)
-    try:
-        result = minimize(scene, goals, incremental or decide)
-    finally:
-        if incremental is not None:
-            incremental.close()
-    if "minimize" in result.extra:
-        result.extra["minimize"]["seconds"] = round(time.perf_counter() - t0, 6)
-        result.extra["minimize"]["mode"] = "incremental" if incremental else "fresh"
-    return result

@@ -6,6 +6,7 @@ are only recorded (and rejected by the reader), aliases share nodes.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import Any
 
 import yaml
@@ -118,3 +119,26 @@ def compose(text: str, source: str) -> YNode:
     if root.kind != "map" or root.tag is not None:
         raise fail(source, root.line, root.col, "scene", "must be a mapping of scene fields")
     return root
+
+
+class _Nowhere:
+    """The position of a node built from a Python value: none (line 0)."""
+
+    line = column = -1
+
+
+def from_value(value: Any, source: str) -> YNode:
+    """A node tree for a Python value (a scene given as a mapping, or a `Scene` taken
+    apart), so it is validated by the same reader as a file.  Numbers stay Python numbers
+    (the reader takes int, Fraction and finite float exactly); bools stay bools, which the
+    reader rejects as numbers; strings are quoted scalars."""
+    if isinstance(value, Mapping):
+        pairs = [(from_value(str(k), source), from_value(v, source)) for k, v in value.items()]
+        return YNode("map", pairs, None, True, _Nowhere)
+    if isinstance(value, (list, tuple)):
+        return YNode("seq", [from_value(v, source) for v in value], None, True, _Nowhere)
+    if value is None:
+        return YNode("scalar", "", None, True, _Nowhere)
+    if isinstance(value, str):
+        return YNode("scalar", value, None, False, _Nowhere)
+    return YNode("scalar", value, None, True, _Nowhere)

@@ -10,7 +10,7 @@ from __future__ import annotations
 import random
 from collections.abc import Sequence
 
-from ..numbers import Num, decimal
+from ..numbers import Num
 from .model import Box, Point, Scene
 
 
@@ -67,35 +67,6 @@ def small_boxes_scene(side: int, obstacles: int, segments: int, seed: int, max_b
     )
 
 
-def scene_to_yaml(scene: Scene) -> str:
-    """The scene as a scene file that `load_scene` reads back to an equal scene."""
-
-    def vec(p: Sequence[Num]) -> str:
-        return "[" + ", ".join(decimal(v) for v in p) + "]"
-
-    lines = []
-    if scene.name:
-        lines.append(f"name: {_quote(scene.name)}")
-    lines += [f"space: {vec(scene.space)}", f"start: {vec(scene.start)}", f"goal: {vec(scene.goal)}"]
-    if scene.obstacles:
-        lines.append("obstacles:")
-        for box in scene.obstacles:
-            named = f", name: {_quote(box.name)}" if box.name else ""
-            lines.append(f"  - {{lo: {vec(box.lo)}, hi: {vec(box.hi)}{named}}}")
-    else:
-        lines.append("obstacles: []")
-    lines.append(f"clearance: {decimal(scene.clearance)}")
-    lines.append(f"segments: {scene.segments}")
-    if scene.max_length is not None:
-        lines.append(f"max_length: {decimal(scene.max_length)}")
-    lines.append(f"domain: {scene.domain}")
-    return "\n".join(lines) + "\n"
-
-
 def _inside(point: Point, zone: tuple[Point, Point]) -> bool:
     """`point` lies in the open box `zone` (so no path can start or end there)."""
     return all(lo < p < hi for p, lo, hi in zip(point, *zone, strict=True))
-
-
-def _quote(text: str) -> str:
-    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'

@@ -5,11 +5,11 @@ from __future__ import annotations
 
 import sys
 from collections.abc import Mapping
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 from ..errors import SceneError, SceneProblem
 from ..numbers import Num
-from .compose import YNode, compose
+from .compose import YNode, compose, from_value
 from .model import Box, Domain, Point, Scene
 from .reader import Reader, parse_number
 
@@ -29,7 +29,39 @@ class Field(NamedTuple):
 
 def load_scene(text: str, source: str = "<scene>", overrides: Mapping[str, str] | None = None) -> Scene:
     """Validate a scene; `overrides` maps segments/clearance/max_length to CLI text."""
-    root = compose(text, source)
+    return _scene(compose(text, source), source, overrides)
+
+
+def scene_from_mapping(data: Mapping[str, Any], source: str = "<dict>") -> Scene:
+    """Validate a scene given as a mapping of its fields (the scene file's keys; numbers as
+    int, Fraction, float or decimal text; obstacles as mappings, [lo, hi] pairs or `Box`)."""
+    if not isinstance(data, Mapping):
+        raise SceneError([SceneProblem(source, 0, 0, "scene", "must be a mapping of scene fields")])
+    fields = dict(data)
+    if "obstacles" in fields and isinstance(fields["obstacles"], (list, tuple)):
+        fields["obstacles"] = [_obstacle_value(b) for b in fields["obstacles"]]
+    return _scene(from_value(fields, source), source, None)
+
+
+def checked(scene: Scene, **changes: Any) -> Scene:
+    """`scene` with `changes` (segments, clearance, max_length, ...), validated as a scene
+    file would be: a `Scene` built in code gets the same checks as one read from YAML."""
+    fields = {key: value for key, value in scene._asdict().items() if key in KEYS}
+    fields["obstacles"] = list(scene.obstacles)
+    fields.update(changes)
+    valid = scene_from_mapping(fields, scene.source)
+    if valid.obstacles == tuple(Box(b.lo, b.hi, b.name) for b in scene.obstacles):
+        valid = valid._replace(obstacles=scene.obstacles)  # their line numbers kept
+    return valid
+
+
+def _obstacle_value(box: Any) -> Any:
+    if isinstance(box, Box):
+        return {"lo": box.lo, "hi": box.hi, **({"name": box.name} if box.name else {})}
+    return box
+
+
+def _scene(root: YNode, source: str, overrides: Mapping[str, str] | None) -> Scene:
     r = Reader(source)
     fields = r.mapping(root, "scene", KEYS)
     domain = _domain(r, fields)

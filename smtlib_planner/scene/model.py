@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from fractions import Fraction
 from typing import Literal, NamedTuple
 
-from ..numbers import Num
+from ..numbers import Num, decimal
 
 Point = tuple[Num, ...]
 Domain = Literal["int", "real"]
@@ -64,3 +65,33 @@ class Scene(NamedTuple):
         for box in self.obstacles:
             numbers += [*box.lo, *box.hi]
         return math.lcm(*(Fraction(v).denominator for v in numbers))
+
+    def to_yaml(self) -> str:
+        """The scene as a scene file that `load_scene` reads back to an equal scene
+        (ValueError for a fraction with no finite decimal form)."""
+        scene = self
+
+        def vec(p: Sequence[Num]) -> str:
+            return "[" + ", ".join(decimal(v) for v in p) + "]"
+
+        lines = []
+        if scene.name:
+            lines.append(f"name: {_quote(scene.name)}")
+        lines += [f"space: {vec(scene.space)}", f"start: {vec(scene.start)}", f"goal: {vec(scene.goal)}"]
+        if scene.obstacles:
+            lines.append("obstacles:")
+            for box in scene.obstacles:
+                named = f", name: {_quote(box.name)}" if box.name else ""
+                lines.append(f"  - {{lo: {vec(box.lo)}, hi: {vec(box.hi)}{named}}}")
+        else:
+            lines.append("obstacles: []")
+        lines.append(f"clearance: {decimal(scene.clearance)}")
+        lines.append(f"segments: {scene.segments}")
+        if scene.max_length is not None:
+            lines.append(f"max_length: {decimal(scene.max_length)}")
+        lines.append(f"domain: {scene.domain}")
+        return "\n".join(lines) + "\n"
+
+
+def _quote(text: str) -> str:
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'

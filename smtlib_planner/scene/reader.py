@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import re
 from fractions import Fraction
 
@@ -57,7 +58,8 @@ class Reader:
             line, col = (0, 0) if field.startswith("--") else (1, 1)
         else:
             line, col = node.line, node.col
-        self.add(SceneProblem("" if line == 0 else self.source, line, col, field, message))
+        flag = line == 0 and field.startswith("--")
+        self.add(SceneProblem("" if flag else self.source, line, col, field, message))
 
     def error(self) -> SceneError | None:
         return SceneError(self.problems, self.omitted) if self.problems else None
@@ -75,6 +77,8 @@ class Reader:
             kind = "a string" if node.kind == "scalar" else "a collection"
             self.fail(node, field, f"must be a number, not {kind}")
             return None
+        if not isinstance(node.value, str):  # a Python value (`compose.from_value`)
+            return self._python_number(node, field, node.value, integer)
         if node.value in BOOL:
             self.fail(node, field, f"must be a number, not the boolean {node.value!r}")
             return None
@@ -83,6 +87,21 @@ class Reader:
         except ValueError as exc:
             self.fail(node, field, str(exc))
             return None
+
+    def _python_number(self, node: YNode, field: str, value: object, integer: bool) -> Num | None:
+        if isinstance(value, bool) or not isinstance(value, (int, float, Fraction)):
+            self.fail(node, field, f"must be a number, not {value!r}")
+            return None
+        if isinstance(value, float):
+            if not math.isfinite(value):
+                self.fail(node, field, f"must be a finite number, got {value!r}")
+                return None
+            value = Fraction(repr(value))  # the decimal the float was written as
+        number = exact(value)
+        if integer and not isinstance(number, int):
+            self.fail(node, field, f"must be an integer (domain: int), got {value}")
+            return None
+        return number
 
     def vector(self, node: YNode, field: str, integer: bool, dim: int | None) -> Point | None:
         if not self.check_tag(node, field):

@@ -107,6 +107,13 @@ def end_group(proc: subprocess.Popen[str]) -> None:
         _LIVE.pop(proc.pid, None)
 
 
+def kill_all() -> None:
+    """SIGKILL to every solver group this process started, waiting for nothing and taking
+    no lock: safe inside a signal handler that may have interrupted a wait or `end_all`."""
+    for proc in list(_LIVE.values()):
+        kill_group(proc)
+
+
 @atexit.register
 def end_all() -> None:
     """End every solver this process started: at exit, and on SIGINT or SIGTERM."""

@@ -81,8 +81,12 @@ class Decider:
             assume.append(literal)
         bools, nodes = self.pending_bools, self.pending_nodes
         self.pending_bools, self.pending_nodes = [], []
+        compiled = self.job.compile_seconds
+        t1 = time.perf_counter()
         answer = self.solver.ask(bools, nodes, assume, self.timeout)
+        compile_seconds = self.job.compile_seconds - compiled  # the base script, once
+        solve = time.perf_counter() - t1 - compile_seconds
         self.solves += 1
         path = checked_path(variant, self.solver.name, self.job.problem, answer)
-        times = {"compile": self.job.compile_seconds, "total": time.perf_counter() - t0}
+        times = {"compile": compile_seconds, "solve": solve, "total": time.perf_counter() - t0}
         return Result(answer.status, self.name, self.job.logic, path, times=times)

@@ -18,7 +18,11 @@ PRESOLVE = "presolve"  # the result's `solver` when the presolve answered and no
 
 
 class Result:
-    """What `planc --solve` reports (see the contract's JSON result)."""
+    """What `planc --solve` reports (the contract's JSON result is `to_dict()`).
+
+    `status` is "sat" (with `path`), "unsat" (no path within the limits) or "unknown";
+    `path` the checked vertices from start to goal; `solver` what answered ("presolve"
+    when no solver ran); `time` seconds: compile, solve and the whole run (`total`)."""
 
     def __init__(
         self,
@@ -39,11 +43,42 @@ class Result:
         self.times = times or {}
         self.extra: dict[str, Any] = {}
 
+        self.domain = "int"  # the scene's: a real scene's result also has exact coordinates
+
     @property
     def exit_code(self) -> int:
         return 0 if self.status == "sat" else 1
 
-    def to_dict(self, exact: bool) -> dict[str, Any]:
+    @property
+    def segments(self) -> int | None:
+        return None if self.path is None else len(self.path) - 1
+
+    @property
+    def length(self) -> Num | None:
+        """The path's L1 length, exact."""
+        return None if self.path is None else length(self.path)
+
+    @property
+    def time(self) -> dict[str, float]:
+        return dict(self.times)
+
+    @property
+    def minimize(self) -> dict[str, Any] | None:
+        """With `minimize`: per goal its optimum, the proof and the number of solves."""
+        return self.extra.get("minimize")
+
+    @property
+    def smooth(self) -> dict[str, Any] | None:
+        """With `smooth`: the arcs and the clearance the smoothed path keeps."""
+        return self.extra.get("smooth")
+
+    def __repr__(self) -> str:
+        return f"Result(status={self.status!r}, solver={self.solver!r}, segments={self.segments})"
+
+    def to_dict(self, exact: bool | None = None) -> dict[str, Any]:
+        """The JSON result of `planc --solve --format json` (`exact`: also `path_exact`,
+        by default for real scenes)."""
+        exact = self.domain == "real" if exact is None else exact
         out: dict[str, Any] = {"status": self.status, "solver": self.solver, "logic": self.logic}
         if self.path is not None:
             out["path"] = [[json_number(v) for v in p] for p in self.path]

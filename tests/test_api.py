@@ -1,0 +1,143 @@
+"""The Python API: what a script or a notebook calls; the CLI is built on it."""
+
+from __future__ import annotations
+
+import itertools
+import json
+import re
+import threading
+from fractions import Fraction
+from pathlib import Path
+
+import pytest
+from conftest import planc as planc_cli
+
+import smtlib_planner as planc
+from smtlib_planner.planner.path import violations
+
+ROOT = Path(__file__).resolve().parent.parent
+MAZE = ROOT / "scenes" / "maze.yaml"
+WALL = planc.Scene(
+    space=(10, 10), start=(0, 0), goal=(10, 10), obstacles=(planc.Box((2, -1), (8, 8), "wall"),), segments=4
+)
+
+
+def test_the_readme_example_runs() -> None:
+    """The API section of the README, run as written (from the repository's top folder)."""
+    text = (ROOT / "README.md").read_text()
+    block = re.search(r"## Python API\n.*?```python\n(.*?)```", text, re.S)
+    assert block is not None
+    import os
+
+    cwd = os.getcwd()
+    os.chdir(ROOT)
+    try:
+        exec(compile(block.group(1), "README.md", "exec"), {})
+    finally:
+        os.chdir(cwd)
+
+
+def test_plan_takes_a_path_a_mapping_or_a_scene() -> None:
+    by_path = planc.plan(MAZE, solver="yices")
+    by_text_path = planc.plan(str(MAZE), solver="yices")
+    mapping = {"space": [10, 10], "start": [0, 0], "goal": [10, 10], "segments": 4}
+    mapping["obstacles"] = [{"lo": [2, -1], "hi": [8, 8], "name": "wall"}]
+    by_mapping = planc.plan(mapping, solver="yices")
+    by_scene = planc.plan(WALL, solver="yices")
+    assert by_path.status == by_text_path.status == "sat" and by_path.segments == 8
+    assert by_mapping.to_dict()["path"] == by_scene.to_dict()["path"]
+    for result, scene in ((by_path, planc.load_scene(MAZE)), (by_scene, WALL)):
+        assert result.path is not None and not violations(scene, result.path)
+        assert result.length == sum(
+            abs(a - b) for p, q in itertools.pairwise(result.path) for a, b in zip(p, q, strict=True)
+        )
+
+
+def test_the_result_is_the_cli_result() -> None:
+    result = planc.plan(MAZE, solver="yices").to_dict()
+    done = planc_cli("--solve", str(MAZE), "--solver", "yices", "--format", "json")
+    printed = json.loads(done.stdout)
+    assert {k: v for k, v in result.items() if k != "time"} == {
+        k: v for k, v in printed.items() if k != "time"
+    }
+    assert set(result["time"]) == set(printed["time"]) == {"compile", "solve", "total"}
+
+
+def test_overrides_and_bad_input_raise_scene_errors() -> None:
+    assert planc.plan(WALL, segments=1, solver="yices").status == "unsat"
+    with pytest.raises(planc.SceneError) as info:
+        planc.plan(WALL, segments=0)
+    assert str(info.value) == "<scene>: segments: must be between 1 and 10000, got 0"
+    with pytest.raises(planc.SceneError, match=r"goal: \[10, 11\] lies outside the space"):
+        planc.plan(WALL._replace(goal=(10, 11)))
+    with pytest.raises(planc.SceneError, match="start\\[1\\]: must be a number, not True"):
+        planc.load_scene({"space": [5, 5], "start": [0, True], "goal": [5, 5], "segments": 2})
+    with pytest.raises(planc.SceneError, match="must be an integer"):
+        planc.plan(WALL, clearance=Fraction(1, 2))
+    assert issubclass(planc.SceneError, planc.PlancError) and issubclass(planc.SolverError, planc.PlancError)
+
+
+def test_a_missing_solver_raises_a_solver_error() -> None:
+    with pytest.raises(planc.SolverUnavailable, match="unknown solver 'nope'"):
+        planc.plan(WALL, solver="nope")
+    with pytest.raises(planc.SolverError, match="not found"):
+        planc.plan(WALL, solver_cmd="/nonexistent/solver")
+    with pytest.raises(planc.UsageError, match="lazy strategy is not built yet"):
+        planc.plan(WALL, strategy="lazy")
+
+
+def test_minimize_reports_the_optimum_and_the_whole_time() -> None:
+    for mode in ("incremental", "fresh"):
+        result = planc.plan(WALL, minimize=["segments", "length"], minimize_mode=mode, solver="yices")
+        assert result.minimize is not None and result.minimize["mode"] == mode
+        assert result.segments == result.minimize["segments"]["value"] == 2
+        assert result.length == result.minimize["length"]["value"] == 20
+        # every solve is in the time: the total is at least the search, and the parts add up below it
+        assert result.time["total"] >= result.minimize["seconds"]
+        assert result.time["compile"] + result.time["solve"] <= result.time["total"]
+
+
+def test_smooth_and_real_scenes() -> None:
+    real = WALL._replace(domain="real", clearance=Fraction(1, 2))
+    result = planc.plan(real, smooth=True, solver="z3")
+    assert result.smooth is not None and result.smooth["arcs"]
+    assert "path_exact" in result.to_dict() and "path_exact" not in planc.plan(WALL).to_dict()
+
+
+def test_compile_scene_is_what_planc_prints() -> None:
+    text = planc.compile_scene(MAZE)
+    assert text == (ROOT / "smt2_out" / "maze.smt2").read_text().replace("scenes/maze.yaml", str(MAZE))
+
+
+def test_to_yaml_round_trips() -> None:
+    assert planc.load_scene({"space": [3, 3], "start": [0, 0], "goal": [3, 3], "segments": 2}).to_yaml()
+    again = planc.load_scene(MAZE)
+    path = ROOT / "scenes" / "maze.yaml"
+    assert planc.load_scene(path)._replace(source="x") == again._replace(source="x")
+    from smtlib_planner.scene.load import load_scene as from_text
+
+    assert from_text(WALL.to_yaml()) == WALL._replace(obstacles=(planc.Box((2, -1), (8, 8), "wall", 5),))
+
+
+def test_calls_from_several_threads_agree() -> None:
+    scenes = [WALL._replace(segments=n) for n in (1, 2, 3, 4)] * 3
+    expected = [planc.plan(s, solver="yices").to_dict()["status"] for s in scenes]
+    found: list[str | None] = [None] * len(scenes)
+
+    def work(i: int) -> None:
+        found[i] = planc.plan(scenes[i], solver="yices").to_dict()["status"]
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(len(scenes))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert found == expected and "sat" in found and "unsat" in found
+
+
+def test_nothing_is_printed(capsys: pytest.CaptureFixture[str]) -> None:
+    planc.plan(MAZE)
+    with pytest.raises(planc.SolverError):
+        planc.plan(MAZE, solver_cmd="false")
+    captured = capsys.readouterr()
+    assert captured.out == captured.err == ""
