@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Any
 __version__ = "0.1.0"
 
 if TYPE_CHECKING:
-    from .api import compile_scene, load_scene, plan, solver_for
+    from .api import compile_scene, decode, load_scene, plan, solver_for
     from .errors import PlancError, SceneError, SceneProblem, SolverError, SolverUnavailable, UsageError
     from .planner.runner import Result
     from .scene.model import Box, Scene
@@ -24,6 +24,7 @@ _EXPORTS = {
     "load_scene": "api",
     "plan": "api",
     "compile_scene": "api",
+    "decode": "api",
     "solver_for": "api",
     "Result": "planner.runner",
     "Scene": "scene.model",
@@ -47,6 +48,7 @@ __all__ = [
     "UsageError",
     "__version__",
     "compile_scene",
+    "decode",
     "load_scene",
     "plan",
     "solver_for",

@@ -9,24 +9,29 @@ module state that another call could see, so calls may run in several threads at
 
 from __future__ import annotations
 
+import datetime
 import io
 import os
 import time
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from .errors import SolverUnavailable, UsageError
+from . import __version__
+from .errors import GridTooLarge, SolverError, SolverUnavailable, UsageError
 from .numbers import json_number
 from .planner.decider import Decider
 from .planner.optimize import minimize as minimize_goals
 from .planner.optimize import parse_goals
-from .planner.runner import Result, run, run_all
+from .planner.runner import Result, checked_path, run, run_all
 from .planner.smooth import smooth as smooth_path
 from .scene.load import checked, read_scene, scene_from_mapping
 from .scene.model import Scene
 from .smt.compile import emit
-from .smt.encode import EncodeOptions
+from .smt.encode import SHARED, EncodeOptions, declared_logic
+from .smt.printer import BenchmarkInfo
+from .solvers.answer import parse_answer
 from .solvers.base import Adapter, Job
+from .solvers.grid import solve_grid
 from .solvers.process import check_command
 from .solvers.registry import ALL, command_solver, default_solver, get_solver, has_incremental, installed
 
@@ -201,10 +206,107 @@ def _minimized(
     return result
 
 
-def compile_scene(scene: SceneLike, *, encoding: str = "shared", benchmark: bool = False) -> str:
-    """The SMT-LIB2 script planc emits for `scene` (`planc SCENE` prints the same)."""
-    if benchmark:
-        raise UsageError("SMT-LIB benchmark files (benchmark=True) are not built yet")
+def compile_scene(
+    scene: SceneLike,
+    *,
+    encoding: str = "shared",
+    benchmark: bool = False,
+    status: str | None = None,
+    category: str = "crafted",
+    timeout: float | None = 60,
+) -> str:
+    """The SMT-LIB2 script planc emits for `scene` (`planc SCENE` prints the same).  With
+    `benchmark`, an SMT-LIB benchmark file: `status` as given, else decided by solving
+    (`benchmark_status`); `category` crafted, random or industrial."""
+    chosen = load_scene(scene)
+    options = _options(encoding, "auto", None, [], None)
+    info = benchmark_info(chosen, status, category, timeout, options) if benchmark else None
     out = io.StringIO()
-    emit(load_scene(scene), out, _options(encoding, "auto", None, [], None))
+    emit(chosen, out, options, info)
     return out.getvalue()
+
+
+def decode(scene: SceneLike, answer: str, *, encoding: str = "shared", source: str = "answer") -> Result:
+    """The result of what a solver printed for `planc SCENE` (sat and the get-value list,
+    or unsat), the path checked against the scene, as `plan` gives it.  A missing value,
+    an unreadable answer or a path that fails the check is a `SolverError`."""
+    chosen = load_scene(scene)
+    options = _options(encoding, "auto", None, [], None)
+    problem = Job(chosen, options).problem
+    found = parse_answer(source, answer, "", 0, problem.names())
+    path = checked_path(chosen, source, problem, found)
+    result = Result(found.status, "decode", declared_logic(chosen), path)
+    result.domain = chosen.domain
+    return result
+
+
+STATUSES = ("sat", "unsat", "unknown")
+CATEGORIES = ("crafted", "random", "industrial")
+STATUS_SOLVERS = ("yices", "z3")  # two SMT solvers must agree; the grid planner too where cheap
+
+
+def benchmark_info(
+    scene: Scene,
+    status: str | None,
+    category: str,
+    timeout: float | None = 60,
+    options: EncodeOptions = SHARED,
+) -> BenchmarkInfo:
+    """The header of `scene`'s benchmark file; its status decided by solving unless given."""
+    if category not in CATEGORIES:
+        raise UsageError(f"category {category!r}: choose {', '.join(CATEGORIES)}")
+    if status is None:
+        status = benchmark_status(scene, timeout, options)[0]
+    elif status not in STATUSES:
+        raise UsageError(f"status {status!r}: choose {', '.join(STATUSES)}")
+    return BenchmarkInfo(status, category, benchmark_source(scene))
+
+
+def benchmark_status(
+    scene: Scene, timeout: float | None = 60, options: EncodeOptions = SHARED
+) -> tuple[str, dict[str, float]]:
+    """sat or unsat when the SMT solvers of `STATUS_SOLVERS` agree (each on the full
+    formula, no presolve; a path is checked) and so does the grid planner where its grid
+    is small enough; unknown when one runs out of time.  A disagreement is a
+    `SolverError`.  Also each solver's seconds."""
+    answers: dict[str, str] = {}
+    seconds: dict[str, float] = {}
+    job = Job(scene, options)
+    for name in STATUS_SOLVERS:
+        adapter = get_solver(name)
+        if not adapter.available():
+            continue
+        try:
+            result = run(scene, adapter, job, timeout, presolve=False)
+        except SolverError as exc:
+            if "timed out" not in exc.message:
+                raise
+            return "unknown", seconds
+        answers[name], seconds[name] = result.status, result.times["total"]
+    try:
+        answers["grid"] = solve_grid(scene, timeout=timeout).status
+    except GridTooLarge:
+        pass
+    except SolverError:  # the grid planner's own time limit: not a verdict
+        pass
+    smt = [v for k, v in answers.items() if k != "grid"]
+    if len(set(answers.values())) > 1:
+        shown = ", ".join(f"{k} {v}" for k, v in answers.items())
+        raise SolverError(f"solvers disagree on {scene.name or scene.source}: {shown}")
+    if len(answers) < 2 or not smt:
+        raise SolverUnavailable("a benchmark's status needs two solvers that agree: install yices and z3")
+    return smt[0], seconds
+
+
+def benchmark_source(scene: Scene) -> tuple[str, ...]:
+    """The benchmark's :source text: who made it, from what."""
+    size = " x ".join(map(str, scene.space))
+    limit = f"L = {scene.max_length}" if scene.max_length is not None else "no length limit"
+    return (
+        f"Generated by: planc {__version__}",
+        f"Generated on: {datetime.date.today():%Y-%m-%d}",
+        "Application: motion planning among box obstacles (Hung et al., Motion Planning with SMT)",
+        "Target solver: yices, z3, cvc5",
+        f"Scene: {scene.name or '(unnamed)'}, {size}, {len(scene.obstacles)} obstacles, "
+        f"N = {scene.segments}, d = {scene.clearance}, {limit}",
+    )

@@ -73,9 +73,9 @@ def _script(logic: str, sort: str, body: str) -> str:
     [
         pytest.param("QF_IDL", "Int", "(assert (<= (- x y) 3))", id="idl-diff"),
         pytest.param("QF_IDL", "Int", "(assert (or b (> (- x y) (- 3)) (= x y)))", id="idl-mixed"),
-        pytest.param("QF_RDL", "Real", "(assert (< (- x y) (/ (- 7) 2)))", id="rdl-fraction"),
+        pytest.param("QF_RDL", "Real", "(assert (< (- x y) (- 7)))", id="rdl-numeral"),
         pytest.param("QF_LIA", "Int", "(assert (<= (+ x (* 2 y)) 3))", id="lia"),
-        pytest.param("QF_LRA", "Real", "(assert (<= (+ x y) (/ 1 3)))", id="lra"),
+        pytest.param("QF_LRA", "Real", "(assert (<= (+ x y) 3))", id="lra"),
     ],
 )
 def test_checker_accepts(logic: str, sort: str, body: str) -> None:
@@ -93,6 +93,11 @@ def test_checker_accepts(logic: str, sort: str, body: str) -> None:
             "QF_RDL", "Real", "(assert (<= (- x y) (- (/ 1 2))))", "breaks QF_RDL", id="rdl-neg-frac"
         ),
         pytest.param("QF_RDL", "Real", "(assert (<= (- x y) 0.5))", "breaks QF_RDL", id="rdl-decimal"),
+        # numerals only: fractions are in QF_RDL's extensions, not its core (planc scales instead)
+        pytest.param(
+            "QF_RDL", "Real", "(assert (< (- x y) (/ (- 7) 2)))", "breaks QF_RDL", id="rdl-fraction"
+        ),
+        pytest.param("QF_LRA", "Real", "(assert (<= (+ x y) (/ 1 3)))", "breaks QF_LRA", id="lra-fraction"),
         pytest.param("QF_IDL", "Real", "(assert (<= (- x y) 3))", "breaks QF_IDL", id="idl-real-sort"),
         pytest.param("QF_LIA", "Int", "(assert (<= (* x y) 3))", "breaks QF_LIA", id="lia-nonlinear"),
         pytest.param("QF_IDL", "Int", "(assert (ite b (= x y) b))", "not allowed", id="ite"),

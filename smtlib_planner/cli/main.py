@@ -28,10 +28,11 @@ COMMANDS = {
     "bench": Command("bench", "the paper's Table I and Figures 3-10, and planc beside other planners"),
     "selftest": Command("selftest", "every installed solver against the exact grid planner"),
     "plot": Command("plot", "draw a scene and a result saved as JSON"),
+    "decode": Command("decode", "a solver's answer to planc SCENE, as the checked result"),
 }
 EPILOG = (
     "Exit codes: 0 path found (or compiled), 1 no path within the limits, 2 bad input or usage, "
-    "3 solver failure.  More commands: planc plot SCENE RESULT.json, "
+    "3 solver failure.  More commands: planc plot SCENE RESULT.json, planc decode SCENE ANSWER, "
     "planc bench table1|sweep-n|sweep-d|sweep-length|peers, planc selftest (each with --help)."
 )
 

@@ -28,6 +28,19 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--segments", metavar="N", help="override the scene's segment limit N")
     p.add_argument("--clearance", metavar="D", help="override the scene's clearance d")
     p.add_argument("--max-length", metavar="L", dest="max_length", help="override the scene's length limit L")
+    files = p.add_argument_group("SMT-LIB benchmark files (planc SCENE --benchmark)")
+    files.add_argument(
+        "--benchmark",
+        action="store_true",
+        default=None,
+        help="a file the SMT-LIB benchmark library accepts as it is: its header, no options, "
+        "no get-value, (exit) last; the status decided by solving (yices and z3 agree, the path "
+        "checked, the grid planner too where cheap)",
+    )
+    files.add_argument("--status", choices=("sat", "unsat", "unknown"), help="set the status by hand")
+    files.add_argument(
+        "--category", choices=("crafted", "random", "industrial"), help="the file's category (crafted)"
+    )
     p.add_argument("--solve", action="store_true", help="solve the scene and print the checked path")
     group = p.add_argument_group("solving (planc --solve SCENE)")
     dests = [action.dest for action in _solve_arguments(group)]
@@ -88,6 +101,12 @@ def _solve_arguments(group: argparse._ArgumentGroup) -> list[argparse.Action]:
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.benchmark is None:
+        for flag in ("status", "category"):
+            if getattr(args, flag) is not None:
+                raise UsageError(f"--{flag} needs --benchmark")
+    if args.solve and args.benchmark:
+        raise UsageError("--benchmark writes a benchmark file; it cannot be combined with --solve")
     if not args.solve:
         for dest in args.solve_flags:
             if getattr(args, dest) is not None:
@@ -110,11 +129,16 @@ def compile_scene(args: argparse.Namespace) -> int:
 
     scene = load(args)
     options = EncodeOptions(args.encoding)
+    info = None
+    if args.benchmark:
+        from ..api import benchmark_info
+
+        info = benchmark_info(scene, args.status, args.category or "crafted", options=options)
     if args.output:
-        emit_file(scene, args.output, options)
+        emit_file(scene, args.output, options, info)
     else:
         with stdout_guard():
-            emit(scene, sys.stdout, options)
+            emit(scene, sys.stdout, options, info)
             sys.stdout.flush()
     return 0
 

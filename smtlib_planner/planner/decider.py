@@ -17,8 +17,9 @@ the registry's incremental form of the named one (`registry.incremental_solver`)
 from __future__ import annotations
 
 import time
+from fractions import Fraction
 
-from ..numbers import Num
+from ..numbers import Num, exact
 from ..scene.model import Scene
 from ..smt.formula import Node, boolean, conj, diff, implies, lin
 from ..solvers.base import Job
@@ -76,7 +77,8 @@ class Decider:
             literal = self.bounds.get(limit)
             if literal is None:
                 literal = self.bounds[limit] = f"act_l{len(self.bounds) + 1}"
-                total = lin("<=", [(1, v) for v in self.job.problem.lengths], limit)
+                problem = self.job.problem  # its constants are the scene's times its scale
+                total = lin("<=", [(1, v) for v in problem.lengths], exact(Fraction(limit) * problem.scale))
                 self._declare(literal, total)
             assume.append(literal)
         bools, nodes = self.pending_bools, self.pending_nodes

@@ -19,9 +19,16 @@ from ..smt.formula import Problem
 
 
 def decode(problem: Problem, values: Mapping[str, Num]) -> list[Point]:
-    """The path vertices of a model: each variable minus the origin, repeats removed."""
-    origin = values[problem.origin]
-    points = [tuple(exact(values[name] - origin) for name in vertex) for vertex in problem.vertices]
+    """The path vertices of a model: each variable minus the origin (divided by the
+    formula's scale), repeats removed."""
+    origin, k = values[problem.origin], problem.scale
+    if k == 1:
+        points = [tuple(exact(values[name] - origin) for name in vertex) for vertex in problem.vertices]
+    else:  # the formula's numbers were the scene's times k
+        points = [
+            tuple(exact(Fraction(values[name] - origin) / k) for name in vertex)
+            for vertex in problem.vertices
+        ]
     return simplify(points)
 
 

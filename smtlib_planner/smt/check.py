@@ -20,12 +20,8 @@ class _Checker:
         return isinstance(e, str) and self.sorts.get(e) == self.num_sort
 
     def dl_const(self, e: SExpr) -> bool:
-        """n or (- n); in QF_RDL also (/ n m) and (/ (- n) m) with m != 0."""
-        if _signed_numeral(e):
-            return True
-        if self.logic != "QF_RDL" or not (isinstance(e, list) and len(e) == 3 and e[0] == "/"):
-            return False
-        return _signed_numeral(e[1]) and is_numeral(e[2]) and int(str(e[2])) != 0
+        """n or (- n): the logics' core language (no `/`, no decimals, in QF_RDL too)."""
+        return _signed_numeral(e)
 
     def dl_atom(self, e: list[SExpr]) -> bool:
         if len(e) != 3:
@@ -47,12 +43,11 @@ class _Checker:
         if head == "*" and len(args) == 2:
             consts = [a for a in args if self.is_const(a)]
             return bool(consts) and all(self.lin_term(a) for a in args)
-        return self.num_sort == "Real" and head == "/" and self.is_const(e)
+        return False
 
     def is_const(self, e: SExpr) -> bool:
-        if isinstance(e, str):
-            return is_numeral(e)
-        return bool(e) and e[0] in ("-", "/") and all(self.is_const(a) for a in e[1:])
+        """A numeral or a negated one (planc writes no other constant)."""
+        return _signed_numeral(e)
 
     def formula(self, e: SExpr, problems: list[str], where: str) -> None:
         if isinstance(e, str):
@@ -81,18 +76,60 @@ def _signed_numeral(e: SExpr) -> bool:
 
 def check_text(text: str) -> list[str]:
     """Problems of an emitted script against the letter of its logic; [] when clean."""
-    problems: list[str] = []
     commands = parse_all(text)
     heads = [c[0] if isinstance(c, list) and c else None for c in commands]
     if "set-logic" not in heads:
         return ["no set-logic command"]
     logic_at = heads.index("set-logic")
-    logic = str(commands[logic_at][1])
-    if logic not in ATOM_KIND:
-        return [f"unexpected logic {logic}"]
     models = ["set-option", ":produce-models", "true"]
+    problems = _body(commands, str(commands[logic_at][1]))
     if models not in commands[:logic_at]:
         problems.append("(set-option :produce-models true) must come before set-logic")
+    if heads[-2:] != ["check-sat", "get-value"]:  # the contract: answer, then the vertices
+        problems.append("the script must end with (check-sat) (get-value ...)")
+    return problems
+
+
+BENCHMARK_INFO = (":smt-lib-version", ":source", ":license", ":category", ":status")
+CATEGORIES = ('"crafted"', '"random"', '"industrial"')
+
+
+def check_benchmark(text: str) -> list[str]:
+    """Problems of a benchmark file against the SMT-LIB library's submission rules (the
+    header's commands first, in order; no options, no model commands; one check-sat;
+    `(exit)` last) and against its logic's letter; [] when clean."""
+    commands = parse_all(text)
+    heads = [c[0] if isinstance(c, list) and c else None for c in commands]
+    problems = []
+    first = [("set-info", ":smt-lib-version"), ("set-logic", None)]
+    first += [("set-info", key) for key in BENCHMARK_INFO[1:]]
+    for k, (head, key) in enumerate(first):
+        cmd = commands[k] if k < len(commands) else None
+        if not (isinstance(cmd, list) and cmd[:1] == [head] and (key is None or cmd[1:2] == [key])):
+            problems.append(f"command {k + 1} must be ({head}{' ' + key if key else ''} ...)")
+    if problems:
+        return problems
+    if commands[0] != ["set-info", ":smt-lib-version", "2.6"]:
+        problems.append("the SMT-LIB version must be 2.6")
+    if commands[4][2] not in CATEGORIES:
+        problems.append(f"category {commands[4][2]} is not one of {', '.join(CATEGORIES)}")
+    if commands[5][2] not in ("sat", "unsat", "unknown"):
+        problems.append(f"status {commands[5][2]} is not sat, unsat or unknown")
+    for banned in ("set-option", "get-value", "get-model", "get-assignment", "push", "pop"):
+        if banned in heads:
+            problems.append(f"a benchmark file has no ({banned} ...)")
+    if heads.count("check-sat") != 1:
+        problems.append(f"{heads.count('check-sat')} check-sat commands, not one")
+    if heads[-2:] != ["check-sat", "exit"]:
+        problems.append("the file must end with (check-sat) (exit)")
+    return problems + _body(commands, str(commands[1][1]))
+
+
+def _body(commands: list[SExpr], logic: str) -> list[str]:
+    """Declarations and assertions held to `logic`."""
+    if logic not in ATOM_KIND:
+        return [f"unexpected logic {logic}"]
+    problems: list[str] = []
     sorts: dict[str, str] = {}
     checker = _Checker(logic, sorts)
     for i, cmd in enumerate(commands):
@@ -114,6 +151,4 @@ def check_text(text: str) -> list[str]:
     bad_sorts = sorted({s for s in sorts.values() if s not in (checker.num_sort, "Bool")})
     if bad_sorts:
         problems.append(f"{logic} declares sorts {bad_sorts}")
-    if heads[-2:] != ["check-sat", "get-value"]:  # the contract: answer, then the vertices
-        problems.append("the script must end with (check-sat) (get-value ...)")
     return problems

@@ -11,7 +11,7 @@ from typing import TextIO
 from ..scene.model import Scene
 from .encode import SHARED, EncodeOptions, declared_logic, describe, encode, encode_stream
 from .formula import Problem
-from .printer import write_problem
+from .printer import BenchmarkInfo, write_problem
 
 
 @contextmanager
@@ -32,18 +32,24 @@ def build(scene: Scene, options: EncodeOptions = SHARED) -> Problem:
         return encode(scene, options)
 
 
-def emit(scene: Scene, stream: TextIO, options: EncodeOptions = SHARED) -> str:
-    """Write the script for `scene` to `stream` as it is built; returns its logic.
+def emit(
+    scene: Scene, stream: TextIO, options: EncodeOptions = SHARED, benchmark: BenchmarkInfo | None = None
+) -> str:
+    """Write the script for `scene` to `stream` as it is built; returns its logic.  With
+    `benchmark`, an SMT-LIB benchmark file (`printer.BenchmarkInfo`).
 
     Assertions are printed and dropped one by one, so memory stays proportional to one
     vertex's clearance atoms, not to the whole formula."""
     with no_gc():
         problem, assertions = encode_stream(scene, options, keep=False)
         header = describe(scene, options)
-        return write_problem(problem, header, stream.write, declared_logic(scene), assertions)
+        logic = declared_logic(scene)
+        return write_problem(problem, header, stream.write, logic, assertions, benchmark=benchmark)
 
 
-def emit_file(scene: Scene, path: str, options: EncodeOptions = SHARED) -> str:
+def emit_file(
+    scene: Scene, path: str, options: EncodeOptions = SHARED, benchmark: BenchmarkInfo | None = None
+) -> str:
     """Write the script to `path` atomically: a temporary file renamed into place."""
     import tempfile  # 8 ms to import: only when writing a file
 
@@ -51,7 +57,7 @@ def emit_file(scene: Scene, path: str, options: EncodeOptions = SHARED) -> str:
     fd, tmp = tempfile.mkstemp(prefix=".planc-", suffix=".smt2", dir=folder)
     try:
         with os.fdopen(fd, "w", encoding="ascii", newline="\n") as out:
-            logic = emit(scene, out, options)
+            logic = emit(scene, out, options, benchmark)
         os.replace(tmp, path)
     except BaseException:
         os.unlink(tmp)

@@ -18,10 +18,12 @@ from __future__ import annotations
 
 import functools
 import itertools
+import math
 from collections.abc import Iterator, Sequence
+from fractions import Fraction
 from typing import NamedTuple
 
-from ..numbers import Num, show_point
+from ..numbers import Num, exact, show_point
 from ..scene.model import Scene, Zone
 from .formula import FALSE, TRUE, Node, Problem, Sort, conj, diff, disj, lin
 from .zones import zones
@@ -148,7 +150,7 @@ def _length(segs: list[Segment], lengths: list[str], limit: Num) -> list[Node]:
 Segment = tuple[tuple[str, ...], tuple[str, ...]]
 
 
-def _layout(scene: Scene, encoding: str) -> tuple[Problem, list[Segment]]:
+def _layout(scene: Scene, encoding: str, scale: int = 1) -> tuple[Problem, list[Segment]]:
     """The declarations: every variable, the path vertices, the segments' end points."""
     if encoding not in ENCODINGS:
         raise ValueError(f"unknown encoding {encoding!r}")
@@ -164,7 +166,7 @@ def _layout(scene: Scene, encoding: str) -> tuple[Problem, list[Segment]]:
     if scene.max_length is not None:
         lengths = [pool.scalar(f"len{i}{axis}") for i in range(1, n + 1) for axis in AXES[: scene.dim]]
     sort: Sort = "Int" if scene.domain == "int" else "Real"
-    return Problem(sort, ORIGIN, pool.names, verts, lengths), segs
+    return Problem(sort, ORIGIN, pool.names, verts, lengths, scale), segs
 
 
 @functools.lru_cache(maxsize=64)
@@ -218,10 +220,40 @@ def _assertions(
             yield "6", node
 
 
+def scale_of(scene: Scene) -> int:
+    """What every number of `scene` is multiplied by in the formula so that each constant
+    is a numeral (QF_RDL's core language has no `/`): the common denominator of all its
+    numbers, the length limit included; 1 for an int scene."""
+    limit = [] if scene.max_length is None else [Fraction(scene.max_length).denominator]
+    return math.lcm(scene.denominator(), *limit)
+
+
+def scaled(scene: Scene, k: int) -> Scene:
+    """`scene` with every number multiplied by `k` (exactly: ints when whole)."""
+    if k == 1:
+        return scene
+
+    def up(point: tuple[Num, ...]) -> tuple[Num, ...]:
+        return tuple(exact(Fraction(v) * k) for v in point)
+
+    boxes = tuple(box._replace(lo=up(box.lo), hi=up(box.hi)) for box in scene.obstacles)
+    limit = None if scene.max_length is None else exact(Fraction(scene.max_length) * k)
+    return scene._replace(
+        space=up(scene.space),
+        start=up(scene.start),
+        goal=up(scene.goal),
+        obstacles=boxes,
+        clearance=exact(Fraction(scene.clearance) * k),
+        max_length=limit,
+    )
+
+
 def encode(scene: Scene, options: EncodeOptions = SHARED) -> Problem:
-    """Build the formula of `scene` with its N, d and optional L."""
-    problem, segs = _layout(scene, options.encoding)
-    problem.assertions.extend(_assertions(scene, options, problem, segs))
+    """Build the formula of `scene` with its N, d and optional L (its numbers scaled to
+    integers, `scale_of`; `Problem.scale` says by what)."""
+    k = scale_of(scene)
+    problem, segs = _layout(scene, options.encoding, k)
+    problem.assertions.extend(_assertions(scaled(scene, k), options, problem, segs))
     return problem
 
 
@@ -231,8 +263,9 @@ def encode_stream(
     """The problem's declarations now and its assertions as they are built, so a printer
     can send text to a solver before the encoding is done.  With `keep` each assertion
     is also stored: once the iterator is exhausted the problem is complete."""
-    problem, segs = _layout(scene, options.encoding)
-    assertions = _assertions(scene, options, problem, segs)
+    k = scale_of(scene)
+    problem, segs = _layout(scene, options.encoding, k)
+    assertions = _assertions(scaled(scene, k), options, problem, segs)
     if not keep:
         return problem, assertions
 
@@ -274,4 +307,9 @@ def describe(scene: Scene, options: EncodeOptions) -> list[str]:
     ]
     if scene.max_length is not None:
         lines.append("lenia >= |change of axis a along segment i|, sum of them <= L (formula (6), linear)")
+    k = scale_of(scene)
+    if k != 1:
+        lines.append(
+            f"scale {k}: every constant is the scene's number x {k} (numerals only); coordinate = value / {k}"
+        )
     return lines

@@ -105,9 +105,11 @@ class Problem:
     ``vertices[i][a]`` names the variable of axis ``a`` of the i-th path vertex (start
     first, goal last); a coordinate's value is that variable minus ``origin``.
     ``lengths`` names formula (6)'s length variables (none without a length limit).
+    ``scale``: every constant is the scene's number times it (a real scene's numbers made
+    numerals), so a coordinate is (variable - origin) / scale.
     """
 
-    __slots__ = ("assertions", "lengths", "origin", "sort", "variables", "vertices")
+    __slots__ = ("assertions", "lengths", "origin", "scale", "sort", "variables", "vertices")
 
     def __init__(
         self,
@@ -116,7 +118,9 @@ class Problem:
         variables: list[str],
         vertices: list[tuple[str, ...]],
         lengths: Sequence[str] = (),
+        scale: int = 1,
     ) -> None:
+        self.scale = scale
         self.sort = sort
         self.origin = origin
         self.variables = variables

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Sequence
 from fractions import Fraction
+from typing import NamedTuple
 
 from ..numbers import Num
 from .formula import Node, Problem, logic_of
@@ -148,8 +149,12 @@ def write_problem(
     assertions: Iterable[tuple[str, Node]] | None = None,
     chunk_size: int = CHUNK,
     ending: bool = True,
+    benchmark: BenchmarkInfo | None = None,
 ) -> str:
     """Stream the whole script to `write`; returns the logic it declared.
+
+    With `benchmark`, the script is an SMT-LIB benchmark file: the library's header in its
+    order, no options, no `get-value`, `(exit)` last.
 
     With `assertions` (an iterator from `encode.encode_stream`) the formula is printed as
     it is built, under the given `logic`, which is then checked against the atoms printed.
@@ -161,12 +166,13 @@ def write_problem(
         logic = logic or logic_of(problem)
     elif logic is None:
         raise ValueError("a streamed formula needs its logic declared up front")
-    write("\n".join(_head(problem, header, logic)) + "\n")
+    head = _benchmark_head(benchmark, logic) if benchmark is not None else _options(logic)
+    write("\n".join(_head(problem, header, logic, head)) + "\n")
     printer = Printer()
     chunk = _assert_lines(assertions, printer, write, chunk_size)
     if ending:
         chunk.append("(check-sat)")
-        chunk.append(get_value(problem.names()))
+        chunk.append(get_value(problem.names()) if benchmark is None else "(exit)")
     write("\n".join(chunk) + "\n")
     if printer.linear != (logic in ("QF_LIA", "QF_LRA")):
         raise AssertionError(
@@ -175,12 +181,38 @@ def write_problem(
     return logic
 
 
-def _head(problem: Problem, header: Iterable[str], logic: str) -> list[str]:
-    """Comments, options, the logic and the declarations."""
+class BenchmarkInfo(NamedTuple):
+    """What an SMT-LIB benchmark file says of itself (the library's submission rules)."""
+
+    status: str  # sat, unsat or unknown
+    category: str  # crafted, random or industrial
+    source: tuple[str, ...]  # the :source text, line by line
+    license: str = "https://creativecommons.org/licenses/by/4.0/"
+
+
+def _options(logic: str) -> list[str]:
+    """A script's first commands: models on (yices wants it before the logic), the logic."""
+    return ["(set-option :produce-models true)", f"(set-logic {logic})"]
+
+
+def _benchmark_head(info: BenchmarkInfo, logic: str) -> list[str]:
+    """A benchmark file's first commands, in the order the library requires."""
+    source = "\n".join(line.replace("|", "/").replace("\\", "/") for line in info.source)
+    return [
+        "(set-info :smt-lib-version 2.6)",
+        f"(set-logic {logic})",
+        f"(set-info :source |\n{source}\n|)",
+        f'(set-info :license "{info.license}")',
+        f'(set-info :category "{info.category}")',
+        f"(set-info :status {info.status})",
+    ]
+
+
+def _head(problem: Problem, header: Iterable[str], logic: str, commands: list[str]) -> list[str]:
+    """Comments, the first commands, the declarations."""
     head = [f"; {_comment(line)}" for line in header]
     head.append(f"; logic {logic}: every atom is {ATOM_KIND[logic]}")
-    head.append("(set-option :produce-models true)")
-    head.append(f"(set-logic {logic})")
+    head.extend(commands)
     head.extend(f"(declare-fun {v} () {problem.sort})" for v in problem.variables)
     return head
 
