@@ -16,7 +16,6 @@ import time
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from . import __version__
 from .errors import GridTooLarge, SolverError, SolverUnavailable, UsageError
 from .numbers import json_number
 from .planner.decider import Decider
@@ -34,6 +33,7 @@ from .solvers.base import Adapter, Job
 from .solvers.grid import solve_grid
 from .solvers.process import check_command
 from .solvers.registry import ALL, command_solver, default_solver, get_solver, has_incremental, installed
+from .version import __version__
 
 SceneLike = Scene | str | os.PathLike[str] | Mapping[str, Any]
 STRATEGIES = ("auto", "full")

@@ -15,7 +15,7 @@ import socket
 from collections.abc import Mapping, Sequence
 from typing import NamedTuple
 
-from .. import __version__
+from ..version import __version__
 
 # ompl::base::PlannerStatus, in its order (the values are the indices)
 STATUS = (

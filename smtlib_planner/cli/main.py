@@ -15,8 +15,8 @@ from collections.abc import Callable, Sequence
 from types import ModuleType
 from typing import NamedTuple
 
-from .. import __version__
 from ..errors import PlancError, SceneError, SolverError, StdoutClosed, Terminated
+from ..version import __version__
 
 
 class Command(NamedTuple):
@@ -29,11 +29,13 @@ COMMANDS = {
     "selftest": Command("selftest", "every installed solver against the exact grid planner"),
     "plot": Command("plot", "draw a scene and a result saved as JSON"),
     "decode": Command("decode", "a solver's answer to planc SCENE, as the checked result"),
+    "family": Command("family", "a family of SMT-LIB benchmark files with trusted statuses"),
 }
 EPILOG = (
     "Exit codes: 0 path found (or compiled), 1 no path within the limits, 2 bad input or usage, "
     "3 solver failure.  More commands: planc plot SCENE RESULT.json, planc decode SCENE ANSWER, "
-    "planc bench table1|sweep-n|sweep-d|sweep-length|peers, planc selftest (each with --help)."
+    "planc family OUT, planc bench table1|sweep-n|sweep-d|sweep-length|peers, planc selftest "
+    "(each with --help)."
 )
 
 

@@ -1,0 +1,103 @@
+"""The family's solver table, the way SMT-COMP reports: per family and logic, each
+solver's solved count, time and disagreements with the file's :status.
+
+    python benchmarks/family_table.py [SEEDS] > benchmarks/records/family.txt
+
+Writes the family (`planc family`, the default rows) to a temporary folder, then runs
+every file as it is through yices-smt2 and z3 -in (binaries) and cvc5 (its Python API, the
+wheel has no binary), 60 s each.
+"""
+
+from __future__ import annotations
+
+import collections
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+from _common import PLANC, planc_env
+
+from smtlib_planner.bench.family import read_manifest
+from smtlib_planner.solvers.process import find_command
+
+TIMEOUT = 60
+
+
+def binary(argv: list[str], text: str) -> tuple[str, float]:
+    exe = find_command(argv[0])
+    assert exe is not None, argv[0]
+    t0 = time.perf_counter()
+    try:
+        done = subprocess.run([exe, *argv[1:]], input=text, capture_output=True, text=True, timeout=TIMEOUT)
+    except subprocess.TimeoutExpired:
+        return "timeout", TIMEOUT
+    return (done.stdout.split() or ["none"])[0], time.perf_counter() - t0
+
+
+def cvc5_api(text: str) -> tuple[str, float]:
+    import cvc5
+
+    from smtlib_planner.solvers.cvc5_api import invoke_all
+
+    tm = cvc5.TermManager()
+    solver = cvc5.Solver(tm)
+    solver.setOption("tlimit-per", str(TIMEOUT * 1000))
+    symbols = cvc5.SymbolManager(tm)
+    parser = cvc5.InputParser(solver, symbols)
+    t0 = time.perf_counter()
+    parser.setStringInput(cvc5.InputLanguage.SMT_LIB_2_6, text, "family")
+    out = invoke_all(parser, solver, symbols, TIMEOUT)
+    return (out.split() or ["none"])[0], time.perf_counter() - t0
+
+
+SOLVERS = {
+    "yices": lambda text: binary(["yices-smt2"], text),
+    "z3": lambda text: binary(["z3", "-in"], text),
+    "cvc5 (API)": cvc5_api,
+}
+
+
+def main() -> None:
+    seeds = sys.argv[1] if len(sys.argv) > 1 else "5"
+    with tempfile.TemporaryDirectory() as out:
+        argv = [*PLANC, "family", out, "--seeds", seeds, "--jobs", "2", "--scenes"]
+        argv += [os.path.join("scenes", name) for name in sorted(os.listdir("scenes"))]
+        t0 = time.perf_counter()
+        done = subprocess.run(argv, env=planc_env(), check=True, capture_output=True, text=True)
+        made = time.perf_counter() - t0
+        rows = read_manifest(out)
+        print(f"# python benchmarks/family_table.py {seeds}: {len(rows)} files, written in {made:.1f} s")
+        print(f"# {done.stdout.strip()}")
+        table: dict[tuple[str, str], dict[str, list[float]]] = collections.defaultdict(dict)
+        wrong: collections.Counter[tuple[str, str, str]] = collections.Counter()
+        counts: collections.Counter[tuple[str, str, str]] = collections.Counter()
+        for row in rows:
+            with open(os.path.join(out, row["path"])) as f:
+                text = f.read()
+            key = (row["family"], row["logic"])
+            counts[(*key, row["status"])] += 1
+            for name, solve in SOLVERS.items():
+                answer, seconds = solve(text)
+                times = table[key].setdefault(name, [])
+                if answer == row["status"]:
+                    times.append(seconds)
+                elif answer in ("sat", "unsat"):
+                    wrong[(*key, name)] += 1
+    print("| family | logic | files (sat / unsat) | " + " | ".join(f"{n}: solved, s" for n in SOLVERS) + " |")
+    print("|---|---|---|" + "---|" * len(SOLVERS))
+    for key in sorted(table):
+        sat, unsat = counts[(*key, "sat")], counts[(*key, "unsat")]
+        files = f"{sat + unsat} ({sat} / {unsat})"
+        cells = []
+        for name in SOLVERS:
+            times = table[key].get(name, [])
+            bad = f", {wrong[(*key, name)]} WRONG" if wrong[(*key, name)] else ""
+            cells.append(f"{len(times)}, {sum(times):.2f}{bad}")
+        print(f"| {key[0]} | {key[1]} | {files} | " + " | ".join(cells) + " |")
+    print(f"disagreements with :status: {sum(wrong.values())}")
+
+
+if __name__ == "__main__":
+    main()

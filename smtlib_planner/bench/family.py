@@ -1,0 +1,185 @@
+"""`planc family OUT`: a family of SMT-LIB benchmark files with trusted statuses.
+
+The first box-obstacle motion-planning family for the library, in its layout:
+`OUT/non-incremental/<LOGIC>/<YYYYMMDD>-planc-<family>/<name>.smt2` and `OUT/manifest.csv`
+(one row per file).  Families:
+
+- `tablei`: the paper's Table I instances at the row's N (QF_IDL), random;
+- `phase`: the hardest ones, at the phase transition: N = the fewest segments (sat) and
+  one less (unsat), from the exact grid planner (QF_IDL);
+- `length`: with a length limit at the shortest length within N (sat) and one below
+  (unsat) (QF_LIA);
+- `crafted`: the scene files given with `--scenes`.
+
+Every status is decided by solving (`api.benchmark_status`: yices and z3 agree, the path
+checked, the grid planner too where cheap).  Instances whose start or goal lies in a
+clearance zone are left out (the formula folds to false), as are repeats of a formula
+already written and files over the library's 50 MB.
+"""
+
+from __future__ import annotations
+
+import csv
+import datetime
+import hashlib
+import io
+import os
+from collections.abc import Sequence
+from typing import NamedTuple
+
+from ..api import benchmark_source, benchmark_status, load_scene
+from ..errors import GridTooLarge
+from ..planner.path import blocked_reason
+from ..scene.generate import random_scene
+from ..scene.model import Scene
+from ..smt.compile import emit
+from ..smt.encode import declared_logic
+from ..smt.printer import BenchmarkInfo
+from ..solvers.grid import solve_grid
+from .table1 import Row
+from .tasks import run_tasks, write_csv
+
+MAX_BYTES = 50 << 20  # the library's limit per file
+COLUMNS = [
+    "path", "logic", "status", "category", "family", "name", "W", "M", "N", "d", "L", "seed",
+    "obstacles", "bytes", "sha256", "yices_s", "z3_s",
+]  # fmt: skip
+FAMILIES = ("tablei", "phase", "length")
+
+
+class Instance(NamedTuple):
+    """One file to write: its family, its scene, and where it came from."""
+
+    family: str
+    category: str
+    scene: Scene
+    row: Row | None
+    seed: int | None
+
+
+def instances(rows: Sequence[Row], seeds: int, families: Sequence[str] = FAMILIES) -> list[Instance]:
+    """The random families' instances: per row and seed, the scene at the row's N, the
+    phase pair and the length pair (where the scene has a path at all)."""
+    out = []
+    for row in rows:
+        w, m, n = row
+        for seed in range(seeds):
+            scene = random_scene((w, w, w), m, n, seed)
+            if blocked_reason(scene) is not None:
+                continue
+            if "tablei" in families:
+                out.append(Instance("tablei", "random", _named(scene, "tablei"), row, seed))
+            out += _pairs(scene, row, seed, families)
+    return out
+
+
+def _pairs(scene: Scene, row: Row, seed: int, families: Sequence[str]) -> list[Instance]:
+    """N = k and k - 1 (k the fewest segments), and L = L* and L* - 1 within the row's N."""
+    try:
+        fewest = solve_grid(scene._replace(segments=4 * max(scene.segments, 8)))
+    except GridTooLarge:
+        return []
+    out = []
+    k = fewest.segments
+    if "phase" in families and k is not None and k >= 2:
+        for n in (k, k - 1):
+            out.append(Instance("phase", "random", _named(scene._replace(segments=n), "phase"), row, seed))
+    if "length" in families:
+        bound = scene._replace(max_length=scene.segments * max(scene.space) * scene.dim)
+        best = solve_grid(bound).length
+        if best is not None and best >= 1:
+            for limit in (int(best), int(best) - 1):
+                out.append(
+                    Instance(
+                        "length", "random", _named(bound._replace(max_length=limit), "length"), row, seed
+                    )
+                )
+    return out
+
+
+def _named(scene: Scene, family: str) -> Scene:
+    limit = f"-L{scene.max_length}" if scene.max_length is not None else ""
+    base = (scene.name or "scene").rsplit("-seed", 1)
+    seed = f"-s{base[1]}" if len(base) == 2 else ""
+    return scene._replace(name=f"{family}-{base[0]}-N{scene.segments}{limit}{seed}")
+
+
+class Written(NamedTuple):
+    row: dict[str, str] | None  # the manifest row, None when the file was left out
+    reason: str
+
+
+def write_one(task: tuple[Instance, str, str, float]) -> Written:
+    """Decide the status, write the file (if it is new and small enough): its manifest row."""
+    instance, out_dir, day, timeout = task
+    scene = instance.scene
+    status, seconds = benchmark_status(scene, timeout)
+    logic = declared_logic(scene)
+    info = BenchmarkInfo(status, instance.category, benchmark_source(scene))
+    buffer = io.StringIO()
+    emit(scene, buffer, benchmark=info)
+    text = buffer.getvalue()
+    if len(text) > MAX_BYTES:
+        return Written(None, f"{scene.name}: over 50 MB")
+    folder = os.path.join("non-incremental", logic, f"{day}-planc-{instance.family}")
+    path = os.path.join(folder, f"{scene.name}.smt2")
+    os.makedirs(os.path.join(out_dir, folder), exist_ok=True)
+    with open(os.path.join(out_dir, path), "w", encoding="ascii", newline="\n") as f:
+        f.write(text)
+    body = text.split("(set-info :status", 1)[1].split("\n", 1)[1]  # the formula, not the header
+    w, m, _ = instance.row if instance.row else ("", "", "")
+    row = {
+        "path": path, "logic": logic, "status": status, "category": instance.category,
+        "family": instance.family, "name": scene.name or "", "W": str(w), "M": str(m),
+        "N": str(scene.segments), "d": str(scene.clearance),
+        "L": "" if scene.max_length is None else str(scene.max_length),
+        "seed": "" if instance.seed is None else str(instance.seed),
+        "obstacles": str(len(scene.obstacles)), "bytes": str(len(text)),
+        "sha256": hashlib.sha256(body.encode()).hexdigest(),
+        "yices_s": _seconds(seconds, "yices"), "z3_s": _seconds(seconds, "z3"),
+    }  # fmt: skip
+    return Written(row, "")
+
+
+def _seconds(times: dict[str, float], name: str) -> str:
+    return f"{times[name]:.5f}" if name in times else ""
+
+
+def family(
+    out_dir: str,
+    rows: Sequence[Row],
+    *,
+    seeds: int = 3,
+    scenes: Sequence[str] = (),
+    families: Sequence[str] = FAMILIES,
+    jobs: int = 1,
+    scheduler: str | None = None,
+    timeout: float = 60,
+) -> list[dict[str, str]]:
+    """Write the family under `out_dir` and its manifest; returns the manifest's rows."""
+    day = f"{datetime.date.today():%Y%m%d}"
+    todo = instances(rows, seeds, families)
+    for path in scenes:
+        scene = load_scene(path)
+        name = os.path.splitext(os.path.basename(path))[0]
+        todo.append(Instance("crafted", "crafted", scene._replace(name=f"crafted-{name}"), None, None))
+    os.makedirs(out_dir, exist_ok=True)
+    manifest: list[dict[str, str]] = []
+    seen: set[str] = set()
+    tasks = [(instance, out_dir, day, timeout) for instance in todo]
+    for written in run_tasks(tasks, write_one, jobs=jobs, scheduler=scheduler):
+        if written.row is None:
+            continue
+        if written.row["sha256"] in seen:  # the same formula under another name: dropped
+            os.remove(os.path.join(out_dir, written.row["path"]))
+            continue
+        seen.add(written.row["sha256"])
+        manifest.append(written.row)
+    manifest.sort(key=lambda r: r["path"])
+    write_csv(os.path.join(out_dir, "manifest.csv"), manifest, COLUMNS)
+    return manifest
+
+
+def read_manifest(out_dir: str) -> list[dict[str, str]]:
+    with open(os.path.join(out_dir, "manifest.csv"), newline="") as f:
+        return list(csv.DictReader(f))

@@ -1,0 +1,66 @@
+"""`planc family`: benchmark files in the library's layout, each status checked again."""
+
+from __future__ import annotations
+
+import csv
+import subprocess
+from pathlib import Path
+
+import pytest
+from conftest import planc, solver_binary
+
+from smtlib_planner.bench.family import family
+from smtlib_planner.scene.load import read_scene
+from smtlib_planner.smt.check import check_benchmark
+from smtlib_planner.solvers.grid import solve_grid
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def test_a_small_family(tmp_path: Path) -> None:
+    manifest = family(
+        str(tmp_path), [(20, 4, 8), (10, 2, 6)], seeds=4, scenes=[str(ROOT / "scenes" / "maze.yaml")]
+    )
+    assert {r["family"] for r in manifest} == {"tablei", "phase", "length", "crafted"}
+    yices = solver_binary("yices-smt2")
+    for row in manifest:
+        path = tmp_path / row["path"]
+        parts = Path(row["path"]).parts
+        assert (
+            parts[0] == "non-incremental"
+            and parts[1] == row["logic"]
+            and parts[2].endswith(f"-planc-{row['family']}")
+        )
+        text = path.read_text()
+        assert check_benchmark(text) == [], row["path"]
+        assert f"(set-info :status {row['status']})" in text
+        if yices is not None:  # the file as the library would run it: the same answer
+            out = subprocess.run([yices], input=text, capture_output=True, text=True).stdout.split()
+            assert out == [row["status"]], row["path"]
+    assert len({r["sha256"] for r in manifest}) == len(manifest)  # no formula twice
+    phase = [r for r in manifest if r["family"] == "phase"]
+    assert phase and {r["status"] for r in phase} == {"sat", "unsat"}
+    for sat in (r for r in phase if r["status"] == "sat"):  # k is the fewest: k - 1 is unsat
+        below = [
+            r
+            for r in phase
+            if r["seed"] == sat["seed"] and r["W"] == sat["W"] and int(r["N"]) == int(sat["N"]) - 1
+        ]
+        assert below and below[0]["status"] == "unsat"
+    lengths = [r for r in manifest if r["family"] == "length"]
+    assert lengths and all(r["logic"] == "QF_LIA" for r in lengths)
+    with open(tmp_path / "manifest.csv", newline="") as f:
+        assert list(csv.DictReader(f)) == manifest
+
+
+def test_the_command_line(tmp_path: Path) -> None:
+    done = planc("family", str(tmp_path / "f"), "--rows", "20:4:8", "--seeds", "2", "--families", "phase")
+    assert done.returncode == 0 and done.stdout.startswith("family: "), done.stderr
+    assert planc("family", str(tmp_path / "g"), "--families", "nope").returncode == 2
+
+
+@pytest.mark.parametrize("scene", ["maze", "sealed-room"])
+def test_crafted_statuses_match_the_grid(tmp_path: Path, scene: str) -> None:
+    path = ROOT / "scenes" / f"{scene}.yaml"
+    [row] = family(str(tmp_path), [], seeds=0, scenes=[str(path)])
+    assert row["category"] == "crafted" and row["status"] == solve_grid(read_scene(str(path))).status
