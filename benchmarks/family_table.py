@@ -4,8 +4,9 @@ solver's solved count, time and disagreements with the file's :status.
     python benchmarks/family_table.py [SEEDS] > benchmarks/records/family.txt
 
 Writes the family (`planc family`, the default rows) to a temporary folder, then runs
-every file as it is through yices-smt2 and z3 -in (binaries) and cvc5 (its Python API, the
-wheel has no binary), 60 s each.
+every file as it is through yices-smt2 --incremental and z3 -in (binaries) and cvc5 (its
+Python API in incremental mode, the wheel has no binary), 60 s each; an incremental
+file's answers must all match its statuses.
 """
 
 from __future__ import annotations
@@ -26,6 +27,7 @@ TIMEOUT = 60
 
 
 def binary(argv: list[str], text: str) -> tuple[str, float]:
+    """The answers (joined by commas: an incremental file has one per check) and seconds."""
     exe = find_command(argv[0])
     assert exe is not None, argv[0]
     t0 = time.perf_counter()
@@ -33,7 +35,7 @@ def binary(argv: list[str], text: str) -> tuple[str, float]:
         done = subprocess.run([exe, *argv[1:]], input=text, capture_output=True, text=True, timeout=TIMEOUT)
     except subprocess.TimeoutExpired:
         return "timeout", TIMEOUT
-    return (done.stdout.split() or ["none"])[0], time.perf_counter() - t0
+    return ",".join(done.stdout.split()) or "none", time.perf_counter() - t0
 
 
 def cvc5_api(text: str) -> tuple[str, float]:
@@ -44,16 +46,17 @@ def cvc5_api(text: str) -> tuple[str, float]:
     tm = cvc5.TermManager()
     solver = cvc5.Solver(tm)
     solver.setOption("tlimit-per", str(TIMEOUT * 1000))
+    solver.setOption("incremental", "true")
     symbols = cvc5.SymbolManager(tm)
     parser = cvc5.InputParser(solver, symbols)
     t0 = time.perf_counter()
     parser.setStringInput(cvc5.InputLanguage.SMT_LIB_2_6, text, "family")
     out = invoke_all(parser, solver, symbols, TIMEOUT)
-    return (out.split() or ["none"])[0], time.perf_counter() - t0
+    return ",".join(out.split()) or "none", time.perf_counter() - t0
 
 
 SOLVERS = {
-    "yices": lambda text: binary(["yices-smt2"], text),
+    "yices": lambda text: binary(["yices-smt2", "--incremental"], text),
     "z3": lambda text: binary(["z3", "-in"], text),
     "cvc5 (API)": cvc5_api,
 }
@@ -62,7 +65,8 @@ SOLVERS = {
 def main() -> None:
     seeds = sys.argv[1] if len(sys.argv) > 1 else "5"
     with tempfile.TemporaryDirectory() as out:
-        argv = [*PLANC, "family", out, "--seeds", seeds, "--jobs", "2", "--scenes"]
+        families = "tablei,phase,length,incremental,large"
+        argv = [*PLANC, "family", out, "--seeds", seeds, "--jobs", "2", "--families", families, "--scenes"]
         argv += [os.path.join("scenes", name) for name in sorted(os.listdir("scenes"))]
         t0 = time.perf_counter()
         done = subprocess.run(argv, env=planc_env(), check=True, capture_output=True, text=True)
@@ -83,7 +87,7 @@ def main() -> None:
                 times = table[key].setdefault(name, [])
                 if answer == row["status"]:
                     times.append(seconds)
-                elif answer in ("sat", "unsat"):
+                elif answer != "timeout":
                     wrong[(*key, name)] += 1
     print("| family | logic | files (sat / unsat) | " + " | ".join(f"{n}: solved, s" for n in SOLVERS) + " |")
     print("|---|---|---|" + "---|" * len(SOLVERS))

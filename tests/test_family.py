@@ -18,9 +18,9 @@ ROOT = Path(__file__).resolve().parent.parent
 
 
 def test_a_small_family(tmp_path: Path) -> None:
-    manifest = family(
-        str(tmp_path), [(20, 4, 8), (10, 2, 6)], seeds=4, scenes=[str(ROOT / "scenes" / "maze.yaml")]
-    )
+    scenes = [str(ROOT / "scenes" / "maze.yaml")]
+    random = ["tablei", "phase", "length"]
+    manifest = family(str(tmp_path), [(20, 4, 8), (10, 2, 6)], seeds=4, scenes=scenes, families=random)
     assert {r["family"] for r in manifest} == {"tablei", "phase", "length", "crafted"}
     yices = solver_binary("yices-smt2")
     for row in manifest:
@@ -64,3 +64,23 @@ def test_crafted_statuses_match_the_grid(tmp_path: Path, scene: str) -> None:
     path = ROOT / "scenes" / f"{scene}.yaml"
     [row] = family(str(tmp_path), [], seeds=0, scenes=[str(path)])
     assert row["category"] == "crafted" and row["status"] == solve_grid(read_scene(str(path))).status
+
+
+def test_the_incremental_family(tmp_path: Path) -> None:
+    """The --minimize segments search as one script: sat down to the fewest segments k,
+    unsat at k - 1, each check after its status; yices and z3 print exactly those."""
+    from smtlib_planner.smt.check import check_incremental
+
+    manifest = family(str(tmp_path), [(20, 4, 8)], seeds=4, families=["incremental"])
+    assert manifest
+    yices = solver_binary("yices-smt2")
+    for row in manifest:
+        assert Path(row["path"]).parts[0] == "incremental"
+        text = (tmp_path / row["path"]).read_text()
+        assert check_incremental(text) == []
+        statuses = row["status"].split(",")
+        assert statuses[-1] == "unsat" and set(statuses[:-1]) == {"sat"}
+        if yices is not None:
+            out = subprocess.run([yices, "--incremental"], input=text, capture_output=True, text=True).stdout
+            assert out.split() == statuses
+    assert check_incremental(text.replace("(set-info :status unsat)\n", "")) != []

@@ -9,7 +9,13 @@ The first box-obstacle motion-planning family for the library, in its layout:
   one less (unsat), from the exact grid planner (QF_IDL);
 - `length`: with a length limit at the shortest length within N (sat) and one below
   (unsat) (QF_LIA);
-- `crafted`: the scene files given with `--scenes`.
+- `crafted`: the scene files given with `--scenes`;
+- `large`: scaled-up 3D, 1280^3 with 1,024 and 4,096 small boxes, N = 20 and 4 (QF_IDL;
+  not in the default list: each status takes yices and z3 seconds to tens of seconds);
+- `incremental` (`OUT/incremental/...`): the `--minimize segments` search as one script:
+  the formula at the row's N, an activation literal per segment, and one
+  `check-sat-assuming` per question "at most s segments" from N down to k - 1, each after
+  its `(set-info :status ...)` (sat down to k, unsat at k - 1).
 
 Every status is decided by solving (`api.benchmark_status`: yices and z3 agree, the path
 checked, the grid planner too where cheap).  Instances whose start or goal lies in a
@@ -24,18 +30,24 @@ import datetime
 import hashlib
 import io
 import os
+import subprocess
+import time
 from collections.abc import Sequence
 from typing import NamedTuple
 
 from ..api import benchmark_source, benchmark_status, load_scene
-from ..errors import GridTooLarge
+from ..errors import GridTooLarge, SolverError, SolverUnavailable
+from ..planner.decider import empty_segments
 from ..planner.path import blocked_reason
-from ..scene.generate import random_scene
+from ..scene.generate import random_scene, small_boxes_scene
 from ..scene.model import Scene
 from ..smt.compile import emit
-from ..smt.encode import declared_logic
-from ..smt.printer import BenchmarkInfo
+from ..smt.encode import SHARED, declared_logic, describe
+from ..smt.formula import boolean, implies
+from ..smt.printer import BenchmarkInfo, incremental_checks, write_problem
+from ..solvers.base import Job
 from ..solvers.grid import solve_grid
+from ..solvers.process import find_command
 from .table1 import Row
 from .tasks import run_tasks, write_csv
 
@@ -44,7 +56,9 @@ COLUMNS = [
     "path", "logic", "status", "category", "family", "name", "W", "M", "N", "d", "L", "seed",
     "obstacles", "bytes", "sha256", "yices_s", "z3_s",
 ]  # fmt: skip
-FAMILIES = ("tablei", "phase", "length")
+FAMILIES = ("tablei", "phase", "length", "incremental", "large")
+# the scaled-up 3D family: 1280^3 with many small boxes (M, N), one seed; 5-21 MB a file
+LARGE = ((1024, 20), (1024, 4), (4096, 20), (4096, 4))
 
 
 class Instance(NamedTuple):
@@ -55,12 +69,17 @@ class Instance(NamedTuple):
     scene: Scene
     row: Row | None
     seed: int | None
+    fewest: int | None = None  # the fewest segments (the incremental family's questions)
 
 
 def instances(rows: Sequence[Row], seeds: int, families: Sequence[str] = FAMILIES) -> list[Instance]:
     """The random families' instances: per row and seed, the scene at the row's N, the
     phase pair and the length pair (where the scene has a path at all)."""
     out = []
+    if "large" in families:
+        for m, n in LARGE:
+            scene = small_boxes_scene(1280, m, n, 0)
+            out.append(Instance("large", "random", _named(scene, "large"), (1280, m, n), 0))
     for row in rows:
         w, m, n = row
         for seed in range(seeds):
@@ -84,6 +103,8 @@ def _pairs(scene: Scene, row: Row, seed: int, families: Sequence[str]) -> list[I
     if "phase" in families and k is not None and k >= 2:
         for n in (k, k - 1):
             out.append(Instance("phase", "random", _named(scene._replace(segments=n), "phase"), row, seed))
+    if "incremental" in families and k is not None and k >= 2 and k <= scene.segments:
+        out.append(Instance("incremental", "random", _named(scene, "incremental"), row, seed, k))
     if "length" in families:
         bound = scene._replace(max_length=scene.segments * max(scene.space) * scene.dim)
         best = solve_grid(bound).length
@@ -113,20 +134,25 @@ def write_one(task: tuple[Instance, str, str, float]) -> Written:
     """Decide the status, write the file (if it is new and small enough): its manifest row."""
     instance, out_dir, day, timeout = task
     scene = instance.scene
-    status, seconds = benchmark_status(scene, timeout)
     logic = declared_logic(scene)
-    info = BenchmarkInfo(status, instance.category, benchmark_source(scene))
-    buffer = io.StringIO()
-    emit(scene, buffer, benchmark=info)
-    text = buffer.getvalue()
+    if instance.family == "incremental":
+        assert instance.fewest is not None
+        text, status, seconds = incremental_text(scene, instance.fewest, instance.category, timeout)
+    else:
+        status, seconds = benchmark_status(scene, timeout)
+        info = BenchmarkInfo(status, instance.category, benchmark_source(scene))
+        buffer = io.StringIO()
+        emit(scene, buffer, benchmark=info)
+        text = buffer.getvalue()
     if len(text) > MAX_BYTES:
         return Written(None, f"{scene.name}: over 50 MB")
-    folder = os.path.join("non-incremental", logic, f"{day}-planc-{instance.family}")
+    kind = "incremental" if instance.family == "incremental" else "non-incremental"
+    folder = os.path.join(kind, logic, f"{day}-planc-{instance.family}")
     path = os.path.join(folder, f"{scene.name}.smt2")
     os.makedirs(os.path.join(out_dir, folder), exist_ok=True)
     with open(os.path.join(out_dir, path), "w", encoding="ascii", newline="\n") as f:
         f.write(text)
-    body = text.split("(set-info :status", 1)[1].split("\n", 1)[1]  # the formula, not the header
+    body = text.split("(set-info :category", 1)[1].split("\n", 1)[1]  # the formula, not the header
     w, m, _ = instance.row if instance.row else ("", "", "")
     row = {
         "path": path, "logic": logic, "status": status, "category": instance.category,
@@ -139,6 +165,46 @@ def write_one(task: tuple[Instance, str, str, float]) -> Written:
         "yices_s": _seconds(seconds, "yices"), "z3_s": _seconds(seconds, "z3"),
     }  # fmt: skip
     return Written(row, "")
+
+
+INCREMENTAL = {"yices": ["yices-smt2", "--incremental"], "z3": ["z3", "-in"]}
+
+
+def incremental_text(
+    scene: Scene, fewest: int, category: str, timeout: float
+) -> tuple[str, str, dict[str, float]]:
+    """The incremental file of `scene` (its statuses from `fewest`, the grid planner's),
+    checked by running it through yices and z3, which must print exactly those answers:
+    the text, its statuses joined, and each solver's seconds."""
+    problem = Job(scene).problem
+    info = BenchmarkInfo("", category, benchmark_source(scene))
+    buffer = io.StringIO()
+    write_problem(
+        problem, describe(scene, SHARED), buffer.write, declared_logic(scene), ending=False, benchmark=info
+    )
+    literals = empty_segments(problem)
+    names = [name for name, _ in literals]
+    nodes = [implies(boolean(name), node) for name, node in literals]
+    n = scene.segments
+    checks = [(names[s:], "sat" if s >= fewest else "unsat") for s in range(n, fewest - 2, -1)]
+    buffer.write(incremental_checks(names, nodes, checks))
+    text = buffer.getvalue()
+    expected = [status for _, status in checks]
+    seconds = {}
+    for name, argv in INCREMENTAL.items():
+        exe = find_command(argv[0])
+        if exe is None:
+            continue
+        t0 = time.perf_counter()
+        done = subprocess.run([exe, *argv[1:]], input=text, capture_output=True, text=True, timeout=timeout)
+        seconds[name] = time.perf_counter() - t0
+        if done.stdout.split() != expected:
+            raise SolverError(
+                f"{scene.name}: {name} answered {done.stdout.split()}, the grid planner {expected}"
+            )
+    if not seconds:
+        raise SolverUnavailable("an incremental family's statuses need yices or z3 to confirm them")
+    return text, ",".join(expected), seconds
 
 
 def _seconds(times: dict[str, float], name: str) -> str:

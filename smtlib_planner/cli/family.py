@@ -23,7 +23,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--seeds", type=int, default=3, help="scenes per row (3)")
     p.add_argument("--scenes", nargs="*", default=[], metavar="FILE", help="scene files: the crafted family")
     p.add_argument(
-        "--families", default="tablei,phase,length", help="which random families (tablei,phase,length)"
+        "--families",
+        default="tablei,phase,length,incremental",
+        help="which families (tablei,phase,length,incremental)",
     )
     p.add_argument("--jobs", type=int, default=1, help="worker processes (1)")
     p.add_argument("--scheduler", metavar="ADDRESS", help="a dask.distributed cluster instead of --jobs")
@@ -50,7 +52,12 @@ def _run(args: argparse.Namespace) -> int:
         args.out, rows, seeds=args.seeds, scenes=args.scenes, families=chosen,
         jobs=args.jobs, scheduler=args.scheduler, timeout=args.timeout,
     )  # fmt: skip
-    counts = collections.Counter((r["family"], r["logic"], r["status"]) for r in manifest)
+    counts = collections.Counter((r["family"], r["logic"], _status(r["status"])) for r in manifest)
     shown = ", ".join(f"{f}/{lg} {st} {n}" for (f, lg, st), n in sorted(counts.items()))
     print(f"family: {len(manifest)} files in {args.out} ({shown}); manifest {args.out}/manifest.csv")
     return 0
+
+
+def _status(text: str) -> str:
+    """A file's status, or an incremental file's count of checks."""
+    return text if "," not in text else f"{text.count(',') + 1} checks"

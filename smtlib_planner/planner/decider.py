@@ -21,10 +21,21 @@ from fractions import Fraction
 
 from ..numbers import Num, exact
 from ..scene.model import Scene
-from ..smt.formula import Node, boolean, conj, diff, implies, lin
+from ..smt.formula import Node, Problem, boolean, conj, diff, implies, lin
 from ..solvers.base import Job
 from ..solvers.registry import incremental_solver
 from .runner import Result, checked_path
+
+
+def empty_segments(problem: Problem) -> list[tuple[str, Node]]:
+    """Per segment k = 1..N, its activation literal ``act_ek`` and what it implies: vertex
+    k equals vertex k-1 (segment k is empty).  "At most s segments" assumes act_e{s+1..N}."""
+    vertices = problem.vertices
+    out = []
+    for k in range(1, len(vertices)):
+        same = conj(diff("=", a, b, 0) for a, b in zip(vertices[k], vertices[k - 1], strict=True))
+        out.append((f"act_e{k}", same))
+    return out
 
 
 def base_scene(scene: Scene, goals: list[str]) -> Scene:
@@ -49,10 +60,8 @@ class Decider:
         self.bounds: dict[Num, str] = {}
         self.pending_bools: list[str] = []
         self.pending_nodes: list[Node] = []
-        vertices = self.job.problem.vertices
-        for k in range(1, len(vertices)):
-            same = conj(diff("=", a, b, 0) for a, b in zip(vertices[k], vertices[k - 1], strict=True))
-            self._declare(f"act_e{k}", same)
+        for literal, node in empty_segments(self.job.problem):
+            self._declare(literal, node)
         self.solves = 0
 
     def _declare(self, literal: str, node: Node) -> None:

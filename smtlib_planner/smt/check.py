@@ -125,6 +125,39 @@ def check_benchmark(text: str) -> list[str]:
     return problems + _body(commands, str(commands[1][1]))
 
 
+def check_incremental(text: str) -> list[str]:
+    """Problems of an incremental benchmark file: the header without a status, then
+    declarations and assertions, each `check-sat` or `check-sat-assuming` right after its
+    `(set-info :status ...)`, no options or model commands, `(exit)` last; [] when clean."""
+    commands = parse_all(text)
+    heads = [c[0] if isinstance(c, list) and c else None for c in commands]
+    first = [("set-info", ":smt-lib-version"), ("set-logic", None), ("set-info", ":source")]
+    first += [("set-info", ":license"), ("set-info", ":category")]
+    problems = []
+    for k, (head, key) in enumerate(first):
+        cmd = commands[k] if k < len(commands) else None
+        if not (isinstance(cmd, list) and cmd[:1] == [head] and (key is None or cmd[1:2] == [key])):
+            problems.append(f"command {k + 1} must be ({head}{' ' + key if key else ''} ...)")
+    if problems:
+        return problems
+    checks = [i for i, h in enumerate(heads) if h in ("check-sat", "check-sat-assuming")]
+    if not checks:
+        problems.append("no check-sat")
+    for i in checks:
+        before = commands[i - 1]
+        if not (isinstance(before, list) and before[:2] == ["set-info", ":status"] and len(before) == 3):
+            problems.append(f"command {i + 1}: a check without its (set-info :status ...) before it")
+        elif before[2] not in ("sat", "unsat", "unknown"):
+            problems.append(f"command {i}: status {before[2]} is not sat, unsat or unknown")
+    for banned in ("set-option", "get-value", "get-model", "get-assignment"):
+        if banned in heads:
+            problems.append(f"a benchmark file has no ({banned} ...)")
+    if heads[-1:] != ["exit"]:
+        problems.append("the file must end with (exit)")
+    body = [c for c in commands if not (isinstance(c, list) and c[:1] == ["check-sat-assuming"])]
+    return problems + _body(body, str(commands[1][1]))
+
+
 def _body(commands: list[SExpr], logic: str) -> list[str]:
     """Declarations and assertions held to `logic`."""
     if logic not in ATOM_KIND:

@@ -184,7 +184,7 @@ def write_problem(
 class BenchmarkInfo(NamedTuple):
     """What an SMT-LIB benchmark file says of itself (the library's submission rules)."""
 
-    status: str  # sat, unsat or unknown
+    status: str  # sat, unsat or unknown; "" in an incremental file (a status per check)
     category: str  # crafted, random or industrial
     source: tuple[str, ...]  # the :source text, line by line
     license: str = "https://creativecommons.org/licenses/by/4.0/"
@@ -204,7 +204,7 @@ def _benchmark_head(info: BenchmarkInfo, logic: str) -> list[str]:
         f"(set-info :source |\n{source}\n|)",
         f'(set-info :license "{info.license}")',
         f'(set-info :category "{info.category}")',
-        f"(set-info :status {info.status})",
+        *([f"(set-info :status {info.status})"] if info.status else []),  # else one per check
     ]
 
 
@@ -254,6 +254,20 @@ def question(bools: Sequence[str], nodes: Sequence[Node], assume: Sequence[str])
     lines = [f"(declare-fun {b} () Bool)" for b in bools]
     lines += [f"(assert {printer(node)})" for node in nodes]
     lines.append(f"(check-sat-assuming ({' '.join(assume)}))")
+    return "\n".join(lines) + "\n"
+
+
+def incremental_checks(
+    bools: Sequence[str], nodes: Sequence[Node], checks: Sequence[tuple[Sequence[str], str]]
+) -> str:
+    """An incremental benchmark's tail: declare `bools`, assert `nodes`, then each check
+    `(check-sat-assuming ...)` preceded by its `(set-info :status ...)`, and `(exit)`."""
+    printer = Printer()
+    lines = [f"(declare-fun {b} () Bool)" for b in bools]
+    lines += [f"(assert {printer(node)})" for node in nodes]
+    for assume, status in checks:
+        lines += [f"(set-info :status {status})", f"(check-sat-assuming ({' '.join(assume)}))"]
+    lines.append("(exit)")
     return "\n".join(lines) + "\n"
 
 
