@@ -57,6 +57,7 @@ COLUMNS = [
     "obstacles", "bytes", "sha256", "yices_s", "z3_s",
 ]  # fmt: skip
 FAMILIES = ("tablei", "phase", "length", "incremental", "large")
+DEFAULT = FAMILIES[:4]  # large on request only
 # the scaled-up 3D family: 1280^3 with many small boxes (M, N), one seed; 5-21 MB a file
 LARGE = ((1024, 20), (1024, 4), (4096, 20), (4096, 4))
 
@@ -72,7 +73,7 @@ class Instance(NamedTuple):
     fewest: int | None = None  # the fewest segments (the incremental family's questions)
 
 
-def instances(rows: Sequence[Row], seeds: int, families: Sequence[str] = FAMILIES) -> list[Instance]:
+def instances(rows: Sequence[Row], seeds: int, families: Sequence[str] = DEFAULT) -> list[Instance]:
     """The random families' instances: per row and seed, the scene at the row's N, the
     phase pair and the length pair (where the scene has a path at all)."""
     out = []
@@ -217,7 +218,7 @@ def family(
     *,
     seeds: int = 3,
     scenes: Sequence[str] = (),
-    families: Sequence[str] = FAMILIES,
+    families: Sequence[str] = DEFAULT,
     jobs: int = 1,
     scheduler: str | None = None,
     timeout: float = 60,
