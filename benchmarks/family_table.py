@@ -4,9 +4,10 @@ solver's solved count, time and disagreements with the file's :status.
     python benchmarks/family_table.py [SEEDS] > benchmarks/records/family.txt
 
 Writes the family (`planc family`, the default rows) to a temporary folder, then runs
-every file as it is through yices-smt2 --incremental and z3 -in (binaries) and cvc5 (its
-Python API in incremental mode, the wheel has no binary), 60 s each; an incremental
-file's answers must all match its statuses.
+every file as it is through yices-smt2 --incremental and z3 -in (binaries), cvc5 (its
+Python API in incremental mode, the wheel has no binary) and, when Debian's packages are
+installed (`apt-get install cvc4 cvc5`), the cvc4 and cvc5 binaries, 60 s each; an
+incremental file's answers must all match its statuses.
 """
 
 from __future__ import annotations
@@ -32,7 +33,9 @@ def binary(argv: list[str], text: str) -> tuple[str, float]:
     assert exe is not None, argv[0]
     t0 = time.perf_counter()
     try:
-        done = subprocess.run([exe, *argv[1:]], input=text, capture_output=True, text=True, timeout=TIMEOUT)
+        done = subprocess.run(
+            [exe, *argv[1:]], input=text, capture_output=True, text=True, errors="replace", timeout=TIMEOUT
+        )
     except subprocess.TimeoutExpired:
         return "timeout", TIMEOUT
     return ",".join(done.stdout.split()) or "none", time.perf_counter() - t0
@@ -60,6 +63,17 @@ SOLVERS = {
     "z3": lambda text: binary(["z3", "-in"], text),
     "cvc5 (API)": cvc5_api,
 }
+for name, argv in (("cvc4 (Debian)", ["cvc4"]), ("cvc5 (Debian)", ["/usr/bin/cvc5"])):
+    if find_command(argv[0]) is not None:  # the binaries of Debian's packages, when installed
+        SOLVERS[name] = lambda text, argv=argv: binary([*argv, "--lang", "smt2", "--incremental"], text)
+
+
+def contradicts(answer: str, status: str) -> bool:
+    """A sat where the status says unsat or the other way round (a crash or an error
+    is only "not solved")."""
+    said, expected = answer.split(","), status.split(",")
+    pairs = zip(said, expected, strict=False)
+    return any(a in ("sat", "unsat") and e in ("sat", "unsat") and a != e for a, e in pairs)
 
 
 def main() -> None:
@@ -81,19 +95,23 @@ def main() -> None:
             with open(os.path.join(out, row["path"])) as f:
                 text = f.read()
             key = (row["family"], row["logic"])
-            counts[(*key, row["status"])] += 1
+            counts[(*key, "files")] += 1
+            statuses = row["status"].split(",")
+            counts[(*key, "sat")] += statuses.count("sat")
+            counts[(*key, "unsat")] += statuses.count("unsat")
             for name, solve in SOLVERS.items():
                 answer, seconds = solve(text)
                 times = table[key].setdefault(name, [])
                 if answer == row["status"]:
                     times.append(seconds)
-                elif answer != "timeout":
+                elif contradicts(answer, row["status"]):
                     wrong[(*key, name)] += 1
-    print("| family | logic | files (sat / unsat) | " + " | ".join(f"{n}: solved, s" for n in SOLVERS) + " |")
+    head = "| family | logic | files (checks: sat / unsat) | "
+    print(head + " | ".join(f"{n}: solved, s" for n in SOLVERS) + " |")
     print("|---|---|---|" + "---|" * len(SOLVERS))
     for key in sorted(table):
         sat, unsat = counts[(*key, "sat")], counts[(*key, "unsat")]
-        files = f"{sat + unsat} ({sat} / {unsat})"
+        files = f"{counts[(*key, 'files')]} ({sat} / {unsat})"
         cells = []
         for name in SOLVERS:
             times = table[key].get(name, [])

@@ -52,3 +52,24 @@ def test_an_unreachable_scheduler_is_a_usage_error(tmp_path: Path, monkeypatch: 
             timeout=60,
             scheduler="tcp://127.0.0.1:9",
         )
+
+
+def test_selftest_and_family_on_a_local_cluster_match_local_runs(tmp_path: Path) -> None:
+    """The one task runner: the same scenes give the same counts and files either way."""
+    from smtlib_planner.bench.family import family
+    from smtlib_planner.bench.selftest import selftest
+
+    def files(manifest: list[dict[str, str]]) -> list[tuple[str, str, str]]:
+        return [(r["path"], r["status"], r["sha256"]) for r in manifest]
+
+    local_counts, local_written = selftest(60, str(tmp_path / "local"), seed=7, progress=False, jobs=2)
+    local_family = files(family(str(tmp_path / "family-local"), [(20, 4, 8)], seeds=3, jobs=2))
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+    ) as cluster:
+        address = cluster.scheduler_address
+        counts, written = selftest(60, str(tmp_path / "cluster"), seed=7, progress=False, scheduler=address)
+        on_cluster = files(family(str(tmp_path / "family-cluster"), [(20, 4, 8)], seeds=3, scheduler=address))
+    assert counts == local_counts and sum(counts.values()) == 60 and counts["disagree"] == 0
+    assert [Path(p).name for p in written] == [Path(p).name for p in local_written] == []
+    assert on_cluster == local_family and on_cluster

@@ -28,7 +28,7 @@ from ..smt.encode import EncodeOptions
 from ..solvers.base import Job
 from ..solvers.grid import solve_grid
 from ..solvers.registry import default_names, get_solver
-from .tasks import worker_setup
+from .tasks import run_tasks
 
 ENCODINGS = (EncodeOptions("shared"), EncodeOptions("paper"))
 
@@ -159,31 +159,23 @@ def selftest(
     timeout: float = 60,
     progress: bool = True,
     jobs: int = 1,
+    scheduler: str | None = None,
 ) -> tuple[Counter[str], list[str]]:
-    """Run `count` random scenes on `jobs` worker processes; outcome counts and files."""
+    """Run `count` random scenes on `jobs` worker processes (or on the dask cluster at
+    `scheduler`: the same scenes, so the same counts and files); outcome counts and files."""
     names = list(solver_names or installed_smt_solvers())
     tasks = [Check(seed, i, out_dir, names, timeout) for i in range(count)]
     counts: Counter[str] = Counter()
     written: list[str] = []
     t0 = time.monotonic()
-    pool = None
-    if jobs > 1:
-        import multiprocessing
-
-        pool = multiprocessing.get_context("spawn").Pool(jobs, worker_setup, (None,))
-    try:
-        results = pool.imap_unordered(check_one, tasks, chunksize=20) if pool else map(check_one, tasks)
-        for done, (outcome, path) in enumerate(results, 1):
-            counts[outcome] += 1
-            if path:
-                written.append(path)
-            if progress and done % 500 == 0:
-                rate = done / (time.monotonic() - t0)
-                print(f"selftest: {done}/{count} scenes, {dict(counts)}, {rate:.1f}/s", file=sys.stderr)
-    finally:
-        if pool is not None:
-            pool.close()
-            pool.join()
+    outcomes = run_tasks(tasks, check_one, jobs=jobs, scheduler=scheduler, chunksize=20)
+    for done, (outcome, path) in enumerate(outcomes, 1):
+        counts[outcome] += 1
+        if path:
+            written.append(path)
+        if progress and done % 500 == 0:
+            rate = done / (time.monotonic() - t0)
+            print(f"selftest: {done}/{count} scenes, {dict(counts)}, {rate:.1f}/s", file=sys.stderr)
     return counts, sorted(written)
 
 

@@ -175,6 +175,7 @@ def run_tasks(
     jobs: int = 1,
     scheduler: str | None = None,
     solver: str | None = None,
+    chunksize: int = 4,
 ) -> Iterator[Any]:
     """`work(task)` for every task: here, in `jobs` worker processes (in order), or on the
     dask.distributed cluster at `scheduler` (as they finish).  With `solver`, each local
@@ -189,7 +190,7 @@ def run_tasks(
     elif jobs <= 1:
         outcomes = map(work, tasks)
     else:
-        outcomes = _in_pool(tasks, work, jobs, solver)
+        outcomes = _in_pool(tasks, work, jobs, solver, chunksize)
     for outcome in outcomes:
         yield outcome
         bar.update()
@@ -197,12 +198,12 @@ def run_tasks(
 
 
 def _in_pool(
-    tasks: Sequence[Any], work: Callable[[Any], Any], jobs: int, solver: str | None
+    tasks: Sequence[Any], work: Callable[[Any], Any], jobs: int, solver: str | None, chunksize: int
 ) -> Iterator[Any]:
     import multiprocessing
 
     with multiprocessing.get_context("spawn").Pool(jobs, worker_setup, (solver,)) as pool:
-        yield from pool.imap(work, tasks, chunksize=4)
+        yield from pool.imap(work, tasks, chunksize=chunksize)
 
 
 def worker_setup(solver: str | None) -> None:

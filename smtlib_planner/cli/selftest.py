@@ -22,6 +22,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--timeout", type=seconds, default=60.0, help="limit on each solver call (60 s)")
     p.add_argument("--out", default="selftest-failures", help="folder for disagreement scenes")
     p.add_argument("--jobs", type=int, default=1, help="worker processes (1)")
+    p.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        help="run the scenes on a dask.distributed cluster (e.g. tcp://host:8786) instead of --jobs "
+        "local processes; its workers need planc and the solvers installed (pip install 'planc[dask]')",
+    )
     p.add_argument("--quiet", action="store_true", help="no progress lines")
 
 
@@ -47,6 +53,7 @@ def _run(args: argparse.Namespace) -> int:
         timeout=args.timeout,
         progress=not args.quiet,
         jobs=args.jobs,
+        scheduler=args.scheduler,
     )
     shown = ", ".join(f"{k} {v}" for k, v in sorted(counts.items()))
     print(f"selftest: {args.count} scenes, seed {args.seed}: {shown}")

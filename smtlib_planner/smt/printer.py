@@ -253,8 +253,14 @@ def question(bools: Sequence[str], nodes: Sequence[Node], assume: Sequence[str])
     printer = Printer()
     lines = [f"(declare-fun {b} () Bool)" for b in bools]
     lines += [f"(assert {printer(node)})" for node in nodes]
-    lines.append(f"(check-sat-assuming ({' '.join(assume)}))")
+    lines.append(check_sat(assume))
     return "\n".join(lines) + "\n"
+
+
+def check_sat(assume: Sequence[str]) -> str:
+    """`(check-sat-assuming (...))`, or `(check-sat)` without assumptions (cvc4 1.8 and
+    cvc5 1.0 reject an empty list, which the standard allows)."""
+    return f"(check-sat-assuming ({' '.join(assume)}))" if assume else "(check-sat)"
 
 
 def incremental_checks(
@@ -266,7 +272,7 @@ def incremental_checks(
     lines = [f"(declare-fun {b} () Bool)" for b in bools]
     lines += [f"(assert {printer(node)})" for node in nodes]
     for assume, status in checks:
-        lines += [f"(set-info :status {status})", f"(check-sat-assuming ({' '.join(assume)}))"]
+        lines += [f"(set-info :status {status})", check_sat(assume)]
     lines.append("(exit)")
     return "\n".join(lines) + "\n"
 
