@@ -100,13 +100,7 @@ def check_benchmark(text: str) -> list[str]:
     `(exit)` last) and against its logic's letter; [] when clean."""
     commands = parse_all(text)
     heads = [c[0] if isinstance(c, list) and c else None for c in commands]
-    problems = []
-    first = [("set-info", ":smt-lib-version"), ("set-logic", None)]
-    first += [("set-info", key) for key in BENCHMARK_INFO[1:]]
-    for k, (head, key) in enumerate(first):
-        cmd = commands[k] if k < len(commands) else None
-        if not (isinstance(cmd, list) and cmd[:1] == [head] and (key is None or cmd[1:2] == [key])):
-            problems.append(f"command {k + 1} must be ({head}{' ' + key if key else ''} ...)")
+    problems = _header(commands, BENCHMARK_INFO)
     if problems:
         return problems
     if commands[0] != ["set-info", ":smt-lib-version", "2.6"]:
@@ -131,13 +125,7 @@ def check_incremental(text: str) -> list[str]:
     `(set-info :status ...)`, no options or model commands, `(exit)` last; [] when clean."""
     commands = parse_all(text)
     heads = [c[0] if isinstance(c, list) and c else None for c in commands]
-    first = [("set-info", ":smt-lib-version"), ("set-logic", None), ("set-info", ":source")]
-    first += [("set-info", ":license"), ("set-info", ":category")]
-    problems = []
-    for k, (head, key) in enumerate(first):
-        cmd = commands[k] if k < len(commands) else None
-        if not (isinstance(cmd, list) and cmd[:1] == [head] and (key is None or cmd[1:2] == [key])):
-            problems.append(f"command {k + 1} must be ({head}{' ' + key if key else ''} ...)")
+    problems = _header(commands, BENCHMARK_INFO[:-1])  # no status: one before each check
     if problems:
         return problems
     checks = [i for i, h in enumerate(heads) if h in ("check-sat", "check-sat-assuming")]
@@ -156,6 +144,18 @@ def check_incremental(text: str) -> list[str]:
         problems.append("the file must end with (exit)")
     body = [c for c in commands if not (isinstance(c, list) and c[:1] == ["check-sat-assuming"])]
     return problems + _body(body, str(commands[1][1]))
+
+
+def _header(commands: list[SExpr], info: tuple[str, ...]) -> list[str]:
+    """The first commands in the library's order: the version, the logic, then `info`'s
+    other keys (`:source`, `:license`, `:category`, `:status`)."""
+    first = [("set-info", info[0]), ("set-logic", None), *(("set-info", key) for key in info[1:])]
+    problems = []
+    for k, (head, key) in enumerate(first):
+        cmd = commands[k] if k < len(commands) else None
+        if not (isinstance(cmd, list) and cmd[:1] == [head] and (key is None or cmd[1:2] == [key])):
+            problems.append(f"command {k + 1} must be ({head}{' ' + key if key else ''} ...)")
+    return problems
 
 
 def _body(commands: list[SExpr], logic: str) -> list[str]:
