@@ -170,6 +170,12 @@ def test_solver_all_agrees() -> None:
         ((MAZE, "--no-presolve"), 2, "--no-presolve needs --solve"),
         (("--solve", MAZE, "--minimize", "length", "--minimize-mode", "lazy"), 2, "invalid choice"),
         (("bench", "table1", "--budget", "2", "--out", "x"), 2, "--budget is for peers"),
+        (("--solve", MAZE, "--memory", "0"), 2, "must be at least 1 MB"),
+        (("--solve", MAZE, "--memory", "lots"), 2, "not a whole number of megabytes"),
+        (("--solve", MAZE, "--solver", "yices-lib", "--memory", "100"), 2, "--memory limits a solver binary"),
+        ((MAZE, "--category", "random"), 2, "--category needs --benchmark"),
+        (("decode", MAZE, "/nonexistent/answer"), 2, "cannot read"),
+        (("family", "x", "--families", "tablei,maps"), 2, "'maps' is not one of"),
     ],
 )
 def test_solve_usage_errors(args: tuple[str, ...], code: int, phrase: str) -> None:
