@@ -1,6 +1,10 @@
 """planc as a Python library: load a scene, plan a path (or prove there is none), compile
 a scene to SMT-LIB2.  The command line is built on these functions.
 
+What only minimising, smoothing or benchmark files need (the decider, the optimiser, the
+smoother, the grid planner) is imported where it is used: `planc --solve` starts without
+them (4% of its start-up instructions, `benchmarks/startup.py`).
+
 Nothing here prints or exits: bad input raises `SceneError` (or `UsageError` for a bad
 argument), a failing solver `SolverError`, all of them `PlancError`s.  A call changes no
 module state that another call could see, so calls may run in several threads at once
@@ -9,7 +13,6 @@ module state that another call could see, so calls may run in several threads at
 
 from __future__ import annotations
 
-import datetime
 import io
 import os
 import time
@@ -18,11 +21,7 @@ from typing import Any
 
 from .errors import GridTooLarge, SolverError, SolverUnavailable, UsageError
 from .numbers import json_number
-from .planner.decider import Decider
-from .planner.optimize import minimize as minimize_goals
-from .planner.optimize import parse_goals
 from .planner.runner import Result, checked_path, run, run_all
-from .planner.smooth import smooth as smooth_path
 from .scene.load import checked, read_scene, scene_from_mapping
 from .scene.model import Scene
 from .smt.compile import emit
@@ -30,7 +29,6 @@ from .smt.encode import SHARED, EncodeOptions, declared_logic
 from .smt.printer import BenchmarkInfo
 from .solvers.answer import parse_answer
 from .solvers.base import Adapter, Job
-from .solvers.grid import solve_grid
 from .solvers.process import check_command
 from .solvers.registry import ALL, command_solver, default_solver, get_solver, has_incremental, installed
 from .version import __version__
@@ -139,6 +137,8 @@ def plan_loaded(
     else:
         result = run(scene, adapter, Job(scene, options), timeout, presolve, direct=presolve)
     if smooth and result.path is not None:
+        from .planner.smooth import smooth as smooth_path
+
         result.extra["smooth"] = smooth_path(scene, result.path).to_dict(json_number)
     result.domain = scene.domain
     result.times["total"] = time.perf_counter() - t0
@@ -148,6 +148,8 @@ def plan_loaded(
 def _goals(minimize: str | Sequence[str] | None) -> list[str]:
     if minimize is None:
         return []
+    from .planner.optimize import parse_goals
+
     return parse_goals(minimize if isinstance(minimize, str) else ",".join(minimize))
 
 
@@ -178,6 +180,9 @@ def _minimized(
 ) -> Result:
     """The optimum for `goals`, by one incremental solver where it has one (and the
     shared encoding), else by fresh solves; the times of every solve summed."""
+    from .planner.decider import Decider
+    from .planner.optimize import minimize as minimize_goals
+
     spent = {"compile": 0.0, "solve": 0.0}
 
     def counted(result: Result) -> Result:
@@ -283,6 +288,8 @@ def benchmark_status(
                 raise
             return "unknown", seconds
         answers[name], seconds[name] = result.status, result.times["total"]
+    from .solvers.grid import solve_grid
+
     try:
         answers["grid"] = solve_grid(scene, timeout=timeout).status
     except GridTooLarge:
@@ -300,6 +307,8 @@ def benchmark_status(
 
 def benchmark_source(scene: Scene) -> tuple[str, ...]:
     """The benchmark's :source text: who made it, from what."""
+    import datetime
+
     size = " x ".join(map(str, scene.space))
     limit = f"L = {scene.max_length}" if scene.max_length is not None else "no length limit"
     return (
