@@ -48,7 +48,7 @@ def test_a_small_family(tmp_path: Path) -> None:
         ]
         assert below and below[0]["status"] == "unsat"
     lengths = [r for r in manifest if r["family"] == "length"]
-    assert lengths and all(r["logic"] == "QF_LIA" for r in lengths)
+    assert {r["logic"] for r in lengths} == {"QF_LIA", "QF_LRA"}  # over the integers and the reals
     with open(tmp_path / "manifest.csv", newline="") as f:
         assert list(csv.DictReader(f)) == manifest
 

@@ -7,8 +7,8 @@ The first box-obstacle motion-planning family for the library, in its layout:
 - `tablei`: the paper's Table I instances at the row's N (QF_IDL), random;
 - `phase`: the hardest ones, at the phase transition: N = the fewest segments (sat) and
   one less (unsat), from the exact grid planner (QF_IDL);
-- `length`: with a length limit at the shortest length within N (sat) and one below
-  (unsat) (QF_LIA);
+- `length`: with a length limit at the shortest length within N (sat) and one step below
+  (unsat): QF_LIA, and the same scenes over the reals with clearance 1/2 (QF_LRA);
 - `crafted`: the scene files given with `--scenes`;
 - `large`: scaled-up 3D, 1280^3 with 1,024 and 4,096 small boxes, N = 20 and 4 (QF_IDL;
   not in the default list: each status takes yices and z3 seconds to tens of seconds);
@@ -33,10 +33,12 @@ import os
 import subprocess
 import time
 from collections.abc import Sequence
+from fractions import Fraction
 from typing import NamedTuple
 
 from ..api import benchmark_source, benchmark_status, load_scene
 from ..errors import GridTooLarge, SolverError, SolverUnavailable
+from ..numbers import exact
 from ..planner.decider import empty_segments
 from ..planner.path import blocked_reason
 from ..scene.generate import random_scene, small_boxes_scene
@@ -107,22 +109,37 @@ def _pairs(scene: Scene, row: Row, seed: int, families: Sequence[str]) -> list[I
     if "incremental" in families and k is not None and k >= 2 and k <= scene.segments:
         out.append(Instance("incremental", "random", _named(scene, "incremental"), row, seed, k))
     if "length" in families:
-        bound = scene._replace(max_length=scene.segments * max(scene.space) * scene.dim)
-        best = solve_grid(bound).length
-        if best is not None and best >= 1:
-            for limit in (int(best), int(best) - 1):
-                out.append(
-                    Instance(
-                        "length", "random", _named(bound._replace(max_length=limit), "length"), row, seed
-                    )
-                )
+        out += _length_pair(scene, row, seed, "length")
+        # the same over the reals (QF_LRA): half the clearance, so the optimum is a multiple of 1/2
+        real = scene._replace(domain="real", clearance=Fraction(1, 2), name=f"{scene.name}-real")
+        out += _length_pair(real, row, seed, "length")
     return out
 
 
+def _length_pair(scene: Scene, row: Row, seed: int, family: str) -> list[Instance]:
+    """L = the shortest length within N (sat) and one step below it (unsat), one step
+    being 1 / the scene's common denominator (the optimum is a multiple of it)."""
+    bound = scene._replace(max_length=scene.segments * max(scene.space) * scene.dim)
+    try:
+        best = solve_grid(bound).length
+    except GridTooLarge:
+        return []
+    step = Fraction(1, scene.denominator())
+    if best is None or best < step:
+        return []
+    limits = [exact(best), exact(best - step)]
+    return [
+        Instance(family, "random", _named(bound._replace(max_length=lim), family), row, seed)
+        for lim in limits
+    ]
+
+
 def _named(scene: Scene, family: str) -> Scene:
-    limit = f"-L{scene.max_length}" if scene.max_length is not None else ""
-    base = (scene.name or "scene").rsplit("-seed", 1)
+    limit = f"-L{str(scene.max_length).replace('/', 'over')}" if scene.max_length is not None else ""
+    real = (scene.name or "").endswith("-real")
+    base = (scene.name or "scene").removesuffix("-real").rsplit("-seed", 1)
     seed = f"-s{base[1]}" if len(base) == 2 else ""
+    seed += "-real" if real else ""
     return scene._replace(name=f"{family}-{base[0]}-N{scene.segments}{limit}{seed}")
 
 
