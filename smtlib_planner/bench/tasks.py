@@ -202,8 +202,19 @@ def _in_pool(
 ) -> Iterator[Any]:
     import multiprocessing
 
-    with multiprocessing.get_context("spawn").Pool(jobs, worker_setup, (solver,)) as pool:
+    # Done: close and join, so the workers leave by themselves (their atexit ends their
+    # solver sessions).  Only on an error or an interrupt are they terminated: SIGTERM to
+    # a worker that holds the task queue's lock would leave the others waiting for it.
+    pool = multiprocessing.get_context("spawn").Pool(jobs, worker_setup, (solver,))
+    try:
         yield from pool.imap(work, tasks, chunksize=chunksize)
+    except BaseException:
+        pool.terminate()
+        raise
+    else:
+        pool.close()
+    finally:
+        pool.join()
 
 
 def worker_setup(solver: str | None) -> None:
