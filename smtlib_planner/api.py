@@ -2,8 +2,8 @@
 a scene to SMT-LIB2.  The command line is built on these functions.
 
 What only minimising, smoothing or benchmark files need (the decider, the optimiser, the
-smoother, the grid planner) is imported where it is used: `planc --solve` starts without
-them (4% of its start-up instructions, `benchmarks/startup.py`).
+smoother, the grid planner) is imported where it is used, so `planc --solve` starts
+without them (`benchmarks/startup.py` counts the start-up).
 
 Nothing here prints or exits: bad input raises `SceneError` (or `UsageError` for a bad
 argument), a failing solver `SolverError`, all of them `PlancError`s.  A call changes no

@@ -143,13 +143,9 @@ def _named(scene: Scene, family: str) -> Scene:
     return scene._replace(name=f"{family}-{base[0]}-N{scene.segments}{limit}{seed}")
 
 
-class Written(NamedTuple):
-    row: dict[str, str] | None  # the manifest row, None when the file was left out
-    reason: str
-
-
-def write_one(task: tuple[Instance, str, str, float]) -> Written:
-    """Decide the status, write the file (if it is new and small enough): its manifest row."""
+def write_one(task: tuple[Instance, str, str, float]) -> dict[str, str] | None:
+    """Decide the status, write the file (if it is small enough): its manifest row, or
+    None when it was left out."""
     instance, out_dir, day, timeout = task
     scene = instance.scene
     logic = declared_logic(scene)
@@ -163,7 +159,7 @@ def write_one(task: tuple[Instance, str, str, float]) -> Written:
         emit(scene, buffer, benchmark=info)
         text = buffer.getvalue()
     if len(text) > MAX_BYTES:
-        return Written(None, f"{scene.name}: over 50 MB")
+        return None  # over the library's 50 MB
     kind = "incremental" if instance.family == "incremental" else "non-incremental"
     folder = os.path.join(kind, logic, f"{day}-planc-{instance.family}")
     path = os.path.join(folder, f"{scene.name}.smt2")
@@ -182,7 +178,7 @@ def write_one(task: tuple[Instance, str, str, float]) -> Written:
         "sha256": hashlib.sha256(body.encode()).hexdigest(),
         "yices_s": _seconds(seconds, "yices"), "z3_s": _seconds(seconds, "z3"),
     }  # fmt: skip
-    return Written(row, "")
+    return row
 
 
 INCREMENTAL = {"yices": ["yices-smt2", "--incremental"], "z3": ["z3", "-in"]}
@@ -251,14 +247,14 @@ def family(
     manifest: list[dict[str, str]] = []
     seen: set[str] = set()
     tasks = [(instance, out_dir, day, timeout) for instance in todo]
-    for written in run_tasks(tasks, write_one, jobs=jobs, scheduler=scheduler):
-        if written.row is None:
+    for row in run_tasks(tasks, write_one, jobs=jobs, scheduler=scheduler):
+        if row is None:
             continue
-        if written.row["sha256"] in seen:  # the same formula under another name: dropped
-            os.remove(os.path.join(out_dir, written.row["path"]))
+        if row["sha256"] in seen:  # the same formula under another name: dropped
+            os.remove(os.path.join(out_dir, row["path"]))
             continue
-        seen.add(written.row["sha256"])
-        manifest.append(written.row)
+        seen.add(row["sha256"])
+        manifest.append(row)
     manifest.sort(key=lambda r: r["path"])
     write_csv(os.path.join(out_dir, "manifest.csv"), manifest, COLUMNS)
     return manifest

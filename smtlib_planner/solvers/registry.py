@@ -182,12 +182,24 @@ def batch_solver(name: str) -> Adapter:
     return _adapter(spec)
 
 
+def _incremental_form(spec: SolverSpec) -> str | None:
+    """Which incremental form of `spec` is installed here: "pipe", "inprocess" or None."""
+    if spec.incremental is not None and find_command(spec.incremental.argv[0]) is not None:
+        return "pipe"
+    if spec.inprocess_incremental is not None and _adapter(spec._replace(pipe=None)).available():
+        return "inprocess"
+    return None
+
+
 def incremental_solver(name: str, job: Job, timeout: float | None = None) -> Incremental | None:
     """The incremental form of solver `name` for `job`, or None when it has none here."""
     spec = spec_of(name)
-    if spec.incremental is not None and find_command(spec.incremental.argv[0]) is not None:
+    form = _incremental_form(spec)
+    if form == "pipe":
+        assert spec.incremental is not None
         return PipeIncremental(spec.name, spec.incremental.argv, job, spec.incremental.preamble)
-    if spec.inprocess_incremental is not None and _adapter(spec._replace(pipe=None)).available():
+    if form == "inprocess":
+        assert spec.inprocess_incremental is not None
         incremental: Incremental = _construct(spec.inprocess_incremental, job, timeout)
         return incremental
     return None
@@ -195,10 +207,7 @@ def incremental_solver(name: str, job: Job, timeout: float | None = None) -> Inc
 
 def has_incremental(name: str) -> bool:
     """Whether solver `name` has an incremental form here."""
-    spec = spec_of(name)
-    if spec.incremental is not None and find_command(spec.incremental.argv[0]) is not None:
-        return True
-    return spec.inprocess_incremental is not None and _adapter(spec._replace(pipe=None)).available()
+    return _incremental_form(spec_of(name)) is not None
 
 
 def default_names() -> list[str]:
