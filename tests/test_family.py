@@ -10,6 +10,7 @@ import pytest
 from conftest import planc, solver_binary
 
 from smtlib_planner.bench.family import family
+from smtlib_planner.errors import UsageError
 from smtlib_planner.scene.load import read_scene
 from smtlib_planner.smt.check import check_benchmark
 from smtlib_planner.solvers.grid import solve_grid
@@ -84,3 +85,49 @@ def test_the_incremental_family(tmp_path: Path) -> None:
             out = subprocess.run([yices, "--incremental"], input=text, capture_output=True, text=True).stdout
             assert out.split() == statuses
     assert check_incremental(text.replace("(set-info :status unsat)\n", "")) != []
+
+
+def _without_times(manifest: list[dict[str, str]]) -> list[dict[str, str]]:
+    return [{k: v for k, v in row.items() if not k.endswith("_s")} for row in manifest]
+
+
+def test_an_interrupted_family_resumes_where_it_stopped(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import json
+
+    from smtlib_planner.bench import family as module
+
+    rows, families = [(20, 4, 8)], ["tablei", "phase"]
+    whole = family(str(tmp_path / "whole"), rows, seeds=3, families=families)
+    out = tmp_path / "cut"
+    calls: list[str] = []
+    real = module.write_one
+
+    def counted(task: tuple[str, module.Instance, str, str, float]) -> tuple[str, dict[str, str] | None]:
+        if len(calls) == 4 and "cut" not in calls:
+            calls.append("cut")
+            raise KeyboardInterrupt  # as ^C in the middle of the run
+        calls.append(task[0])
+        return real(task)
+
+    monkeypatch.setattr(module, "write_one", counted)
+    with pytest.raises(KeyboardInterrupt):
+        family(str(out), rows, seeds=3, families=families)
+    assert not (out / "manifest.csv").exists()
+    record = [json.loads(line) for line in (out / module.PROGRESS).read_text().splitlines()[1:]]
+    assert [entry["task"] for entry in record] == calls[:4]
+    gone = record[0]  # a file lost since: made again
+    (out / gone["row"]["path"]).unlink()
+    with pytest.raises(UsageError, match="other options"):
+        family(str(out), rows, seeds=2, families=families)
+    resumed = family(str(out), rows, seeds=3, families=families)
+    again = calls[5:]
+    assert gone["task"] in again and set(again).isdisjoint(calls[1:4])
+    assert len(again) == len(whole) - 3  # (no repeats or files left out in these rows)
+    assert _without_times(resumed) == _without_times(whole)
+    assert not (out / module.PROGRESS).exists()
+    # --fresh ignores a record made with other options
+    (out / module.PROGRESS).write_text('{"day": "20260101", "options": {}}\n')
+    again = family(str(out), rows, seeds=3, families=families, fresh=True)
+    assert _without_times(again) == _without_times(whole)

@@ -29,15 +29,16 @@ import csv
 import datetime
 import hashlib
 import io
+import json
 import os
 import subprocess
 import time
 from collections.abc import Sequence
 from fractions import Fraction
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 from ..api import benchmark_source, benchmark_status, load_scene
-from ..errors import GridTooLarge, SolverError, SolverUnavailable
+from ..errors import GridTooLarge, SolverError, SolverUnavailable, UsageError
 from ..numbers import exact
 from ..planner.decider import empty_segments
 from ..planner.path import blocked_reason
@@ -143,10 +144,10 @@ def _named(scene: Scene, family: str) -> Scene:
     return scene._replace(name=f"{family}-{base[0]}-N{scene.segments}{limit}{seed}")
 
 
-def write_one(task: tuple[Instance, str, str, float]) -> dict[str, str] | None:
-    """Decide the status, write the file (if it is small enough): its manifest row, or
-    None when it was left out."""
-    instance, out_dir, day, timeout = task
+def write_one(task: tuple[str, Instance, str, str, float]) -> tuple[str, dict[str, str] | None]:
+    """Decide the status, write the file (if it is small enough): the task's key with its
+    manifest row, or with None when it was left out."""
+    key, instance, out_dir, day, timeout = task
     scene = instance.scene
     logic = declared_logic(scene)
     if instance.family == "incremental":
@@ -159,7 +160,7 @@ def write_one(task: tuple[Instance, str, str, float]) -> dict[str, str] | None:
         emit(scene, buffer, benchmark=info)
         text = buffer.getvalue()
     if len(text) > MAX_BYTES:
-        return None  # over the library's 50 MB
+        return key, None  # over the library's 50 MB
     kind = "incremental" if instance.family == "incremental" else "non-incremental"
     folder = os.path.join(kind, logic, f"{day}-planc-{instance.family}")
     path = os.path.join(folder, f"{scene.name}.smt2")
@@ -178,7 +179,7 @@ def write_one(task: tuple[Instance, str, str, float]) -> dict[str, str] | None:
         "sha256": hashlib.sha256(body.encode()).hexdigest(),
         "yices_s": _seconds(seconds, "yices"), "z3_s": _seconds(seconds, "z3"),
     }  # fmt: skip
-    return row
+    return key, row
 
 
 INCREMENTAL = {"yices": ["yices-smt2", "--incremental"], "z3": ["z3", "-in"]}
@@ -225,6 +226,9 @@ def _seconds(times: dict[str, float], name: str) -> str:
     return f"{times[name]:.5f}" if name in times else ""
 
 
+PROGRESS = "family-progress.jsonl"  # OUT's record of finished tasks until the manifest is written
+
+
 def family(
     out_dir: str,
     rows: Sequence[Row],
@@ -235,19 +239,43 @@ def family(
     jobs: int = 1,
     scheduler: str | None = None,
     timeout: float = 60,
+    fresh: bool = False,
 ) -> list[dict[str, str]]:
-    """Write the family under `out_dir` and its manifest; returns the manifest's rows."""
-    day = f"{datetime.date.today():%Y%m%d}"
+    """Write the family under `out_dir` and its manifest; returns the manifest's rows.
+
+    Resumable: each finished task is recorded in OUT/family-progress.jsonl as it is
+    reported, and the same call on the same folder (unless `fresh`) skips the tasks
+    recorded there whose files are still in place.  The record goes once the manifest is
+    written.  Repeats of a formula are dropped in task order, so the files kept are the
+    same however the tasks were run."""
+    options = {
+        "rows": [list(r) for r in rows], "seeds": seeds, "scenes": [os.path.abspath(p) for p in scenes],
+        "families": list(families), "timeout": timeout,
+    }  # fmt: skip
     todo = instances(rows, seeds, families)
     for path in scenes:
         scene = load_scene(path)
         name = os.path.splitext(os.path.basename(path))[0]
         todo.append(Instance("crafted", "crafted", scene._replace(name=f"crafted-{name}"), None, None))
     os.makedirs(out_dir, exist_ok=True)
+    progress = os.path.join(out_dir, PROGRESS)
+    day, done = (None, {}) if fresh else _resume(progress, options, out_dir)
+    day = day or f"{datetime.date.today():%Y%m%d}"
+    keys = [f"{i}:{instance.family}:{instance.scene.name}" for i, instance in enumerate(todo)]
+    results = {key: done[key] for key in keys if key in done}
+    pairs = zip(keys, todo, strict=True)
+    tasks = [(key, instance, out_dir, day, timeout) for key, instance in pairs if key not in done]
+    with open(progress, "w" if not done else "a", encoding="utf-8") as log:
+        if not done:
+            log.write(json.dumps({"day": day, "options": options}) + "\n")
+        for key, row in run_tasks(tasks, write_one, jobs=jobs, scheduler=scheduler):
+            log.write(json.dumps({"task": key, "row": row}) + "\n")
+            log.flush()
+            results[key] = row
     manifest: list[dict[str, str]] = []
     seen: set[str] = set()
-    tasks = [(instance, out_dir, day, timeout) for instance in todo]
-    for row in run_tasks(tasks, write_one, jobs=jobs, scheduler=scheduler):
+    for key in keys:
+        row = results[key]
         if row is None:
             continue
         if row["sha256"] in seen:  # the same formula under another name: dropped
@@ -257,7 +285,52 @@ def family(
         manifest.append(row)
     manifest.sort(key=lambda r: r["path"])
     write_csv(os.path.join(out_dir, "manifest.csv"), manifest, COLUMNS)
+    os.remove(progress)
     return manifest
+
+
+def _resume(
+    progress: str, options: dict[str, object], out_dir: str
+) -> tuple[str | None, dict[str, dict[str, str] | None]]:
+    """The day and finished tasks of an unfinished run on this folder with these options
+    (a task counts when its file is still there, whole); (None, {}) when there is none."""
+    try:
+        with open(progress, encoding="utf-8") as f:
+            lines = f.read().splitlines()
+    except FileNotFoundError:
+        return None, {}
+    header = _json(lines[0]) if lines else None
+    if header is None or "day" not in header:
+        raise UsageError(f"{progress}: not a family's progress record; remove it, or pass --fresh")
+    if header.get("options") != json.loads(json.dumps(options)):
+        raise UsageError(
+            f"{out_dir} holds an unfinished family made with other options; rerun it with those, "
+            f"pass --fresh to start over, or choose another folder"
+        )
+    done: dict[str, dict[str, str] | None] = {}
+    for line in lines[1:]:
+        entry = _json(line)  # a line cut short by the interruption is not a finished task
+        if entry is None or "task" not in entry:
+            continue
+        row = entry["row"]
+        if row is None or _intact(os.path.join(out_dir, row["path"]), int(row["bytes"])):
+            done[entry["task"]] = row
+    return str(header["day"]), done
+
+
+def _json(line: str) -> dict[str, Any] | None:
+    try:
+        value = json.loads(line)
+    except ValueError:
+        return None
+    return value if isinstance(value, dict) else None
+
+
+def _intact(path: str, size: int) -> bool:
+    try:
+        return os.path.getsize(path) == size
+    except OSError:
+        return False
 
 
 def read_manifest(out_dir: str) -> list[dict[str, str]]:

@@ -17,7 +17,7 @@ import os
 import statistics
 import sys
 import time
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Generator, Iterator, Sequence
 from typing import Any, NamedTuple
 
 from ..errors import SolverError, UsageError
@@ -200,21 +200,102 @@ def run_tasks(
 def _in_pool(
     tasks: Sequence[Any], work: Callable[[Any], Any], jobs: int, solver: str | None, chunksize: int
 ) -> Iterator[Any]:
-    import multiprocessing
+    """The outcomes in task order, from `jobs` worker processes (`_completed`)."""
+    chunks = [range(i, min(i + chunksize, len(tasks))) for i in range(0, len(tasks), chunksize)]
+    waiting: dict[int, Any] = {}
+    following = 0
+    for index, outcome in _completed(tasks, work, jobs, solver, chunks):
+        waiting[index] = outcome
+        while following in waiting:
+            yield waiting.pop(following)
+            following += 1
 
-    # Done: close and join, so the workers leave by themselves (their atexit ends their
-    # solver sessions).  Only on an error or an interrupt are they terminated: SIGTERM to
-    # a worker that holds the task queue's lock would leave the others waiting for it.
-    pool = multiprocessing.get_context("spawn").Pool(jobs, worker_setup, (solver,))
+
+def _completed(
+    tasks: Sequence[Any], work: Callable[[Any], Any], jobs: int, solver: str | None, chunks: list[range]
+) -> Iterator[tuple[int, Any]]:
+    """(index, outcome) of every task as they finish.  A worker that dies (killed, out of
+    memory, a crash inside a solver library) loses no outcome already reported: the chunks
+    in flight when it died are run again one task at a time on a single new worker, so
+    the task it dies on a second time is known, and is an error naming it; then the rest
+    goes on in a new pool."""
+    todo = collections.deque(chunks)
+    while todo:
+        suspects = yield from _round(tasks, work, jobs, solver, todo, window=2 * jobs)
+        singles = collections.deque(range(i, i + 1) for chunk in suspects for i in chunk)
+        again = yield from _round(tasks, work, 1, solver, singles, window=1)
+        if again:
+            index = again[0].start
+            raise SolverError(f"a worker process died twice running task {index} ({tasks[index]!r})")
+
+
+def _round(
+    tasks: Sequence[Any],
+    work: Callable[[Any], Any],
+    jobs: int,
+    solver: str | None,
+    todo: collections.deque[range],
+    window: int,
+) -> Generator[tuple[int, Any], None, list[range]]:
+    """Run chunks from `todo` on a new pool of `jobs` workers, at most `window` of them in
+    flight (so few are suspects when a worker dies) until `todo` is empty (returns []) or
+    a worker died (returns the chunks in flight that did not finish)."""
+    if not todo:
+        return []
+    import multiprocessing
+    from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+    from concurrent.futures.process import BrokenProcessPool
+
+    context = multiprocessing.get_context("spawn")
+    pool = ProcessPoolExecutor(jobs, mp_context=context, initializer=worker_setup, initargs=(solver,))
+    flying: dict[Future[list[Any]], range] = {}
     try:
-        yield from pool.imap(work, tasks, chunksize=chunksize)
+        while todo or flying:
+            while todo and len(flying) < window:
+                chunk = todo.popleft()
+                flying[pool.submit(_run_chunk, work, [tasks[i] for i in chunk])] = chunk
+            finished, _ = wait(flying, return_when=FIRST_COMPLETED)
+            for future in sorted(finished, key=lambda f: flying[f].start):
+                try:
+                    outcomes = future.result()
+                except BrokenProcessPool:
+                    pool.shutdown(wait=True)  # every future in flight is settled now
+                    return (yield from _settle(flying))
+                yield from zip(flying.pop(future), outcomes, strict=True)
     except BaseException:
-        pool.terminate()
+        _terminate(pool)
         raise
-    else:
-        pool.close()
     finally:
-        pool.join()
+        # Done: the workers leave by themselves (their atexit ends their solver sessions).
+        pool.shutdown(wait=True)
+    return []
+
+
+def _settle(flying: dict[Any, range]) -> Generator[tuple[int, Any], None, list[range]]:
+    """After a worker died: the outcomes of the chunks that finished, and the others."""
+    lost = []
+    for future, chunk in sorted(flying.items(), key=lambda item: item[1].start):
+        if future.exception() is None:
+            yield from zip(chunk, future.result(), strict=True)
+        else:
+            lost.append(chunk)
+    return lost
+
+
+def _run_chunk(work: Callable[[Any], Any], chunk: list[Any]) -> list[Any]:
+    return [work(task) for task in chunk]
+
+
+def _terminate(pool: Any) -> None:
+    """End the workers now (an error or an interrupt): SIGTERM, which their handler turns
+    into the end of their solvers' process groups.  Python 3.11's executor has no public
+    way to do it (3.14 adds `terminate_workers`)."""
+    terminate = getattr(pool, "terminate_workers", None)
+    if terminate is not None:
+        terminate()
+        return
+    for process in list((getattr(pool, "_processes", None) or {}).values()):
+        process.terminate()
 
 
 def worker_setup(solver: str | None) -> None:
@@ -237,7 +318,7 @@ CONNECT_SECONDS = 30  # to reach a --scheduler before giving up
 def _on_cluster(tasks: Sequence[Any], work: Callable[[Any], Any], scheduler: str) -> Iterator[Any]:
     """The tasks on a dask.distributed cluster (its workers need planc installed)."""
     try:
-        from distributed import Client, as_completed
+        from distributed import Client, KilledWorker, as_completed
     except ImportError:
         raise UsageError("--scheduler needs dask.distributed: pip install 'planc[dask]'") from None
     try:
@@ -246,8 +327,13 @@ def _on_cluster(tasks: Sequence[Any], work: Callable[[Any], Any], scheduler: str
         raise UsageError(f"--scheduler {scheduler}: cannot connect: {exc}") from None
     with client:
         futures = client.map(work, list(tasks), pure=False)
+        index = {future.key: i for i, future in enumerate(futures)}
         for future in as_completed(futures):  # type: ignore[no-untyped-call]
-            yield future.result()
+            try:
+                yield future.result()
+            except KilledWorker:  # the scheduler reran it on other workers: they died too
+                i = index[future.key]
+                raise SolverError(f"workers died running task {i} ({tasks[i]!r})") from None
 
 
 def write_csv(path: str, rows: list[dict[str, str]], columns: list[str]) -> None:

@@ -30,6 +30,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--jobs", type=int, default=1, help="worker processes (1)")
     p.add_argument("--scheduler", metavar="ADDRESS", help="a dask.distributed cluster instead of --jobs")
     p.add_argument("--timeout", type=seconds, default=60.0, help="limit on each status solve (60 s)")
+    p.add_argument(
+        "--fresh",
+        action="store_true",
+        help="start over: ignore what an interrupted run on OUT finished (by default it is kept)",
+    )
 
 
 def run(args: argparse.Namespace) -> int:
@@ -50,7 +55,7 @@ def _run(args: argparse.Namespace) -> int:
     rows = parse_rows(args.rows or DEFAULT_ROWS)
     manifest = family(
         args.out, rows, seeds=args.seeds, scenes=args.scenes, families=chosen,
-        jobs=args.jobs, scheduler=args.scheduler, timeout=args.timeout,
+        jobs=args.jobs, scheduler=args.scheduler, timeout=args.timeout, fresh=args.fresh,
     )  # fmt: skip
     counts = collections.Counter((r["family"], r["logic"], _status(r["status"])) for r in manifest)
     shown = ", ".join(f"{f}/{lg} {st} {n}" for (f, lg, st), n in sorted(counts.items()))
