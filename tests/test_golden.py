@@ -18,6 +18,7 @@ EXPECTED = {
     "gridless": "sat",
     "length-limited": "unsat",
     "maze": "sat",
+    "maze-32-32-4-1": "sat",  # planc import of a Moving AI maze, at the fewest segments
     "office-floor": "sat",
     "paper-figure1": "sat",
     "sealed-room": "unsat",

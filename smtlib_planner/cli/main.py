@@ -30,12 +30,13 @@ COMMANDS = {
     "plot": Command("plot", "draw a scene and a result saved as JSON"),
     "decode": Command("decode", "a solver's answer to planc SCENE, as the checked result"),
     "family": Command("family", "a family of SMT-LIB benchmark files with trusted statuses"),
+    "import": Command("importer", "a grid map (Moving AI .map/.scen, ROS map_server) as a scene"),
 }
 EPILOG = (
     "Exit codes: 0 path found (or compiled), 1 no path within the limits, 2 bad input or usage, "
     "3 solver failure.  More commands: planc plot SCENE RESULT.json, planc decode SCENE ANSWER, "
-    "planc family OUT, planc bench table1|sweep-n|sweep-d|sweep-length|peers, planc selftest "
-    "(each with --help)."
+    "planc family OUT, planc import MAP, planc bench table1|sweep-n|sweep-d|sweep-length|peers, "
+    "planc selftest (each with --help)."
 )
 
 

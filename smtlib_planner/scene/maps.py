@@ -1,0 +1,267 @@
+"""Grid maps in: Moving AI `.map` files with their `.scen` problem lists, and ROS
+map_server maps (a YAML file naming a PGM or PNG image), as scenes on the cell lattice.
+
+Cell (column c, row r; row 0 is the map file's first row, the image's top row) is the
+lattice point (c, r) of a scene with `domain: int`, `clearance: 1` and `space: [W-1, H-1]`;
+its obstacles are boxes over rectangles of blocked cells (`cover.py`) that together
+cover exactly the blocked cells.  A clearance zone is open, so with d = 1 a path may run
+through every free cell and no other point: it keeps to the lattice lines (its vertices
+are integers), never enters a blocked cell, never cuts a corner between two blocked cells
+(the corner point is one of them) and never leaves the map.  A path with at most N
+segments exists iff the free cells hold a 4-connected walk from start to goal with at
+most N straight runs; clearance k > 1 keeps k - 1 free cells between path and walls.
+"""
+
+from __future__ import annotations
+
+import os
+from typing import Any, NamedTuple
+
+from ..errors import SceneError, SceneProblem
+from .cover import cover
+from .model import Box, Scene
+
+# Moving AI terrain (movingai.com/benchmarks/formats.html): '.' and 'G' passable, 'S'
+# swamp passable from regular terrain; '@' and 'O' out of bounds, 'T' trees, 'W' water
+# (not passable from terrain): blocked for a robot on the ground.
+PASSABLE = frozenset(".GS")
+TERRAIN = frozenset(".GS@OTW")
+
+
+class GridMap(NamedTuple):
+    """A map's blocked cells (`blocked[r][c]`, a numpy bool array of H rows, W columns)."""
+
+    blocked: Any
+    source: str
+    kind: str  # "movingai" or "ros"
+    note: str = ""  # what the map file says beyond the cells (a ROS map's resolution)
+
+    @property
+    def width(self) -> int:
+        return int(self.blocked.shape[1])
+
+    @property
+    def height(self) -> int:
+        return int(self.blocked.shape[0])
+
+
+class Problem(NamedTuple):
+    """A start and goal cell (column, row), where they were read, and the problem list's
+    optimal length (8-connected, diagonals sqrt 2) when it gives one."""
+
+    start: tuple[int, int]
+    goal: tuple[int, int]
+    source: str
+    line: int = 0
+    optimal: float | None = None
+    size: tuple[int, int] | None = None  # the map's width and height, as the problem list gives it
+
+
+def _fail(source: str, line: int, field: str, message: str) -> SceneError:
+    return SceneError([SceneProblem(source, line, 1 if line else 0, field, message)])
+
+
+def read_map(path: str) -> GridMap:
+    """A Moving AI `.map`, or a ROS map_server `.yaml` (by its first line: `type octile`)."""
+    try:
+        with open(path, encoding="utf-8", errors="replace") as f:
+            text = f.read()
+    except OSError as exc:
+        raise _fail(path, 0, "", f"cannot read: {exc.strerror}") from None
+    if text.lstrip().startswith("type "):
+        return read_movingai(text, path)
+    return read_ros(text, path)
+
+
+def read_movingai(text: str, source: str) -> GridMap:
+    """The `type octile / height H / width W / map` header, then H rows of W characters."""
+    import numpy as np
+
+    lines = text.splitlines()
+    header: dict[str, str] = {}
+    row0 = 0
+    for i, line in enumerate(lines):
+        words = line.split()
+        if not words:
+            continue
+        if words[0] == "map":
+            row0 = i + 1
+            break
+        if len(words) != 2 or words[0] not in ("type", "height", "width"):
+            raise _fail(source, i + 1, "header", f"expected 'type', 'height', 'width' or 'map', got {line!r}")
+        header[words[0]] = words[1]
+    else:
+        raise _fail(source, len(lines), "header", "no 'map' line")
+    size = []
+    for key in ("height", "width"):
+        value = header.get(key, "")
+        if not value.isdigit() or int(value) < 1:
+            raise _fail(source, 0, key, f"must be a positive integer, got {value or 'nothing'}")
+        size.append(int(value))
+    height, width = size
+    rows = lines[row0 : row0 + height]
+    if len(rows) < height:
+        raise _fail(source, len(lines), "map", f"{len(rows)} rows, the header says height {height}")
+    for r, row in enumerate(rows):
+        row = row.rstrip("\r")
+        bad = next((c for c, ch in enumerate(row) if ch not in TERRAIN), None)
+        if len(row) != width or bad is not None:
+            column = bad if bad is not None else min(len(row), width)
+            what = (
+                f"unknown terrain {row[bad]!r}" if bad is not None else f"{len(row)} cells, width is {width}"
+            )
+            raise SceneError([SceneProblem(source, row0 + r + 1, column + 1, f"map row {r}", what)])
+    cells = np.frombuffer("".join(r.rstrip("\r") for r in rows).encode("ascii"), dtype=np.uint8)
+    passable = np.isin(cells, np.frombuffer("".join(sorted(PASSABLE)).encode(), dtype=np.uint8))
+    return GridMap(~passable.reshape(height, width), source, "movingai")
+
+
+def read_scen(path: str) -> list[Problem]:
+    """A Moving AI `.scen`: `version 1`, then per line bucket, map, width, height, start x,
+    start y, goal x, goal y, optimal length (tab-separated)."""
+    try:
+        with open(path, encoding="utf-8", errors="replace") as f:
+            lines = f.read().splitlines()
+    except OSError as exc:
+        raise _fail(path, 0, "", f"cannot read: {exc.strerror}") from None
+    if not lines or not lines[0].lower().startswith("version"):
+        raise _fail(path, 1, "version", "a .scen file starts with 'version 1'")
+    out = []
+    for i, line in enumerate(lines[1:], start=2):
+        if not line.strip():
+            continue
+        fields = line.split("\t") if "\t" in line else line.split()
+        if len(fields) != 9:
+            raise _fail(path, i, "problem", f"{len(fields)} fields, expected 9")
+        try:
+            width, height, sx, sy, gx, gy = (int(v) for v in fields[2:8])
+            optimal = float(fields[8])
+        except ValueError:
+            raise _fail(
+                path, i, "problem", "width, height, start and goal must be integers, then a length"
+            ) from None
+        out.append(Problem((sx, sy), (gx, gy), path, i, optimal, (width, height)))
+    return out
+
+
+def read_ros(text: str, source: str) -> GridMap:
+    """A map_server YAML: `image` (relative to the YAML file), `negate`, `occupied_thresh`,
+    `free_thresh`, `mode` (trinary, scale or raw).  A pixel x (its colour channels
+    averaged) is occupied with probability p = (255 - x) / 255 (x / 255 with `negate`);
+    free when p < free_thresh, else occupied or unknown, and both are blocked here.  In
+    scale mode a transparent pixel is unknown; in raw mode x itself is the occupancy (0 free)."""
+    import numpy as np
+    import yaml
+
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        line = mark.line + 1 if mark is not None else 0
+        raise _fail(source, line, "", "neither a Moving AI map ('type octile') nor a ROS map YAML") from None
+    if not isinstance(data, dict) or "image" not in data:
+        raise _fail(source, 1, "image", "a ROS map YAML names its image ('image: map.pgm')")
+    lines = {
+        key: i + 1 for i, line in enumerate(text.splitlines()) for key in data if line.startswith(f"{key}:")
+    }
+
+    def number(key: str, default: float | None) -> float:
+        value = data.get(key, default)
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 <= value <= 1:
+            raise _fail(source, lines.get(key, 0), key, f"must be a number in [0, 1], got {value!r}")
+        return float(value)
+
+    free = number("free_thresh", 0.196)  # map_server requires both; its examples' values
+    number("occupied_thresh", 0.65)
+    negate = data.get("negate", 0)
+    if negate not in (0, 1, True, False):
+        raise _fail(source, lines.get("negate", 0), "negate", f"must be 0 or 1, got {negate!r}")
+    mode = data.get("mode", "trinary")
+    if mode not in ("trinary", "scale", "raw"):
+        raise _fail(source, lines.get("mode", 0), "mode", f"must be trinary, scale or raw, got {mode!r}")
+    image = os.path.join(os.path.dirname(source), str(data["image"]))
+    pixels, alpha = _pixels(image, source, lines.get("image", 0))
+    if mode == "raw":
+        blocked = pixels != 0
+    else:
+        p = pixels / 255.0 if negate else (255 - pixels) / 255.0
+        blocked = ~(p < free)
+        if mode == "scale" and alpha is not None:
+            blocked |= alpha < 255
+    resolution = data.get("resolution")
+    note = (
+        f"resolution {resolution} m per cell, origin {data.get('origin')}" if resolution is not None else ""
+    )
+    return GridMap(np.asarray(blocked, dtype=bool), source, "ros", note)
+
+
+def _pixels(image: str, source: str, line: int) -> tuple[Any, Any]:
+    """The image's grey values (colour channels averaged, 0..255) and its alpha channel."""
+    import numpy as np
+
+    try:
+        from PIL import Image, UnidentifiedImageError
+    except ImportError:  # pragma: no cover - Pillow comes with matplotlib
+        raise _fail(source, line, "image", "reading map images needs Pillow: pip install pillow") from None
+    try:
+        with Image.open(image) as opened:
+            opened.load()
+            mode = opened.mode
+            picture = opened.convert("RGBA") if mode == "P" else opened
+            mode = "RGBA" if mode == "P" else mode
+            values = np.asarray(picture)
+    except (OSError, UnidentifiedImageError, ValueError) as exc:
+        raise _fail(source, line, "image", f"{image}: cannot read: {exc}") from None
+    if mode in ("I;16", "I;16B", "I", "I;16L"):
+        top = int(values.max()) if values.size else 0
+        values = values.astype(np.int64) * 255 // (65535 if top > 255 else 255)
+        return values, None
+    if mode == "1":
+        return values.astype(np.int64) * 255, None
+    if values.ndim == 2:
+        return values.astype(np.int64), None
+    channels = values.shape[2]
+    if mode in ("LA", "RGBA", "La", "RGBa"):
+        colour, alpha = values[:, :, : channels - 1], values[:, :, channels - 1].astype(np.int64)
+    else:
+        colour, alpha = values, None
+    return colour.astype(np.int64).sum(axis=2) // colour.shape[2], alpha
+
+
+def problem_cells(grid: GridMap, problem: Problem) -> None:
+    """SceneError naming the start or goal cell that lies outside the map or on a blocked
+    cell (or a problem list written for a map of another size)."""
+    out = []
+    if problem.size is not None and problem.size != (grid.width, grid.height):
+        w, h = problem.size
+        out.append(
+            SceneProblem(
+                problem.source,
+                problem.line,
+                1,
+                "problem",
+                f"for a {w} x {h} map; {grid.source} is {grid.width} x {grid.height}",
+            )
+        )
+    for field, (c, r) in (("start", problem.start), ("goal", problem.goal)):
+        if not (0 <= c < grid.width and 0 <= r < grid.height):
+            message = f"cell ({c}, {r}) is outside the {grid.width} x {grid.height} map"
+        elif grid.blocked[r, c]:
+            message = f"cell ({c}, {r}) is blocked"
+        else:
+            continue
+        out.append(SceneProblem(problem.source, problem.line, 1 if problem.line else 0, field, message))
+    if out:
+        raise SceneError(out)
+
+
+def to_scene(grid: GridMap, problem: Problem, segments: int, name: str | None = None) -> tuple[Scene, int]:
+    """The scene of `problem` on `grid` (see the module's text), and how many blocked
+    cells its rectangles cover."""
+    problem_cells(grid, problem)
+    boxes = tuple(Box((c0, r0), (c1, r1)) for c0, r0, c1, r1 in cover(grid.blocked))
+    scene = Scene(
+        space=(grid.width - 1, grid.height - 1), start=problem.start, goal=problem.goal, obstacles=boxes,
+        segments=segments, clearance=1, domain="int", name=name, source=grid.source,
+    )  # fmt: skip
+    return scene, int(grid.blocked.sum())
