@@ -21,7 +21,7 @@ from typing import Any
 
 from .errors import GridTooLarge, SolverError, SolverUnavailable, UsageError
 from .numbers import json_number
-from .planner.runner import Result, checked_path, run, run_all
+from .planner.runner import Result, checked_path, presolved, run, run_all
 from .scene.load import checked, read_scene, scene_from_mapping
 from .scene.model import Scene
 from .smt.compile import emit
@@ -34,7 +34,7 @@ from .solvers.registry import ALL, command_solver, default_solver, get_solver, h
 from .version import __version__
 
 SceneLike = Scene | str | os.PathLike[str] | Mapping[str, Any]
-STRATEGIES = ("auto", "full")
+STRATEGIES = ("auto", "full", "lazy")
 
 
 def load_scene(source: SceneLike) -> Scene:
@@ -111,7 +111,7 @@ def plan(
         chosen = checked(chosen, **changes)
     return plan_loaded(
         chosen, adapter, goals, options, timeout=timeout, smooth=smooth, presolve=presolve,
-        incremental=solver_cmd is None and minimize_mode != "fresh", started=t0,
+        incremental=solver_cmd is None and minimize_mode != "fresh", started=t0, strategy=strategy,
     )  # fmt: skip
 
 
@@ -126,16 +126,25 @@ def plan_loaded(
     presolve: bool = True,
     incremental: bool = True,
     started: float | None = None,
+    strategy: str = "auto",
 ) -> Result:
     """`plan` for a scene planc's loader returned and a solver `solver_for` returned
     (None: every installed solver): what the command line runs."""
     t0 = time.perf_counter() if started is None else started
+    lazy = _lazy(scene, adapter, strategy, options, incremental and not goals)
     if adapter is None:
         result = run_all(scene, installed(), timeout, options, presolve)
     elif goals:
         result = _minimized(scene, goals, adapter, options, timeout, incremental)
+    elif lazy:
+        from .planner.lazy import solve_lazy
+
+        answered = presolved(scene, adapter, direct=presolve) if presolve else None
+        result = answered or solve_lazy(scene, adapter.name, timeout, options=options)
     else:
         result = run(scene, adapter, Job(scene, options), timeout, presolve, direct=presolve)
+        if adapter.uses_smt and result.presolve is None:
+            result.extra["strategy"] = "full"
     if smooth and result.path is not None:
         from .planner.smooth import smooth as smooth_path
 
@@ -143,6 +152,27 @@ def plan_loaded(
     result.domain = scene.domain
     result.times["total"] = time.perf_counter() - t0
     return result
+
+
+LAZY_FROM = 400  # obstacles from which `auto` is lazy (benchmarks/lazy_policy.py)
+
+
+def _lazy(
+    scene: Scene, adapter: Adapter | None, strategy: str, options: EncodeOptions, incremental: bool
+) -> bool:
+    """Whether the lazy strategy runs: asked for, or `auto` on a scene with many
+    obstacles and a solver with an incremental form (the lazy strategy's need)."""
+    if strategy == "full" or adapter is None:
+        if strategy == "lazy":
+            raise UsageError("--strategy lazy works with one solver, not all")
+        return False
+    able = adapter.uses_smt and incremental and options.encoding == "shared" and has_incremental(adapter.name)
+    if strategy == "lazy" and not able:
+        raise UsageError(
+            f"--strategy lazy needs one solver with an incremental form (yices, z3, cvc5, yices-lib), "
+            f"the shared encoding and no --minimize; {adapter.name} here has not"
+        )
+    return able and (strategy == "lazy" or len(scene.obstacles) >= LAZY_FROM)
 
 
 def _goals(minimize: str | Sequence[str] | None) -> list[str]:
@@ -157,8 +187,7 @@ def _options(
     encoding: str, strategy: str, mode: str | None, goals: list[str], solver: object
 ) -> EncodeOptions:
     if strategy not in STRATEGIES:
-        hint = "; the lazy strategy is not built yet" if strategy == "lazy" else ""
-        raise UsageError(f"strategy {strategy!r}: choose {' or '.join(STRATEGIES)}{hint}")
+        raise UsageError(f"strategy {strategy!r}: choose {', '.join(STRATEGIES)}")
     if mode is not None and mode not in ("incremental", "fresh"):
         raise UsageError(f"minimize mode {mode!r}: choose incremental or fresh")
     if mode is not None and not goals:

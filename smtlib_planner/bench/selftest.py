@@ -2,8 +2,9 @@
 
 Random scenes of every kind (2D/3D, int/real, d = 0, flat boxes, boxes on the walls or
 against each other, start = goal, huge coordinates, with and without L) are solved by
-every installed SMT solver with both encodings, without the presolve, and compared with
-`grid.solve_grid`; the presolve's own answers are compared too.  Every path is
+every installed SMT solver with both encodings, without the presolve, and by the lazy
+strategy on each one's incremental form, and compared with `grid.solve_grid`; the
+presolve's own answers are compared too.  Every path is
 validated.  A disagreement is shrunk to a minimal scene (dropping obstacles, segments and
 the length limit while it persists) and written out as a scene file.
 """
@@ -21,13 +22,14 @@ from typing import NamedTuple
 
 from ..errors import PlancError
 from ..numbers import Num, exact
+from ..planner.lazy import solve_lazy
 from ..planner.presolve import presolve
 from ..planner.runner import run
 from ..scene.model import Box, Scene
 from ..smt.encode import EncodeOptions
 from ..solvers.base import Job
 from ..solvers.grid import solve_grid
-from ..solvers.registry import default_names, get_solver
+from ..solvers.registry import default_names, get_solver, has_incremental
 from .tasks import run_tasks
 
 ENCODINGS = (EncodeOptions("shared"), EncodeOptions("paper"))
@@ -92,6 +94,15 @@ def disagreements(scene: Scene, solver_names: Sequence[str], timeout: float) -> 
                 status = f"error ({exc})"
             if status != expected:
                 found.append(f"{name}/{options.encoding}: {status}, grid: {expected}")
+    for name in solver_names:  # the lazy strategy, on each solver's incremental form
+        if not has_incremental(name):
+            continue
+        try:
+            status = solve_lazy(scene, name, timeout).status
+        except PlancError as exc:
+            status = f"error ({exc})"
+        if status != expected:
+            found.append(f"{name}/lazy: {status}, grid: {expected}")
     answered = presolve(scene)  # its answers too: blocked, a direct path or a detour
     if answered is not None and answered.status != expected:
         found.append(f"presolve ({answered.kind}): {answered.status}, grid: {expected}")

@@ -82,6 +82,13 @@ def _solve_arguments(group: argparse._ArgumentGroup) -> list[argparse.Action]:
             "(any solver; the fallback)",
         ),
         add(
+            "--strategy",
+            choices=("auto", "full", "lazy"),
+            help="full: every obstacle against every segment (the paper's); lazy: obstacles join "
+            "the formula as candidate paths hit them, on one incremental solver; auto (default): "
+            "lazy from 400 obstacles where the solver has an incremental form",
+        ),
+        add(
             "--no-presolve",
             action="store_true",
             default=None,
@@ -177,6 +184,7 @@ def solve(args: argparse.Namespace) -> int:
         result = api.plan_loaded(
             scene, adapter, goals or [], EncodeOptions(args.encoding), timeout=args.timeout,
             smooth=bool(args.smooth), presolve=not args.no_presolve, incremental=incremental,
+            strategy=args.strategy or "auto",
         )  # fmt: skip
     except SolverError as exc:
         if args.format == "json":  # scripts still get a result to parse

@@ -111,9 +111,8 @@ def run(
     (`presolve.presolve`), is the answer when there is one."""
     t0 = time.perf_counter()
     if presolve:
-        answered = _presolved(scene, adapter, direct)
+        answered = presolved(scene, adapter, direct)
         if answered is not None:
-            answered.times = {"compile": 0.0, "solve": 0.0, "total": time.perf_counter() - t0}
             return answered
     job = job or Job(scene)
     adapter.prepare(job)  # compile what the adapter reads, so the solve time is the solver's
@@ -126,19 +125,23 @@ def run(
     return Result(answer.status, adapter.name, _logic(adapter, scene), path, times=times)
 
 
-def _presolved(scene: Scene, adapter: Adapter, direct: bool) -> Result | None:
+def presolved(scene: Scene, adapter: Adapter, direct: bool) -> Result | None:
     """The presolve's answer, if it has one (nothing is encoded for it)."""
+    t0 = time.perf_counter()
     answered = presolve_scene(scene, direct)
     if answered is None:
         return None
     logic = _logic(adapter, scene)
     status, kind, found = answered
     if isinstance(found, str):  # no solver can find a path from inside a zone
-        return Result(status, PRESOLVE, logic, reason=found, presolve=kind)
-    problems = violations(scene, found)
-    if problems:  # pragma: no cover - the presolve only joins checked-clear segments
-        raise AssertionError(f"the {kind} path fails the check: {problems[0]}")
-    return Result(status, PRESOLVE, logic, found, presolve=kind)
+        result = Result(status, PRESOLVE, logic, reason=found, presolve=kind)
+    else:
+        problems = violations(scene, found)
+        if problems:  # pragma: no cover - the presolve only joins checked-clear segments
+            raise AssertionError(f"the {kind} path fails the check: {problems[0]}")
+        result = Result(status, PRESOLVE, logic, found, presolve=kind)
+    result.times = {"compile": 0.0, "solve": 0.0, "total": time.perf_counter() - t0}
+    return result
 
 
 def checked_path(

@@ -24,7 +24,7 @@ from fractions import Fraction
 from typing import NamedTuple
 
 from ..numbers import Num, exact, show_point
-from ..scene.model import Scene, Zone
+from ..scene.model import Box, Scene, Zone
 from .formula import FALSE, TRUE, Node, Problem, Sort, conj, diff, disj, lin
 from .zones import zones
 
@@ -42,6 +42,7 @@ class EncodeOptions(NamedTuple):
 
     encoding: str = "shared"  # "shared" or "paper" (see the module doc)
     turns: bool = True
+    scale: int = 0  # the numbers' multiplier (`scale_of`); 0: the scene's own
 
 
 SHARED = EncodeOptions()  # the default
@@ -251,10 +252,20 @@ def scaled(scene: Scene, k: int) -> Scene:
 def encode(scene: Scene, options: EncodeOptions = SHARED) -> Problem:
     """Build the formula of `scene` with its N, d and optional L (its numbers scaled to
     integers, `scale_of`; `Problem.scale` says by what)."""
-    k = scale_of(scene)
+    k = options.scale or scale_of(scene)
     problem, segs = _layout(scene, options.encoding, k)
     problem.assertions.extend(_assertions(scaled(scene, k), options, problem, segs))
     return problem
+
+
+def zone_assertions(scene: Scene, boxes: Sequence[Box], options: EncodeOptions) -> list[Node]:
+    """Formula (5) for `boxes` alone, on the variables of `encode(scene, options)` (with
+    `options.scale` the scale of the scene they come from): what the lazy strategy adds
+    to a formula first built without them."""
+    k = options.scale or scale_of(scene)
+    problem, segs = _layout(scene, options.encoding, k)
+    part = scaled(scene._replace(obstacles=tuple(boxes), max_length=None), k)
+    return [node for label, node in _assertions(part, options, problem, segs) if label == "5"]
 
 
 def encode_stream(
@@ -263,7 +274,7 @@ def encode_stream(
     """The problem's declarations now and its assertions as they are built, so a printer
     can send text to a solver before the encoding is done.  With `keep` each assertion
     is also stored: once the iterator is exhausted the problem is complete."""
-    k = scale_of(scene)
+    k = options.scale or scale_of(scene)
     problem, segs = _layout(scene, options.encoding, k)
     assertions = _assertions(scaled(scene, k), options, problem, segs)
     if not keep:
@@ -307,7 +318,7 @@ def describe(scene: Scene, options: EncodeOptions) -> list[str]:
     ]
     if scene.max_length is not None:
         lines.append("lenia >= |change of axis a along segment i|, sum of them <= L (formula (6), linear)")
-    k = scale_of(scene)
+    k = options.scale or scale_of(scene)
     if k != 1:
         lines.append(
             f"scale {k}: every constant is the scene's number x {k} (numerals only); coordinate = value / {k}"

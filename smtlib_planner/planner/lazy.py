@@ -1,0 +1,167 @@
+"""The lazy strategy (`--strategy lazy`): obstacles join the formula as paths hit them.
+
+One incremental solver gets the formula without obstacles (formulas (1)-(4), (6)) and
+formula (5) for a first batch (the zones the monotone routes from start to goal meet).
+Each `sat` answer is a candidate path; the zones it meets are found with numpy over all
+obstacles, and formula (5) for them (and, by the policy, for their neighbours) is added,
+until a candidate meets none: that path is checked against the whole scene by the
+validator (`runner.checked_path`), like any other.  `unsat` with a subset of the
+obstacles is `unsat` for the scene: every path of the scene is a path of the subset.
+Each round adds at least one obstacle, so it ends.
+
+Policies (`benchmarks/lazy_policy.py`): `hit`, only the zones the candidate meets;
+`near` (the default), also every zone that meets one of those grown by 1/40 of the
+space's longest side (at least 2d) on every side: the walls and clutter around a hit come
+in together, so there are fewer rounds (on 1280^3 with 16,384 boxes: 19 rounds instead
+of 91, 6.1 s instead of 9.8 s; on orz900d at k and k - 1: 2 rounds instead of 7 and 6).
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import time
+from fractions import Fraction
+from typing import Any
+
+from ..errors import SolverError
+from ..numbers import Num
+from ..scene.model import Point, Scene
+from ..smt.encode import SHARED, EncodeOptions, scale_of, zone_assertions
+from ..solvers.base import Job
+from ..solvers.registry import incremental_solver
+from .path import decode, simplify
+from .runner import Result, checked_path
+
+POLICIES = ("hit", "near")
+POLICY = "near"  # by measurement: benchmarks/lazy_policy.py
+REACH = 40  # `near`: around a hit zone, 1/REACH of the space's longest side (at least 2d)
+
+
+class Zones:
+    """Every obstacle's open clearance zone as integer arrays (the scene scaled by `k`)."""
+
+    def __init__(self, scene: Scene, k: int) -> None:
+        import numpy as np
+
+        zones = scene.zones()
+        dim = scene.dim
+        lo = [[_up(v, k) for v in z[0]] for z in zones] or [[0] * dim]
+        hi = [[_up(v, k) for v in z[1]] for z in zones] or [[0] * dim]
+        self.lo: Any = np.array(lo, dtype=object if _big(lo, hi) else np.int64).reshape(-1, dim)
+        self.hi: Any = np.array(hi, dtype=self.lo.dtype).reshape(-1, dim)
+        self.real: Any = (self.lo < self.hi).all(axis=1)  # a flat zone (d = 0) meets nothing
+        if not zones:
+            self.real = np.zeros(1, dtype=bool)
+        self.k = k
+
+    def met(self, p: Point, q: Point) -> Any:
+        """Mask of the zones the closed segment p -> q meets: per axis its span [a, b]
+        meets the open (lo, hi), which for integers lo, hi is floor(a) < hi and ceil(b) > lo
+        (a path's coordinates are any rationals, the zones' are multiples of 1/k)."""
+        a = [math.floor(Fraction(min(u, v)) * self.k) for u, v in zip(p, q, strict=True)]
+        b = [math.ceil(Fraction(max(u, v)) * self.k) for u, v in zip(p, q, strict=True)]
+        mask: Any = self.real.copy()
+        for axis in range(len(a)):
+            mask &= (self.hi[:, axis] > a[axis]) & (self.lo[:, axis] < b[axis])
+        return mask
+
+    def hit(self, path: list[Point]) -> set[int]:
+        import numpy as np
+
+        mask: Any = np.zeros(len(self.real), dtype=bool)
+        for p, q in itertools.pairwise(path):
+            mask |= self.met(p, q)
+        return {int(i) for i in np.flatnonzero(mask)}
+
+    def near(self, indices: set[int], reach: int) -> set[int]:
+        """The zones meeting one of `indices` grown by `reach` (scaled units) on every side."""
+        import numpy as np
+
+        mask: Any = np.zeros(len(self.real), dtype=bool)
+        for i in indices:
+            low, high = self.lo[i] - reach, self.hi[i] + reach
+            mask |= self.real & (self.hi > low).all(axis=1) & (self.lo < high).all(axis=1)
+        return {int(i) for i in np.flatnonzero(mask)}
+
+
+def _up(v: Num, k: int) -> int:
+    """A zone's coordinate scaled: exact, as k is a multiple of every denominator."""
+    return v * k if isinstance(v, int) else int(Fraction(v) * k)
+
+
+def _big(lo: list[list[int]], hi: list[list[int]]) -> bool:
+    return any(abs(v) >= 1 << 62 for row in (*lo, *hi) for v in row)
+
+
+def routes(scene: Scene) -> list[list[Point]]:
+    """The monotone routes from start to goal, one per order of the axes."""
+    out = []
+    for order in itertools.permutations(range(scene.dim)):
+        point, path = list(scene.start), [tuple(scene.start)]
+        for axis in order:
+            point[axis] = scene.goal[axis]
+            path.append(tuple(point))
+        out.append(path)
+    return out
+
+
+def solve_lazy(
+    scene: Scene,
+    name: str,
+    timeout: float | None = None,
+    policy: str = POLICY,
+    options: EncodeOptions = SHARED,
+) -> Result:
+    """The scene solved lazily on solver `name`'s incremental form (see the module doc)."""
+    if policy not in POLICIES:
+        raise ValueError(f"policy {policy!r}: choose {' or '.join(POLICIES)}")
+    t0 = time.perf_counter()
+    deadline = None if timeout is None else t0 + timeout
+    k = scale_of(scene)
+    options = options._replace(scale=k)
+    job = Job(scene._replace(obstacles=()), options)
+    solver = incremental_solver(name, job, timeout)
+    if solver is None:
+        raise SolverError(f"solver {name} has no incremental form: the lazy strategy needs one")
+    zones = Zones(scene, k)
+    reach = max(int(2 * Fraction(scene.clearance) * k), int(max(scene.space) * k) // REACH)
+    active: set[int] = set()
+    new = set().union(*(zones.hit(route) for route in routes(scene)))
+    rounds, compile_seconds, solve_seconds = 0, 0.0, 0.0
+    try:
+        while True:
+            if policy == "near" and new:
+                new |= zones.near(new, reach)
+            new -= active
+            active |= new
+            t1 = time.perf_counter()
+            nodes = zone_assertions(scene, [scene.obstacles[i] for i in sorted(new)], options)
+            t2 = time.perf_counter()
+            left = None if deadline is None else max(deadline - t2, 0.001)
+            answer = solver.ask([], nodes, [], left)
+            solve_seconds += time.perf_counter() - t2
+            compile_seconds += t2 - t1
+            rounds += 1
+            if answer.status != "sat":
+                break
+            path = simplify(answer.path) if answer.path is not None else decode(job.problem, answer.values)
+            new = zones.hit(path)
+            if not new:
+                break
+            if not new - active:
+                raise SolverError(f"solver {name} returned a path through an obstacle it was given")
+    finally:
+        solver.close()
+    found = checked_path(scene, name, job.problem, answer)
+    times = {"compile": compile_seconds + job.compile_seconds, "solve": solve_seconds}
+    times["total"] = time.perf_counter() - t0
+    result = Result(answer.status, name, job.logic, found, times=times)
+    result.extra["strategy"] = "lazy"
+    result.extra["lazy"] = {
+        "rounds": rounds,
+        "obstacles": len(active),
+        "of": len(scene.obstacles),
+        "policy": policy,
+    }
+    return result

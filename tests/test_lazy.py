@@ -1,0 +1,105 @@
+"""The lazy strategy gives the full encoding's answers: held against the exact grid
+planner on random scenes of every kind, with its paths checked against the whole scene."""
+
+from __future__ import annotations
+
+import itertools
+import json
+import random
+
+import pytest
+from conftest import planc
+
+from smtlib_planner import api
+from smtlib_planner.bench.selftest import random_case
+from smtlib_planner.errors import UsageError
+from smtlib_planner.planner.lazy import POLICIES, Zones, routes, solve_lazy
+from smtlib_planner.planner.path import hits, violations
+from smtlib_planner.scene.generate import random_scene, small_boxes_scene
+from smtlib_planner.solvers.grid import solve_grid
+
+
+@pytest.mark.parametrize("solver", ["yices", "z3", "cvc5", "yices-lib"])
+def test_lazy_answers_as_the_grid_planner_on_random_scenes(solver: str) -> None:
+    rng = random.Random(20261216)
+    count = 150 if solver == "yices" else 40
+    statuses = set()
+    for _ in range(count):
+        scene = random_case(rng)  # 2D and 3D, int and real, d = 0, with and without L
+        expected = solve_grid(scene).status
+        result = solve_lazy(scene, solver, timeout=60)
+        assert result.status == expected, scene
+        if result.path is not None:
+            assert violations(scene, result.path) == []
+        statuses.add(result.status)
+    assert statuses == {"sat", "unsat"}
+
+
+@pytest.mark.parametrize("policy", POLICIES)
+def test_each_policy_adds_only_what_it_needs(policy: str) -> None:
+    scene = small_boxes_scene(320, 512, 14, 1)
+    result = solve_lazy(scene, "yices", policy=policy)
+    full = api.plan(scene, solver="yices", strategy="full", presolve=False)
+    assert result.status == full.status
+    info = result.extra["lazy"]
+    assert info["policy"] == policy and info["rounds"] >= 1 and info["of"] == 512
+    assert info["obstacles"] < 512  # not every obstacle was needed
+
+
+def test_the_zone_index_meets_what_the_validator_meets() -> None:
+    """`Zones.hit` (numpy, for the refinement) and `path.hits` (the validator's) agree."""
+    rng = random.Random(7)
+    for _ in range(60):
+        scene = random_case(rng)
+        index = Zones(scene, 1 if scene.domain == "int" else scene.denominator())
+        zones = scene.zones()
+        for route in routes(scene):
+            expected = {j for p, q in itertools.pairwise(route) for j in hits(p, q, zones)}
+            assert index.hit(route) == expected
+
+
+def test_strategy_on_the_api_and_the_command_line() -> None:
+    scene = random_scene((40, 40, 40), 32, 12, 3)
+    lazy = api.plan(scene, solver="yices", strategy="lazy", presolve=False)
+    full = api.plan(scene, solver="yices", strategy="full", presolve=False)
+    assert lazy.status == full.status
+    assert lazy.to_dict()["strategy"] == "lazy" and full.to_dict()["strategy"] == "full"
+    auto = api.plan(scene, solver="yices", presolve=False)  # 32 obstacles: auto is full
+    assert auto.to_dict()["strategy"] == "full"
+    many = small_boxes_scene(640, 512, 18, 0)
+    assert api.plan(many, solver="yices", presolve=False).to_dict()["strategy"] == "lazy"
+    with pytest.raises(UsageError, match="incremental form"):
+        api.plan(scene, solver="grid", strategy="lazy")
+    with pytest.raises(UsageError, match="choose auto, full, lazy"):
+        api.plan(scene, strategy="eager")
+
+
+def test_strategy_on_the_command_line() -> None:
+    done = planc("--solve", "scenes/maze.yaml", "--solver", "yices", "--strategy", "lazy", "--format", "json")
+    assert done.returncode == 0, done.stderr
+    out = json.loads(done.stdout)
+    assert out["strategy"] == "lazy" and out["lazy"]["rounds"] >= 1
+    unsat = planc("--solve", "scenes/maze.yaml", "--strategy", "lazy", "--segments", "7")
+    assert unsat.returncode == 1, unsat.stderr
+    bad = planc("--solve", "scenes/maze.yaml", "--solver", "grid", "--strategy", "lazy")
+    assert bad.returncode == 2 and "incremental form" in bad.stderr
+
+
+@pytest.mark.parametrize("solver", ["yices", "cvc5"])
+def test_a_path_between_the_scenes_grid_points_is_refined_too(solver: str) -> None:
+    """selftest seed 0, scene 101: cvc5's candidate ran at z = 1/20 inside a zone whose
+    faces are multiples of 1/10; the zone index once rounded 1/20 down to 0 and missed it."""
+    from smtlib_planner.api import load_scene
+
+    scene = load_scene(
+        {
+            "space": [0.4, 0.1, 0.3], "start": [0.2, 0.1, 0], "goal": [0.4, 0.1, 0],
+            "obstacles": [{"lo": [-0.1, 0, 0], "hi": [0.4, 0.2, 0.1]}],
+            "clearance": 0, "segments": 4, "domain": "real",
+        }
+    )  # fmt: skip
+    index = Zones(scene, 10)
+    assert index.hit([(0.25, 0.1, 0), (0.25, 0.1, 0.05)]) == {0}
+    result = solve_lazy(scene, solver)
+    assert result.status == solve_grid(scene).status == "sat"
+    assert result.path is not None and violations(scene, result.path) == []
