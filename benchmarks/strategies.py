@@ -1,0 +1,79 @@
+"""`--strategy full` against `lazy` (and planc's grid planner) on the large Moving AI maps
+and on 3D scenes of many small boxes, side by side in one run (yices, no presolve).
+
+    python benchmarks/strategies.py [MAPS_DIR] > benchmarks/records/strategies.md
+
+Per map, its hardest problem among the last 20 of its .scen (the most segments k, by the
+grid planner), at k (sat) and k - 1 (unsat).  Seconds are `api.plan` on the loaded scene
+(compile, solve, decode, check; the scene's YAML is not read), best of one.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+from _common import ROOT
+
+from smtlib_planner import api
+from smtlib_planner.scene.generate import small_boxes_scene
+from smtlib_planner.scene.maps import read_map, read_scen, to_scene
+from smtlib_planner.scene.model import Scene
+from smtlib_planner.solvers.grid import solve_grid
+
+MAPS = ("orz900d", "Boston_0_256", "den520d", "lak303d")
+BOXES = ((1280, 16384, 20), (2560, 100000, 20))
+
+
+def timed(scene: Scene, strategy: str) -> tuple[str, float, str]:
+    t0 = time.perf_counter()
+    if strategy == "grid":
+        status, extra = solve_grid(scene).status, ""
+    else:
+        result = api.plan(scene, solver="yices", strategy=strategy, presolve=False)
+        status = result.status
+        lazy = result.extra.get("lazy")
+        extra = f"{lazy['rounds']} rounds, {lazy['obstacles']:,} boxes" if lazy else ""
+    return status, time.perf_counter() - t0, extra
+
+
+def hardest(folder: Path, name: str) -> tuple[Scene, int]:
+    grid = read_map(str(folder / f"{name}.map"))
+    problems = read_scen(str(folder / f"{name}-random-1.scen"))[-20:]
+    best = None
+    for problem in problems:
+        scene, _ = to_scene(grid, problem, 1)
+        k = solve_grid(scene._replace(segments=400)).segments
+        if k is not None and (best is None or k > best[1]):
+            best = (scene, k)
+    assert best is not None
+    return best
+
+
+def row(label: str, scene: Scene) -> None:
+    out = {s: timed(scene, s) for s in ("grid", "full", "lazy")}
+    statuses = {s for s, _, _ in out.values()}
+    assert len(statuses) == 1, (label, out)
+    g, f, lz = (out[s][1] for s in ("grid", "full", "lazy"))
+    print(
+        f"| {label} | {len(scene.obstacles):,} | {statuses.pop()} | {g:.2f} | {f:.2f} | {lz:.2f} "
+        f"| {lz / f:.2f} | {lz / g:.1f} | {out['lazy'][2]} |",
+        flush=True,
+    )
+
+
+def main() -> None:
+    folder = Path(sys.argv[1]) if len(sys.argv) > 1 else ROOT.parent / "shared" / "maps"
+    print("| scene | obstacles | status | grid s | full s | lazy s | lazy/full | lazy/grid | lazy |")
+    print("|---|---:|---|---:|---:|---:|---:|---:|---|")
+    for name in MAPS:
+        scene, k = hardest(folder, name)
+        for n in (k, k - 1):
+            row(f"{name} N={n} (k={k})", scene._replace(segments=n))
+    for width, m, n in BOXES:
+        row(f"3D {width}^3, N={n}", small_boxes_scene(width, m, n, 0))
+
+
+if __name__ == "__main__":
+    main()
