@@ -82,8 +82,8 @@ def test_a_missing_solver_raises_a_solver_error() -> None:
         planc.plan(WALL, solver="nope")
     with pytest.raises(planc.SolverError, match="not found"):
         planc.plan(WALL, solver_cmd="/nonexistent/solver")
-    with pytest.raises(planc.UsageError, match="lazy strategy is not built yet"):
-        planc.plan(WALL, strategy="lazy")
+    with pytest.raises(planc.UsageError, match="choose auto, full, lazy"):
+        planc.plan(WALL, strategy="eager")
 
 
 def test_minimize_reports_the_optimum_and_the_whole_time() -> None:
