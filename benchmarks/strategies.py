@@ -1,7 +1,7 @@
 """`--strategy full` against `lazy` (and planc's grid planner) on the large Moving AI maps
 and on 3D scenes of many small boxes, side by side in one run (yices, no presolve).
 
-    python benchmarks/strategies.py [MAPS_DIR] > benchmarks/records/strategies.md
+    python benchmarks/strategies.py [MAPS_DIR] [--boxes] > benchmarks/records/strategies.md
 
 Per map, its hardest problem among the last 20 of its .scen (the most segments k, by the
 grid planner), at k (sat) and k - 1 (unsat).  Seconds are `api.plan` on the loaded scene
@@ -17,6 +17,7 @@ from pathlib import Path
 from _common import ROOT
 
 from smtlib_planner import api
+from smtlib_planner.errors import GridTooLarge
 from smtlib_planner.scene.generate import small_boxes_scene
 from smtlib_planner.scene.maps import read_map, read_scen, to_scene
 from smtlib_planner.scene.model import Scene
@@ -29,7 +30,10 @@ BOXES = ((1280, 16384, 20), (2560, 100000, 20))
 def timed(scene: Scene, strategy: str) -> tuple[str, float, str]:
     t0 = time.perf_counter()
     if strategy == "grid":
-        status, extra = solve_grid(scene).status, ""
+        try:
+            status, extra = solve_grid(scene).status, ""
+        except GridTooLarge:
+            return "", float("nan"), "too large for the grid planner"
     else:
         result = api.plan(scene, solver="yices", strategy=strategy, presolve=False)
         status = result.status
@@ -53,7 +57,7 @@ def hardest(folder: Path, name: str) -> tuple[Scene, int]:
 
 def row(label: str, scene: Scene) -> None:
     out = {s: timed(scene, s) for s in ("grid", "full", "lazy")}
-    statuses = {s for s, _, _ in out.values()}
+    statuses = {s for s, _, _ in out.values() if s}
     assert len(statuses) == 1, (label, out)
     g, f, lz = (out[s][1] for s in ("grid", "full", "lazy"))
     print(
@@ -65,9 +69,10 @@ def row(label: str, scene: Scene) -> None:
 
 def main() -> None:
     folder = Path(sys.argv[1]) if len(sys.argv) > 1 else ROOT.parent / "shared" / "maps"
+    only_boxes = "--boxes" in sys.argv
     print("| scene | obstacles | status | grid s | full s | lazy s | lazy/full | lazy/grid | lazy |")
     print("|---|---:|---|---:|---:|---:|---:|---:|---|")
-    for name in MAPS:
+    for name in () if only_boxes else MAPS:
         scene, k = hardest(folder, name)
         for n in (k, k - 1):
             row(f"{name} N={n} (k={k})", scene._replace(segments=n))
