@@ -154,7 +154,7 @@ def plan_loaded(
     return result
 
 
-LAZY_FROM = 400  # obstacles from which `auto` is lazy (benchmarks/lazy_policy.py)
+LAZY_FROM = 400  # obstacles from which `auto` is lazy: a first guess, not measured yet
 
 
 def _lazy(

@@ -12,8 +12,7 @@ Each round adds at least one obstacle, so it ends.
 Policies (`benchmarks/lazy_policy.py`): `hit`, only the zones the candidate meets;
 `near` (the default), also every zone that meets one of those grown by 1/40 of the
 space's longest side (at least 2d) on every side: the walls and clutter around a hit come
-in together, so there are fewer rounds (on 1280^3 with 16,384 boxes: 19 rounds instead
-of 91, 6.1 s instead of 9.8 s; on orz900d at k and k - 1: 2 rounds instead of 7 and 6).
+in together, so there are fewer rounds (`benchmarks/records/lazy_policy.md`).
 """
 
 from __future__ import annotations
