@@ -85,6 +85,7 @@ def plan(
     minimize_mode: str | None = None,
     smooth: bool = False,
     strategy: str = "auto",
+    explain: bool = False,
     timeout: float | None = None,
     memory: int | None = None,
     encoding: str = "shared",
@@ -97,6 +98,8 @@ def plan(
     disagree).  `minimize`: "segments", "length" or both in order, each optimum proved by
     an unsat answer just below it (`minimize_mode`: "incremental", the default where the
     solver has one, or "fresh").  `smooth`: turns as arcs, reported in `Result.smooth`.
+    `explain`: an unsat result also names an irreducible set of blocking obstacles,
+    checked by a second method (`Result.blocking`, `planner.explain`).
     `timeout` bounds each solver call, `memory` (MB) a solver binary's address space.
     `presolve=False` always asks the solver.  The result's `time["total"]` is the whole
     call, every solve of a minimisation included."""
@@ -112,6 +115,7 @@ def plan(
     return plan_loaded(
         chosen, adapter, goals, options, timeout=timeout, smooth=smooth, presolve=presolve,
         incremental=solver_cmd is None and minimize_mode != "fresh", started=t0, strategy=strategy,
+        explain=explain,
     )  # fmt: skip
 
 
@@ -127,10 +131,13 @@ def plan_loaded(
     incremental: bool = True,
     started: float | None = None,
     strategy: str = "auto",
+    explain: bool = False,
 ) -> Result:
     """`plan` for a scene planc's loader returned and a solver `solver_for` returned
     (None: every installed solver): what the command line runs."""
     t0 = time.perf_counter() if started is None else started
+    if explain and adapter is None:
+        raise UsageError("--explain works with one solver, not all")
     lazy = _lazy(scene, adapter, strategy, options, incremental and not goals)
     if adapter is None:
         result = run_all(scene, installed(), timeout, options, presolve)
@@ -145,6 +152,9 @@ def plan_loaded(
         result = run(scene, adapter, Job(scene, options), timeout, presolve, direct=presolve)
         if adapter.uses_smt and result.presolve is None:
             result.extra["strategy"] = "full"
+    if explain and result.status == "unsat":
+        assert adapter is not None
+        _explained(result, scene, adapter, options, timeout, incremental)
     if smooth and result.path is not None:
         from .planner.smooth import smooth as smooth_path
 
@@ -152,6 +162,29 @@ def plan_loaded(
     result.domain = scene.domain
     result.times["total"] = time.perf_counter() - t0
     return result
+
+
+def _explained(
+    result: Result,
+    scene: Scene,
+    adapter: Adapter,
+    options: EncodeOptions,
+    timeout: float | None,
+    incremental: bool,
+) -> None:
+    """`blocking` and `explain` added to an unsat result (see `planner.explain`)."""
+    from .planner.explain import explain
+
+    t0 = time.perf_counter()
+    found = explain(
+        scene, adapter, incremental=incremental, timeout=timeout, options=options, start=result.support
+    )
+    if found is None:
+        raise SolverError(
+            f"{result.solver} found no path, but a search for why found one that clears every obstacle"
+        )
+    result.extra.update(found)
+    result.times["explain"] = time.perf_counter() - t0
 
 
 LAZY_FROM = 400  # obstacles from which `auto` is lazy: a first guess, not measured yet

@@ -2,8 +2,9 @@
 
 Planar scenes: obstacles filled, clearance zones outlined, start and goal marked, the
 path drawn (dotted under the smoothed path, when the result has one).  3D scenes:
-translucent boxes and the path in 3D.  The title names the
-scene, the status, the segments and the length.
+translucent boxes and the path in 3D.  The blocking obstacles of an explained unsat
+result (`--explain`) are drawn in their own colour.  The title names the scene, the
+status, the segments and the length (or the size of the blocking set).
 """
 
 from __future__ import annotations
@@ -27,6 +28,15 @@ def check_target(path: str) -> None:
         raise UsageError(f"--plot: {path!r} must end in .png or .svg")
 
 
+OBSTACLE = ("#8c8c8c", "#555555")  # face, edge
+BLOCKING = ("#d9412b", "#8a1c0c")
+
+
+def _colours(result: dict[str, Any]) -> dict[int, tuple[str, str]]:
+    """The blocking obstacles' colours, by index (the others are `OBSTACLE`)."""
+    return {b["index"]: BLOCKING for b in result.get("blocking") or []}
+
+
 def _f(v: Num | str) -> float:
     return float(Fraction(v))
 
@@ -36,6 +46,9 @@ def _title(scene: Scene, result: dict[str, Any]) -> str:
     text = f"{name}: {result.get('status', '?')}"
     if "segments" in result:
         text += f", {result['segments']} segments, length {result['length']}"
+    if "blocking" in result:
+        count = len(result["blocking"])
+        text += f", blocked by {count} obstacle{'s' * (count != 1)}"
     smooth = result.get("smooth") or {}
     if smooth.get("clearance") is not None:
         text += f"\nsmoothed: length {smooth['length']:.4g}, clearance >= {smooth['clearance']:.4g}"
@@ -72,15 +85,23 @@ def _box_faces(lo: Sequence[float], hi: Sequence[float]) -> list[list[tuple[floa
     return [[corners[i] for i in face] for face in faces]
 
 
-def _planar(ax: Any, scene: Scene, points: list[list[float]], smooth: list[list[float]]) -> None:
+def _planar(
+    ax: Any,
+    scene: Scene,
+    points: list[list[float]],
+    smooth: list[list[float]],
+    colours: dict[int, tuple[str, str]],
+) -> None:
     from matplotlib.patches import Rectangle
 
     d = _f(scene.clearance)
     w, h = (_f(v) for v in scene.space)
     ax.add_patch(Rectangle((0, 0), w, h, fill=False, edgecolor="black", linewidth=1))
-    for box in scene.obstacles:
+    for i, box in enumerate(scene.obstacles):
         (x0, y0), (x1, y1) = ([_f(v) for v in box.lo], [_f(v) for v in box.hi])
-        ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, facecolor="#8c8c8c", edgecolor="#555555"))
+        face, edge = colours.get(i, OBSTACLE)
+        label = "blocking" if i == min(colours, default=-1) else None
+        ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, facecolor=face, edgecolor=edge, label=label))
         ax.add_patch(
             Rectangle((x0 - d, y0 - d), x1 - x0 + 2 * d, y1 - y0 + 2 * d, fill=False, linestyle="--",
                       edgecolor="#d08c00", linewidth=0.8)
@@ -98,12 +119,20 @@ def _planar(ax: Any, scene: Scene, points: list[list[float]], smooth: list[list[
     ax.legend(loc="upper left", fontsize=8)
 
 
-def _spatial(ax: Any, scene: Scene, points: list[list[float]], smooth: list[list[float]]) -> None:
+def _spatial(
+    ax: Any,
+    scene: Scene,
+    points: list[list[float]],
+    smooth: list[list[float]],
+    colours: dict[int, tuple[str, str]],
+) -> None:
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
-    for box in scene.obstacles:
+    for i, box in enumerate(scene.obstacles):
         faces = _box_faces([_f(v) for v in box.lo], [_f(v) for v in box.hi])
-        ax.add_collection3d(Poly3DCollection(faces, facecolor="#8c8c8c", edgecolor="#555555", alpha=0.25))
+        face, edge = colours.get(i, OBSTACLE)
+        alpha = 0.6 if i in colours else 0.25
+        ax.add_collection3d(Poly3DCollection(faces, facecolor=face, edgecolor=edge, alpha=alpha))
     if points and smooth:
         ax.plot(*zip(*points, strict=True), color="#1f5fbf", linewidth=1, linestyle=":", label="path")
         ax.plot(*zip(*smooth, strict=True), color="#1f5fbf", linewidth=2, label="smoothed")
@@ -130,9 +159,9 @@ def plot(scene: Scene, result: dict[str, Any], path: str) -> None:
     smooth = _smooth_points(result, points)
     fig = plt.figure(figsize=(7, 6))
     if scene.dim == 2:
-        _planar(fig.add_subplot(1, 1, 1), scene, points, smooth)
+        _planar(fig.add_subplot(1, 1, 1), scene, points, smooth, _colours(result))
     else:
-        _spatial(fig.add_subplot(1, 1, 1, projection="3d"), scene, points, smooth)
+        _spatial(fig.add_subplot(1, 1, 1, projection="3d"), scene, points, smooth, _colours(result))
     fig.suptitle(_title(scene, result))
     tmp = f"{path}.tmp{os.path.splitext(path)[1]}"
     try:

@@ -23,6 +23,7 @@ EXPECTED = {
     "paper-figure1": "sat",
     "sealed-room": "unsat",
     "start-blocked": "unsat",
+    "walled-in": "unsat",
     "warehouse-aisles": "sat",
 }
 

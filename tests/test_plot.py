@@ -21,6 +21,19 @@ def test_solve_plot_png_is_a_picture(tmp_path: Path, scene: str) -> None:
     assert [p.name for p in tmp_path.iterdir()] == [png.name]  # no temporary left
 
 
+def test_the_blocking_obstacles_have_their_own_colour(tmp_path: Path) -> None:
+    from smtlib_planner.plot import BLOCKING, OBSTACLE
+
+    scene = str(ROOT / "scenes" / "walled-in.yaml")
+    plain, explained = tmp_path / "plain.svg", tmp_path / "explained.svg"
+    assert planc("--solve", scene, "--plot", str(plain)).returncode == 1
+    assert planc("--solve", "--explain", scene, "--plot", str(explained)).returncode == 1
+    assert BLOCKING[0] not in plain.read_text()
+    text = explained.read_text()
+    assert text.count(BLOCKING[0]) >= 7 and OBSTACLE[0] in text  # the ring, and the other crates
+    assert "blocked by 7 obstacles" in text or "blocking" in text
+
+
 def test_plot_saved_result_as_svg(tmp_path: Path) -> None:
     result = tmp_path / "maze.json"
     done = planc("--solve", str(ROOT / "scenes" / "maze.yaml"), "--format", "json")

@@ -89,6 +89,13 @@ def _solve_arguments(group: argparse._ArgumentGroup) -> list[argparse.Action]:
             "lazy from 400 obstacles where the solver has an incremental form",
         ),
         add(
+            "--explain",
+            action="store_true",
+            default=None,
+            help="on unsat, name an irreducible set of blocking obstacles (no path with them alone, "
+            "a path without any one of them), checked by a second method; and say whether N is the limit",
+        ),
+        add(
             "--no-presolve",
             action="store_true",
             default=None,
@@ -160,6 +167,8 @@ def _check_solve_flags(args: argparse.Namespace) -> list[str] | None:
         from ..plot import check_target
 
         check_target(args.plot)
+    if args.explain and args.solver and args.solver.lower() == ALL:
+        raise UsageError("--explain works with one solver, not --solver all")
     if args.minimize_mode and not args.minimize:
         raise UsageError("--minimize-mode needs --minimize")
     if not args.minimize:
@@ -184,7 +193,7 @@ def solve(args: argparse.Namespace) -> int:
         result = api.plan_loaded(
             scene, adapter, goals or [], EncodeOptions(args.encoding), timeout=args.timeout,
             smooth=bool(args.smooth), presolve=not args.no_presolve, incremental=incremental,
-            strategy=args.strategy or "auto",
+            strategy=args.strategy or "auto", explain=bool(args.explain),
         )  # fmt: skip
     except SolverError as exc:
         if args.format == "json":  # scripts still get a result to parse

@@ -156,6 +156,8 @@ def solve_lazy(
     times = {"compile": compile_seconds + job.compile_seconds, "solve": solve_seconds}
     times["total"] = time.perf_counter() - t0
     result = Result(answer.status, name, job.logic, found, times=times)
+    if answer.status == "unsat":
+        result.support = frozenset(active)
     result.extra["strategy"] = "lazy"
     result.extra["lazy"] = {
         "rounds": rounds,

@@ -42,6 +42,8 @@ class Result:
         self.reason = reason
         self.times = times or {}
         self.extra: dict[str, Any] = {}
+        # unsat: obstacles (indices) known to have no path alone, when a strategy found them
+        self.support: frozenset[int] | None = None
 
         self.domain = "int"  # the scene's: a real scene's result also has exact coordinates
 
@@ -66,6 +68,11 @@ class Result:
     def minimize(self) -> dict[str, Any] | None:
         """With `minimize`: per goal its optimum, the proof and the number of solves."""
         return self.extra.get("minimize")
+
+    @property
+    def blocking(self) -> list[dict[str, Any]] | None:
+        """With `explain` on an unsat result: the irreducible blocking obstacles."""
+        return self.extra.get("blocking")
 
     @property
     def smooth(self) -> dict[str, Any] | None:

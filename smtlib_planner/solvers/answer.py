@@ -40,8 +40,13 @@ def _is_error(item: SExpr) -> bool:
     return isinstance(item, list) and bool(item) and item[0] == "error"
 
 
-def parse_answer(name: str, out: str, err: str, returncode: int, names: Sequence[str]) -> Answer:
-    """The answer in `out` with the values of `names` when sat."""
+def parse_answer(
+    name: str, out: str, err: str, returncode: int, names: Sequence[str], assumed: Sequence[str] | None = None
+) -> Answer:
+    """The answer in `out` with the values of `names` when sat.  With `assumed` (the
+    literals of a check-sat-assuming followed by get-unsat-assumptions), an unsat answer
+    carries the core the solver printed after it: the first list after any errors (the
+    get-value before it fails after unsat), None when it printed none."""
     if returncode < 0:
         raise SolverError(f"solver {name} crashed (signal {-returncode}){last_line(err)}", bounded(err))
     try:
@@ -65,15 +70,22 @@ def parse_answer(name: str, out: str, err: str, returncode: int, names: Sequence
     if at is None:
         message = f"solver {name} gave no answer (exit code {returncode}){last_line(err or out)}"
         raise SolverError(message, bounded(err, out))
-    return _verdict(name, items[at:], err, returncode, names)
+    return _verdict(name, items[at:], err, returncode, names, assumed)
 
 
-def _verdict(name: str, items: list[SExpr], err: str, returncode: int, names: Sequence[str]) -> Answer:
+def _verdict(
+    name: str,
+    items: list[SExpr],
+    err: str,
+    returncode: int,
+    names: Sequence[str],
+    assumed: Sequence[str] | None,
+) -> Answer:
     """`items` starts with sat, unsat or unknown; the model follows a sat."""
     if items[0] == "unknown":
         raise SolverError(f"solver {name} answered unknown", bounded(err))
     if items[0] == "unsat":
-        return Answer("unsat")
+        return Answer("unsat", core=None if assumed is None else _core(name, items[1:], assumed))
     rest = items[1:]
     if not rest or _is_error(rest[0]):
         detail = show(rest[0]) if rest else "nothing after sat"
@@ -82,6 +94,17 @@ def _verdict(name: str, items: list[SExpr], err: str, returncode: int, names: Se
         message = f"solver {name} answered sat but exited with code {returncode}{last_line(err)}"
         raise SolverError(message, bounded(err))
     return Answer("sat", _model(name, rest[0], names))
+
+
+def _core(name: str, items: list[SExpr], assumed: Sequence[str]) -> list[str] | None:
+    """The unsat assumptions in `items`: a list of literals that were assumed."""
+    listed = next((item for item in items if isinstance(item, list) and not _is_error(item)), None)
+    if listed is None:
+        return None
+    known = set(assumed)
+    if not all(isinstance(a, str) and a in known for a in listed):
+        raise SolverError(f"solver {name} named unsat assumptions it was not given: {show(listed)[:200]}")
+    return [str(a) for a in listed]
 
 
 def _model(name: str, response: SExpr, names: Sequence[str]) -> dict[str, Num]:

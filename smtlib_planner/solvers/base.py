@@ -20,19 +20,23 @@ Write = Callable[[str], object]
 
 
 class Answer:
-    """A solver's verdict; `values` maps variable names to exact values when sat."""
+    """A solver's verdict; `values` maps variable names to exact values when sat; `core`,
+    after unsat under assumptions, the assumptions the solver named as enough for it
+    (None when it was not asked or cannot say)."""
 
-    __slots__ = ("path", "status", "values")
+    __slots__ = ("core", "path", "status", "values")
 
     def __init__(
         self,
         status: str,
         values: Mapping[str, Num] | None = None,
         path: list[Point] | None = None,
+        core: list[str] | None = None,
     ) -> None:
         self.status = status
         self.values: Mapping[str, Num] = values or {}
         self.path = path  # set by adapters that plan directly
+        self.core = core
 
 
 class Job:
@@ -128,7 +132,8 @@ class Adapter(Protocol):
 class Incremental(Protocol):
     """One solver that keeps a job's formula and what it learnt across questions: each
     question declares Boolean variables, asserts formulas over them, and checks under
-    assumptions (check-sat-assuming)."""
+    assumptions (check-sat-assuming).  Made with `cores`, an unsat answer under assumptions
+    also carries the assumptions its proof used (`Answer.core`), where the solver says."""
 
     name: str
 

@@ -75,7 +75,7 @@ class Cvc5Incremental:
 
     name = "cvc5"
 
-    def __init__(self, job: Job, timeout: float | None) -> None:
+    def __init__(self, job: Job, timeout: float | None, cores: bool = False) -> None:
         import cvc5
 
         self.cvc5 = cvc5
@@ -83,6 +83,9 @@ class Cvc5Incremental:
         self.tm = cvc5.TermManager()
         self.solver = cvc5.Solver(self.tm)
         self.solver.setOption("incremental", "true")
+        if cores:
+            self.solver.setOption("produce-unsat-assumptions", "true")
+        self.cores = cores
         if timeout is not None:
             self.solver.setOption("tlimit-per", str(max(1, int(timeout * 1000))))
         self.timeout = timeout
@@ -101,9 +104,12 @@ class Cvc5Incremental:
             self.started = True
         parts.append(question(bools, nodes, assume))
         printed = self._run("".join(parts))
+        asked = self.cores and bool(assume)
         if printed.split()[-1:] == ["sat"]:  # the model only after sat: an error would end the input
             printed += self._run(get_value(names) + "\n")
-        return parse_answer(self.name, printed, "", 0, names)
+        elif asked and printed.split()[-1:] == ["unsat"]:
+            printed += self._run("(get-unsat-assumptions)\n")
+        return parse_answer(self.name, printed, "", 0, names, assume if asked else None)
 
     def _run(self, text: str) -> str:
         """Feed `text` to the parser; run its commands; what they print."""

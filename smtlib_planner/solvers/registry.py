@@ -191,23 +191,31 @@ def _incremental_form(spec: SolverSpec) -> str | None:
     return None
 
 
-def incremental_solver(name: str, job: Job, timeout: float | None = None) -> Incremental | None:
-    """The incremental form of solver `name` for `job`, or None when it has none here."""
+def incremental_solver(
+    name: str, job: Job, timeout: float | None = None, cores: bool = False
+) -> Incremental | None:
+    """The incremental form of solver `name` for `job`, or None when it has none here;
+    with `cores`, one that names the assumptions each unsat answer used."""
     spec = spec_of(name)
     form = _incremental_form(spec)
     if form == "pipe":
         assert spec.incremental is not None
-        return PipeIncremental(spec.name, spec.incremental.argv, job, spec.incremental.preamble)
+        return PipeIncremental(spec.name, spec.incremental.argv, job, spec.incremental.preamble, cores)
     if form == "inprocess":
         assert spec.inprocess_incremental is not None
-        incremental: Incremental = _construct(spec.inprocess_incremental, job, timeout)
+        incremental: Incremental = _construct(spec.inprocess_incremental, job, timeout, cores)
         return incremental
     return None
 
 
 def has_incremental(name: str) -> bool:
-    """Whether solver `name` has an incremental form here."""
-    return _incremental_form(spec_of(name)) is not None
+    """Whether solver `name` has an incremental form here (an adapter of the caller's own,
+    not in the registry, has none)."""
+    try:
+        spec = spec_of(name)
+    except SolverUnavailable:
+        return False
+    return _incremental_form(spec) is not None
 
 
 def default_names() -> list[str]:

@@ -40,6 +40,8 @@ from .process import (
 # still printing (BENCHMARKS.md, Decisions: 16 beat 512 by 8-22% end to end, and a flush
 # per write beat one per 4 kB by 0-9%)
 FLUSH_EVERY = 16
+# sent first, before set-logic, by incremental forms asked for unsat cores
+CORES = "(set-option :produce-unsat-assumptions true)\n"
 # the line that each script's (echo "planc-K") prints, quoted by some solvers
 _MARK = re.compile(r'(?m)^"?(planc-\d+)"?\r?$')
 
@@ -251,11 +253,14 @@ class PipeIncremental:
     """Incremental questions to a binary kept open, no reset: the job's script without its
     (check-sat) once, then each question's declarations, assertions and check-sat-assuming."""
 
-    def __init__(self, name: str, argv: Sequence[str], job: Job, preamble: str = "") -> None:
+    def __init__(
+        self, name: str, argv: Sequence[str], job: Job, preamble: str = "", cores: bool = False
+    ) -> None:
         self.name = name
         self.job = job
         self.session = PipeSession(name, argv)
-        self.preamble = preamble
+        self.preamble = preamble + (CORES if cores else "")
+        self.cores = cores
         self.started = False
 
     def ask(
@@ -263,6 +268,9 @@ class PipeIncremental:
     ) -> Answer:
         names = self.job.names()
         tail = question(bools, nodes, assume) + get_value(names) + "\n"
+        asked = self.cores and bool(assume)
+        if asked:  # after the model: printed after unsat, an error after sat (ignored)
+            tail += "(get-unsat-assumptions)\n"
 
         def produce(write: Write) -> None:
             if not self.started:
@@ -273,7 +281,7 @@ class PipeIncremental:
         out = self.session.exchange(produce, timeout, reset=False)
         self.started = True
         try:
-            return parse_answer(self.name, out, self.session.stderr(), 0, names)
+            return parse_answer(self.name, out, self.session.stderr(), 0, names, assume if asked else None)
         except SolverError:
             self.close()
             raise

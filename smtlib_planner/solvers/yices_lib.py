@@ -71,7 +71,20 @@ _SIGNATURES: dict[str, tuple[Any, list[Any]]] = {
         [ctypes.c_void_p, ctypes.c_uint32, ctypes.c_void_p, ctypes.c_uint32, ctypes.c_int32],
     ),
     "yices_new_uninterpreted_term": (ctypes.c_int32, [ctypes.c_int32]),
+    "yices_init_term_vector": (None, [ctypes.c_void_p]),
+    "yices_delete_term_vector": (None, [ctypes.c_void_p]),
+    "yices_get_unsat_core": (ctypes.c_int32, [ctypes.c_void_p, ctypes.c_void_p]),
 }
+
+
+class _TermVector(ctypes.Structure):
+    """yices.h's term_vector_t."""
+
+    _fields_ = [
+        ("capacity", ctypes.c_uint32),
+        ("size", ctypes.c_uint32),
+        ("data", ctypes.POINTER(ctypes.c_int32)),
+    ]
 
 
 class Library:
@@ -228,6 +241,18 @@ class Context:
             raise SolverError(f"solver yices-lib timed out after {timeout:g} s")
         raise SolverError(f"solver yices-lib answered status {status}: {self.library.error()}")
 
+    def unsat_core(self) -> list[int]:
+        """After unsat under assumptions: the assumptions its proof used."""
+        lib = self.library.lib
+        vector = _TermVector()
+        lib.yices_init_term_vector(ctypes.byref(vector))
+        try:
+            if lib.yices_get_unsat_core(self.ptr, ctypes.byref(vector)) < 0:
+                raise SolverError(f"solver yices-lib gave no unsat core: {self.library.error()}")
+            return [vector.data[i] for i in range(vector.size)]
+        finally:
+            lib.yices_delete_term_vector(ctypes.byref(vector))
+
     def values(self, names: list[str], terms: list[int], sort: str) -> dict[str, Fraction]:
         lib = self.library.lib
         model = lib.yices_get_model(self.ptr, 1)
@@ -279,7 +304,8 @@ class YicesLibIncremental:
 
     name = "yices-lib"
 
-    def __init__(self, job: Job, timeout: float | None = None) -> None:
+    def __init__(self, job: Job, timeout: float | None = None, cores: bool = False) -> None:
+        self.cores = cores
         self.library = Library.get()
         self.job = job
         problem = job.problem
@@ -298,7 +324,13 @@ class YicesLibIncremental:
             self.context.assert_formula(self.library.parse(printer(node)))
         status = self.context.check(timeout, [self.literals[a] for a in assume])
         if status == "unsat":
-            return Answer("unsat")
+            if not (self.cores and assume):
+                return Answer("unsat")
+            names = {self.literals[a]: a for a in assume}
+            core = self.context.unsat_core()
+            if not all(term in names for term in core):
+                raise SolverError("solver yices-lib named unsat assumptions it was not given")
+            return Answer("unsat", core=[names[term] for term in core])
         problem = self.job.problem
         return Answer("sat", self.context.values(problem.variables, self.terms, problem.sort))
 
