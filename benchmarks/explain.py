@@ -1,6 +1,8 @@
 """`--explain` against the plain unsat answer: seconds, questions and set sizes, for both
-shrinks, on the unreachable instances of Table I rows and on dense 3D scenes (yices,
-in-process API calls, side by side in one run).
+shrinks (and, on the dense 3D scenes, grown from the lazy strategy's active set), on the
+unreachable instances of Table I rows and on dense 3D scenes (yices, in-process API
+calls, side by side in one run).  "presolved": unsat because the start or goal lies in a
+clearance zone, which is most of Table I's unreachable instances.
 
     python benchmarks/explain.py > benchmarks/records/explain.md
 """
@@ -29,42 +31,49 @@ def timed(scene, **kwargs):
     return result, time.perf_counter() - t0
 
 
-def explained(scene, shrink):
+def explained(scene, shrink, start=None):
     t0 = time.perf_counter()
-    found = explain(scene, get_solver(SOLVER), shrink=shrink)
+    found = explain(scene, get_solver(SOLVER), shrink=shrink, start=start)
     assert found is not None
     return found, time.perf_counter() - t0
 
 
-def row(label, scenes):
-    plain, times, sizes, checks, candidates = [], {s: [] for s in SHRINKS}, [], {s: [] for s in SHRINKS}, []
-    presolved = 0
+LAZY_START = "deletion, grown from the lazy set"
+
+
+def row(label, scenes, from_lazy=False):
+    """One line per way of explaining: means over `scenes`, which are all unsat."""
+    ways = [*SHRINKS, LAZY_START] if from_lazy else list(SHRINKS)
+    plain, presolved = [], 0
+    times, checks, candidates, sizes = ({w: [] for w in ways} for _ in range(4))
     for scene in scenes:
         result, seconds = timed(scene)
         assert result.status == "unsat"
         presolved += result.presolve is not None
         plain.append(seconds)
-        found_sets = []
-        for shrink in SHRINKS:
-            found, seconds = explained(scene, shrink)
-            times[shrink].append(seconds)
-            checks[shrink].append(found["explain"]["checks"])
-            found_sets.append(len(found["blocking"]))
-        sizes.append(found_sets[0])
-        candidates.append(found["explain"]["candidates"])
+        for way in ways:
+            if way == LAZY_START:
+                lazy = api.plan(scene, solver=SOLVER, strategy="lazy", presolve=False)
+                found, seconds = explained(scene, "deletion", lazy.support)
+            else:
+                found, seconds = explained(scene, way)
+            times[way].append(seconds)
+            checks[way].append(found["explain"]["checks"])
+            candidates[way].append(found["explain"]["candidates"])
+            sizes[way].append(len(found["blocking"]))
     mean = statistics.mean
-    for shrink in SHRINKS:
+    for way in ways:
         print(
-            f"| {label} | {len(scenes)} ({presolved} presolved) | {shrink} | {mean(plain):.4f} "
-            f"| {mean(times[shrink]):.4f} | {mean(times[shrink]) / mean(plain):.1f} "
-            f"| {mean(checks[shrink]):.1f} | {mean(candidates):.1f} "
-            f"| {mean(sizes):.2f} ({min(sizes)}-{max(sizes)}) |",
+            f"| {label} | {len(scenes)} ({presolved} presolved) | {way} | {mean(plain):.4f} "
+            f"| {mean(times[way]):.4f} | {mean(times[way]) / mean(plain):.2f} "
+            f"| {mean(checks[way]):.1f} | {mean(candidates[way]):.1f} "
+            f"| {mean(sizes[way]):.2f} ({min(sizes[way])}-{max(sizes[way])}) |",
             flush=True,
         )
 
 
 def main() -> None:
-    print("| instances | unsat | shrink | plain unsat s (mean) | explain s (mean) | ratio | questions "
+    print("| instances | unsat | way | plain unsat s (mean) | explain s (mean, after it) | ratio | questions "
           "| grown set | blocking set (min-max) |")  # fmt: skip
     print("|---|---|---|---:|---:|---:|---:|---:|---:|")
     for w, m, n in ROWS:
@@ -72,7 +81,7 @@ def main() -> None:
         unsat = [s for s in scenes if api.plan(s, solver=SOLVER).status == "unsat"]
         row(f"Table I W={w} M={m} N={n}", unsat)
     for side, boxes, n, seed in DENSE:
-        row(f"3D {side}^3, {boxes:,} boxes, N={n}", [small_boxes_scene(side, boxes, n, seed)])
+        row(f"3D {side}^3, {boxes:,} boxes, N={n}", [small_boxes_scene(side, boxes, n, seed)], from_lazy=True)
 
 
 if __name__ == "__main__":

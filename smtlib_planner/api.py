@@ -176,9 +176,9 @@ def _explained(
     from .planner.explain import explain
 
     t0 = time.perf_counter()
-    found = explain(
-        scene, adapter, incremental=incremental, timeout=timeout, options=options, start=result.support
-    )
+    # not from a lazy solve's active set (`result.support`): grown afresh by hits alone, the
+    # sets came out smaller and 1.6-2.3x sooner (benchmarks/records/explain.md)
+    found = explain(scene, adapter, incremental=incremental, timeout=timeout, options=options)
     if found is None:
         raise SolverError(
             f"{result.solver} found no path, but a search for why found one that clears every obstacle"

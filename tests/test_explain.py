@@ -152,14 +152,14 @@ def test_a_start_inside_a_zone_is_blamed_on_that_obstacle() -> None:
     assert len(result["blocking"]) == 1
 
 
-def test_the_lazy_strategy_hands_its_active_set_on() -> None:
+def test_a_lazy_solves_active_set_can_be_the_start() -> None:
     scene = small_boxes_scene(320, 512, 14, 1)._replace(segments=2)
-    result = api.plan(scene, solver="yices", strategy="lazy", explain=True, presolve=False)
+    result = api.plan(scene, solver="yices", strategy="lazy", presolve=False)
     assert result.status == "unsat" and result.extra["strategy"] == "lazy"
     assert result.support is not None and len(result.support) < 512
-    info = result.extra["explain"]
-    assert info["candidates"] <= len(result.support)
-    blocking = [b["index"] for b in result.blocking or []]
+    found = explain(scene, get_solver("yices"), start=result.support)
+    assert found is not None and found["explain"]["candidates"] <= len(result.support)
+    blocking = [b["index"] for b in found["blocking"]]
     assert set(blocking) <= result.support
     assert api.plan(only(scene, blocking), solver="grid").status == "unsat"
     for i in blocking:
