@@ -177,7 +177,7 @@ def _explained(
 
     t0 = time.perf_counter()
     # not from a lazy solve's active set (`result.support`): grown afresh by hits alone, the
-    # sets came out smaller and 1.6-2.3x sooner (benchmarks/records/explain.md)
+    # sets came 1.5-2.0x sooner, and smaller on two scenes of three (benchmarks/records/explain.md)
     found = explain(scene, adapter, incremental=incremental, timeout=timeout, options=options)
     if found is None:
         raise SolverError(

@@ -7,9 +7,10 @@ three steps, each question put to one solver:
 1. **Grow** a blocking superset the way the lazy strategy does: ask with the obstacles
    the monotone routes meet, add every obstacle a candidate path hits (the `hit` policy),
    until unsat.  (A lazy solve's active set also blocks, and `start` takes it; but its
-   `near` policy brings in more obstacles, and the sets grown from it came out larger and
-   later on the dense 3D scenes of `benchmarks/explain.py`.)  The solver's unsat core (the assumptions
-   its proof used) is the start of the next step; without cores, the whole set is.
+   `near` policy brings in more obstacles, and on the dense 3D scenes of
+   `benchmarks/explain.py` the explanations grown from it came 1.5-2.0x later.)  The
+   solver's unsat core (the assumptions its proof used) is the start of the next step;
+   without cores, the whole set is.
 2. **Shrink** it: `deletion` asks without one obstacle at a time and keeps it only when
    a path appears; an unsat answer's core drops every obstacle it did not use at once.
    `quickxplain` (Junker's divide and conquer) asks about halves first.  Either way each
