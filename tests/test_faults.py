@@ -162,18 +162,25 @@ def test_the_memory_limit_holds_in_the_solver_only(tmp_path: Path, marker: str) 
 
 def test_endless_output_is_stopped_and_planc_stays_small(tmp_path: Path) -> None:
     solver = wrapper(tmp_path, "exec yes 'garbage, and more garbage'")
-    proc = subprocess.Popen(
-        [*PLANC, "--solve", MAZE, "--solver-cmd", solver, "--timeout", "60"],
-        cwd=ROOT,
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.PIPE,
+    # Started from a small launcher: Linux counts the parent's peak into a child's
+    # ru_maxrss at exec, so planc started straight from this (large) pytest process
+    # would be charged for pytest's memory.
+    launcher = (
+        "import resource, subprocess, sys; "
+        "code = subprocess.run(sys.argv[1:], stdout=subprocess.DEVNULL).returncode; "
+        "print(code, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)"
     )
-    assert proc.stderr is not None
-    err = proc.stderr.read().decode()
-    _, status, usage = os.wait4(proc.pid, 0)
-    assert os.waitstatus_to_exitcode(status) == 3
-    assert f"printed more than {OUTPUT_LIMIT >> 20} MB; stopped" in err
-    assert usage.ru_maxrss < 200_000  # KiB: planc kept 16 MB of it, not all
+    done = subprocess.run(
+        [sys.executable, "-c", launcher, *PLANC, "--solve", MAZE, "--solver-cmd", solver, "--timeout", "60"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    code, peak = (int(v) for v in done.stdout.split())
+    assert code == 3
+    assert f"printed more than {OUTPUT_LIMIT >> 20} MB; stopped" in done.stderr
+    assert peak < 200_000  # KiB: planc kept 16 MB of it, not all
 
 
 @pytest.mark.parametrize(

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from fractions import Fraction
 from typing import Literal, NamedTuple
 
 from ..numbers import Num, decimal
@@ -64,7 +63,8 @@ class Scene(NamedTuple):
         numbers: list[Num] = [*self.space, *self.start, *self.goal, self.clearance]
         for box in self.obstacles:
             numbers += [*box.lo, *box.hi]
-        return math.lcm(*(Fraction(v).denominator for v in numbers))
+        # ints need no Fraction (which costs a second on 100,000 boxes)
+        return math.lcm(1, *{v.denominator for v in numbers if not isinstance(v, int)})
 
     def to_yaml(self) -> str:
         """The scene as a scene file that `load_scene` reads back to an equal scene

@@ -97,21 +97,9 @@ def _one_axis(same: list[Node]) -> Node:
 Sides = tuple[Node, ...]
 
 
-def _sides(v: tuple[str, ...], zone_list: list[Zone]) -> list[Sides]:
-    """Per zone, the atoms (v_x below, v_x above, v_y below, ...) the zone."""
-    # tuples built inline (see formula.diff): a vertex next to the start or the goal
-    out = []
-    for lo, hi in zone_list:
-        atoms: list[Node] = []
-        for k, name in enumerate(v):
-            atoms.append(("diff", "<=", name, ORIGIN, lo[k]))
-            atoms.append(("diff", ">=", name, ORIGIN, hi[k]))
-        out.append(tuple(atoms))
-    return out
-
-
 def _pinned_sides(point: Sequence[Num], zone_list: list[Zone]) -> list[Sides]:
-    """`_sides` of a vertex whose value is known: each atom folded to TRUE or FALSE."""
+    """Per zone, whether the known point is below or above it on each axis (x below, x
+    above, y below, ...): formula (5)'s atoms for that end, folded to TRUE or FALSE."""
     out = []
     for lo, hi in zone_list:
         atoms: list[Node] = []
@@ -199,23 +187,21 @@ def _assertions(
     yield "4", _pinned(segs[0][0], scene.start)
     yield "4", _pinned(segs[-1][1], scene.goal)
     zone_list = zones(scene)
-    sides: dict[tuple[str, ...], list[Sides]] = {}
-    if encoding == "shared":
-        # The start and goal vertices are constants (formula (4)): their clearance atoms
-        # are folded, which halves the first and last segments' formulas.
-        sides[segs[0][0]] = _pinned_sides(scene.start, zone_list)
-        sides[segs[-1][1]] = _pinned_sides(scene.goal, zone_list)
-    pinned = set(sides)
-    for a, b in segs:
-        if a not in pinned and b not in pinned:  # formula (5) as is, a node per zone
-            for lo, hi in zone_list:
-                yield "5", ("clear", a, b, ORIGIN, lo, hi)  # formula.clear, inline: the hot loop
-            continue
-        for v in (a, b):
-            if v not in sides:
-                sides[v] = _sides(v, zone_list)
-        for za, zb in zip(sides[a], sides[b], strict=True):
-            yield "5", _clear_folding(za, zb)
+    # Shared: the start and goal vertices are constants (formula (4)); their clearance
+    # atoms are folded, which halves the first and last segments' formulas.
+    known = {segs[0][0]: scene.start, segs[-1][1]: scene.goal} if encoding == "shared" else {}
+    table = tuple(zone_list)
+    for a, b in segs if table else ():
+        if a in known and b in known:  # one segment from start to goal: constants only
+            for za, zb in zip(
+                _pinned_sides(known[a], zone_list), _pinned_sides(known[b], zone_list), strict=True
+            ):
+                yield "5", _clear_folding(za, zb)
+        elif a in known or b in known:  # one node for all zones (formula.pinned_clears_of)
+            point, free = (known[a], b) if a in known else (known[b], a)
+            yield "5", ("clears1", free, ORIGIN, table, tuple(point))
+        else:  # one node for all zones (formula.clears_of)
+            yield "5", ("clears", a, b, ORIGIN, table)
     if scene.max_length is not None:
         for node in _length(segs, list(problem.lengths), scene.max_length):
             yield "6", node

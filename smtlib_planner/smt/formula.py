@@ -13,6 +13,13 @@ Nodes are plain tuples (cheap to build by the hundred thousand, immutable, share
   hi_x) ...) ...)``, axis by axis, below before above (`expand_clear`).  One node kind for
   the formula that makes most of a large problem lets the printer use one template per
   segment.
+- ``("clears", a, b, o, zones)``: formula (5) for segment a -> b and every zone of the
+  tuple ``zones`` of ``(lo, hi)`` pairs, the conjunction of their `clear` nodes
+  (`clears_of`): one node for a whole obstacle array, which the printer writes as one
+  assertion per zone, filling one template from a table of constants;
+- ``("clears1", v, o, zones, point)``: the same for a segment between the known point
+  ``point`` (the start or the goal, a tuple of numbers) and vertex ``v``, its atoms on
+  ``point`` folded to constants (`pinned_clears_of`).
 
 ``op`` is one of ``<= < >= > =``.  Builders fold constants so callers need not.
 """
@@ -87,6 +94,29 @@ def clear(
 ) -> Node:
     """Formula (5) for segment a -> b and the open zone (lo, hi) (see the module doc)."""
     return ("clear", a, b, origin, lo, hi)
+
+
+def clears_of(node: Node) -> list[Node]:
+    """A `clears` node's `clear` nodes, one per zone, in order."""
+    _, a, b, o, zones = node
+    return [("clear", a, b, o, lo, hi) for lo, hi in zones]
+
+
+def pinned_clears_of(node: Node) -> list[Node]:
+    """A `clears1` node's formulas, one per zone, in order: per axis, ``v`` below the
+    zone where the point is (at or) below it, above where it is above; FALSE when the
+    point lies inside the zone."""
+    _, v, o, zones, point = node
+    out = []
+    for lo, hi in zones:
+        atoms = []
+        for name, p, low, high in zip(v, point, lo, hi, strict=True):
+            if p <= low:
+                atoms.append(diff("<=", name, o, low))
+            if p >= high:
+                atoms.append(diff(">=", name, o, high))
+        out.append(disj(atoms))
+    return out
 
 
 def expand_clear(node: Node) -> Node:

@@ -33,6 +33,7 @@ def _sum(terms: list[tuple[Num, str]]) -> str:
     return parts[0] if len(parts) == 1 else f"(+ {' '.join(parts)})"
 
 
+Pattern = tuple[tuple[int, int, bool], ...]  # a zone's sides kept: (axis, 0 below / 1 above, bound is 0)
 MEMO_LIMIT = 1 << 20  # texts held by the memo before it is cleared (~80 MB at most)
 
 
@@ -47,6 +48,8 @@ class Printer:
     def __init__(self) -> None:
         self.memo: dict[int, str] = {}
         self.zone_texts: dict[tuple[int, int], tuple[tuple[bool, ...], tuple[str, ...]]] = {}
+        self.zone_tables: dict[int, tuple[list[tuple[bool, ...]], list[tuple[str, ...]], bool]] = {}
+        self.pinned_tables: dict[tuple[int, tuple[Num, ...]], list[tuple[Pattern, tuple[str, ...]]]] = {}
         self.templates: dict[tuple[tuple[str, ...], tuple[str, ...], tuple[bool, ...]], str] = {}
         self.pins: list[object] = []
         self.held = 0  # texts in memo and zone_texts
@@ -61,6 +64,8 @@ class Printer:
             "=>": self._nary,
             "bool": lambda n: str(n[1]),
             "clear": self._clear,
+            "clears": self._clears,
+            "clears1": self._clears,
             "true": lambda n: "true",
             "false": lambda n: "false",
         }
@@ -90,6 +95,8 @@ class Printer:
         if self.held > MEMO_LIMIT:
             self.memo.clear()
             self.zone_texts.clear()
+            self.zone_tables.clear()
+            self.pinned_tables.clear()
             self.pins.clear()
             self.held = 0
 
@@ -99,13 +106,20 @@ class Printer:
         _, a, b, o, lo, hi = n
         zone = self.zone_texts.get((id(lo), id(hi)))
         if zone is None:
-            bounds = [c for low, high in zip(lo, hi, strict=True) for c in (low, high)]
-            zeros = tuple(c == 0 for c in bounds)
-            consts = tuple(k for c in bounds if c != 0 for k in (self._const(c),) * 2)
-            zone = self.zone_texts[(id(lo), id(hi))] = (zeros, consts)
+            zone = self.zone_texts[(id(lo), id(hi))] = self._zone(lo, hi)
             self.pins.append((lo, hi))
             self.held += 1
         zeros, consts = zone
+        return self._template(a, b, o, zeros) % consts
+
+    def _zone(self, lo: tuple[Num, ...], hi: tuple[Num, ...]) -> tuple[tuple[bool, ...], tuple[str, ...]]:
+        """A zone's pattern of zero bounds and its constants, each twice (both ends)."""
+        bounds = [c for low, high in zip(lo, hi, strict=True) for c in (low, high)]
+        zeros = tuple(c == 0 for c in bounds)
+        consts = tuple(k for c in bounds if c != 0 for k in (self._const(c),) * 2)
+        return zeros, consts
+
+    def _template(self, a: tuple[str, ...], b: tuple[str, ...], o: str, zeros: tuple[bool, ...]) -> str:
         template = self.templates.get((a, b, zeros))
         if template is None:
             sides = [(x, y, op) for x, y in zip(a, b, strict=True) for op in ("<=", ">=")]
@@ -116,7 +130,75 @@ class Printer:
                 for (x, y, op), zero in zip(sides, zeros, strict=True)
             ]
             template = self.templates[(a, b, zeros)] = "(or " + " ".join(parts) + ")"
-        return template % consts
+        return template
+
+    def clear_lines(self, n: Node, prefix: str = "", suffix: str = "") -> list[str]:
+        """A `clears` (or `clears1`) node as one text per zone, each `prefix` + formula (5)
+        + `suffix`: the zone table's constants are formatted once per table, then each
+        segment fills its template from them (`benchmarks/throughput.py`)."""
+        if n[0] == "clears1":
+            return self._pinned_lines(n, prefix, suffix)
+        _, a, b, o, zones = n
+        table = self.zone_tables.get(id(zones))
+        if table is None:
+            pairs = [self._zone(lo, hi) for lo, hi in zones]
+            patterns = [p for p, _ in pairs]
+            table = self.zone_tables[id(zones)] = (patterns, [c for _, c in pairs], len(set(patterns)) == 1)
+            self.pins.append(zones)
+            self.held += len(zones)
+        patterns, consts, uniform = table
+        if uniform:  # the usual case: no zone face at 0
+            template = prefix + self._template(a, b, o, patterns[0]) + suffix
+            return [template % c for c in consts]
+        templates: dict[tuple[bool, ...], str] = {}
+        out = []
+        for zeros, c in zip(patterns, consts, strict=True):
+            if zeros not in templates:
+                templates[zeros] = prefix + self._template(a, b, o, zeros) + suffix
+            out.append(templates[zeros] % c)
+        return out
+
+    def _pinned_lines(self, n: Node, prefix: str, suffix: str) -> list[str]:
+        """`clears1`: per zone, the sides of it the known point is on (its pattern), each
+        an atom on the free vertex: one template per pattern, the text that `formula.
+        pinned_clears_of` builds and `_nary` / `_atom` print."""
+        _, v, o, zones, point = n
+        key = (id(zones), point)
+        patterns = self.pinned_tables.get(key)
+        if patterns is None:
+            patterns = self.pinned_tables[key] = [self._pinned_zone(point, lo, hi) for lo, hi in zones]
+            self.pins.append(zones)
+            self.held += len(zones)
+        templates: dict[Pattern, str] = {}
+        out = []
+        for kept, consts in patterns:
+            if kept not in templates:
+                atoms = [
+                    f"({'<=' if side == 0 else '>='} {v[k]} {o})"
+                    if zero
+                    else f"({'<=' if side == 0 else '>='} (- {v[k]} {o}) %s)"
+                    for k, side, zero in kept
+                ]
+                body = "(or " + " ".join(atoms) + ")" if len(atoms) > 1 else atoms[0] if atoms else "false"
+                templates[kept] = prefix + body + suffix
+            out.append(templates[kept] % consts)
+        return out
+
+    def _pinned_zone(
+        self, point: tuple[Num, ...], lo: tuple[Num, ...], hi: tuple[Num, ...]
+    ) -> tuple[Pattern, tuple[str, ...]]:
+        kept: list[tuple[int, int, bool]] = []
+        consts: list[str] = []
+        for k, (p, low, high) in enumerate(zip(point, lo, hi, strict=True)):
+            for side, c, holds in ((0, low, p <= low), (1, high, p >= high)):
+                if holds:
+                    kept.append((k, side, c == 0))
+                    if c != 0:
+                        consts.append(self._const(c))
+        return tuple(kept), tuple(consts)
+
+    def _clears(self, n: Node) -> str:
+        return "(and " + " ".join(self.clear_lines(n)) + ")"
 
     def _lin(self, n: Node) -> str:
         _, op, terms, c = n
@@ -228,6 +310,18 @@ def _assert_lines(
         if lab != label:
             chunk.append(f"; formula ({lab})")
             label = lab
+        if node[0] in ("clears", "clears1"):  # a line per zone, `chunk_size` lines a write
+            texts = printer.clear_lines(node, "(assert ", ")")
+            room = chunk_size - len(chunk)
+            chunk.extend(texts[:room])
+            for at in range(room, len(texts), chunk_size):
+                write("\n".join(chunk) + "\n")
+                chunk = texts[at : at + chunk_size]
+            if len(chunk) >= chunk_size:
+                write("\n".join(chunk) + "\n")
+                chunk = []
+                printer.trim()
+            continue
         if lab in SHAPE_LABELS:  # the same text in every scene of its shape: printed once
             line = lines.get(node)
             if line is None:

@@ -13,7 +13,7 @@ from fractions import Fraction
 from typing import Any
 
 from ..errors import SolverError, SolverUnavailable
-from ..smt.formula import Node, Problem, expand_clear
+from ..smt.formula import Node, Problem, clears_of, expand_clear, pinned_clears_of
 from .base import Answer, Job
 from .process import find_yices_library
 
@@ -91,6 +91,10 @@ class Converter:
             return mgr.And([self(a) for a in node[1:]])
         if tag == "or":
             return mgr.Or([self(a) for a in node[1:]])
+        if tag in ("clears", "clears1"):
+            parts = clears_of(node) if tag == "clears" else pinned_clears_of(node)
+            self.keep.extend(parts)  # their atoms' ids stay theirs while memoised
+            return mgr.And([self(c) for c in parts])
         if tag == "clear":
             expanded = expand_clear(node)
             self.keep.append(expanded)  # its atoms' ids stay theirs while memoised
