@@ -6,9 +6,9 @@ The printer is a table with one entry per node kind plus one function for consta
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from fractions import Fraction
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 from ..numbers import Num
 from .formula import Node, Problem, logic_of
@@ -34,6 +34,7 @@ def _sum(terms: list[tuple[Num, str]]) -> str:
 
 
 Pattern = tuple[tuple[int, int, bool], ...]  # a zone's sides kept: (axis, 0 below / 1 above, bound is 0)
+SMALL_TABLE = 2000  # zones up to which a table is read without numpy (its import: 0.1 s)
 MEMO_LIMIT = 1 << 20  # texts held by the memo before it is cleared (~80 MB at most)
 
 
@@ -48,9 +49,12 @@ class Printer:
     def __init__(self) -> None:
         self.memo: dict[int, str] = {}
         self.zone_texts: dict[tuple[int, int], tuple[tuple[bool, ...], tuple[str, ...]]] = {}
-        self.zone_tables: dict[int, tuple[list[tuple[bool, ...]], list[tuple[str, ...]], bool]] = {}
+        self.zone_tables: dict[
+            int, tuple[tuple[str, ...] | None, list[tuple[bool, ...]], list[tuple[str, ...]]]
+        ] = {}
         self.pinned_tables: dict[tuple[int, tuple[Num, ...]], list[tuple[Pattern, tuple[str, ...]]]] = {}
         self.templates: dict[tuple[tuple[str, ...], tuple[str, ...], tuple[bool, ...]], str] = {}
+        self.bound_texts: dict[int, tuple[list[str], bool]] = {}
         self.pins: list[object] = []
         self.held = 0  # texts in memo and zone_texts
         self.linear = False  # whether a general linear atom was printed
@@ -97,6 +101,7 @@ class Printer:
             self.zone_texts.clear()
             self.zone_tables.clear()
             self.pinned_tables.clear()
+            self.bound_texts.clear()
             self.pins.clear()
             self.held = 0
 
@@ -134,28 +139,104 @@ class Printer:
 
     def clear_lines(self, n: Node, prefix: str = "", suffix: str = "") -> list[str]:
         """A `clears` (or `clears1`) node as one text per zone, each `prefix` + formula (5)
-        + `suffix`: the zone table's constants are formatted once per table, then each
-        segment fills its template from them (`benchmarks/throughput.py`)."""
+        + `suffix` (`clear_pieces` is the fast way to many lines)."""
+        return [line for piece, _ in self.clear_pieces(n, prefix, suffix, 1) for line in piece.split("\n")]
+
+    def clear_pieces(self, n: Node, prefix: str, suffix: str, per: int) -> Iterator[tuple[str, int]]:
+        """A `clears` (or `clears1`) node's texts, `per` zones' lines (joined by newlines)
+        at a time, with their count.  A zone table's constants are formatted once, into
+        one flat tuple when no face of a zone is at 0 (the usual case): then `per` lines
+        take a single `%` on a template repeated `per` times, no Python work per zone
+        (`benchmarks/throughput.py`)."""
         if n[0] == "clears1":
-            return self._pinned_lines(n, prefix, suffix)
+            lines = self._pinned_lines(n, prefix, suffix)
+            for at in range(0, len(lines), per):
+                part = lines[at : at + per]
+                yield "\n".join(part), len(part)
+            return
         _, a, b, o, zones = n
         table = self.zone_tables.get(id(zones))
         if table is None:
-            pairs = [self._zone(lo, hi) for lo, hi in zones]
-            patterns = [p for p, _ in pairs]
-            table = self.zone_tables[id(zones)] = (patterns, [c for _, c in pairs], len(set(patterns)) == 1)
+            table = self.zone_tables[id(zones)] = self._clear_table(zones)
             self.pins.append(zones)
             self.held += len(zones)
-        patterns, consts, uniform = table
-        if uniform:  # the usual case: no zone face at 0
-            template = prefix + self._template(a, b, o, patterns[0]) + suffix
-            return [template % c for c in consts]
+        flat, patterns, consts = table
+        if flat is not None:
+            line = prefix + self._template(a, b, o, (False,) * (2 * len(a))) + suffix
+            width = 4 * len(a)  # constants per line: both bounds per axis, each twice
+            count = len(flat) // width
+            block = "\n".join([line] * per)
+            for at in range(0, count, per):
+                k = min(per, count - at)
+                yield ("\n".join([line] * k) if k < per else block) % flat[at * width : (at + k) * width], k
+            return
         templates: dict[tuple[bool, ...], str] = {}
         out = []
         for zeros, c in zip(patterns, consts, strict=True):
             if zeros not in templates:
                 templates[zeros] = prefix + self._template(a, b, o, zeros) + suffix
             out.append(templates[zeros] % c)
+        for at in range(0, len(out), per):
+            part = out[at : at + per]
+            yield "\n".join(part), len(part)
+
+    def _clear_table(
+        self, zones: Sequence[tuple[tuple[Num, ...], tuple[Num, ...]]]
+    ) -> tuple[tuple[str, ...] | None, list[tuple[bool, ...]], list[tuple[str, ...]]]:
+        """A zone table's constants: flat (each twice, zone after zone) when no bound is
+        0, else per zone with its pattern of zero bounds (`_zone`)."""
+        texts, zero = self._bound_texts(zones)
+        if not zero:
+            doubled: list[str] = [""] * (2 * len(texts))
+            doubled[::2] = texts
+            doubled[1::2] = texts
+            return tuple(doubled), [], []
+        pairs = [self._zone(lo, hi) for lo, hi in zones]
+        return None, [p for p, _ in pairs], [c for _, c in pairs]
+
+    def _bound_texts(
+        self, zones: Sequence[tuple[tuple[Num, ...], tuple[Num, ...]]]
+    ) -> tuple[list[str], bool]:
+        """Every zone's bounds as text (lo x, hi x, lo y, ...), and whether one is 0;
+        kept per table for the segments at the start and the goal too."""
+        found = self.bound_texts.get(id(zones))
+        if found is None:
+            bounds = [c for lo, hi in zones for low, high in zip(lo, hi, strict=True) for c in (low, high)]
+            const = self._const
+            found = self.bound_texts[id(zones)] = ([const(c) for c in bounds], 0 in bounds)
+            self.pins.append(zones)
+        return found
+
+    def _pinned_table(
+        self, zones: Sequence[tuple[tuple[Num, ...], tuple[Num, ...]]], point: tuple[Num, ...]
+    ) -> list[tuple[Pattern, tuple[str, ...]]]:
+        """Per zone, its pattern for `point` and the constants it keeps (`_pinned_zone`);
+        many zones by numpy, each zone's pattern a number."""
+        texts, zero = self._bound_texts(zones)
+        if zero or len(zones) <= SMALL_TABLE:
+            return [self._pinned_zone(point, lo, hi) for lo, hi in zones]
+        import numpy as np
+
+        dim = len(point)
+        big = any(abs(v) >= 1 << 62 for v in (*point, *(c for z in zones for b in z for c in b)))
+        table: Any = np.array(zones, dtype=object if big else np.int64)  # (zones, lo/hi, axis)
+        at = np.array(point, dtype=table.dtype)
+        weights = np.array([1 << (2 * k) for k in range(dim)], dtype=np.int64)
+        codes = ((at <= table[:, 0, :]) * weights).sum(axis=1) + ((at >= table[:, 1, :]) * 2 * weights).sum(
+            axis=1
+        )
+        sides: dict[int, tuple[Pattern, tuple[int, ...]]] = {}
+        for code in {int(c) for c in np.unique(codes)}:
+            kept = tuple(
+                (k, side, False) for k in range(dim) for side in (0, 1) if code >> (2 * k + side) & 1
+            )
+            sides[code] = (kept, tuple(2 * k + side for k, side, _ in kept))
+        width = 2 * dim
+        out = []
+        for i, code in enumerate(codes.tolist()):
+            kept, picks = sides[code]
+            base = width * i
+            out.append((kept, tuple([texts[base + j] for j in picks])))
         return out
 
     def _pinned_lines(self, n: Node, prefix: str, suffix: str) -> list[str]:
@@ -166,7 +247,7 @@ class Printer:
         key = (id(zones), point)
         patterns = self.pinned_tables.get(key)
         if patterns is None:
-            patterns = self.pinned_tables[key] = [self._pinned_zone(point, lo, hi) for lo, hi in zones]
+            patterns = self.pinned_tables[key] = self._pinned_table(zones, point)
             self.pins.append(zones)
             self.held += len(zones)
         templates: dict[Pattern, str] = {}
@@ -311,16 +392,12 @@ def _assert_lines(
             chunk.append(f"; formula ({lab})")
             label = lab
         if node[0] in ("clears", "clears1"):  # a line per zone, `chunk_size` lines a write
-            texts = printer.clear_lines(node, "(assert ", ")")
-            room = chunk_size - len(chunk)
-            chunk.extend(texts[:room])
-            for at in range(room, len(texts), chunk_size):
-                write("\n".join(chunk) + "\n")
-                chunk = texts[at : at + chunk_size]
-            if len(chunk) >= chunk_size:
+            if chunk:
                 write("\n".join(chunk) + "\n")
                 chunk = []
-                printer.trim()
+            for piece, _ in printer.clear_pieces(node, "(assert ", ")", chunk_size):
+                write(piece + "\n")
+            printer.trim()
             continue
         if lab in SHAPE_LABELS:  # the same text in every scene of its shape: printed once
             line = lines.get(node)
