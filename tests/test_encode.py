@@ -109,3 +109,45 @@ def test_paper_encoding_keeps_formula_3() -> None:
     labels = [label for label, _ in encode(scene, EncodeOptions("paper")).assertions]
     assert labels.count("3") == 2  # segments 2 and 3 start where the previous one ends
     assert "3" not in [label for label, _ in encode(scene, EncodeOptions("shared")).assertions]
+
+
+@pytest.mark.parametrize("small", [2000, 0])  # the pure-Python tables, then numpy's for all
+def test_a_whole_zone_table_prints_as_its_zones_one_by_one(
+    monkeypatch: pytest.MonkeyPatch, small: int
+) -> None:
+    """`clears` / `clears1` nodes print line for line what their `clear` and folded
+    nodes print one at a time: ints, faces at 0, negative bounds, numbers past 2^62."""
+    import random
+
+    from smtlib_planner.bench.selftest import random_case
+    from smtlib_planner.smt import printer as printing
+    from smtlib_planner.smt.formula import clears_of, pinned_clears_of
+
+    monkeypatch.setattr(printing, "SMALL_TABLE", small)
+    rng = random.Random(3)
+    scenes = [random_case(rng) for _ in range(150)]
+    huge = 1 << 70
+    boxes = tuple(Box((rng.randrange(huge), 0), (huge - 5, rng.randrange(1, huge))) for _ in range(9))
+    scenes.append(
+        Scene(
+            space=(huge, huge),
+            start=(1, 1),
+            goal=(huge - 1, huge - 1),
+            segments=4,
+            clearance=1,
+            obstacles=boxes,
+        )
+    )
+    seen = set()
+    for scene in scenes:
+        for encoding in ("shared", "paper"):
+            for _, node in encode(scene, EncodeOptions(encoding)).assertions:
+                if node[0] in ("clears", "clears1"):
+                    seen.add(node[0])
+                    parts = clears_of(node) if node[0] == "clears" else pinned_clears_of(node)
+                    one_by_one = [f"(assert {printing.Printer()(part)})" for part in parts]
+                    assert printing.Printer().clear_lines(node, "(assert ", ")") == one_by_one
+                    pieces = list(printing.Printer().clear_pieces(node, "(assert ", ")", 3))
+                    assert "\n".join(p for p, _ in pieces) == "\n".join(one_by_one)
+                    assert sum(k for _, k in pieces) == len(one_by_one)
+    assert seen == {"clears", "clears1"}

@@ -218,7 +218,8 @@ class Printer:
         import numpy as np
 
         dim = len(point)
-        big = any(abs(v) >= 1 << 62 for v in (*point, *(c for z in zones for b in z for c in b)))
+        values: list[Num] = [*point, *(c for zone in zones for side in zone for c in side)]
+        big = max(values) >= 1 << 62 or min(values) <= -(1 << 62)
         table: Any = np.array(zones, dtype=object if big else np.int64)  # (zones, lo/hi, axis)
         at = np.array(point, dtype=table.dtype)
         weights = np.array([1 << (2 * k) for k in range(dim)], dtype=np.int64)
