@@ -88,17 +88,46 @@ def _inside_earlier_numpy(ordered: list[Zone], chunk: int = 64) -> set[int]:
     lows, highs = table[:, 0, :], table[:, 1, :]
     kept = np.zeros(0, dtype=np.intp)
     out: set[int] = set()
-    for first in range(0, len(ordered), chunk):
+    first = 0
+    while first < len(ordered) and len(kept) < CONTAINERS:  # until the containers are all known
         rows = np.arange(first, min(first + chunk, len(ordered)))
-        lo, hi = lows[rows][:, None, :], highs[rows][:, None, :]
-        by_kept = ((lows[kept][None] <= lo) & (hi <= highs[kept][None])).all(axis=2).any(axis=1)
-        within = ((lows[rows][None] <= lo) & (hi <= highs[rows][None])).all(axis=2)
-        by_earlier = np.tril(within, k=-1).any(axis=1)  # column j before row i only
-        drop = by_kept | by_earlier
+        drop = _inside(np, lows, highs, rows, kept) | _inside_chunks(np, lows[rows], highs[rows])
         out.update(int(k) for k in rows[drop])
-        if len(kept) < CONTAINERS:
-            kept = np.concatenate([kept, rows[~drop]])[:CONTAINERS]
+        kept = np.concatenate([kept, rows[~drop]])[:CONTAINERS]
+        first += chunk
+    # the rest with the containers fixed: many chunks per numpy call, the same answer
+    block = chunk * 16
+    for start in range(first, len(ordered), block):
+        rows = np.arange(start, min(start + block, len(ordered)))
+        drop = _inside(np, lows, highs, rows, kept) | _inside_chunks(np, lows[rows], highs[rows], chunk)
+        out.update(int(k) for k in rows[drop])
     return out
+
+
+def _inside(np: Any, lows: Any, highs: Any, rows: Any, kept: Any) -> Any:
+    """Mask of `rows` inside one of the zones `kept` (axis by axis: numpy reduces a
+    short last axis slowly)."""
+    mask = np.ones((len(rows), len(kept)), dtype=bool)
+    for a in range(lows.shape[1]):
+        mask &= lows[kept, a][None, :] <= lows[rows, a][:, None]
+        mask &= highs[rows, a][:, None] <= highs[kept, a][None, :]
+    return mask.any(axis=1)
+
+
+def _inside_chunks(np: Any, lo: Any, hi: Any, chunk: int | None = None) -> Any:
+    """Mask of the zones inside an earlier zone of their own chunk (`chunk` zones each,
+    the last one shorter; None: all one chunk)."""
+    n, dim = lo.shape
+    size = chunk or n
+    pad = -n % size
+    if pad:  # padding zones contain nothing and are inside nothing of the real ones
+        lo = np.concatenate([lo, np.full((pad, dim), 1, dtype=lo.dtype)])
+        hi = np.concatenate([hi, np.full((pad, dim), 0, dtype=hi.dtype)])
+    lo, hi = lo.reshape(-1, size, dim), hi.reshape(-1, size, dim)
+    within = np.tril(np.ones((size, size), dtype=bool), k=-1)[None]  # column j before row i only
+    for a in range(dim):
+        within = within & (lo[:, None, :, a] <= lo[:, :, None, a]) & (hi[:, :, None, a] <= hi[:, None, :, a])
+    return within.any(axis=2).reshape(-1)[:n]
 
 
 def _volume(zone: Zone) -> Num:
