@@ -138,11 +138,11 @@ def plan_loaded(
     t0 = time.perf_counter() if started is None else started
     if explain and adapter is None:
         raise UsageError("--explain works with one solver, not all")
-    lazy = _lazy(scene, adapter, strategy, options, incremental and not goals)
+    lazy = _lazy(scene, adapter, strategy, options, incremental)
     if adapter is None:
         result = run_all(scene, installed(), timeout, options, presolve)
     elif goals:
-        result = _minimized(scene, goals, adapter, options, timeout, incremental)
+        result = _minimized(scene, goals, adapter, options, timeout, incremental, lazy)
     elif lazy:
         from .planner.lazy import solve_lazy
 
@@ -203,7 +203,7 @@ def _lazy(
     if strategy == "lazy" and not able:
         raise UsageError(
             f"--strategy lazy needs one solver with an incremental form (yices, z3, cvc5, yices-lib), "
-            f"the shared encoding and no --minimize; {adapter.name} here has not"
+            f"the shared encoding and no --minimize-mode fresh; {adapter.name} here has not"
         )
     return able and (strategy == "lazy" or len(scene.obstacles) >= LAZY_FROM)
 
@@ -239,9 +239,11 @@ def _minimized(
     options: EncodeOptions,
     timeout: float | None,
     incremental: bool,
+    lazy: bool = False,
 ) -> Result:
     """The optimum for `goals`, by one incremental solver where it has one (and the
-    shared encoding), else by fresh solves; the times of every solve summed."""
+    shared encoding; with `lazy`, its obstacles loaded as paths hit them), else by fresh
+    solves; the times of every solve summed."""
     from .planner.decider import Decider
     from .planner.optimize import minimize as minimize_goals
 
@@ -258,7 +260,7 @@ def _minimized(
     t0 = time.perf_counter()
     decider = None
     if incremental and options.encoding == "shared" and has_incremental(adapter.name):
-        decider = Decider(scene, goals, adapter.name, timeout)
+        decider = Decider(scene, goals, adapter.name, timeout, lazy=lazy)
         spent["compile"] += decider.job.compile_seconds  # the base formula, built once
     try:
         decide = (lambda variant: counted(decider(variant))) if decider is not None else fresh
@@ -270,6 +272,9 @@ def _minimized(
     if "minimize" in result.extra:
         result.extra["minimize"]["seconds"] = round(time.perf_counter() - t0, 6)
         result.extra["minimize"]["mode"] = "incremental" if decider is not None else "fresh"
+    result.extra["strategy"] = "lazy" if lazy else "full"
+    if decider is not None and decider.loader is not None:
+        result.extra["lazy"] = decider.loader.report(decider.rounds)
     return result
 
 

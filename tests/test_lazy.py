@@ -74,6 +74,21 @@ def test_strategy_on_the_api_and_the_command_line() -> None:
         api.plan(scene, strategy="eager")
 
 
+def test_the_minimize_searches_load_obstacles_lazily_too() -> None:
+    many = small_boxes_scene(640, 512, 18, 0)
+    auto = api.plan(many, solver="yices", minimize="segments", presolve=False)
+    full = api.plan(many, solver="yices", minimize="segments", strategy="full", presolve=False)
+    assert auto.extra["strategy"] == "lazy" and full.extra["strategy"] == "full"
+    assert (
+        auto.extra["lazy"]["obstacles"] < 512
+        and auto.extra["lazy"]["rounds"] >= auto.minimize["segments"]["solves"]
+    )
+    assert auto.segments == full.segments == auto.minimize["segments"]["value"]
+    assert auto.path is not None and violations(many, auto.path) == []
+    with pytest.raises(UsageError, match="minimize-mode fresh"):
+        api.plan(many, solver="yices", minimize="segments", minimize_mode="fresh", strategy="lazy")
+
+
 def test_strategy_on_the_command_line() -> None:
     done = planc("--solve", "scenes/maze.yaml", "--solver", "yices", "--strategy", "lazy", "--format", "json")
     assert done.returncode == 0, done.stderr

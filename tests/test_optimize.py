@@ -44,16 +44,20 @@ def _exact(scene: Scene) -> tuple[int | None, Fraction | None]:
 
 
 scenes = st.one_of(small_scenes("int"), small_scenes("real"))
-# fresh solves, or one incremental solver answering by check-sat-assuming
-MODES = st.sampled_from(["fresh", "yices", "yices-lib", "z3", "cvc5"])
+# fresh solves, or one incremental solver answering by check-sat-assuming (with "-lazy",
+# its obstacles loaded as candidate paths hit them)
+MODES = st.sampled_from(
+    ["fresh", "yices", "yices-lib", "z3", "cvc5", "yices-lazy", "yices-lib-lazy", "z3-lazy"]
+)
 
 
 def optimum(scene: Scene, goals: list[str], mode: str) -> Result:
     if mode == "fresh":
         return minimize(scene, goals, decide)
-    if not has_incremental(mode):
-        pytest.skip(f"{mode} has no incremental form here")
-    with Decider(scene, goals, mode, timeout=60) as incremental:
+    name = mode.removesuffix("-lazy")
+    if not has_incremental(name):
+        pytest.skip(f"{name} has no incremental form here")
+    with Decider(scene, goals, name, timeout=60, lazy=mode.endswith("-lazy")) as incremental:
         return minimize(scene, goals, incremental)
 
 

@@ -8,6 +8,10 @@ with a bound every path meets, N x the longest side, unless the scene sets L). T
   "at most s segments" assumes e_{s+1} .. e_N;
 - ``l_j => sum of len_i <= L_j``, asserted when the bound L_j is first asked for.
 
+With `lazy`, the base formula has no obstacles: they join it as candidate paths hit them
+(`lazy.Loader`, the lazy strategy's), for good, since every variant keeps them all; a
+question is answered once its path clears every obstacle, or unsat.
+
 A `decide(variant)` closure answers the same questions as a fresh solve of `variant`
 (the scene with other N or L), so `optimize` runs either way unchanged; every path it
 returns is checked against the variant by `runner.checked_path`.  The solver is
@@ -21,9 +25,11 @@ from fractions import Fraction
 
 from ..numbers import Num, exact
 from ..scene.model import Scene
+from ..smt.encode import SHARED, scale_of
 from ..smt.formula import Node, Problem, boolean, conj, diff, implies, lin
 from ..solvers.base import Job
 from ..solvers.registry import incremental_solver
+from .path import decode, simplify
 from .runner import Result, checked_path
 
 
@@ -48,10 +54,21 @@ def base_scene(scene: Scene, goals: list[str]) -> Scene:
 class Decider:
     """`decide(variant)` by assumptions on one incremental solver."""
 
-    def __init__(self, scene: Scene, goals: list[str], name: str, timeout: float | None = None) -> None:
+    def __init__(
+        self, scene: Scene, goals: list[str], name: str, timeout: float | None = None, lazy: bool = False
+    ) -> None:
         self.base = base_scene(scene, goals)
-        self.job = Job(self.base)
+        self.loader = None
+        if lazy:
+            from .lazy import Loader
+
+            options = SHARED._replace(scale=scale_of(self.base))
+            self.loader = Loader(self.base, options)
+            self.job = Job(self.base._replace(obstacles=()), options)
+        else:
+            self.job = Job(self.base)
         self.timeout = timeout
+        self.rounds = 0
         solver = incremental_solver(name, self.job, timeout)
         if solver is None:
             raise ValueError(f"solver {name} has no incremental form")
@@ -62,6 +79,8 @@ class Decider:
         self.pending_nodes: list[Node] = []
         for literal, node in empty_segments(self.job.problem):
             self._declare(literal, node)
+        if self.loader is not None:
+            self.pending_nodes.extend(self.loader.first())
         self.solves = 0
 
     def _declare(self, literal: str, node: Node) -> None:
@@ -95,6 +114,15 @@ class Decider:
         compiled = self.job.compile_seconds
         t1 = time.perf_counter()
         answer = self.solver.ask(bools, nodes, assume, self.timeout)
+        self.rounds += 1
+        while self.loader is not None and answer.status == "sat":  # until its path is clear
+            problem = self.job.problem
+            candidate = simplify(answer.path) if answer.path is not None else decode(problem, answer.values)
+            more = self.loader.more(candidate, self.name)
+            if more is None:
+                break
+            answer = self.solver.ask([], more, assume, self.timeout)
+            self.rounds += 1
         compile_seconds = self.job.compile_seconds - compiled  # the base script, once
         solve = time.perf_counter() - t1 - compile_seconds
         self.solves += 1

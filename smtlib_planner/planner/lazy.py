@@ -27,6 +27,7 @@ from ..errors import SolverError
 from ..numbers import Num
 from ..scene.model import Point, Scene
 from ..smt.encode import SHARED, EncodeOptions, scale_of, zone_assertions
+from ..smt.formula import Node
 from ..solvers.base import Job
 from ..solvers.registry import incremental_solver
 from .path import decode, simplify
@@ -105,6 +106,56 @@ def routes(scene: Scene) -> list[list[Point]]:
     return out
 
 
+class Loader:
+    """Which obstacles join an incremental formula, and their formula (5), as candidate
+    paths hit them (see the module doc); shared by `solve_lazy` and the lazy decider of
+    the minimize searches (`decider.Decider`)."""
+
+    def __init__(self, scene: Scene, options: EncodeOptions, policy: str = POLICY) -> None:
+        if policy not in POLICIES:
+            raise ValueError(f"policy {policy!r}: choose {' or '.join(POLICIES)}")
+        self.scene = scene
+        self.policy = policy
+        self.options = options
+        self.zones = Zones(scene, options.scale or scale_of(scene))
+        k = self.zones.k
+        self.reach = max(int(2 * Fraction(scene.clearance) * k), int(max(scene.space) * k) // REACH)
+        self.active: set[int] = set()
+        self.compile_seconds = 0.0
+
+    def first(self) -> list[Node]:
+        """Formula (5) for the zones the monotone routes meet (and their neighbours)."""
+        return self._add(set().union(*(self.zones.hit(route) for route in routes(self.scene))))
+
+    def more(self, path: list[Point], name: str) -> list[Node] | None:
+        """Formula (5) for the obstacles `path` hits and had not joined (and, by the
+        policy, their neighbours); None when the path is clear of every obstacle."""
+        hit = self.zones.hit(path)
+        if not hit:
+            return None
+        if not hit - self.active:
+            raise SolverError(f"solver {name} returned a path through an obstacle it was given")
+        return self._add(hit)
+
+    def _add(self, new: set[int]) -> list[Node]:
+        t0 = time.perf_counter()
+        if self.policy == "near" and new:
+            new |= self.zones.near(new, self.reach)
+        new -= self.active
+        self.active |= new
+        nodes = zone_assertions(self.scene, [self.scene.obstacles[i] for i in sorted(new)], self.options)
+        self.compile_seconds += time.perf_counter() - t0
+        return nodes
+
+    def report(self, rounds: int) -> dict[str, Any]:
+        return {
+            "rounds": rounds,
+            "obstacles": len(self.active),
+            "of": len(self.scene.obstacles),
+            "policy": self.policy,
+        }
+
+
 def solve_lazy(
     scene: Scene,
     name: str,
@@ -113,56 +164,38 @@ def solve_lazy(
     options: EncodeOptions = SHARED,
 ) -> Result:
     """The scene solved lazily on solver `name`'s incremental form (see the module doc)."""
-    if policy not in POLICIES:
-        raise ValueError(f"policy {policy!r}: choose {' or '.join(POLICIES)}")
     t0 = time.perf_counter()
     deadline = None if timeout is None else t0 + timeout
-    k = scale_of(scene)
-    options = options._replace(scale=k)
+    options = options._replace(scale=scale_of(scene))
+    loader = Loader(scene, options, policy)
     job = Job(scene._replace(obstacles=()), options)
     solver = incremental_solver(name, job, timeout)
     if solver is None:
         raise SolverError(f"solver {name} has no incremental form: the lazy strategy needs one")
-    zones = Zones(scene, k)
-    reach = max(int(2 * Fraction(scene.clearance) * k), int(max(scene.space) * k) // REACH)
-    active: set[int] = set()
-    new = set().union(*(zones.hit(route) for route in routes(scene)))
-    rounds, compile_seconds, solve_seconds = 0, 0.0, 0.0
+    nodes = loader.first()
+    rounds, solve_seconds = 0, 0.0
     try:
         while True:
-            if policy == "near" and new:
-                new |= zones.near(new, reach)
-            new -= active
-            active |= new
-            t1 = time.perf_counter()
-            nodes = zone_assertions(scene, [scene.obstacles[i] for i in sorted(new)], options)
             t2 = time.perf_counter()
             left = None if deadline is None else max(deadline - t2, 0.001)
             answer = solver.ask([], nodes, [], left)
             solve_seconds += time.perf_counter() - t2
-            compile_seconds += t2 - t1
             rounds += 1
             if answer.status != "sat":
                 break
             path = simplify(answer.path) if answer.path is not None else decode(job.problem, answer.values)
-            new = zones.hit(path)
-            if not new:
+            more = loader.more(path, name)
+            if more is None:
                 break
-            if not new - active:
-                raise SolverError(f"solver {name} returned a path through an obstacle it was given")
+            nodes = more
     finally:
         solver.close()
     found = checked_path(scene, name, job.problem, answer)
-    times = {"compile": compile_seconds + job.compile_seconds, "solve": solve_seconds}
+    times = {"compile": loader.compile_seconds + job.compile_seconds, "solve": solve_seconds}
     times["total"] = time.perf_counter() - t0
     result = Result(answer.status, name, job.logic, found, times=times)
     if answer.status == "unsat":
-        result.support = frozenset(active)
+        result.support = frozenset(loader.active)
     result.extra["strategy"] = "lazy"
-    result.extra["lazy"] = {
-        "rounds": rounds,
-        "obstacles": len(active),
-        "of": len(scene.obstacles),
-        "policy": policy,
-    }
+    result.extra["lazy"] = loader.report(rounds)
     return result
