@@ -255,3 +255,74 @@ def test_past_the_cap_the_rest_are_counted() -> None:
     assert len(lines) == 26 and lines[-1] == "... and 15 more"
     assert lines[0] == "s.yaml:6:5: obstacles[0]: lo > hi on axis y (5 > 4)"
     assert str(info.value).splitlines() == lines
+
+
+def _tree(node):  # a composed node as plain data: kind, value, tag, plain, position
+    if node.kind == "scalar":
+        return ("s", node.value, node.tag, node.plain, node.line, node.col)
+    if node.kind == "seq":
+        return ("q", node.tag, node.line, node.col, tuple(_tree(c) for c in node.value))
+    return ("m", node.tag, node.line, node.col, tuple((_tree(k), _tree(v)) for k, v in node.value))
+
+
+def _outcome(text: str):
+    try:
+        return load_scene(text, "s.yaml")
+    except SceneError as exc:
+        return [str(p) for p in exc.problems]
+
+
+def _lines(count: int, line: str = "  - {lo: [1, 2], hi: [3, 4]}") -> str:
+    return "\n".join([line] * count)
+
+
+HEAD = "space: [20, 20]\nstart: [0, 0]\ngoal: [20, 20]\nsegments: 4\n"
+FAST_CASES = {
+    "ints": HEAD + "obstacles:\n" + _lines(300) + "\nclearance: 1\n",
+    "decimals": "domain: real\n"
+    + HEAD
+    + "obstacles:\n"
+    + _lines(250, "  - {lo: [1.5, 2], hi: [3, .5e1]}")
+    + "\n",
+    "lo above hi": HEAD
+    + "obstacles:\n"
+    + _lines(250)
+    + "\n  - {lo: [5, 2], hi: [3, 4]}\n"
+    + _lines(9)
+    + "\n",
+    "3 axes in 2D": HEAD + "obstacles:\n" + _lines(250) + "\n  - {lo: [1, 2, 3], hi: [3, 4, 5]}\n",
+    "last of the file": HEAD + "obstacles:\n" + _lines(300),
+    "a name": HEAD + "obstacles:\n" + _lines(250) + "\n  - {lo: [1, 2], hi: [3, 4], name: crate}\n",
+    "a comment": HEAD + "obstacles:\n" + _lines(250) + "\n  # more\n" + _lines(10) + "\n",
+    "a blank line": HEAD + "obstacles:\n" + _lines(250) + "\n\n" + _lines(10) + "\n",
+    "a column-0 comment": HEAD + "obstacles:\n" + _lines(250) + "\n# more\n" + _lines(10) + "\n",
+    "two indentations": HEAD + "obstacles:\n" + _lines(250) + "\n   - {lo: [1, 2], hi: [3, 4]}\n",
+    "a string block": "name: |\n  obstacles:\n" + HEAD + "obstacles:\n" + _lines(250) + "\n",
+    "duplicate key": HEAD + "obstacles:\n" + _lines(250) + "\nobstacles: []\n",
+    "tabs": HEAD + "obstacles:\n" + _lines(250) + "\n  - {lo: [1, 2],\thi: [3, 4]}\n",
+}
+
+
+@pytest.mark.parametrize("case", sorted(FAST_CASES))
+def test_a_long_flow_style_obstacle_list_reads_as_yaml_reads_it(
+    case: str, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """`compose`'s fast path for planc's own flow style: the same nodes (values and
+    positions), the same scene or the same located problems as the YAML parser."""
+    from smtlib_planner.scene import compose
+
+    def nodes(text: str):
+        try:
+            return _tree(compose.compose(text, "s.yaml"))
+        except SceneError as exc:
+            return str(exc)
+
+    text = FAST_CASES[case]
+    fast, fast_nodes = _outcome(text), nodes(text)
+    monkeypatch.setattr(compose, "FAST_FROM", 10**9)
+    assert fast == _outcome(text)
+    assert fast_nodes == nodes(text)
+    monkeypatch.undo()
+    tried = compose._fast_obstacles(text) is not None  # (a comment at column 0 ends the block:
+    # the items after it give `obstacles` a value, and the whole file is read by YAML)
+    assert tried == (case not in ("a name", "a comment", "a blank line", "two indentations", "tabs"))

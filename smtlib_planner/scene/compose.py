@@ -6,6 +6,7 @@ are only recorded (and rejected by the reader), aliases share nodes.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Mapping
 from typing import Any
 
@@ -92,8 +93,110 @@ class _Composer:
             self.keys.append(None)
 
 
+# A long obstacle list in the flow style planc writes (`Scene.to_yaml`): its lines are
+# read by these patterns, the rest of the file by YAML (`_fast_obstacles`).
+_NUM = r"[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][-+]?[0-9]+)?"
+_ITEM = re.compile(rf"( +)- (\{{)(lo): (\[{_NUM}(?:, {_NUM})*\]), (hi): (\[{_NUM}(?:, {_NUM})*\])\}}[ \t]*")
+_NUMBER = re.compile(_NUM)
+_BLOCK = re.compile(r"^obstacles:[ \t]*\n", re.MULTILINE)
+FAST_FROM = 200  # obstacle lines from which the patterns read them (the YAML parser: ~5 us per number)
+
+
+class _Mark:
+    __slots__ = ("column", "line")
+
+    def __init__(self, line: int, column: int) -> None:
+        self.line = line
+        self.column = column
+
+
+def _fast_obstacles(text: str) -> tuple[str, int, YNode] | None:
+    """When `text` has a top-level `obstacles:` whose block is FAST_FROM or more lines all
+    of the form `  - {lo: [numbers], hi: [numbers]}` (one indentation), the text with those
+    lines blanked (so every other line keeps its number), the line of `obstacles:`, and
+    the block as the nodes YAML would compose for it (values, positions, plain scalars)."""
+    found = _BLOCK.search(text)
+    if found is None:
+        return None
+    first = text.count("\n", 0, found.start()) + 1  # 0-based line of the first item
+    start = found.end()
+    lines = text[start:].split("\n")
+    items: list[YNode] = []
+    indent = None
+    for k, line in enumerate(lines):
+        if not line.startswith(" "):
+            if line.strip() == "" and k < len(lines) - 1 and lines[k + 1].startswith(" "):
+                return None  # a blank line inside the block: YAML's reading is not ours
+            end = k
+            break
+        match = _ITEM.fullmatch(line)
+        if match is None or (indent is not None and match.group(1) != indent):
+            return None
+        indent = match.group(1)
+        items.append(BoxLine(match, first + k))
+    else:
+        end = len(lines)
+    if len(items) < FAST_FROM:
+        return None
+    rest = "\n" * end + "\n".join(lines[end:])
+    block = YNode("seq", items, None, True, _Mark(first, len(indent or "")))
+    return text[:start] + rest, first - 1, block
+
+
+class BoxLine(YNode):
+    """One obstacle line read by `_ITEM`: `ints` holds (lo, hi) when every number is an
+    integer (the loader reads them from there); its `value`, the nodes YAML would
+    compose for the line, is built only when something asks for it."""
+
+    __slots__ = ("_match", "ints")
+
+    def __init__(self, match: re.Match[str], line: int) -> None:  # line: 0-based
+        self.kind, self.tag, self.plain, self.line, self.col = "map", None, True, line + 1, match.start(2) + 1
+        self._match = match
+        lo, hi = match.group(4)[1:-1].split(", "), match.group(6)[1:-1].split(", ")
+        whole = all(_INT.fullmatch(v) for v in (*lo, *hi))
+        self.ints = (tuple(map(int, lo)), tuple(map(int, hi))) if whole else None
+
+    @property
+    def value(self) -> list[tuple[YNode, YNode]]:
+        match, row, pairs = self._match, self.line, []
+        for key, vector in ((3, 4), (5, 6)):
+            at = match.start(vector) + 1
+            numbers = [
+                _node("scalar", m.group(), row, at + m.start()) for m in _NUMBER.finditer(match.group(vector))
+            ]
+            pairs.append(
+                (_node("scalar", match.group(key), row, match.start(key) + 1), _node("seq", numbers, row, at))
+            )
+        return pairs
+
+
+_INT = re.compile(r"[-+]?[0-9]{1,30}")
+
+
+def _node(kind: str, value: Any, line: int, col: int) -> YNode:
+    """An untagged plain node at `line`, `col` (1-based), without a mark to read."""
+    node = YNode.__new__(YNode)
+    node.kind, node.value, node.tag, node.plain, node.line, node.col = kind, value, None, True, line, col
+    return node
+
+
 def compose(text: str, source: str) -> YNode:
     """The single document of `text` as a mapping node; a `SceneError` otherwise."""
+    fast = _fast_obstacles(text)
+    root = _compose(fast[0] if fast else text, source)
+    if fast is not None:
+        _, line, block = fast
+        for k, (key, value) in enumerate(root.value):
+            if key.kind == "scalar" and key.value == "obstacles" and key.line == line + 1 and value.is_null:
+                root.value[k] = (key, block)
+                break
+        else:  # the block did not end where YAML's does (a comment at column 0, then items)
+            root = _compose(text, source)
+    return root
+
+
+def _compose(text: str, source: str) -> YNode:
     composer = _Composer(source)
     try:
         for event in yaml.parse(text, Loader=_Loader):

@@ -140,7 +140,10 @@ def _obstacle(r: Reader, node: YNode, field: str, integer: bool, dim: int) -> Bo
     if not r.check_tag(node, field):
         return None
     name = None
-    if node.kind == "map":
+    ints = getattr(node, "ints", None)  # an obstacle line read without YAML (`compose.BoxLine`)
+    if ints is not None and len(ints[0]) == len(ints[1]) == dim:
+        lo, hi = ints
+    elif node.kind == "map":
         fields = r.mapping(node, field, OBSTACLE_KEYS)
         for key in ("lo", "hi"):
             if key not in fields:

@@ -38,6 +38,23 @@ def parse_number(text: str, integer: bool) -> Num:
     return exact(Fraction(text))
 
 
+def _integers(items: list[YNode]) -> tuple[int, ...] | None:
+    """The values of untagged plain integer scalars (or Python ints), what `number` would
+    give them without its checks one by one; None when any item is something else."""
+    out = []
+    for item in items:
+        value = item.value
+        if item.kind != "scalar" or item.tag is not None or not item.plain:
+            return None
+        if type(value) is int:
+            out.append(value)
+        elif type(value) is str and len(value) <= 30 and _INT_RE.match(value):
+            out.append(int(value))
+        else:
+            return None
+    return tuple(out)
+
+
 class Reader:
     """Turns composed YAML nodes into values, recording located problems."""
 
@@ -115,6 +132,9 @@ class Reader:
             need = "2 or 3" if dim is None else str(dim)
             self.fail(node, field, f"must have {need} coordinates, got {len(items)}")
             return None
+        fast = _integers(items)
+        if fast is not None:
+            return fast
         values = [self.number(item, f"{field}[{i}]", integer) for i, item in enumerate(items)]
         if any(v is None for v in values):
             return None
