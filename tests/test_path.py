@@ -84,3 +84,42 @@ def test_decode_subtracts_the_origin() -> None:
         "y1": Fraction(-10),
     }
     assert decode(problem, values) == [(0, 0), (10, 0)]
+
+
+def test_the_float_index_misses_no_zone_a_segment_meets() -> None:
+    """`hits` with a `FloatIndex` (its candidates, then the exact test) finds exactly the
+    zones it finds without one: int and Fraction corners, flat zones, segments that run
+    along a face or end on one, numbers past a float's precision."""
+    import random
+    from fractions import Fraction
+
+    from smtlib_planner.planner.path import FloatIndex, hits
+
+    rng = random.Random(11)
+    big = 1 << 60
+
+    def num(scale: int):
+        kind = rng.random()
+        if kind < 0.3:
+            return rng.randint(0, 12)
+        if kind < 0.6:
+            return Fraction(rng.randint(0, 48), 4)
+        return big + rng.randint(0, 3) if scale else Fraction(rng.randint(0, 10**6), 10**5 + 3)
+
+    for _ in range(40):
+        dim = rng.choice([2, 3])
+        scale = rng.randint(0, 1)
+        zones = []
+        for _ in range(60):
+            a, b = [num(scale) for _ in range(dim)], [num(scale) for _ in range(dim)]
+            pairs = list(zip(a, b, strict=True))
+            zones.append((tuple(min(x, y) for x, y in pairs), tuple(max(x, y) for x, y in pairs)))
+        index = FloatIndex(zones)
+        for _ in range(80):
+            p = tuple(num(scale) for _ in range(dim))
+            axis = rng.randrange(dim)
+            q = tuple(num(scale) if k == axis else v for k, v in enumerate(p))
+            if rng.random() < 0.3:  # a point on some zone's face
+                lo, hi = rng.choice(zones)
+                p = q = tuple(rng.choice((lo[k], hi[k])) for k in range(dim))
+            assert hits(p, q, zones, index) == hits(p, q, zones)

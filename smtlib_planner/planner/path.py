@@ -70,17 +70,51 @@ def _clear(p: Point, q: Point, zones: Sequence[Zone]) -> bool:
     return not hits(p, q, zones)
 
 
-def hits(p: Point, q: Point, zones: Sequence[Zone]) -> list[int]:
-    """Indices of the zones (`Scene.zones`) that the closed box spanned by p and q meets."""
+def hits(p: Point, q: Point, zones: Sequence[Zone], index: FloatIndex | None = None) -> list[int]:
+    """Indices of the zones (`Scene.zones`) that the closed box spanned by p and q meets;
+    with `index`, only its candidates are tested (exactly, like all of them would be)."""
     box = [(a, b) if a <= b else (b, a) for a, b in zip(p, q, strict=True)]
     out = []
-    for j, (lo, hi) in enumerate(zones):  # an empty (flat) zone meets nothing
+    for j in range(len(zones)) if index is None else index.candidates(box):
+        lo, hi = zones[j]  # an empty (flat) zone meets nothing
         for (a, b), low, high in zip(box, lo, hi, strict=True):
             if not (low < high and a < high and b > low):
                 break
         else:
             out.append(j)
     return out
+
+
+class FloatIndex:
+    """The zones as float arrays, to pick the few a segment may meet among many: rounding
+    to floats is monotone, so a < high implies float(a) <= float(high), and no zone the
+    segment meets is missed; `hits` then decides each candidate exactly."""
+
+    FROM = 2000  # zones from which it pays (numpy's import: 0.1 s)
+
+    def __init__(self, zones: Sequence[Zone]) -> None:
+        import numpy as np
+
+        self.np = np
+        self.lo = np.array([[float(v) for v in lo] for lo, _ in zones], dtype=np.float64)
+        self.hi = np.array([[float(v) for v in hi] for _, hi in zones], dtype=np.float64)
+
+    @classmethod
+    def of(cls, zones: Sequence[Zone]) -> FloatIndex | None:
+        """An index of `zones`, or None when they are few (or beyond a float's range)."""
+        if len(zones) < cls.FROM:
+            return None
+        try:
+            return cls(zones)
+        except OverflowError:
+            return None
+
+    def candidates(self, box: Sequence[tuple[Num, Num]]) -> list[int]:
+        mask = (self.lo <= self.hi).all(axis=1)
+        for axis, (a, b) in enumerate(box):
+            mask &= (self.hi[:, axis] >= float(a)) & (self.lo[:, axis] <= float(b))
+        found: list[int] = self.np.flatnonzero(mask).tolist()
+        return found
 
 
 def _straight(a: Point, b: Point, c: Point) -> bool:
@@ -120,13 +154,14 @@ def violations(scene: Scene, path: Sequence[Point]) -> list[str]:
             problems.append(f"vertex {list(p)} is not on the integer grid")
     segs = list(itertools.pairwise(path))
     zones = scene.zones()
+    index = FloatIndex.of(zones)
     if len(segs) > scene.segments:
         problems.append(f"{len(segs)} segments, more than N = {scene.segments}")
     for i, (p, q) in enumerate(segs, 1):
         if sum(a != b for a, b in zip(p, q, strict=True)) != 1:
             problems.append(f"segment {i} {list(p)} -> {list(q)} is not axis-parallel")
             continue
-        for j in hits(p, q, zones):
+        for j in hits(p, q, zones, index):
             label = scene.obstacles[j].label(j)
             problems.append(f"segment {i} {list(p)} -> {list(q)} enters the clearance of {label}")
     if len(path) == 1 and hits(path[0], path[0], zones):

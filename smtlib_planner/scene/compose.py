@@ -174,6 +174,30 @@ class BoxLine(YNode):
 _INT = re.compile(r"[-+]?[0-9]{1,30}")
 
 
+class IntBox(YNode):
+    """A `Box` of Python ints given in code, unnamed: its (lo, hi) in `ints`, read by the
+    loader as is; the nodes `from_value` would build for it, built only if asked for."""
+
+    __slots__ = ("ints",)
+
+    def __init__(self, lo: tuple[int, ...], hi: tuple[int, ...]) -> None:
+        self.kind, self.tag, self.plain, self.line, self.col = "map", None, True, 0, 0
+        self.ints = (lo, hi)
+
+    @property
+    def value(self) -> list[tuple[YNode, YNode]]:
+        lo, hi = self.ints
+        built: list[tuple[YNode, YNode]] = from_value({"lo": lo, "hi": hi}, "").value
+        return built
+
+
+def int_box(lo: Any, hi: Any) -> IntBox | None:
+    """An `IntBox` when both corners are tuples of ints (not bools), else None."""
+    if type(lo) is tuple and type(hi) is tuple and all(type(v) is int for v in (*lo, *hi)):
+        return IntBox(lo, hi)
+    return None
+
+
 def _node(kind: str, value: Any, line: int, col: int) -> YNode:
     """An untagged plain node at `line`, `col` (1-based), without a mark to read."""
     node = YNode.__new__(YNode)
@@ -234,7 +258,9 @@ def from_value(value: Any, source: str) -> YNode:
     """A node tree for a Python value (a scene given as a mapping, or a `Scene` taken
     apart), so it is validated by the same reader as a file.  Numbers stay Python numbers
     (the reader takes int, Fraction and finite float exactly); bools stay bools, which the
-    reader rejects as numbers; strings are quoted scalars."""
+    reader rejects as numbers; strings are quoted scalars; a node is itself (`IntBox`)."""
+    if isinstance(value, YNode):
+        return value
     if isinstance(value, Mapping):
         pairs = [(from_value(str(k), source), from_value(v, source)) for k, v in value.items()]
         return YNode("map", pairs, None, True, _Nowhere)

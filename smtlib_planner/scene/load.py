@@ -9,7 +9,7 @@ from typing import Any, NamedTuple
 
 from ..errors import SceneError, SceneProblem
 from ..numbers import Num
-from .compose import YNode, compose, from_value
+from .compose import YNode, compose, from_value, int_box
 from .model import Box, Domain, Point, Scene
 from .reader import Reader, parse_number
 
@@ -57,7 +57,8 @@ def checked(scene: Scene, **changes: Any) -> Scene:
 
 def _obstacle_value(box: Any) -> Any:
     if isinstance(box, Box):
-        return {"lo": box.lo, "hi": box.hi, **({"name": box.name} if box.name else {})}
+        fast = None if box.name else int_box(box.lo, box.hi)  # read without a node per number
+        return fast or {"lo": box.lo, "hi": box.hi, **({"name": box.name} if box.name else {})}
     return box
 
 
