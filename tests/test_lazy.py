@@ -16,6 +16,7 @@ from smtlib_planner.errors import UsageError
 from smtlib_planner.planner.lazy import POLICIES, Zones, routes, solve_lazy
 from smtlib_planner.planner.path import hits, violations
 from smtlib_planner.scene.generate import random_scene, small_boxes_scene
+from smtlib_planner.scene.model import Box
 from smtlib_planner.solvers.grid import solve_grid
 
 
@@ -118,3 +119,36 @@ def test_a_path_between_the_scenes_grid_points_is_refined_too(solver: str) -> No
     result = solve_lazy(scene, solver)
     assert result.status == solve_grid(scene).status == "sat"
     assert result.path is not None and violations(scene, result.path) == []
+
+
+def test_the_near_zones_are_those_a_plain_search_finds() -> None:
+    """`Zones.near` (a slab along x, then exact tests) against every zone tested by hand:
+    narrow and wide zones, flat ones, numbers past int64 (object arrays)."""
+    rng = random.Random(4)
+    for big in (0, 1 << 70):
+        for _ in range(30):
+            dim = rng.choice([2, 3])
+            boxes = []
+            for _ in range(rng.randint(1, 80)):
+                lo = [big + rng.randint(0, 100) for _ in range(dim)]
+                size = rng.choice([0, 1, 3, 5, 40, 100])
+                boxes.append(Box(tuple(lo), tuple(v + rng.randint(0, size) for v in lo)))
+            scene = small_boxes_scene(100, 1, 4, 0)._replace(
+                space=(big + 100,) * dim, start=(big,) * dim, goal=(big + 100,) * dim,
+                obstacles=tuple(boxes), clearance=rng.choice([0, 1]),
+            )  # fmt: skip
+            index = Zones(scene, 1)
+            zones = scene.zones()
+            picked = set(rng.sample(range(len(boxes)), rng.randint(1, len(boxes))))
+            reach = rng.choice([0, 2, 10])
+
+            def meets(z, lo, hi):
+                return all(a < b for a, b in zip(*z, strict=True)) and all(
+                    zh > l and zl < h for zl, zh, l, h in zip(z[0], z[1], lo, hi, strict=True)
+                )
+
+            expected = {
+                j for j, z in enumerate(zones) for i in picked
+                if meets(z, [v - reach for v in zones[i][0]], [v + reach for v in zones[i][1]])
+            }  # fmt: skip
+            assert index.near(picked, reach) == expected

@@ -46,14 +46,23 @@ class Zones:
 
         zones = scene.zones()
         dim = scene.dim
-        lo = [[_up(v, k) for v in z[0]] for z in zones] or [[0] * dim]
-        hi = [[_up(v, k) for v in z[1]] for z in zones] or [[0] * dim]
-        self.lo: Any = np.array(lo, dtype=object if _big(lo, hi) else np.int64).reshape(-1, dim)
-        self.hi: Any = np.array(hi, dtype=self.lo.dtype).reshape(-1, dim)
+        lo: Any
+        hi: Any
+        if k == 1 and scene.domain == "int":  # ints already: no number to scale
+            lo = [z[0] for z in zones] or [[0] * dim]
+            hi = [z[1] for z in zones] or [[0] * dim]
+        else:
+            lo = [[_up(v, k) for v in z[0]] for z in zones] or [[0] * dim]
+            hi = [[_up(v, k) for v in z[1]] for z in zones] or [[0] * dim]
+        self.lo: Any = _array(np, lo).reshape(-1, dim)
+        self.hi: Any = _array(np, hi).reshape(-1, dim)
+        if self.lo.dtype != self.hi.dtype:
+            self.lo, self.hi = self.lo.astype(object), self.hi.astype(object)
         self.real: Any = (self.lo < self.hi).all(axis=1)  # a flat zone (d = 0) meets nothing
         if not zones:
             self.real = np.zeros(1, dtype=bool)
         self.k = k
+        self.slabs: tuple[Any, Any, Any, Any] | None = None
 
     def met(self, p: Point, q: Point) -> Any:
         """Mask of the zones the closed segment p -> q meets: per axis its span [a, b]
@@ -75,14 +84,36 @@ class Zones:
         return {int(i) for i in np.flatnonzero(mask)}
 
     def near(self, indices: set[int], reach: int) -> set[int]:
-        """The zones meeting one of `indices` grown by `reach` (scaled units) on every side."""
+        """The zones meeting one of `indices` grown by `reach` (scaled units) on every side:
+        per grown zone, the candidates from a slab along x (`_slabs`), then exactly."""
         import numpy as np
 
-        mask: Any = np.zeros(len(self.real), dtype=bool)
+        order, starts, wide, width = self._slabs()
+        found: set[int] = set()
         for i in indices:
             low, high = self.lo[i] - reach, self.hi[i] + reach
-            mask |= self.real & (self.hi > low).all(axis=1) & (self.lo < high).all(axis=1)
-        return {int(i) for i in np.flatnonzero(mask)}
+            a = int(np.searchsorted(starts, low[0] - width, side="right"))
+            b = int(np.searchsorted(starts, high[0], side="left"))
+            candidates = np.concatenate([order[a:b], wide])
+            mask = self.real[candidates]
+            for axis in range(self.lo.shape[1]):
+                mask &= (self.hi[candidates, axis] > low[axis]) & (self.lo[candidates, axis] < high[axis])
+            found.update(candidates[mask].tolist())
+        return found
+
+    def _slabs(self) -> tuple[Any, Any, Any, Any]:
+        """The zones no wider along x than `width` (4 x the median width), sorted by their
+        low x (`order`, `starts`); the wider ones (`wide`), which every query tests.  A
+        zone of width <= `width` meets (lo, hi) only if its low x lies in (lo - width, hi)."""
+        if self.slabs is None:
+            import numpy as np
+
+            widths = self.hi[:, 0] - self.lo[:, 0]
+            width = int(max(4 * np.median(widths.astype(float)), 1))
+            narrow = np.flatnonzero(widths <= width)
+            order = narrow[np.argsort(self.lo[narrow, 0], kind="stable")]
+            self.slabs = (order, self.lo[order, 0], np.flatnonzero(widths > width), width)
+        return self.slabs
 
 
 def _up(v: Num, k: int) -> int:
@@ -90,8 +121,15 @@ def _up(v: Num, k: int) -> int:
     return v * k if isinstance(v, int) else int(Fraction(v) * k)
 
 
-def _big(lo: list[list[int]], hi: list[list[int]]) -> bool:
-    return any(abs(v) >= 1 << 62 for row in (*lo, *hi) for v in row)
+def _array(np: Any, rows: Any) -> Any:
+    """int64 while every number is within 2^62 (room to add a reach), else Python ints."""
+    try:
+        out = np.array(rows, dtype=np.int64)
+    except OverflowError:
+        return np.array(rows, dtype=object)
+    if out.size and (out.max() >= 1 << 62 or out.min() <= -(1 << 62)):
+        return np.array(rows, dtype=object)
+    return out
 
 
 def routes(scene: Scene) -> list[list[Point]]:

@@ -96,8 +96,9 @@ class FloatIndex:
         import numpy as np
 
         self.np = np
-        self.lo = np.array([[float(v) for v in lo] for lo, _ in zones], dtype=np.float64)
-        self.hi = np.array([[float(v) for v in hi] for _, hi in zones], dtype=np.float64)
+        # each number correctly rounded (ints by numpy, Fractions by their __float__)
+        self.lo = np.array([lo for lo, _ in zones], dtype=np.float64)
+        self.hi = np.array([hi for _, hi in zones], dtype=np.float64)
 
     @classmethod
     def of(cls, zones: Sequence[Zone]) -> FloatIndex | None:

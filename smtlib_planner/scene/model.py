@@ -35,6 +35,9 @@ class Box(NamedTuple):
         return tuple(v - clearance for v in self.lo), tuple(v + clearance for v in self.hi)
 
 
+_LAST_ZONES: tuple[tuple[Box, ...], Num, list[Zone]] | None = None
+
+
 class Scene(NamedTuple):
     """A validated planning problem; coordinates are int (domain int) or Fraction."""
 
@@ -54,9 +57,18 @@ class Scene(NamedTuple):
         return len(self.space)
 
     def zones(self) -> list[Zone]:
-        """Every obstacle's clearance zone, in the obstacles' order (empty ones included)."""
+        """Every obstacle's clearance zone, in the obstacles' order (empty ones included).
+        The last list made is kept for the same obstacles and d: a large scene's zones are
+        asked for by the encoder, the lazy index and each check of a path."""
+        global _LAST_ZONES
         d = self.clearance
-        return [box.zone(d) for box in self.obstacles]
+        last = _LAST_ZONES  # one read: another thread may replace it
+        if last is not None and last[0] is self.obstacles and last[1] == d and type(last[1]) is type(d):
+            return list(last[2])
+        zones = [box.zone(d) for box in self.obstacles]
+        if len(zones) >= 1000:
+            _LAST_ZONES = (self.obstacles, d, zones)
+        return list(zones)
 
     def denominator(self) -> int:
         """The common denominator of every number of the scene (1 for int scenes)."""
