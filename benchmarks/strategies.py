@@ -24,7 +24,7 @@ from smtlib_planner.scene.model import Scene
 from smtlib_planner.solvers.grid import solve_grid
 
 MAPS = ("orz900d", "Boston_0_256", "den520d", "lak303d")
-BOXES = ((1280, 16384, 20), (2560, 100000, 20))
+BOXES = ((1280, 16384, 20),)  # 10^2 to 10^5 boxes: benchmarks/scale.py
 
 
 def timed(scene: Scene, strategy: str) -> tuple[str, float, str]:
