@@ -5,7 +5,10 @@ and on 3D scenes of many small boxes, side by side in one run (yices, no presolv
 
 Per map, its hardest problem among the last 20 of its .scen (the most segments k, by the
 grid planner), at k (sat) and k - 1 (unsat).  Seconds are `api.plan` on the loaded scene
-(compile, solve, decode, check; the scene's YAML is not read), best of one.
+(compile, solve, decode, check; the scene's YAML is not read), best of one.  OMPL's
+RRTConnect (`bench.ompl_peer`, when installed) gets the map's scene once, with a budget of
+RRT_BUDGET seconds: it ignores N (any number of segments, in any direction), so it has no
+unsat row, and when it finds nothing it proves nothing.
 """
 
 from __future__ import annotations
@@ -55,14 +58,29 @@ def hardest(folder: Path, name: str) -> tuple[Scene, int]:
     return best
 
 
-def row(label: str, scene: Scene) -> None:
+RRT_BUDGET = 30.0
+
+
+def rrt(scene: Scene) -> str:
+    """RRTConnect's seconds to a path (checked exactly), or what it did instead."""
+    from smtlib_planner.bench import ompl_peer
+
+    if not ompl_peer.available():
+        return "not installed"
+    answer = ompl_peer.plan(scene, RRT_BUDGET, seed=1)
+    if not answer.found:
+        return f"none in {RRT_BUDGET:g} s"
+    return f"{answer.seconds:.2f}" + ("" if answer.valid else " (path fails the exact check)")
+
+
+def row(label: str, scene: Scene, peer: str = "") -> None:
     out = {s: timed(scene, s) for s in ("grid", "full", "lazy")}
     statuses = {s for s, _, _ in out.values() if s}
     assert len(statuses) == 1, (label, out)
     g, f, lz = (out[s][1] for s in ("grid", "full", "lazy"))
     print(
         f"| {label} | {len(scene.obstacles):,} | {statuses.pop()} | {g:.2f} | {f:.2f} | {lz:.2f} "
-        f"| {lz / f:.2f} | {lz / g:.1f} | {out['lazy'][2]} |",
+        f"| {lz / f:.2f} | {lz / g:.1f} | {out['lazy'][2]} | {peer} |",
         flush=True,
     )
 
@@ -70,12 +88,15 @@ def row(label: str, scene: Scene) -> None:
 def main() -> None:
     folder = Path(sys.argv[1]) if len(sys.argv) > 1 else ROOT.parent / "shared" / "maps"
     only_boxes = "--boxes" in sys.argv
-    print("| scene | obstacles | status | grid s | full s | lazy s | lazy/full | lazy/grid | lazy |")
-    print("|---|---:|---|---:|---:|---:|---:|---:|---|")
+    print(
+        "| scene | obstacles | status | grid s | full s | lazy s | lazy/full | lazy/grid | lazy "
+        "| RRTConnect s |"
+    )
+    print("|---|---:|---|---:|---:|---:|---:|---:|---|---|")
     for name in () if only_boxes else MAPS:
         scene, k = hardest(folder, name)
         for n in (k, k - 1):
-            row(f"{name} N={n} (k={k})", scene._replace(segments=n))
+            row(f"{name} N={n} (k={k})", scene._replace(segments=n), rrt(scene) if n == k else "(no N)")
     for width, m, n in BOXES:
         row(f"3D {width}^3, N={n}", small_boxes_scene(width, m, n, 0))
 
