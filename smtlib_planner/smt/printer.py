@@ -424,9 +424,21 @@ def question(bools: Sequence[str], nodes: Sequence[Node], assume: Sequence[str])
     """Declare the Boolean variables `bools`, assert `nodes`, check under `assume`."""
     printer = Printer()
     lines = [f"(declare-fun {b} () Bool)" for b in bools]
-    lines += [f"(assert {printer(node)})" for node in nodes]
+    lines += assert_lines(printer, nodes)
     lines.append(check_sat(assume))
     return "\n".join(lines) + "\n"
+
+
+def assert_lines(printer: Printer, nodes: Sequence[Node]) -> list[str]:
+    """One `(assert ...)` per node, and per zone of a zone table (`clears`, `clears1`), as
+    a whole script prints them: a solver searches as it would on the script."""
+    lines: list[str] = []
+    for node in nodes:
+        if node[0] in ("clears", "clears1"):
+            lines += printer.clear_lines(node, "(assert ", ")")
+        else:
+            lines.append(f"(assert {printer(node)})")
+    return lines
 
 
 def check_sat(assume: Sequence[str]) -> str:
@@ -442,7 +454,7 @@ def incremental_checks(
     `(check-sat-assuming ...)` preceded by its `(set-info :status ...)`, and `(exit)`."""
     printer = Printer()
     lines = [f"(declare-fun {b} () Bool)" for b in bools]
-    lines += [f"(assert {printer(node)})" for node in nodes]
+    lines += assert_lines(printer, nodes)
     for assume, status in checks:
         lines += [f"(set-info :status {status})", check_sat(assume)]
     lines.append("(exit)")

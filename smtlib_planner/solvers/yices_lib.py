@@ -320,8 +320,10 @@ class YicesLibIncremental:
         for name, term in zip(bools, self.library.variables(list(bools), "Bool"), strict=True):
             self.literals[name] = term
         printer = Printer()
-        for node in nodes:
-            self.context.assert_formula(self.library.parse(printer(node)))
+        for node in nodes:  # a zone table a zone at a time, as the script asserts them
+            texts = printer.clear_lines(node) if node[0] in ("clears", "clears1") else [printer(node)]
+            for text in texts:
+                self.context.assert_formula(self.library.parse(text))
         status = self.context.check(timeout, [self.literals[a] for a in assume])
         if status == "unsat":
             if not (self.cores and assume):
