@@ -10,9 +10,11 @@ obstacles is `unsat` for the scene: every path of the scene is a path of the sub
 Each round adds at least one obstacle, so it ends.
 
 Policies (`benchmarks/lazy_policy.py`): `hit`, only the zones the candidate meets;
-`near` (the default), also every zone that meets one of those grown by 1/40 of the
-space's longest side (at least 2d) on every side: the walls and clutter around a hit come
-in together, so there are fewer rounds (`benchmarks/records/lazy_policy.md`).
+`near`, also every zone that meets one of those grown by 1/40 of the space's longest side
+(at least 2d) on every side: the walls and clutter around a hit come in together, so
+there are fewer rounds; `auto` (the default), `hit` where the zones cover the space
+DENSE times over or more (imported maps: their rectangles touch, and `near` pulls in
+most of them), `near` elsewhere (`benchmarks/records/lazy_policy.md`).
 """
 
 from __future__ import annotations
@@ -33,8 +35,9 @@ from ..solvers.registry import incremental_solver
 from .path import decode, simplify
 from .runner import Result, checked_path
 
-POLICIES = ("hit", "near")
-POLICY = "near"  # by measurement: benchmarks/lazy_policy.py
+POLICIES = ("auto", "hit", "near")
+POLICY = "auto"  # by measurement: benchmarks/lazy_policy.py
+DENSE = 2.0  # `auto`: `hit` where the zones cover the space this many times over, else `near`
 REACH = 40  # `near`: around a hit zone, 1/REACH of the space's longest side (at least 2d)
 
 
@@ -101,6 +104,17 @@ class Zones:
             found.update(candidates[mask].tolist())
         return found
 
+    def cover(self, scene: Scene) -> float:
+        """How many times over the zones cover the space: the sum of their volumes within
+        it over its volume (a map's rectangles, grown by d, overlap: orz900d's cover 21
+        times; 3D scenes of small boxes 0.06-0.24)."""
+        import numpy as np
+
+        top = np.array([float(w) * self.k for w in scene.space])
+        extent = np.clip(self.hi.astype(float), 0, top) - np.clip(self.lo.astype(float), 0, top)
+        volume = float(np.prod(top))
+        return float(np.prod(np.maximum(extent, 0), axis=1)[self.real].sum()) / volume if volume else 0.0
+
     def _slabs(self) -> tuple[Any, Any, Any, Any]:
         """The zones no wider along x than `width` (4 x the median width), sorted by their
         low x (`order`, `starts`); the wider ones (`wide`), which every query tests.  A
@@ -151,11 +165,13 @@ class Loader:
 
     def __init__(self, scene: Scene, options: EncodeOptions, policy: str = POLICY) -> None:
         if policy not in POLICIES:
-            raise ValueError(f"policy {policy!r}: choose {' or '.join(POLICIES)}")
+            raise ValueError(f"policy {policy!r}: choose {', '.join(POLICIES)}")
         self.scene = scene
-        self.policy = policy
         self.options = options
         self.zones = Zones(scene, options.scale or scale_of(scene))
+        if policy == "auto":
+            policy = "hit" if self.zones.cover(scene) >= DENSE else "near"
+        self.policy = policy
         k = self.zones.k
         self.reach = max(int(2 * Fraction(scene.clearance) * k), int(max(scene.space) * k) // REACH)
         self.active: set[int] = set()
