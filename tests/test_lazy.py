@@ -43,7 +43,8 @@ def test_each_policy_adds_only_what_it_needs(policy: str) -> None:
     full = api.plan(scene, solver="yices", strategy="full", presolve=False)
     assert result.status == full.status
     info = result.extra["lazy"]
-    assert info["policy"] == policy and info["rounds"] >= 1 and info["of"] == 512
+    assert info["policy"] == (policy if policy != "auto" else "near")  # small boxes: near
+    assert info["rounds"] >= 1 and info["of"] == 512
     assert info["obstacles"] < 512  # not every obstacle was needed
 
 
@@ -152,3 +153,15 @@ def test_the_near_zones_are_those_a_plain_search_finds() -> None:
                 if meets(z, [v - reach for v in zones[i][0]], [v + reach for v in zones[i][1]])
             }  # fmt: skip
             assert index.near(picked, reach) == expected
+
+
+def test_auto_takes_hit_where_zones_pile_up_and_near_among_small_boxes() -> None:
+    from smtlib_planner.planner.lazy import DENSE, Loader
+    from smtlib_planner.smt.encode import SHARED
+
+    piled = random_scene((160, 160, 160), 64, 14, 0)  # the paper's large boxes: 2.7 times over
+    boxes = small_boxes_scene(640, 512, 18, 0)  # 0.06
+    assert Zones(piled, 1).cover(piled) >= DENSE > Zones(boxes, 1).cover(boxes)
+    assert Loader(piled, SHARED).policy == "hit" and Loader(boxes, SHARED).policy == "near"
+    empty = boxes._replace(obstacles=())
+    assert Zones(empty, 1).cover(empty) == 0
