@@ -246,3 +246,33 @@ def test_bad_problem_cells_are_scene_errors() -> None:
     grid = read_movingai_text(["..", "@."])
     with pytest.raises(SceneError, match=r"start: cell \(0, 1\) is blocked"):
         to_scene(grid, Problem((0, 1), (1, 1), "x.scen", 3), 2)
+
+
+@pytest.mark.parametrize(
+    ("fields", "line", "phrase"),
+    [
+        ({"negate": 2}, 6, "negate: must be 0 or 1, got 2"),
+        ({"mode": "fuzzy"}, 7, "mode: must be trinary, scale or raw, got 'fuzzy'"),
+        ({"free_thresh": 1.5}, 5, "free_thresh: must be a number in [0, 1], got 1.5"),
+        ({"occupied_thresh": "high"}, 4, "occupied_thresh: must be a number in [0, 1], got 'high'"),
+        ({"image": "missing.pgm", "write": False}, 1, "missing.pgm: cannot read"),
+        ({"image": "garbage.pgm", "garbage": True}, 1, "garbage.pgm: cannot read"),
+    ],
+)
+def test_a_bad_ros_map_is_one_located_line_and_no_file(
+    tmp_path: Path, fields: dict, line: int, phrase: str
+) -> None:
+    pixels = np.full((4, 4), 254, dtype=np.uint8)
+    write, garbage = fields.pop("write", True), fields.pop("garbage", False)
+    meta = _ros_map(tmp_path, pixels, **fields)
+    name = str(fields.get("image", "map.pgm"))
+    if not write:
+        (tmp_path / name).unlink()
+    if garbage:
+        (tmp_path / name).write_bytes(b"P5 not really an image")
+    out = tmp_path / "scene.yaml"
+    done = planc("import", str(meta), "--start", "0,0", "--goal", "3,3", "-o", str(out))
+    assert done.returncode == 2, done.stderr
+    lines = done.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(f"{meta}:{line}:") and phrase in lines[0], lines
+    assert not out.exists()
