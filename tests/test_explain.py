@@ -208,3 +208,9 @@ def test_unsat_assumptions_are_read_and_held_to_what_was_assumed() -> None:
     assert parse_answer("yices", 'unsat\n(error "no")\n', "", 0, ["x"], ["act_b1"]).core is None
     with pytest.raises(SolverError, match="not given"):
         parse_answer("yices", "unsat\n(act_b9)\n", "", 0, ["x"], ["act_b1"])
+
+
+def test_an_explanation_past_its_timeout_is_a_solver_failure() -> None:
+    scene = api.load_scene(SEALED)
+    with pytest.raises(SolverError, match="timed out"):
+        explain(scene, get_solver("yices"), timeout=1e-9)

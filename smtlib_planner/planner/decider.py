@@ -29,7 +29,7 @@ from ..smt.encode import SHARED, scale_of
 from ..smt.formula import Node, Problem, boolean, conj, diff, implies, lin
 from ..solvers.base import Job
 from ..solvers.registry import incremental_solver
-from .path import decode, simplify
+from .path import answer_path
 from .runner import Result, checked_path
 
 
@@ -88,6 +88,10 @@ class Decider:
         self.pending_bools.append(literal)
         self.pending_nodes.append(implies(boolean(literal), node))
 
+    def _loading(self) -> float:
+        """Seconds spent building the lazily loaded obstacles' formula (5) so far."""
+        return 0.0 if self.loader is None else self.loader.compile_seconds
+
     def close(self) -> None:
         self.solver.close()
 
@@ -111,19 +115,17 @@ class Decider:
             assume.append(literal)
         bools, nodes = self.pending_bools, self.pending_nodes
         self.pending_bools, self.pending_nodes = [], []
-        compiled = self.job.compile_seconds
+        compiled = self.job.compile_seconds + self._loading()
         t1 = time.perf_counter()
         answer = self.solver.ask(bools, nodes, assume, self.timeout)
         self.rounds += 1
         while self.loader is not None and answer.status == "sat":  # until its path is clear
-            problem = self.job.problem
-            candidate = simplify(answer.path) if answer.path is not None else decode(problem, answer.values)
-            more = self.loader.more(candidate, self.name)
+            more = self.loader.more(answer_path(self.job.problem, answer), self.name)
             if more is None:
                 break
             answer = self.solver.ask([], more, assume, self.timeout)
             self.rounds += 1
-        compile_seconds = self.job.compile_seconds - compiled  # the base script, once
+        compile_seconds = self.job.compile_seconds + self._loading() - compiled  # the base script, once
         solve = time.perf_counter() - t1 - compile_seconds
         self.solves += 1
         path = checked_path(variant, self.solver.name, self.job.problem, answer)

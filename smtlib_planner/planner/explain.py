@@ -43,8 +43,8 @@ from ..scene.model import Point, Scene
 from ..smt.encode import SHARED, EncodeOptions, scale_of, zone_assertions
 from ..smt.formula import boolean, conj, implies
 from ..solvers.base import Adapter, Job
-from .lazy import Zones, routes
-from .path import decode, simplify, violations
+from .lazy import Zones
+from .path import answer_path, violations
 
 SHRINKS = ("deletion", "quickxplain")
 SHRINK = "deletion"  # by measurement: benchmarks/explain.py
@@ -120,8 +120,9 @@ class IncrementalOracle:
         if answer.status == "unsat":
             core = None if answer.core is None else frozenset(int(a[len("act_b") :]) for a in answer.core)
             return Probe("unsat", None, frozenset() if not subset else core)
-        path = simplify(answer.path) if answer.path is not None else decode(self.job.problem, answer.values)
-        return Probe("sat", _valid(self.scene, subset, path, self.name), None)
+        return Probe(
+            "sat", _valid(self.scene, subset, answer_path(self.job.problem, answer), self.name), None
+        )
 
     def close(self) -> None:
         self.solver.close()
@@ -147,8 +148,7 @@ class OneShotOracle:
         self.checks += 1
         if answer.status != "sat":
             return Probe(answer.status, None, None)
-        path = simplify(answer.path) if answer.path is not None else decode(job.problem, answer.values)
-        return Probe("sat", _valid(self.scene, subset, path, self.name), None)
+        return Probe("sat", _valid(self.scene, subset, answer_path(job.problem, answer), self.name), None)
 
     def close(self) -> None:
         pass
@@ -193,8 +193,7 @@ class Search:
             probe = self.ask(active)
             if probe.status == "unsat":
                 return probe.core if probe.core is not None else frozenset(active)
-            assert probe.path is not None
-            new = self.zones.hit(probe.path) - active
+            new = self.paths[-1][1] - active  # the zones its path hits (`ask`)
             if not new:
                 return None
             active |= new
@@ -266,7 +265,7 @@ def explain(
     zones = Zones(scene, scale_of(scene))
     search = Search(oracle, zones, clock)
     try:
-        first = set(start) if start is not None else set().union(*(zones.hit(r) for r in routes(scene)))
+        first = set(start) if start is not None else zones.on_routes(scene)
         grown = search.grow(first)
         if grown is None:
             return None

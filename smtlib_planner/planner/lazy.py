@@ -32,7 +32,7 @@ from ..smt.encode import SHARED, EncodeOptions, scale_of, zone_assertions
 from ..smt.formula import Node
 from ..solvers.base import Job
 from ..solvers.registry import incremental_solver
-from .path import decode, simplify
+from .path import answer_path
 from .runner import Result, checked_path
 
 POLICIES = ("auto", "hit", "near")
@@ -77,6 +77,10 @@ class Zones:
         for axis in range(len(a)):
             mask &= (self.hi[:, axis] > a[axis]) & (self.lo[:, axis] < b[axis])
         return mask
+
+    def on_routes(self, scene: Scene) -> set[int]:
+        """The zones the monotone routes from start to goal meet (a first batch)."""
+        return set().union(*(self.hit(route) for route in routes(scene)))
 
     def hit(self, path: list[Point]) -> set[int]:
         import numpy as np
@@ -179,7 +183,7 @@ class Loader:
 
     def first(self) -> list[Node]:
         """Formula (5) for the zones the monotone routes meet (and their neighbours)."""
-        return self._add(set().union(*(self.zones.hit(route) for route in routes(self.scene))))
+        return self._add(self.zones.on_routes(self.scene))
 
     def more(self, path: list[Point], name: str) -> list[Node] | None:
         """Formula (5) for the obstacles `path` hits and had not joined (and, by the
@@ -237,8 +241,7 @@ def solve_lazy(
             rounds += 1
             if answer.status != "sat":
                 break
-            path = simplify(answer.path) if answer.path is not None else decode(job.problem, answer.values)
-            more = loader.more(path, name)
+            more = loader.more(answer_path(job.problem, answer), name)
             if more is None:
                 break
             nodes = more

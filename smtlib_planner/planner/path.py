@@ -12,10 +12,14 @@ from __future__ import annotations
 import itertools
 from collections.abc import Mapping, Sequence
 from fractions import Fraction
+from typing import TYPE_CHECKING
 
 from ..numbers import Num, exact, show_point
 from ..scene.model import Point, Scene, Zone
 from ..smt.formula import Problem
+
+if TYPE_CHECKING:
+    from ..solvers.base import Answer
 
 
 def decode(problem: Problem, values: Mapping[str, Num]) -> list[Point]:
@@ -30,6 +34,11 @@ def decode(problem: Problem, values: Mapping[str, Num]) -> list[Point]:
             for vertex in problem.vertices
         ]
     return simplify(points)
+
+
+def answer_path(problem: Problem, answer: Answer) -> list[Point]:
+    """A sat answer's path: the one an adapter planned itself, else decoded from its model."""
+    return simplify(answer.path) if answer.path is not None else decode(problem, answer.values)
 
 
 def simplify(points: Sequence[Point]) -> list[Point]:
@@ -99,6 +108,7 @@ class FloatIndex:
         # each number correctly rounded (ints by numpy, Fractions by their __float__)
         self.lo = np.array([lo for lo, _ in zones], dtype=np.float64)
         self.hi = np.array([hi for _, hi in zones], dtype=np.float64)
+        self.nonempty = (self.lo <= self.hi).all(axis=1)
 
     @classmethod
     def of(cls, zones: Sequence[Zone]) -> FloatIndex | None:
@@ -111,7 +121,7 @@ class FloatIndex:
             return None
 
     def candidates(self, box: Sequence[tuple[Num, Num]]) -> list[int]:
-        mask = (self.lo <= self.hi).all(axis=1)
+        mask = self.nonempty.copy()
         for axis, (a, b) in enumerate(box):
             mask &= (self.hi[:, axis] >= float(a)) & (self.lo[:, axis] <= float(b))
         found: list[int] = self.np.flatnonzero(mask).tolist()

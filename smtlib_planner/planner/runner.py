@@ -11,7 +11,7 @@ from ..scene.model import Point, Scene
 from ..smt.encode import SHARED, EncodeOptions, declared_logic
 from ..smt.formula import Problem
 from ..solvers.base import Adapter, Answer, Job
-from .path import decode, length, simplify, tidy, violations
+from .path import answer_path, length, tidy, violations
 from .presolve import presolve as presolve_scene
 
 PRESOLVE = "presolve"  # the result's `solver` when the presolve answered and no solver ran
@@ -159,7 +159,7 @@ def checked_path(
     called: a long-lived solver that lied once is not asked again)."""
     if answer.status != "sat":
         return None
-    path = simplify(answer.path) if answer.path is not None else decode(problem, answer.values)
+    path = answer_path(problem, answer)
     problems = violations(scene, path)
     if problems:
         if discard is not None:

@@ -102,14 +102,6 @@ _BLOCK = re.compile(r"^obstacles:[ \t]*\n", re.MULTILINE)
 FAST_FROM = 200  # obstacle lines from which the patterns read them (the YAML parser: ~5 us per number)
 
 
-class _Mark:
-    __slots__ = ("column", "line")
-
-    def __init__(self, line: int, column: int) -> None:
-        self.line = line
-        self.column = column
-
-
 def _fast_obstacles(text: str) -> tuple[str, int, YNode] | None:
     """When `text` has a top-level `obstacles:` whose block is FAST_FROM or more lines all
     of the form `  - {lo: [numbers], hi: [numbers]}` (one indentation), the text with those
@@ -139,7 +131,7 @@ def _fast_obstacles(text: str) -> tuple[str, int, YNode] | None:
     if len(items) < FAST_FROM:
         return None
     rest = "\n" * end + "\n".join(lines[end:])
-    block = YNode("seq", items, None, True, _Mark(first, len(indent or "")))
+    block = _node("seq", items, first + 1, len(indent or "") + 1)
     return text[:start] + rest, first - 1, block
 
 

@@ -140,7 +140,7 @@ class Printer:
     def clear_lines(self, n: Node, prefix: str = "", suffix: str = "") -> list[str]:
         """A `clears` (or `clears1`) node as one text per zone, each `prefix` + formula (5)
         + `suffix` (`clear_pieces` is the fast way to many lines)."""
-        return [line for piece, _ in self.clear_pieces(n, prefix, suffix, 1) for line in piece.split("\n")]
+        return [line for line, _ in self.clear_pieces(n, prefix, suffix, 1)]
 
     def clear_pieces(self, n: Node, prefix: str, suffix: str, per: int) -> Iterator[tuple[str, int]]:
         """A `clears` (or `clears1`) node's texts, `per` zones' lines (joined by newlines)
@@ -149,10 +149,7 @@ class Printer:
         take a single `%` on a template repeated `per` times, no Python work per zone
         (`benchmarks/throughput.py`)."""
         if n[0] == "clears1":
-            lines = self._pinned_lines(n, prefix, suffix)
-            for at in range(0, len(lines), per):
-                part = lines[at : at + per]
-                yield "\n".join(part), len(part)
+            yield from _joined(self._pinned_lines(n, prefix, suffix), per)
             return
         _, a, b, o, zones = n
         table = self.zone_tables.get(id(zones))
@@ -176,9 +173,7 @@ class Printer:
             if zeros not in templates:
                 templates[zeros] = prefix + self._template(a, b, o, zeros) + suffix
             out.append(templates[zeros] % c)
-        for at in range(0, len(out), per):
-            part = out[at : at + per]
-            yield "\n".join(part), len(part)
+        yield from _joined(out, per)
 
     def _clear_table(
         self, zones: Sequence[tuple[tuple[Num, ...], tuple[Num, ...]]]
@@ -295,6 +290,13 @@ class Printer:
     def _nary(self, n: Node) -> str:
         get, table = self.memo.get, self.table
         return f"({n[0]} {' '.join([get(id(a)) or table[a[0]](a) for a in n[1:]])})"
+
+
+def _joined(lines: list[str], per: int) -> Iterator[tuple[str, int]]:
+    """`lines` `per` at a time, joined by newlines, with their count."""
+    for at in range(0, len(lines), per):
+        part = lines[at : at + per]
+        yield "\n".join(part), len(part)
 
 
 # Formulas (1), (2), (2b) and (3) depend only on N, the space and the variable names, so
