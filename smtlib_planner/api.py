@@ -35,6 +35,18 @@ from .version import __version__
 
 SceneLike = Scene | str | os.PathLike[str] | Mapping[str, Any]
 STRATEGIES = ("auto", "full", "lazy")
+ENCODINGS = ("auto", "shared", "paper", "stair")  # auto: stair for planar scenes, else shared
+
+
+def chosen_options(scene: Scene, options: EncodeOptions) -> EncodeOptions:
+    """`options` with the encoding `auto` resolved for `scene` (stair where it is planar:
+    3-4x faster to solve on maps, BENCHMARKS.md Decisions; shared in 3D); a `UsageError`
+    for the stair encoding in 3D."""
+    if options.encoding == "auto":
+        return options._replace(encoding="stair" if scene.dim == 2 else "shared")
+    if options.encoding == "stair" and scene.dim != 2:
+        raise UsageError(f"the stair encoding is for planar scenes; this one is {scene.dim}D")
+    return options
 
 
 def load_scene(source: SceneLike) -> Scene:
@@ -88,7 +100,7 @@ def plan(
     explain: bool = False,
     timeout: float | None = None,
     memory: int | None = None,
-    encoding: str = "shared",
+    encoding: str = "auto",
     presolve: bool = True,
 ) -> Result:
     """Plan a path for `scene` (a `Scene`, a file path or a mapping) and check it.
@@ -101,6 +113,8 @@ def plan(
     `explain`: an unsat result also names an irreducible set of blocking obstacles,
     checked by a second method (`Result.blocking`, `planner.explain`).
     `timeout` bounds each solver call, `memory` (MB) a solver binary's address space.
+    `encoding`: "shared", "paper", "stair" (planar scenes) or "auto" (stair where planar,
+    else shared; the result's `extra["encoding"]` says which ran).
     `presolve=False` always asks the solver.  The result's `time["total"]` is the whole
     call, every solve of a minimisation included."""
     t0 = time.perf_counter()
@@ -138,6 +152,7 @@ def plan_loaded(
     t0 = time.perf_counter() if started is None else started
     if explain and adapter is None:
         raise UsageError("--explain works with one solver, not all")
+    options = chosen_options(scene, options)
     lazy = _lazy(scene, adapter, strategy, options, incremental)
     if adapter is None:
         result = run_all(scene, installed(), timeout, options, presolve)
@@ -152,6 +167,8 @@ def plan_loaded(
         result = run(scene, adapter, Job(scene, options), timeout, presolve, direct=presolve)
         if adapter.uses_smt and result.presolve is None:
             result.extra["strategy"] = "full"
+    if "strategy" in result.extra:  # an SMT encoding was solved
+        result.extra["encoding"] = options.encoding
     if explain and result.status == "unsat":
         assert adapter is not None
         _explained(result, scene, adapter, options, timeout, incremental)
@@ -199,11 +216,11 @@ def _lazy(
         if strategy == "lazy":
             raise UsageError("--strategy lazy works with one solver, not all")
         return False
-    able = adapter.uses_smt and incremental and options.encoding == "shared" and has_incremental(adapter.name)
+    able = adapter.uses_smt and incremental and options.encoding != "paper" and has_incremental(adapter.name)
     if strategy == "lazy" and not able:
         raise UsageError(
             f"--strategy lazy needs one solver with an incremental form (yices, z3, cvc5, yices-lib), "
-            f"the shared encoding and no --minimize-mode fresh; {adapter.name} here has not"
+            f"the shared or stair encoding and no --minimize-mode fresh; {adapter.name} here has not"
         )
     return able and (strategy == "lazy" or len(scene.obstacles) >= LAZY_FROM)
 
@@ -227,8 +244,8 @@ def _options(
         raise UsageError("a minimize mode needs minimize")
     if goals and isinstance(solver, str) and solver.lower() == ALL:
         raise UsageError("minimize works with one solver, not all")
-    if encoding not in ("shared", "paper"):
-        raise UsageError(f"encoding {encoding!r}: choose shared or paper")
+    if encoding not in ENCODINGS:
+        raise UsageError(f"encoding {encoding!r}: choose {', '.join(ENCODINGS)}")
     return EncodeOptions(encoding)
 
 
@@ -242,8 +259,8 @@ def _minimized(
     lazy: bool = False,
 ) -> Result:
     """The optimum for `goals`, by one incremental solver where it has one (and the
-    shared encoding; with `lazy`, its obstacles loaded as paths hit them), else by fresh
-    solves; the times of every solve summed."""
+    shared or stair encoding; with `lazy`, its obstacles loaded as paths hit them), else
+    by fresh solves; the times of every solve summed."""
     from .planner.decider import Decider
     from .planner.optimize import minimize as minimize_goals
 
@@ -259,8 +276,8 @@ def _minimized(
 
     t0 = time.perf_counter()
     decider = None
-    if incremental and options.encoding == "shared" and has_incremental(adapter.name):
-        decider = Decider(scene, goals, adapter.name, timeout, lazy=lazy)
+    if incremental and options.encoding != "paper" and has_incremental(adapter.name):
+        decider = Decider(scene, goals, adapter.name, timeout, lazy=lazy, options=options)
         spent["compile"] += decider.job.compile_seconds  # the base formula, built once
     try:
         decide = (lambda variant: counted(decider(variant))) if decider is not None else fresh
@@ -287,11 +304,12 @@ def compile_scene(
     category: str = "crafted",
     timeout: float | None = 60,
 ) -> str:
-    """The SMT-LIB2 script planc emits for `scene` (`planc SCENE` prints the same).  With
-    `benchmark`, an SMT-LIB benchmark file: `status` as given, else decided by solving
-    (`benchmark_status`); `category` crafted, random or industrial."""
+    """The SMT-LIB2 script planc emits for `scene` (`planc SCENE` prints the same;
+    `encoding` "auto" is what `plan` solves by default).  With `benchmark`, an SMT-LIB
+    benchmark file: `status` as given, else decided by solving (`benchmark_status`);
+    `category` crafted, random or industrial."""
     chosen = load_scene(scene)
-    options = _options(encoding, "auto", None, [], None)
+    options = chosen_options(chosen, _options(encoding, "auto", None, [], None))
     info = benchmark_info(chosen, status, category, timeout, options) if benchmark else None
     out = io.StringIO()
     emit(chosen, out, options, info)
@@ -303,7 +321,7 @@ def decode(scene: SceneLike, answer: str, *, encoding: str = "shared", source: s
     or unsat), the path checked against the scene, as `plan` gives it.  A missing value,
     an unreadable answer or a path that fails the check is a `SolverError`."""
     chosen = load_scene(scene)
-    options = _options(encoding, "auto", None, [], None)
+    options = chosen_options(chosen, _options(encoding, "auto", None, [], None))
     problem = Job(chosen, options).problem
     found = parse_answer(source, answer, "", 0, problem.names())
     path = checked_path(chosen, source, problem, found)

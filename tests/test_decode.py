@@ -30,12 +30,13 @@ def solve_text(solver: str, text: str) -> str:
 
 @pytest.mark.parametrize("solver", sorted(SOLVERS))
 @pytest.mark.parametrize("name", SCENES)
-def test_round_trip_through_a_real_solver(tmp_path: Path, solver: str, name: str) -> None:
+@pytest.mark.parametrize("encoding", ["shared", "auto"])  # auto: stair on the planar scenes
+def test_round_trip_through_a_real_solver(tmp_path: Path, solver: str, name: str, encoding: str) -> None:
     """planc SCENE | SOLVER | planc decode SCENE: the same status as planc --solve, a checked path."""
     scene = f"scenes/{name}.yaml"
     answer = tmp_path / "answer.txt"
-    answer.write_text(solve_text(solver, planc(scene).stdout))
-    decoded = planc("decode", scene, str(answer), "--format", "json")
+    answer.write_text(solve_text(solver, planc(scene, "--encoding", encoding).stdout))
+    decoded = planc("decode", scene, str(answer), "--format", "json", "--encoding", encoding)
     solved = planc("--solve", scene, "--solver", solver, "--no-presolve", "--format", "json")
     assert decoded.returncode == solved.returncode, decoded.stderr
     got, want = json.loads(decoded.stdout), json.loads(solved.stdout)
@@ -137,3 +138,18 @@ def test_benchmark_flags_on_the_command_line(tmp_path: Path) -> None:
     )
     assert planc("scenes/maze.yaml", "--status", "sat").returncode == 2
     assert planc("--solve", "scenes/maze.yaml", "--benchmark").returncode == 2
+
+
+def test_the_stair_encoding_is_for_planar_scenes(tmp_path: Path) -> None:
+    """--encoding stair on a 3D scene: one line, exit 2, no file; the text of a planar
+    scene declares one variable per slot and `--solve` reports the encoding it ran."""
+    out = tmp_path / "cube.smt2"
+    failed = planc("scenes/drone-building.yaml", "--encoding", "stair", "-o", str(out))
+    assert failed.returncode == 2 and not out.exists()
+    assert failed.stderr.strip().count("\n") == 0 and "planar" in failed.stderr
+    text = planc("scenes/maze.yaml", "--encoding", "stair").stdout
+    assert "(declare-fun y2 () Int)" in text and "(declare-fun x2 () Int)" not in text
+    solved = json.loads(planc("--solve", "scenes/maze.yaml", "--no-presolve", "--format", "json").stdout)
+    assert solved["encoding"] == "stair"
+    cube = planc("--solve", "scenes/drone-building.yaml", "--no-presolve", "--format", "json").stdout
+    assert json.loads(cube)["encoding"] == "shared"

@@ -28,9 +28,9 @@ def script(scene: Scene, encoding: str) -> str:
 @settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(tiny_int_scenes())
 def test_sat_agrees_with_brute_force(scene: Scene) -> None:
-    """Both encodings, both solvers: sat exactly when an integer path exists."""
+    """Every encoding, every solver: sat exactly when an integer path exists."""
     expected = "sat" if feasible(scene) else "unsat"
-    for encoding in ("shared", "paper"):
+    for encoding in ("shared", "paper", "stair")[: 3 if scene.dim == 2 else 2]:
         text = script(scene, encoding)
         assert check_text(text) == []
         for cmd in SOLVER_CMDS.values():
@@ -97,7 +97,7 @@ def test_logic_follows_the_contract_table(domain: str, length: int | None, logic
     if length is not None:
         text += f"max_length: {length}\n"
     scene = load_scene(text)
-    for encoding in ("shared", "paper"):
+    for encoding in ("shared", "paper", "stair"):
         assert logic_of(encode(scene, EncodeOptions(encoding))) == logic
         emitted = script(scene, encoding)
         assert f"(set-logic {logic})" in emitted
@@ -140,7 +140,7 @@ def test_a_whole_zone_table_prints_as_its_zones_one_by_one(
     )
     seen = set()
     for scene in scenes:
-        for encoding in ("shared", "paper"):
+        for encoding in ("shared", "paper", "stair")[: 3 if scene.dim == 2 else 2]:
             for _, node in encode(scene, EncodeOptions(encoding)).assertions:
                 if node[0] in ("clears", "clears1"):
                     seen.add(node[0])
@@ -151,3 +151,23 @@ def test_a_whole_zone_table_prints_as_its_zones_one_by_one(
                     assert "\n".join(p for p, _ in pieces) == "\n".join(one_by_one)
                     assert sum(k for _, k in pieces) == len(one_by_one)
     assert seen == {"clears", "clears1"}
+
+
+def test_stair_encoding_alternates_axes_with_one_new_variable_per_slot() -> None:
+    """N+1 slots, x first: vertex j renames x (odd j) or y (even j); slot 1 or slot N+1
+    is empty; one length variable per slot; model names once each."""
+    from smtlib_planner.smt.encode import empty_slots
+
+    text = "space: [10, 10]\nstart: [1, 2]\ngoal: [9, 8]\nsegments: 3\nmax_length: 30\n"
+    problem = encode(load_scene(text), EncodeOptions("stair"))
+    assert problem.vertices == [("x0", "y0"), ("x1", "y0"), ("x1", "y2"), ("x3", "y2"), ("x3", "y4")]
+    assert problem.names() == ["o", "x0", "y0", "x1", "y2", "x3", "y4"]
+    assert problem.lengths == ("len1", "len2", "len3", "len4")
+    emitted = script(load_scene(text), "stair")
+    assert "(assert (or (= x0 x1) (= y2 y4)))" in emitted
+    assert check_text(emitted) == []
+    # at most s segments: act_e1 .. act_e3 imply slot k+1 empty and (slot 1 or slot k empty)
+    assert len(empty_slots(problem, "stair")) == 3
+    with pytest.raises(ValueError, match="planar"):
+        cube = load_scene("space: [4, 4, 4]\nstart: [0, 0, 0]\ngoal: [4, 4, 4]\nsegments: 2\n")
+        encode(cube, EncodeOptions("stair"))

@@ -17,18 +17,21 @@ from smtlib_planner.planner.lazy import POLICIES, Zones, routes, solve_lazy
 from smtlib_planner.planner.path import hits, violations
 from smtlib_planner.scene.generate import random_scene, small_boxes_scene
 from smtlib_planner.scene.model import Box
+from smtlib_planner.smt.encode import EncodeOptions
 from smtlib_planner.solvers.grid import solve_grid
 
 
 @pytest.mark.parametrize("solver", ["yices", "z3", "cvc5", "yices-lib"])
-def test_lazy_answers_as_the_grid_planner_on_random_scenes(solver: str) -> None:
+@pytest.mark.parametrize("encoding", ["shared", "stair"])
+def test_lazy_answers_as_the_grid_planner_on_random_scenes(solver: str, encoding: str) -> None:
     rng = random.Random(20261216)
     count = 150 if solver == "yices" else 40
     statuses = set()
     for _ in range(count):
         scene = random_case(rng)  # 2D and 3D, int and real, d = 0, with and without L
         expected = solve_grid(scene).status
-        result = solve_lazy(scene, solver, timeout=60)
+        options = EncodeOptions(encoding if scene.dim == 2 else "shared")
+        result = solve_lazy(scene, solver, timeout=60, options=options)
         assert result.status == expected, scene
         if result.path is not None:
             assert violations(scene, result.path) == []

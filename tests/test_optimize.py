@@ -15,6 +15,7 @@ from smtlib_planner.planner.optimize import minimize, parse_goals
 from smtlib_planner.planner.path import length, violations
 from smtlib_planner.planner.runner import Result, run
 from smtlib_planner.scene.model import Scene
+from smtlib_planner.smt.encode import EncodeOptions
 from smtlib_planner.solvers.base import Job
 from smtlib_planner.solvers.grid import Grid, fewest_segments, shortest_layers
 from smtlib_planner.solvers.registry import get_solver, has_incremental
@@ -45,19 +46,24 @@ def _exact(scene: Scene) -> tuple[int | None, Fraction | None]:
 
 scenes = st.one_of(small_scenes("int"), small_scenes("real"))
 # fresh solves, or one incremental solver answering by check-sat-assuming (with "-lazy",
-# its obstacles loaded as candidate paths hit them)
+# its obstacles loaded as candidate paths hit them; with "-stair", the stair encoding on
+# planar scenes)
 MODES = st.sampled_from(
-    ["fresh", "yices", "yices-lib", "z3", "cvc5", "yices-lazy", "yices-lib-lazy", "z3-lazy"]
-)
+    [
+        "fresh", "yices", "yices-lib", "z3", "cvc5", "yices-lazy", "yices-lib-lazy", "z3-lazy",
+        "yices-stair", "yices-lib-stair", "cvc5-stair", "yices-stair-lazy", "z3-stair-lazy",
+    ]
+)  # fmt: skip
 
 
 def optimum(scene: Scene, goals: list[str], mode: str) -> Result:
     if mode == "fresh":
         return minimize(scene, goals, decide)
-    name = mode.removesuffix("-lazy")
+    name = mode.removesuffix("-lazy").removesuffix("-stair")
     if not has_incremental(name):
         pytest.skip(f"{name} has no incremental form here")
-    with Decider(scene, goals, name, timeout=60, lazy=mode.endswith("-lazy")) as incremental:
+    options = EncodeOptions("stair" if "-stair" in mode and scene.dim == 2 else "shared")
+    with Decider(scene, goals, name, timeout=60, lazy=mode.endswith("-lazy"), options=options) as incremental:
         return minimize(scene, goals, incremental)
 
 

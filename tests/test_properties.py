@@ -23,6 +23,8 @@ scenes = st.one_of(small_scenes("int"), small_scenes("real"))
 def _agree(scene: Scene, names: list[str], encodings: tuple[str, ...]) -> None:
     expected = solve_grid(scene).status
     for encoding in encodings:
+        if encoding == "stair" and scene.dim != 2:
+            continue
         job = Job(scene, EncodeOptions(encoding))
         for name in names:
             adapter = get_solver(name)
@@ -36,10 +38,10 @@ def _agree(scene: Scene, names: list[str], encodings: tuple[str, ...]) -> None:
 @settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(scenes)
 def test_pipe_solvers_agree_with_grid(scene: Scene) -> None:
-    _agree(scene, PIPE, ("shared", "paper"))
+    _agree(scene, PIPE, ("shared", "paper", "stair"))
 
 
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(scenes)
 def test_inprocess_solvers_agree_with_grid(scene: Scene) -> None:
-    _agree(scene, INPROCESS, ("shared",))
+    _agree(scene, INPROCESS, ("shared", "stair"))

@@ -49,6 +49,10 @@ def test_clear_template_prints_its_expansion(lo: tuple[object, ...], hi: tuple[o
     assert by_template(node) == by_template(node)  # from the memo
     text = Printer()(clear(("x1",), ("x2",), "o", (5,), (9,)))
     assert text == "(or (and (<= (- x1 o) 5) (<= (- x2 o) 5)) (and (>= (- x1 o) 9) (>= (- x2 o) 9)))"
+    kept = clear(("x1", "y2", "z1"), ("x1", "y3", "z1"), "o", lo, hi)  # type: ignore[arg-type]
+    assert Printer()(kept) == Printer()(expand_clear(kept))  # one atom a side on x and z
+    planar = Printer()(clear(("x1", "y2"), ("x1", "y3"), "o", (0, 5), (4, 9)))
+    assert planar.startswith("(or (<= x1 o) (>= (- x1 o) 4) (and (<= (- y2 o) 5)")
 
 
 def test_builders_fold_constants() -> None:

@@ -2,8 +2,9 @@
 
 Random scenes of every kind (2D/3D, int/real, d = 0, flat boxes, boxes on the walls or
 against each other, start = goal, huge coordinates, with and without L) are solved by
-every installed SMT solver with both encodings, without the presolve, and by the lazy
-strategy on each one's incremental form, and compared with `grid.solve_grid`; the
+every installed SMT solver with each encoding (stair on planar scenes), without the
+presolve, and by the lazy strategy on each one's incremental form (with the encoding
+`plan` picks), and compared with `grid.solve_grid`; the
 presolve's own answers are compared too.  Every path is
 validated.  A disagreement is shrunk to a minimal scene (dropping obstacles, segments and
 the length limit while it persists) and written out as a scene file.
@@ -20,6 +21,7 @@ from collections.abc import Callable, Sequence
 from fractions import Fraction
 from typing import NamedTuple
 
+from ..api import chosen_options
 from ..errors import PlancError
 from ..numbers import Num, exact
 from ..planner.lazy import solve_lazy
@@ -32,7 +34,8 @@ from ..solvers.grid import solve_grid
 from ..solvers.registry import default_names, get_solver, has_incremental
 from .tasks import run_tasks
 
-ENCODINGS = (EncodeOptions("shared"), EncodeOptions("paper"))
+AUTO = EncodeOptions("auto")
+ENCODINGS = (EncodeOptions("shared"), EncodeOptions("paper"), EncodeOptions("stair"))
 
 
 def random_case(rng: random.Random) -> Scene:
@@ -86,6 +89,8 @@ def disagreements(scene: Scene, solver_names: Sequence[str], timeout: float) -> 
     expected = solve_grid(scene).status
     found = []
     for options in ENCODINGS:
+        if options.encoding == "stair" and scene.dim != 2:
+            continue
         job = Job(scene, options)
         for name in solver_names:
             try:
@@ -98,7 +103,7 @@ def disagreements(scene: Scene, solver_names: Sequence[str], timeout: float) -> 
         if not has_incremental(name):
             continue
         try:
-            status = solve_lazy(scene, name, timeout).status
+            status = solve_lazy(scene, name, timeout, options=chosen_options(scene, AUTO)).status
         except PlancError as exc:
             status = f"error ({exc})"
         if status != expected:

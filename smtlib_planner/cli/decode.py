@@ -21,7 +21,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "answer", metavar="ANSWER", nargs="?", default="-", help="the solver's output ('-': stdin)"
     )
-    p.add_argument("--encoding", choices=("shared", "paper"), default="shared", help="as compiled (shared)")
+    p.add_argument(
+        "--encoding",
+        choices=("shared", "paper", "stair", "auto"),
+        default="shared",
+        help="as compiled (shared)",
+    )
     p.add_argument("--segments", metavar="N", help="as compiled with --segments")
     p.add_argument("--clearance", metavar="D", help="as compiled with --clearance")
     p.add_argument("--max-length", metavar="L", dest="max_length", help="as compiled with --max-length")

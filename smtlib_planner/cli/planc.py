@@ -20,10 +20,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument(
         "--encoding",
-        choices=("shared", "paper"),
-        default="shared",
-        help="shared: N+1 vertex variables (default); paper: the paper's letter, "
-        "source and destination per segment joined by formula (3)",
+        choices=("shared", "paper", "stair", "auto"),
+        help="shared: N+1 vertex variables (the default of the text); paper: the paper's letter, "
+        "source and destination per segment joined by formula (3); stair (planar scenes): N+1 "
+        "slots alternating x and y, one new variable each; auto: stair where planar, else shared "
+        "(the default of --solve)",
     )
     p.add_argument("--segments", metavar="N", help="override the scene's segment limit N")
     p.add_argument("--clearance", metavar="D", help="override the scene's clearance d")
@@ -138,11 +139,12 @@ def load(args: argparse.Namespace) -> Scene:
 
 
 def compile_scene(args: argparse.Namespace) -> int:
+    from ..api import chosen_options
     from ..smt.compile import emit, emit_file
     from ..smt.encode import EncodeOptions
 
     scene = load(args)
-    options = EncodeOptions(args.encoding)
+    options = chosen_options(scene, EncodeOptions(args.encoding or "shared"))
     info = None
     if args.benchmark:
         from ..api import benchmark_info
@@ -191,7 +193,7 @@ def solve(args: argparse.Namespace) -> int:
         scene = load(args)
         incremental = not args.solver_cmd and args.minimize_mode != "fresh"
         result = api.plan_loaded(
-            scene, adapter, goals or [], EncodeOptions(args.encoding), timeout=args.timeout,
+            scene, adapter, goals or [], EncodeOptions(args.encoding or "auto"), timeout=args.timeout,
             smooth=bool(args.smooth), presolve=not args.no_presolve, incremental=incremental,
             strategy=args.strategy or "auto", explain=bool(args.explain),
         )  # fmt: skip

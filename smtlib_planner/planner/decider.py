@@ -25,23 +25,19 @@ from fractions import Fraction
 
 from ..numbers import Num, exact
 from ..scene.model import Scene
-from ..smt.encode import SHARED, scale_of
-from ..smt.formula import Node, Problem, boolean, conj, diff, implies, lin
+from ..smt.encode import SHARED, EncodeOptions, empty_slots, scale_of
+from ..smt.formula import Node, Problem, boolean, implies, lin
 from ..solvers.base import Job
 from ..solvers.registry import incremental_solver
 from .path import answer_path
 from .runner import Result, checked_path
 
 
-def empty_segments(problem: Problem) -> list[tuple[str, Node]]:
-    """Per segment k = 1..N, its activation literal ``act_ek`` and what it implies: vertex
-    k equals vertex k-1 (segment k is empty).  "At most s segments" assumes act_e{s+1..N}."""
-    vertices = problem.vertices
-    out = []
-    for k in range(1, len(vertices)):
-        same = conj(diff("=", a, b, 0) for a, b in zip(vertices[k], vertices[k - 1], strict=True))
-        out.append((f"act_e{k}", same))
-    return out
+def empty_segments(problem: Problem, encoding: str = "shared") -> list[tuple[str, Node]]:
+    """Per segment k = 1..N, its activation literal ``act_ek`` and what it implies
+    (`encode.empty_slots`; shared: vertex k equals vertex k-1, segment k is empty).  "At
+    most s segments" assumes act_e{s+1..N}."""
+    return [(f"act_e{k}", node) for k, node in enumerate(empty_slots(problem, encoding), 1)]
 
 
 def base_scene(scene: Scene, goals: list[str]) -> Scene:
@@ -55,18 +51,24 @@ class Decider:
     """`decide(variant)` by assumptions on one incremental solver."""
 
     def __init__(
-        self, scene: Scene, goals: list[str], name: str, timeout: float | None = None, lazy: bool = False
+        self,
+        scene: Scene,
+        goals: list[str],
+        name: str,
+        timeout: float | None = None,
+        lazy: bool = False,
+        options: EncodeOptions = SHARED,
     ) -> None:
         self.base = base_scene(scene, goals)
         self.loader = None
         if lazy:
             from .lazy import Loader
 
-            options = SHARED._replace(scale=scale_of(self.base))
+            options = options._replace(scale=scale_of(self.base))
             self.loader = Loader(self.base, options)
             self.job = Job(self.base._replace(obstacles=()), options)
         else:
-            self.job = Job(self.base)
+            self.job = Job(self.base, options)
         self.timeout = timeout
         self.rounds = 0
         solver = incremental_solver(name, self.job, timeout)
@@ -77,7 +79,7 @@ class Decider:
         self.bounds: dict[Num, str] = {}
         self.pending_bools: list[str] = []
         self.pending_nodes: list[Node] = []
-        for literal, node in empty_segments(self.job.problem):
+        for literal, node in empty_segments(self.job.problem, options.encoding):
             self._declare(literal, node)
         if self.loader is not None:
             self.pending_nodes.extend(self.loader.first())

@@ -256,7 +256,7 @@ def explain(
         raise ValueError(f"shrink {shrink!r}: choose {' or '.join(SHRINKS)}")
     clock = Clock(timeout)
     oracle: Oracle
-    able = incremental and adapter.uses_smt and options.encoding == "shared" and has_incremental(adapter.name)
+    able = incremental and adapter.uses_smt and options.encoding != "paper" and has_incremental(adapter.name)
     oracle = (
         IncrementalOracle(scene, adapter.name, timeout, options)
         if able

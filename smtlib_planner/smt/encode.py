@@ -9,6 +9,14 @@ Two encodings give the same answers:
   symmetry: consecutive segments turn (see `EncodeOptions`).
 - ``paper``: the paper's letter: a source and a destination vertex per segment, joined
   by the equalities (3).
+- ``stair`` (planar scenes): the path as a staircase of N+1 slots that alternate axes,
+  x first: slot j moves x when j is odd, y when it is even, so each slot has one new
+  variable and shares the other with the slot before (formulas (2), (2b) and (3) are
+  built in).  An N-segment path that starts along x fills slots 1..N and leaves slot
+  N+1 empty; one that starts along y leaves slot 1 empty; the one extra assertion is
+  "slot 1 or slot N+1 is empty".  Formula (5) for a slot along x is then ``y <= lo_y or
+  y >= hi_y or both x's below lo_x or both above hi_x``: 6 atoms, not 8, and no
+  equalities.  3-4x faster to solve on the Moving AI maps (BENCHMARKS.md, Decisions).
 
 Every coordinate is a variable minus the origin ``o``, so bounds against constants are
 difference atoms ``(op (- x o) c)`` and the text stays in QF_IDL/QF_RDL.
@@ -28,7 +36,7 @@ from ..scene.model import Box, Scene, Zone
 from .formula import FALSE, TRUE, Node, Problem, Sort, conj, diff, disj, lin
 from .zones import zones
 
-ENCODINGS = ("shared", "paper")
+ENCODINGS = ("shared", "paper", "stair")
 
 
 class EncodeOptions(NamedTuple):
@@ -40,7 +48,7 @@ class EncodeOptions(NamedTuple):
     empty segment pads the end.  It spares the solver the many equivalent ways of
     splitting one move (see BENCHMARKS.md, Decisions)."""
 
-    encoding: str = "shared"  # "shared" or "paper" (see the module doc)
+    encoding: str = "shared"  # "shared", "paper" or "stair" (see the module doc)
     turns: bool = True
     scale: int = 0  # the numbers' multiplier (`scale_of`); 0: the scene's own
 
@@ -115,7 +123,7 @@ def _clear_folding(sides_a: Sides, sides_b: Sides) -> Node:
     return disj(conj(pair) for pair in zip(sides_a, sides_b, strict=True))
 
 
-def _length(segs: list[Segment], lengths: list[str], limit: Num) -> list[Node]:
+def _length(segs: list[Segment], lengths: list[str], limit: Num, stair: bool = False) -> list[Node]:
     """Formula (6) made linear, per axis: len{i}{a} >= |b_a - a_a| for segment i and axis a,
     and the sum of all of them <= L.
 
@@ -127,8 +135,10 @@ def _length(segs: list[Segment], lengths: list[str], limit: Num) -> list[Node]:
     """
     out = []
     names = iter(lengths)
-    for a, b in segs:
-        for x, y in zip(a, b, strict=True):
+    for j, (a, b) in enumerate(segs, 1):
+        # stair: one variable per slot, for the axis it moves along (the other keeps its name)
+        pairs = [(a[(j + 1) % 2], b[(j + 1) % 2])] if stair else zip(a, b, strict=True)
+        for x, y in pairs:
             ell = next(names)
             out.append(lin("<=", ((1, y), (-1, x), (-1, ell)), 0))
             out.append(lin("<=", ((1, x), (-1, y), (-1, ell)), 0))
@@ -145,6 +155,8 @@ def _layout(scene: Scene, encoding: str, scale: int = 1) -> tuple[Problem, list[
         raise ValueError(f"unknown encoding {encoding!r}")
     pool = VarPool(scene.dim)
     n = scene.segments
+    if encoding == "stair":
+        return _stair_layout(scene, scale)
     if encoding == "shared":
         verts = [pool.vertex(str(i)) for i in range(n + 1)]
         segs = list(itertools.pairwise(verts))
@@ -156,6 +168,54 @@ def _layout(scene: Scene, encoding: str, scale: int = 1) -> tuple[Problem, list[
         lengths = [pool.scalar(f"len{i}{axis}") for i in range(1, n + 1) for axis in AXES[: scene.dim]]
     sort: Sort = "Int" if scene.domain == "int" else "Real"
     return Problem(sort, ORIGIN, pool.names, verts, lengths, scale), segs
+
+
+def _stair_layout(scene: Scene, scale: int) -> tuple[Problem, list[Segment]]:
+    """The stair encoding's vertices: vertex 0 is (x0, y0), slot j replaces the x name
+    (odd j) or the y name (even j) of vertex j-1 by x{j} or y{j}; N+1 slots."""
+    if scene.dim != 2:
+        raise ValueError(f"the stair encoding is for planar scenes, not {scene.dim}D ones")
+    verts: list[tuple[str, ...]] = [("x0", "y0")]
+    for j in range(1, scene.segments + 2):
+        x, y = verts[-1]
+        verts.append((f"x{j}", y) if j % 2 else (x, f"y{j}"))
+    names = [ORIGIN, "x0", "y0"] + [v[(j + 1) % 2] for j, v in enumerate(verts) if j]
+    lengths = [f"len{j}" for j in range(1, len(verts))] if scene.max_length is not None else []
+    sort: Sort = "Int" if scene.domain == "int" else "Real"
+    problem = Problem(sort, ORIGIN, names + lengths, verts, lengths, scale)
+    return problem, list(itertools.pairwise(verts))
+
+
+def _stair_shape(segs: tuple[Segment, ...], space: tuple[Num, ...]) -> list[tuple[str, Node]]:
+    """Formula (1) once per variable, and "slot 1 or slot N+1 is empty" (what is left of
+    (2) and (2b): the slots alternate by construction)."""
+    out: list[tuple[str, Node]] = [("1", _bounds(segs[0][0], space))]
+    for j, (_, b) in enumerate(segs, 1):
+        axis = (j + 1) % 2  # the axis slot j moves along
+        out.append(("1", _bounds((b[axis],), (space[axis],))))
+    (a1, b1), (an, bn) = segs[0], segs[-1]
+    last = (len(segs) + 1) % 2
+    out.append(("2", disj([diff("=", a1[0], b1[0], 0), diff("=", an[last], bn[last], 0)])))
+    return out
+
+
+def empty_slots(problem: Problem, encoding: str) -> list[Node]:
+    """Per k = 1..N, what "segments k.. are not used" adds to "segments k+1.. are not":
+    ``act_e{k}`` implies it, so "at most s segments" assumes act_e{s+1..N}.  Shared and
+    paper: vertex k equals vertex k-1.  Stair: slot k+1 is empty, and slot 1 or slot k
+    is (an s-segment path fills slots 1..s or 2..s+1)."""
+    vertices = problem.vertices
+    if encoding != "stair":
+        return [
+            conj(diff("=", a, b, 0) for a, b in zip(vertices[k], vertices[k - 1], strict=True))
+            for k in range(1, len(vertices))
+        ]
+
+    def empty(j: int) -> Node:
+        axis = (j + 1) % 2
+        return diff("=", vertices[j][axis], vertices[j - 1][axis], 0)
+
+    return [conj([empty(k + 1), disj([empty(1), empty(k)])]) for k in range(1, len(vertices) - 1)]
 
 
 @functools.lru_cache(maxsize=64)
@@ -183,10 +243,19 @@ def _assertions(
 ) -> Iterator[tuple[str, Node]]:
     """Formulas (1)-(6), labelled by formula, in the order they are printed."""
     encoding = options.encoding
-    yield from _shape(encoding, tuple(segs), tuple(scene.space), options.turns)
+    if encoding == "stair":
+        yield from _stair_shape(tuple(segs), tuple(scene.space))
+    else:
+        yield from _shape(encoding, tuple(segs), tuple(scene.space), options.turns)
     yield "4", _pinned(segs[0][0], scene.start)
     yield "4", _pinned(segs[-1][1], scene.goal)
     zone_list = zones(scene)
+    if encoding == "stair":  # the pins propagate at once: no folding needed
+        table = tuple(zone_list)
+        yield from (("5", ("clears", a, b, ORIGIN, table)) for a, b in (segs if table else ()))
+        if scene.max_length is not None:
+            yield from (("6", node) for node in _length(segs, list(problem.lengths), scene.max_length, True))
+        return
     # Shared: the start and goal vertices are constants (formula (4)); their clearance
     # atoms are folded, which halves the first and last segments' formulas.
     known = {segs[0][0]: scene.start, segs[-1][1]: scene.goal} if encoding == "shared" else {}
@@ -292,6 +361,8 @@ def describe(scene: Scene, options: EncodeOptions) -> list[str]:
     vertex = "i = 0..N (vertex 0 is the start, N the goal)"
     if encoding == "paper":
         vertex = "si / di = source / destination of segment i = 1..N"
+    if encoding == "stair":
+        vertex = "slot j = 1..N+1 moves x (j odd, to xj) or y (j even, to yj); x0, y0 the start"
     lines = [
         f"scene: {scene.name or '(unnamed)'} from {scene.source}",
         f"space {show_point(scene.space)}, start {show_point(scene.start)}, goal {show_point(scene.goal)}, "

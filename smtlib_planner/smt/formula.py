@@ -10,7 +10,8 @@ Nodes are plain tuples (cheap to build by the hundred thousand, immutable, share
 - ``("clear", a, b, o, lo, hi)``: formula (5) for the segment from vertex ``a`` to vertex
   ``b`` (tuples of variable names, one per axis) and the zone ``(lo, hi)``: both ends on
   one outer side of it, ``(or (and (<= (- a_x o) lo_x) (<= (- b_x o) lo_x)) (and (>= ...
-  hi_x) ...) ...)``, axis by axis, below before above (`expand_clear`).  One node kind for
+  hi_x) ...) ...)``, axis by axis, below before above (`expand_clear`); on an axis where
+  ``a`` and ``b`` name one variable (the stair encoding), one atom per side.  One node kind for
   the formula that makes most of a large problem lets the printer use one template per
   segment.
 - ``("clears", a, b, o, zones)``: formula (5) for segment a -> b and every zone of the
@@ -122,10 +123,13 @@ def pinned_clears_of(node: Node) -> list[Node]:
 def expand_clear(node: Node) -> Node:
     """A `clear` node in and/or/diff nodes, disjuncts in the order the printer writes."""
     _, a, b, o, lo, hi = node
-    sides = []
+    sides: list[Node] = []
     for x, y, low, high in zip(a, b, lo, hi, strict=True):
-        sides.append(("and", diff("<=", x, o, low), diff("<=", y, o, low)))
-        sides.append(("and", diff(">=", x, o, high), diff(">=", y, o, high)))
+        if x == y:  # the segment keeps this coordinate (the stair encoding): one atom a side
+            sides += [diff("<=", x, o, low), diff(">=", x, o, high)]
+        else:
+            sides.append(("and", diff("<=", x, o, low), diff("<=", y, o, low)))
+            sides.append(("and", diff(">=", x, o, high), diff(">=", y, o, high)))
     return ("or", *sides)
 
 
@@ -159,8 +163,9 @@ class Problem:
         self.assertions: list[tuple[str, Node]] = []
 
     def names(self) -> list[str]:
-        """The variables a model must give for the path: the origin, then each vertex's."""
-        return [self.origin] + [v for vertex in self.vertices for v in vertex]
+        """The variables a model must give for the path: the origin, then each vertex's
+        (once each: the stair encoding's vertices share names)."""
+        return list(dict.fromkeys([self.origin, *(v for vertex in self.vertices for v in vertex)]))
 
 
 _CONNECTIVES = frozenset(("and", "or", "not", "=>"))

@@ -128,8 +128,12 @@ class Printer:
         template = self.templates.get((a, b, zeros))
         if template is None:
             sides = [(x, y, op) for x, y in zip(a, b, strict=True) for op in ("<=", ">=")]
+            # one variable at both ends (the stair encoding): one atom, `%.0s` skips the
+            # constant's second copy, so the zone's constants are the same either way
             parts = [
-                f"(and ({op} {x} {o}) ({op} {y} {o}))"
+                (f"({op} {x} {o})" if zero else f"({op} (- {x} {o}) %s%.0s)")
+                if x == y
+                else f"(and ({op} {x} {o}) ({op} {y} {o}))"
                 if zero
                 else f"(and ({op} (- {x} {o}) %s) ({op} (- {y} {o}) %s))"
                 for (x, y, op), zero in zip(sides, zeros, strict=True)
