@@ -1,11 +1,14 @@
-"""`--strategy full` against `lazy` (and planc's grid planner) on the large Moving AI maps
-and on 3D scenes of many small boxes, side by side in one run (yices, no presolve).
+"""`--strategy full` against planc's default (and planc's grid planner) on the large Moving
+AI maps and on 3D scenes of many small boxes, side by side in one run (yices, no presolve).
 
     python benchmarks/strategies.py [MAPS_DIR] [--boxes] > benchmarks/records/strategies.md
 
 Per map, its hardest problem among the last 20 of its .scen (the most segments k, by the
 grid planner), at k (sat) and k - 1 (unsat).  Seconds are `api.plan` on the loaded scene
-(compile, solve, decode, check; the scene's YAML is not read), best of one.  OMPL's
+(compile, solve, decode, check; the scene's YAML is not read), best of one.  Columns: full
+with the shared encoding (the paper's formulas, the issue's baseline), full with the
+encoding `plan` picks (stair where planar), and the default (`--strategy auto`, the
+encoding `auto`: what `planc --solve` runs).  OMPL's
 RRTConnect (`bench.ompl_peer`, when installed) gets the map's scene once, with a budget of
 RRT_BUDGET seconds: it ignores N (any number of segments, in any direction), so it has no
 unsat row, and when it finds nothing it proves nothing.
@@ -30,18 +33,28 @@ MAPS = ("orz900d", "Boston_0_256", "den520d", "lak303d")
 BOXES = ((1280, 16384, 20),)  # 10^2 to 10^5 boxes: benchmarks/scale.py
 
 
-def timed(scene: Scene, strategy: str) -> tuple[str, float, str]:
+RUNS = {  # column: (strategy, encoding)
+    "full shared": ("full", "shared"),
+    "full": ("full", "auto"),
+    "default": ("auto", "auto"),
+}
+
+
+def timed(scene: Scene, column: str) -> tuple[str, float, str]:
     t0 = time.perf_counter()
-    if strategy == "grid":
+    if column == "grid":
         try:
             status, extra = solve_grid(scene).status, ""
         except GridTooLarge:
             return "", float("nan"), "too large for the grid planner"
     else:
-        result = api.plan(scene, solver="yices", strategy=strategy, presolve=False)
+        strategy, encoding = RUNS[column]
+        result = api.plan(scene, solver="yices", strategy=strategy, encoding=encoding, presolve=False)
         status = result.status
         lazy = result.extra.get("lazy")
-        extra = f"{lazy['rounds']} rounds, {lazy['obstacles']:,} boxes" if lazy else ""
+        extra = f"{result.extra['strategy']}, {result.extra['encoding']}"
+        if lazy:
+            extra += f", {lazy['rounds']} rounds, {lazy['obstacles']:,} boxes"
     return status, time.perf_counter() - t0, extra
 
 
@@ -74,13 +87,13 @@ def rrt(scene: Scene) -> str:
 
 
 def row(label: str, scene: Scene, peer: str = "") -> None:
-    out = {s: timed(scene, s) for s in ("grid", "full", "lazy")}
+    out = {s: timed(scene, s) for s in ("grid", *RUNS)}
     statuses = {s for s, _, _ in out.values() if s}
     assert len(statuses) == 1, (label, out)
-    g, f, lz = (out[s][1] for s in ("grid", "full", "lazy"))
+    g, fs, f, d = (out[s][1] for s in ("grid", *RUNS))
     print(
-        f"| {label} | {len(scene.obstacles):,} | {statuses.pop()} | {g:.2f} | {f:.2f} | {lz:.2f} "
-        f"| {lz / f:.2f} | {lz / g:.1f} | {out['lazy'][2]} | {peer} |",
+        f"| {label} | {len(scene.obstacles):,} | {statuses.pop()} | {g:.2f} | {fs:.2f} | {f:.2f} | {d:.2f} "
+        f"| {d / fs:.2f} | {d / f:.2f} | {d / g:.1f} | {out['default'][2]} | {peer} |",
         flush=True,
     )
 
@@ -89,10 +102,10 @@ def main() -> None:
     folder = Path(sys.argv[1]) if len(sys.argv) > 1 else ROOT.parent / "shared" / "maps"
     only_boxes = "--boxes" in sys.argv
     print(
-        "| scene | obstacles | status | grid s | full s | lazy s | lazy/full | lazy/grid | lazy "
-        "| RRTConnect s |"
+        "| scene | obstacles | status | grid s | full shared s | full s | default s | default/full shared "
+        "| default/full | default/grid | default ran | RRTConnect s |"
     )
-    print("|---|---:|---|---:|---:|---:|---:|---:|---|---|")
+    print("|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---|---|")
     for name in () if only_boxes else MAPS:
         scene, k = hardest(folder, name)
         for n in (k, k - 1):
