@@ -14,7 +14,6 @@ the table gives the median seconds (parse and solve, one process per run).
 
 from __future__ import annotations
 
-import shutil
 import statistics
 import subprocess
 import sys
@@ -29,6 +28,7 @@ from smtlib_planner.numbers import Num
 from smtlib_planner.scene.model import Scene
 from smtlib_planner.smt.encode import EncodeOptions, encode
 from smtlib_planner.smt.zones import zones
+from smtlib_planner.solvers.process import find_command
 
 
 def _slot_empty(vertices: list[tuple[str, ...]], j: int) -> str:
@@ -78,7 +78,7 @@ def solve(exe: str, text: str) -> tuple[str, float]:
 def main() -> None:
     folder = Path(sys.argv[1]) if len(sys.argv) > 1 else ROOT.parent / "shared" / "maps"
     rounds = int(sys.argv[2]) if len(sys.argv) > 2 else 3
-    exe = shutil.which("yices-smt2")
+    exe = find_command("yices-smt2")  # as planc finds it (the venv's bin too)
     assert exe is not None, "yices-smt2 is not installed"
     names = ("shared", "stair", "stair+chain", "stair+direction")
     columns = " | ".join(f"{n} s" for n in names)
