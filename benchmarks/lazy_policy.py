@@ -1,7 +1,8 @@
 """The lazy strategy's refinement policies side by side: rounds, obstacles brought in and
 seconds, on 1280^3 with 16,384 small boxes (N = 20) and on the hardest problem of each
-large Moving AI map (`strategies.hardest`) at its fewest segments k and k - 1 (yices),
-with how many times over each scene's zones cover its space (what `auto` decides by).
+large Moving AI map (`strategies.hardest`) at its fewest segments k and k - 1 (yices, the
+encoding `plan` picks: stair on the maps, shared in 3D), with how many times over each
+scene's zones cover its space and the policy `auto` picks by it.
 
     python benchmarks/lazy_policy.py [MAPS_DIR] > benchmarks/records/lazy_policy.md
 """
@@ -15,8 +16,10 @@ from pathlib import Path
 from _common import ROOT
 from strategies import MAPS, hardest
 
+from smtlib_planner.api import chosen_options
 from smtlib_planner.planner import lazy
 from smtlib_planner.scene.generate import small_boxes_scene
+from smtlib_planner.smt.encode import EncodeOptions
 
 
 def main() -> None:
@@ -28,17 +31,20 @@ def main() -> None:
             (f"{name} N={k}", scene._replace(segments=k)),
             (f"{name} N={k - 1}", scene._replace(segments=k - 1)),
         ]
-    print("| scene | cover | policy | status | rounds | obstacles | seconds |")
-    print("|---|---:|---|---|---:|---:|---:|")
+    print("| scene | encoding | cover | policy | status | rounds | obstacles | seconds |")
+    print("|---|---|---:|---|---|---:|---:|---:|")
     for label, case in cases:
         cover = lazy.Zones(case, lazy.scale_of(case)).cover(case)
-        for policy in ("hit", "near", "auto"):
+        options = chosen_options(case, EncodeOptions("auto"))
+        picked = "hit" if cover >= lazy.DENSE else "near"
+        for policy in ("hit", "near"):
             t0 = time.perf_counter()
-            result = lazy.solve_lazy(case, "yices", policy=policy)
+            result = lazy.solve_lazy(case, "yices", policy=policy, options=options)
             info = result.extra["lazy"]
-            shown = f"auto ({info['policy']})" if policy == "auto" else policy
+            shown = f"{policy} (auto)" if policy == picked else policy
             print(
-                f"| {label} | {cover:.2f} | {shown} | {result.status} | {info['rounds']} "
+                f"| {label} | {options.encoding} | {cover:.2f} | {shown} | {result.status} "
+                f"| {info['rounds']} "
                 f"| {info['obstacles']:,} | {time.perf_counter() - t0:.2f} |",
                 flush=True,
             )
