@@ -3,12 +3,9 @@ large Moving AI map's hardest problem, at k (sat) and k - 1 (unsat).
 
     python benchmarks/encodings.py [MAPS_DIR] [ROUNDS] > benchmarks/records/encodings.md
 
-Texts: `shared` (N+1 vertices, formula (2b)), `stair` (N+1 slots alternating x and y),
-and two variants of stair tried on the way: `stair+chain` adds "an empty slot after the
-first is followed by an empty slot" (empty slots only at the ends: one staircase per
-path), `stair+direction` writes formula (5) of a slot as two clauses, one per direction
-of travel ((< b a) or b <= lo or a >= hi, and the mirror), with no conjunctions.  Each
-text is compiled once; the solver runs ROUNDS times per text, the texts interleaved, and
+Texts: `shared` (N+1 vertices, formula (2b)) and `stair` (N+1 slots alternating x and
+y).  Two variants of stair lost (BENCHMARKS.md, Decisions; `git show 00fd6e7:benchmarks/
+encodings.py`).  Each text is compiled once; the solver runs ROUNDS times per text, the texts interleaved, and
 the table gives the median seconds (parse and solve, one process per run).
 """
 
@@ -24,49 +21,7 @@ from _common import ROOT
 from strategies import MAPS, hardest
 
 from smtlib_planner import api
-from smtlib_planner.numbers import Num
-from smtlib_planner.scene.model import Scene
-from smtlib_planner.smt.encode import EncodeOptions, encode
-from smtlib_planner.smt.zones import zones
 from smtlib_planner.solvers.process import find_command
-
-
-def _slot_empty(vertices: list[tuple[str, ...]], j: int) -> str:
-    axis = (j + 1) % 2
-    return f"(= {vertices[j][axis]} {vertices[j - 1][axis]})"
-
-
-def chain(scene: Scene, text: str) -> str:
-    """The stair text with "slot j empty => slot j+1 empty" for 2 <= j < N+1."""
-    vertices = encode(scene, EncodeOptions("stair")).vertices
-    extra = [
-        f"(assert (or (not {_slot_empty(vertices, j)}) {_slot_empty(vertices, j + 1)}))"
-        for j in range(2, len(vertices) - 1)
-    ]
-    return text.replace("; formula (4)", "\n".join(extra) + "\n; formula (4)", 1)
-
-
-def _num(c: Num) -> str:
-    return str(c) if c >= 0 else f"(- {-c})"
-
-
-def direction(scene: Scene, text: str) -> str:
-    """The stair text with formula (5) as two clauses per slot and zone, one per direction."""
-    vertices = encode(scene, EncodeOptions("stair")).vertices
-    head, rest = text.split("; formula (5)\n", 1)
-    tail = rest[rest.index("(check-sat)") :]
-    lines = []
-    table = zones(scene)
-    for j in range(1, len(vertices)):
-        axis = (j + 1) % 2
-        other = 1 - axis
-        a, b, c = vertices[j - 1][axis], vertices[j][axis], vertices[j][other]
-        for lo, hi in table:
-            fixed = f"(<= (- {c} o) {_num(lo[other])}) (>= (- {c} o) {_num(hi[other])})"
-            low, high = _num(lo[axis]), _num(hi[axis])
-            lines.append(f"(assert (or {fixed} (< {b} {a}) (<= (- {b} o) {low}) (>= (- {a} o) {high})))")
-            lines.append(f"(assert (or {fixed} (< {a} {b}) (<= (- {a} o) {low}) (>= (- {b} o) {high})))")
-    return head + "; formula (5)\n" + "\n".join(lines) + "\n" + tail
 
 
 def solve(exe: str, text: str) -> tuple[str, float]:
@@ -80,7 +35,7 @@ def main() -> None:
     rounds = int(sys.argv[2]) if len(sys.argv) > 2 else 3
     exe = find_command("yices-smt2")  # as planc finds it (the venv's bin too)
     assert exe is not None, "yices-smt2 is not installed"
-    names = ("shared", "stair", "stair+chain", "stair+direction")
+    names = ("shared", "stair")
     columns = " | ".join(f"{n} s" for n in names)
     print(f"| scene | status | MB shared / stair | {columns} | stair/shared |")
     print("|---|---|---|" + "---:|" * (len(names) + 1))
@@ -89,12 +44,7 @@ def main() -> None:
         for n in (k, k - 1):
             variant = scene._replace(segments=n)
             stair = api.compile_scene(variant, encoding="stair")
-            texts = {
-                "shared": api.compile_scene(variant, encoding="shared"),
-                "stair": stair,
-                "stair+chain": chain(variant, stair),
-                "stair+direction": direction(variant, stair),
-            }
+            texts = {"shared": api.compile_scene(variant, encoding="shared"), "stair": stair}
             times: dict[str, list[float]] = {key: [] for key in texts}
             statuses = set()
             for _ in range(rounds):
