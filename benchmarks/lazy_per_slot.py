@@ -1,6 +1,7 @@
 """Experiment: the lazy strategy loading formula (5) per (slot, zone) instead of per zone
 for every slot: a zone that slot j of a candidate path meets joins slots j - w .. j + w
-only (w = 0, 1, 2; "all" is planc's way).  Stair encoding, `hit`, yices, the hardest
+only (w = 0, 1, 2; "all" is planc's way, every slot).  Each slot's formula (5) is built
+for it alone (no work for the other slots).  Stair encoding, `hit`, yices, the hardest
 problem of three large Moving AI maps at k and k - 1, one run each.
 
     python benchmarks/lazy_per_slot.py [MAPS_DIR] > benchmarks/records/lazy_per_slot.txt
@@ -16,11 +17,17 @@ from _common import ROOT
 from strategies import hardest
 
 from smtlib_planner.planner.lazy import Zones
-from smtlib_planner.scene.model import Scene
-from smtlib_planner.smt.encode import EncodeOptions, scale_of, zone_assertions
+from smtlib_planner.scene.model import Scene, Zone
+from smtlib_planner.smt.encode import EncodeOptions, scale_of
 from smtlib_planner.smt.formula import Node
+from smtlib_planner.smt.zones import zones
 from smtlib_planner.solvers.base import Job
 from smtlib_planner.solvers.registry import incremental_solver
+
+
+def zone_list(scene: Scene, indices: set[int]) -> list[Zone]:
+    """The zones of the obstacles `indices` as the encoder writes them (an int scene)."""
+    return zones(scene._replace(obstacles=tuple(scene.obstacles[i] for i in sorted(indices))))
 
 
 def solve(scene: Scene, window: int | None) -> tuple[str, int, int]:
@@ -41,8 +48,9 @@ def solve(scene: Scene, window: int | None) -> tuple[str, int, int]:
             if z not in active[j]:
                 active[j].add(z)
                 by_slot.setdefault(j, set()).add(z)
+        vertices = job.problem.vertices  # slot j + 1's formula (5), built for that slot alone
         return [
-            zone_assertions(scene, [scene.obstacles[i] for i in sorted(zs)], options)[j]
+            ("clears", vertices[j], vertices[j + 1], "o", tuple(zone_list(scene, zs)))
             for j, zs in by_slot.items()
         ]
 
