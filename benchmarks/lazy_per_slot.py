@@ -2,13 +2,16 @@
 for every slot: a zone that slot j of a candidate path meets joins slots j - w .. j + w
 only (w = 0, 1, 2; "all" is planc's way, every slot).  Each slot's formula (5) is built
 for it alone (no work for the other slots).  Stair encoding, `hit`, yices, the hardest
-problem of three large Moving AI maps at k and k - 1, one run each.
+problem of three large Moving AI maps at k and k - 1; medians of ROUNDS interleaved runs
+against planc's `solve_lazy` (`hit`, every slot, the same computation as "all" without
+this script's bookkeeping).
 
     python benchmarks/lazy_per_slot.py [MAPS_DIR] > benchmarks/records/lazy_per_slot.txt
 """
 
 from __future__ import annotations
 
+import statistics
 import sys
 import time
 from pathlib import Path
@@ -16,13 +19,15 @@ from pathlib import Path
 from _common import ROOT
 from strategies import hardest
 
-from smtlib_planner.planner.lazy import Zones
+from smtlib_planner.planner.lazy import Zones, solve_lazy
 from smtlib_planner.scene.model import Scene, Zone
 from smtlib_planner.smt.encode import EncodeOptions, scale_of
 from smtlib_planner.smt.formula import Node
 from smtlib_planner.smt.zones import zones
 from smtlib_planner.solvers.base import Job
 from smtlib_planner.solvers.registry import incremental_solver
+
+ROUNDS = 3
 
 
 def zone_list(scene: Scene, indices: set[int]) -> list[Zone]:
@@ -77,22 +82,26 @@ def solve(scene: Scene, window: int | None) -> tuple[str, int, int]:
 
 def main() -> None:
     folder = Path(sys.argv[1]) if len(sys.argv) > 1 else ROOT.parent / "shared" / "maps"
+    runs = {
+        "solve_lazy": lambda s: solve_lazy(s, "yices", policy="hit", options=EncodeOptions("stair")),
+        "all": lambda s: solve(s, None),
+        "window 2": lambda s: solve(s, 2),
+        "window 0": lambda s: solve(s, 0),
+    }
     for name in ("lak303d", "Boston_0_256", "orz900d"):
         scene, k = hardest(folder, name)
         for n in (k, k - 1):
             variant = scene._replace(segments=n)
-            base = None
-            for window in (None, 2, 1, 0):
-                t0 = time.perf_counter()
-                status, rounds, pairs = solve(variant, window)
-                seconds = time.perf_counter() - t0
-                base = base or seconds
-                shown = "all" if window is None else window
-                print(
-                    f"{name} N={n} window {shown}: {status} {seconds:.2f} s ({seconds / base:.2f}x all), "
-                    f"{rounds} rounds, {pairs} (slot, zone) pairs",
-                    flush=True,
-                )
+            times: dict[str, list[float]] = {key: [] for key in runs}
+            for _ in range(ROUNDS):  # interleaved
+                for key, run in runs.items():
+                    t0 = time.perf_counter()
+                    run(variant)
+                    times[key].append(time.perf_counter() - t0)
+            medians = {key: statistics.median(values) for key, values in times.items()}
+            base = medians["solve_lazy"]
+            cells = ", ".join(f"{key} {m:.2f} s ({m / base:.2f}x)" for key, m in medians.items())
+            print(f"{name} N={n}: {cells}", flush=True)
 
 
 if __name__ == "__main__":
