@@ -2,12 +2,14 @@
 solver's solved count, time and disagreements with the file's :status.
 
     python benchmarks/family_table.py [SEEDS] > benchmarks/records/family.txt
+    python benchmarks/family_table.py --maps MAP... > benchmarks/records/family-maps.txt
 
 Writes the family (`planc family`, the default rows) to a temporary folder, then runs
 every file as it is through yices-smt2 --incremental and z3 -in (binaries), cvc5 (its
 Python API in incremental mode, the wheel has no binary) and, when Debian's packages are
 installed (`apt-get install cvc4 cvc5`), the cvc4 and cvc5 binaries, 60 s each; an
-incremental file's answers must all match its statuses.
+incremental file's answers must all match its statuses.  With `--maps`, only the maps
+families of the given Moving AI maps (`planc family --maps`).
 """
 
 from __future__ import annotations
@@ -77,16 +79,21 @@ def contradicts(answer: str, status: str) -> bool:
 
 
 def main() -> None:
-    seeds = sys.argv[1] if len(sys.argv) > 1 else "5"
+    maps = sys.argv[sys.argv.index("--maps") + 1 :] if "--maps" in sys.argv else []
+    seeds = sys.argv[1] if len(sys.argv) > 1 and not maps else "5"
     with tempfile.TemporaryDirectory() as out:
-        families = "tablei,phase,length,incremental,large"
-        argv = [*PLANC, "family", out, "--seeds", seeds, "--jobs", "2", "--families", families, "--scenes"]
-        argv += [os.path.join("scenes", name) for name in sorted(os.listdir("scenes"))]
+        argv = [*PLANC, "family", out, "--jobs", "2"]
+        if maps:  # no random family: phase with no seeds has no instance
+            argv += ["--seeds", "0", "--families", "phase", "--maps", *maps]
+        else:
+            argv += ["--seeds", seeds, "--families", "tablei,phase,length,incremental,large", "--scenes"]
+            argv += [os.path.join("scenes", name) for name in sorted(os.listdir("scenes"))]
         t0 = time.perf_counter()
         done = subprocess.run(argv, env=planc_env(), check=True, capture_output=True, text=True)
         made = time.perf_counter() - t0
         rows = read_manifest(out)
-        print(f"# python benchmarks/family_table.py {seeds}: {len(rows)} files, written in {made:.1f} s")
+        shown = f"--maps {' '.join(maps)}" if maps else seeds
+        print(f"# python benchmarks/family_table.py {shown}: {len(rows)} files, written in {made:.1f} s")
         print(f"# {done.stdout.strip()}")
         table: dict[tuple[str, str], dict[str, list[float]]] = collections.defaultdict(dict)
         wrong: collections.Counter[tuple[str, str, str]] = collections.Counter()

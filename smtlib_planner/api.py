@@ -349,7 +349,7 @@ def benchmark_info(
         status = benchmark_status(scene, timeout, options)[0]
     elif status not in STATUSES:
         raise UsageError(f"status {status!r}: choose {', '.join(STATUSES)}")
-    return BenchmarkInfo(status, category, benchmark_source(scene))
+    return BenchmarkInfo(status, category, benchmark_source(scene, options.encoding))
 
 
 def benchmark_status(
@@ -390,8 +390,9 @@ def benchmark_status(
     return smt[0], seconds
 
 
-def benchmark_source(scene: Scene) -> tuple[str, ...]:
-    """The benchmark's :source text: who made it, from what."""
+def benchmark_source(scene: Scene, encoding: str = "shared") -> tuple[str, ...]:
+    """The benchmark's :source text: who made it, from what (and the encoding, when it is
+    not the default one)."""
     import datetime
 
     size = " x ".join(map(str, scene.space))
@@ -403,4 +404,4 @@ def benchmark_source(scene: Scene) -> tuple[str, ...]:
         "Target solver: yices, z3, cvc5",
         f"Scene: {scene.name or '(unnamed)'}, {size}, {len(scene.obstacles)} obstacles, "
         f"N = {scene.segments}, d = {scene.clearance}, {limit}",
-    )
+    ) + ((f"Encoding: {encoding} (README, The encodings)",) if encoding != "shared" else ())

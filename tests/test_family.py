@@ -131,3 +131,43 @@ def test_an_interrupted_family_resumes_where_it_stopped(
     (out / module.PROGRESS).write_text('{"day": "20260101", "options": {}}\n')
     again = family(str(out), rows, seeds=3, families=families, fresh=True)
     assert _without_times(again) == _without_times(whole)
+
+
+def test_the_maps_families(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """--maps: per problem N = k and k - 1, k from an independent fewest-turns search over
+    the map's cells, in the shared and the stair encoding; each file held to the library's
+    rules and answered as its status says."""
+    from test_maps import MAPS, fewest_runs, free_cells, map_lines
+
+    from smtlib_planner.bench import family as families
+    from smtlib_planner.scene.maps import read_scen
+
+    monkeypatch.setattr(families, "MAP_PROBLEMS", 3)
+    path = MAPS / "maze-32-32-4.map"
+    manifest = family(str(tmp_path), [], seeds=0, maps=[str(path)])
+    assert {(r["family"], r["encoding"]) for r in manifest} == {("maps", "shared"), ("maps-stair", "stair")}
+    problems = read_scen(str(MAPS / "maze-32-32-4-random-1.scen"))
+    free = free_cells(map_lines(path))
+    yices = solver_binary("yices-smt2")
+    seen = set()
+    for row in manifest:
+        assert row["category"] == "industrial" and row["logic"] == "QF_IDL"
+        index = int(row["name"].split("-p")[1].split("-N")[0])
+        k = fewest_runs(free, problems[index].start, problems[index].goal)
+        assert row["status"] == ("sat" if int(row["N"]) >= k else "unsat"), row
+        assert int(row["N"]) in (k, k - 1)
+        text = (tmp_path / row["path"]).read_text()
+        assert check_benchmark(text) == [], row["path"]
+        assert ("Encoding: stair" in text) == (row["encoding"] == "stair")
+        if yices is not None:
+            out = subprocess.run([yices], input=text, capture_output=True, text=True).stdout.split()
+            assert out == [row["status"]], row["path"]
+        seen.add((index, row["N"], row["encoding"]))
+    assert len(seen) == len(manifest) == 3 * 2 * 2  # 3 problems, k and k - 1, two encodings
+
+
+def test_a_map_without_its_problem_list_is_a_usage_error(tmp_path: Path) -> None:
+    lone = tmp_path / "lone.map"
+    lone.write_text((ROOT / "scenes" / "maps" / "maze-32-32-4.map").read_text())
+    with pytest.raises(UsageError, match=r"lone\*\.scen"):
+        family(str(tmp_path / "out"), [], seeds=0, maps=[str(lone)])

@@ -82,17 +82,21 @@ def walk_is_free(path: list[list[int]], free: set[tuple[int, int]]) -> bool:
 
 
 @pytest.mark.parametrize(
-    ("name", "count", "solver"),
+    ("name", "count", "solver", "encoding"),
     [
-        ("maze-32-32-4", 40, "yices"),
-        ("room-64-64-16", 30, "yices"),
-        ("random-64-64-20", 12, "yices"),
-        ("empty-48-48", 5, "yices"),
-        ("maze-32-32-4", 8, "z3"),
-        ("room-64-64-16", 6, "cvc5"),
+        ("maze-32-32-4", 40, "yices", "auto"),  # auto: the stair encoding
+        ("room-64-64-16", 30, "yices", "auto"),
+        ("random-64-64-20", 12, "yices", "auto"),
+        ("empty-48-48", 5, "yices", "auto"),
+        ("maze-32-32-4", 8, "z3", "auto"),
+        ("room-64-64-16", 6, "cvc5", "auto"),
+        ("maze-32-32-4", 12, "yices", "shared"),
+        ("random-64-64-20", 4, "z3", "shared"),
     ],
 )
-def test_sat_at_the_fewest_runs_and_unsat_one_below(name: str, count: int, solver: str) -> None:
+def test_sat_at_the_fewest_runs_and_unsat_one_below(
+    name: str, count: int, solver: str, encoding: str
+) -> None:
     grid = read_map(str(MAPS / f"{name}.map"))
     lines = map_lines(MAPS / f"{name}.map")
     free = free_cells(lines)
@@ -103,11 +107,12 @@ def test_sat_at_the_fewest_runs_and_unsat_one_below(name: str, count: int, solve
         k = fewest_runs(free, problem.start, problem.goal)
         assert k is not None, problem  # the lists' problems are all reachable
         scene, _ = to_scene(grid, problem, k)
-        found = api.plan(scene, solver=solver)
+        found = api.plan(scene, solver=solver, encoding=encoding)
         assert found.status == "sat" and found.segments is not None and found.segments <= k, problem
         assert found.path is not None and walk_is_free([list(map(int, p)) for p in found.path], free)
         if k >= 2:
-            assert api.plan(scene, solver=solver, segments=k - 1).status == "unsat", problem
+            below = api.plan(scene, solver=solver, segments=k - 1, encoding=encoding)
+            assert below.status == "unsat", problem
 
 
 def test_clearance_two_keeps_a_free_cell_beside_the_path() -> None:

@@ -10,6 +10,10 @@ The first box-obstacle motion-planning family for the library, in its layout:
 - `length`: with a length limit at the shortest length within N (sat) and one step below
   (unsat): QF_LIA, and the same scenes over the reals with clearance 1/2 (QF_LRA);
 - `crafted`: the scene files given with `--scenes`;
+- `maps`, `maps-stair` (industrial): the Moving AI maps given with `--maps`, each with the
+  `.scen` beside it; MAP_PROBLEMS problems spread over the list, each at N = the fewest
+  segments k (sat) and k - 1 (unsat), in the shared encoding and in the stair one (the
+  same questions, planc's two planar formulations);
 - `large`: scaled-up 3D, 1280^3 with 1,024 and 4,096 small boxes, N = 20 and 4 (QF_IDL;
   not in the default list: each status takes yices and z3 seconds to tens of seconds);
 - `incremental` (`OUT/incremental/...`): the `--minimize segments` search as one script:
@@ -45,7 +49,7 @@ from ..planner.path import blocked_reason
 from ..scene.generate import random_scene, small_boxes_scene
 from ..scene.model import Scene
 from ..smt.compile import emit
-from ..smt.encode import SHARED, declared_logic, describe
+from ..smt.encode import SHARED, EncodeOptions, declared_logic, describe
 from ..smt.formula import boolean, implies
 from ..smt.printer import BenchmarkInfo, incremental_checks, write_problem
 from ..solvers.base import Job
@@ -57,7 +61,7 @@ from .tasks import run_tasks, write_csv
 MAX_BYTES = 50 << 20  # the library's limit per file
 COLUMNS = [
     "path", "logic", "status", "category", "family", "name", "W", "M", "N", "d", "L", "seed",
-    "obstacles", "bytes", "sha256", "yices_s", "z3_s",
+    "obstacles", "bytes", "sha256", "yices_s", "z3_s", "encoding",
 ]  # fmt: skip
 FAMILIES = ("tablei", "phase", "length", "incremental", "large")
 DEFAULT = FAMILIES[:4]  # large on request only
@@ -74,6 +78,49 @@ class Instance(NamedTuple):
     row: Row | None
     seed: int | None
     fewest: int | None = None  # the fewest segments (the incremental family's questions)
+    encoding: str = "shared"
+
+
+MAP_PROBLEMS = 4  # problems per map, spread over its .scen (whose buckets grow harder)
+MAP_SEGMENTS = 400  # the grid planner's bound when it finds a map problem's fewest segments
+
+
+def map_instances(paths: Sequence[str]) -> list[Instance]:
+    """The maps families' instances: per map, MAP_PROBLEMS problems of its `.scen` (the
+    last one and others evenly before it) at k and k - 1, in both planar encodings."""
+    from ..scene.maps import read_map, read_scen, to_scene
+
+    out = []
+    for path in paths:
+        grid = read_map(path)
+        problems = read_scen(scen_of(path))
+        stem = os.path.splitext(os.path.basename(path))[0]
+        picks = sorted({(len(problems) * (i + 1)) // MAP_PROBLEMS - 1 for i in range(MAP_PROBLEMS)} - {-1})
+        for index in picks:
+            scene, _ = to_scene(grid, problems[index], MAP_SEGMENTS, name=f"{stem}-p{index}")
+            try:
+                k = solve_grid(scene).segments
+            except GridTooLarge:
+                continue
+            if k is None or k < 2:
+                continue
+            for n in (k, k - 1):
+                for family, encoding in (("maps", "shared"), ("maps-stair", "stair")):
+                    named = _named(scene._replace(segments=n), family)
+                    out.append(Instance(family, "industrial", named, None, None, encoding=encoding))
+    return out
+
+
+def scen_of(path: str) -> str:
+    """The Moving AI problem list beside a `.map`: `<name>.map.scen`, else the first
+    `<name>*.scen` in its folder."""
+    if os.path.exists(path + ".scen"):
+        return path + ".scen"
+    folder, stem = os.path.split(os.path.splitext(path)[0])
+    found = sorted(f for f in os.listdir(folder or ".") if f.startswith(stem) and f.endswith(".scen"))
+    if not found:
+        raise UsageError(f"{path}: no {stem}*.scen problem list beside it")
+    return os.path.join(folder, found[0])
 
 
 def instances(rows: Sequence[Row], seeds: int, families: Sequence[str] = DEFAULT) -> list[Instance]:
@@ -154,10 +201,11 @@ def write_one(task: tuple[str, Instance, str, str, float]) -> tuple[str, dict[st
         assert instance.fewest is not None
         text, status, seconds = incremental_text(scene, instance.fewest, instance.category, timeout)
     else:
-        status, seconds = benchmark_status(scene, timeout)
-        info = BenchmarkInfo(status, instance.category, benchmark_source(scene))
+        options = EncodeOptions(instance.encoding)
+        status, seconds = benchmark_status(scene, timeout, options)
+        info = BenchmarkInfo(status, instance.category, benchmark_source(scene, instance.encoding))
         buffer = io.StringIO()
-        emit(scene, buffer, benchmark=info)
+        emit(scene, buffer, options, benchmark=info)
         text = buffer.getvalue()
     if len(text) > MAX_BYTES:
         return key, None  # over the library's 50 MB
@@ -178,6 +226,7 @@ def write_one(task: tuple[str, Instance, str, str, float]) -> tuple[str, dict[st
         "obstacles": str(len(scene.obstacles)), "bytes": str(len(text)),
         "sha256": hashlib.sha256(body.encode()).hexdigest(),
         "yices_s": _seconds(seconds, "yices"), "z3_s": _seconds(seconds, "z3"),
+        "encoding": instance.encoding,
     }  # fmt: skip
     return key, row
 
@@ -235,6 +284,7 @@ def family(
     *,
     seeds: int = 3,
     scenes: Sequence[str] = (),
+    maps: Sequence[str] = (),
     families: Sequence[str] = DEFAULT,
     jobs: int = 1,
     scheduler: str | None = None,
@@ -250,13 +300,14 @@ def family(
     same however the tasks were run."""
     options = {
         "rows": [list(r) for r in rows], "seeds": seeds, "scenes": [os.path.abspath(p) for p in scenes],
-        "families": list(families), "timeout": timeout,
+        "families": list(families), "timeout": timeout, "maps": [os.path.abspath(p) for p in maps],
     }  # fmt: skip
     todo = instances(rows, seeds, families)
     for path in scenes:
         scene = load_scene(path)
         name = os.path.splitext(os.path.basename(path))[0]
         todo.append(Instance("crafted", "crafted", scene._replace(name=f"crafted-{name}"), None, None))
+    todo += map_instances(maps)
     os.makedirs(out_dir, exist_ok=True)
     progress = os.path.join(out_dir, PROGRESS)
     day, done = (None, {}) if fresh else _resume(progress, options, out_dir)

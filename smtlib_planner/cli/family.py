@@ -11,7 +11,8 @@ from .common import seconds, solver_signals
 DESCRIPTION = (
     "Write a family of SMT-LIB benchmark files (OUT/non-incremental/<LOGIC>/<YYYYMMDD>-planc-"
     "<family>/*.smt2) and OUT/manifest.csv: Table I instances, the phase transition (N = the "
-    "fewest segments and one less), length-bounded pairs (QF_LIA), and --scenes files; every "
+    "fewest segments and one less), length-bounded pairs (QF_LIA), --scenes files and --maps "
+    "Moving AI maps (at the fewest segments and one less, in both planar encodings); every "
     "status decided by solving (yices and z3 agree, the path checked, the grid planner too)."
 )
 DEFAULT_ROWS = "20:4:8,40:16:10,80:32:12,160:64:14,320:128:14"
@@ -22,6 +23,13 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--rows", metavar="W:M:N,...", help=f"Table I rows ({DEFAULT_ROWS})")
     p.add_argument("--seeds", type=int, default=3, help="scenes per row (3)")
     p.add_argument("--scenes", nargs="*", default=[], metavar="FILE", help="scene files: the crafted family")
+    p.add_argument(
+        "--maps",
+        nargs="*",
+        default=[],
+        metavar="MAP",
+        help="Moving AI .map files, each with its .scen beside it: the maps and maps-stair families",
+    )
     p.add_argument(
         "--families",
         default="tablei,phase,length,incremental",
@@ -54,7 +62,7 @@ def _run(args: argparse.Namespace) -> int:
         raise UsageError(f"--families: {unknown[0]!r} is not one of {', '.join(FAMILIES)}")
     rows = parse_rows(args.rows or DEFAULT_ROWS)
     manifest = family(
-        args.out, rows, seeds=args.seeds, scenes=args.scenes, families=chosen,
+        args.out, rows, seeds=args.seeds, scenes=args.scenes, maps=args.maps, families=chosen,
         jobs=args.jobs, scheduler=args.scheduler, timeout=args.timeout, fresh=args.fresh,
     )  # fmt: skip
     counts = collections.Counter((r["family"], r["logic"], _status(r["status"])) for r in manifest)
