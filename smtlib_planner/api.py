@@ -167,7 +167,7 @@ def plan_loaded(
         result = run(scene, adapter, Job(scene, options), timeout, presolve, direct=presolve)
         if adapter.uses_smt and result.presolve is None:
             result.extra["strategy"] = "full"
-    if "strategy" in result.extra:  # an SMT encoding was solved
+    if "strategy" in result.extra or (adapter is None and result.presolve is None):  # SMT solvers ran
         result.extra["encoding"] = options.encoding
     if explain and result.status == "unsat":
         assert adapter is not None

@@ -153,3 +153,5 @@ def test_the_stair_encoding_is_for_planar_scenes(tmp_path: Path) -> None:
     assert solved["encoding"] == "stair"
     cube = planc("--solve", "scenes/drone-building.yaml", "--no-presolve", "--format", "json").stdout
     assert json.loads(cube)["encoding"] == "shared"
+    every = planc("--solve", "scenes/maze.yaml", "--solver", "all", "--no-presolve", "--format", "json")
+    assert json.loads(every.stdout)["encoding"] == "stair"
