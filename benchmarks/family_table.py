@@ -24,6 +24,7 @@ import time
 from _common import PLANC, planc_env
 
 from smtlib_planner.bench.family import read_manifest
+from smtlib_planner.errors import SolverError
 from smtlib_planner.solvers.process import find_command
 
 TIMEOUT = 60
@@ -56,7 +57,10 @@ def cvc5_api(text: str) -> tuple[str, float]:
     parser = cvc5.InputParser(solver, symbols)
     t0 = time.perf_counter()
     parser.setStringInput(cvc5.InputLanguage.SMT_LIB_2_6, text, "family")
-    out = invoke_all(parser, solver, symbols, TIMEOUT)
+    try:
+        out = invoke_all(parser, solver, symbols, TIMEOUT)
+    except SolverError:  # its time limit: not solved
+        return "timeout", TIMEOUT
     return ",".join(out.split()) or "none", time.perf_counter() - t0
 
 
