@@ -40,7 +40,7 @@ ENCODINGS = ("auto", "shared", "paper", "stair")  # auto: stair for planar scene
 
 def chosen_options(scene: Scene, options: EncodeOptions) -> EncodeOptions:
     """`options` with the encoding `auto` resolved for `scene` (stair where it is planar:
-    3-4x faster to solve on maps, BENCHMARKS.md Decisions; shared in 3D); a `UsageError`
+    2.7-4x faster to solve on maps, BENCHMARKS.md Decisions; shared in 3D); a `UsageError`
     for the stair encoding in 3D."""
     if options.encoding == "auto":
         return options._replace(encoding="stair" if scene.dim == 2 else "shared")

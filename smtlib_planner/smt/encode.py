@@ -1,6 +1,6 @@
 """Scene -> formula: the paper's formulas (1)-(6) for N axis-parallel segments.
 
-Two encodings give the same answers:
+Three encodings give the same answers:
 
 - ``shared`` (default): N+1 path vertices per axis; segment i runs from vertex i-1 to
   vertex i, so the joining equalities (3) become sharing, the clearance atoms of a
@@ -16,7 +16,7 @@ Two encodings give the same answers:
   N+1 empty; one that starts along y leaves slot 1 empty; the one extra assertion is
   "slot 1 or slot N+1 is empty".  Formula (5) for a slot along x is then ``y <= lo_y or
   y >= hi_y or both x's below lo_x or both above hi_x``: 6 atoms, not 8, and no
-  equalities.  3-4x faster to solve on the Moving AI maps (BENCHMARKS.md, Decisions).
+  equalities.  2.7-4x faster to solve on large Moving AI maps (BENCHMARKS.md, Decisions).
 
 Every coordinate is a variable minus the origin ``o``, so bounds against constants are
 difference atoms ``(op (- x o) c)`` and the text stays in QF_IDL/QF_RDL.
