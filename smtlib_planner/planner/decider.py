@@ -5,7 +5,8 @@ The base formula is the scene's with its N (and, when length is minimised, formu
 with a bound every path meets, N x the longest side, unless the scene sets L). Then:
 
 - ``e_k => vertex k = vertex k-1`` (segment k is empty) for k = 1..N, asserted once:
-  "at most s segments" assumes e_{s+1} .. e_N;
+  "at most s segments" assumes e_{s+1} .. e_N (the stair encoding's ``e_k``: slot k+1
+  is empty, and slot 1 or slot k is; `encode.empty_slots`);
 - ``l_j => sum of len_i <= L_j``, asserted when the bound L_j is first asked for.
 
 With `lazy`, the base formula has no obstacles: they join it as candidate paths hit them
