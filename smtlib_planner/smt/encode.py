@@ -137,7 +137,7 @@ def _length(segs: list[Segment], lengths: list[str], limit: Num, stair: bool = F
     names = iter(lengths)
     for j, (a, b) in enumerate(segs, 1):
         # stair: one variable per slot, for the axis it moves along (the other keeps its name)
-        pairs = [(a[(j + 1) % 2], b[(j + 1) % 2])] if stair else zip(a, b, strict=True)
+        pairs = [(a[moving(j)], b[moving(j)])] if stair else zip(a, b, strict=True)
         for x, y in pairs:
             ell = next(names)
             out.append(lin("<=", ((1, y), (-1, x), (-1, ell)), 0))
@@ -153,10 +153,10 @@ def _layout(scene: Scene, encoding: str, scale: int = 1) -> tuple[Problem, list[
     """The declarations: every variable, the path vertices, the segments' end points."""
     if encoding not in ENCODINGS:
         raise ValueError(f"unknown encoding {encoding!r}")
-    pool = VarPool(scene.dim)
-    n = scene.segments
     if encoding == "stair":
         return _stair_layout(scene, scale)
+    pool = VarPool(scene.dim)
+    n = scene.segments
     if encoding == "shared":
         verts = [pool.vertex(str(i)) for i in range(n + 1)]
         segs = list(itertools.pairwise(verts))
@@ -170,6 +170,11 @@ def _layout(scene: Scene, encoding: str, scale: int = 1) -> tuple[Problem, list[
     return Problem(sort, ORIGIN, pool.names, verts, lengths, scale), segs
 
 
+def moving(j: int) -> int:
+    """The axis slot j of the stair encoding moves along: x (0) for odd j, y (1) for even."""
+    return (j + 1) % 2
+
+
 def _stair_layout(scene: Scene, scale: int) -> tuple[Problem, list[Segment]]:
     """The stair encoding's vertices: vertex 0 is (x0, y0), slot j replaces the x name
     (odd j) or the y name (even j) of vertex j-1 by x{j} or y{j}; N+1 slots."""
@@ -179,7 +184,7 @@ def _stair_layout(scene: Scene, scale: int) -> tuple[Problem, list[Segment]]:
     for j in range(1, scene.segments + 2):
         x, y = verts[-1]
         verts.append((f"x{j}", y) if j % 2 else (x, f"y{j}"))
-    names = [ORIGIN, "x0", "y0"] + [v[(j + 1) % 2] for j, v in enumerate(verts) if j]
+    names = [ORIGIN, "x0", "y0"] + [v[moving(j)] for j, v in enumerate(verts) if j]
     lengths = [f"len{j}" for j in range(1, len(verts))] if scene.max_length is not None else []
     sort: Sort = "Int" if scene.domain == "int" else "Real"
     problem = Problem(sort, ORIGIN, names + lengths, verts, lengths, scale)
@@ -191,10 +196,9 @@ def _stair_shape(segs: tuple[Segment, ...], space: tuple[Num, ...]) -> list[tupl
     (2) and (2b): the slots alternate by construction)."""
     out: list[tuple[str, Node]] = [("1", _bounds(segs[0][0], space))]
     for j, (_, b) in enumerate(segs, 1):
-        axis = (j + 1) % 2  # the axis slot j moves along
-        out.append(("1", _bounds((b[axis],), (space[axis],))))
+        out.append(("1", _bounds((b[moving(j)],), (space[moving(j)],))))
     (a1, b1), (an, bn) = segs[0], segs[-1]
-    last = (len(segs) + 1) % 2
+    last = moving(len(segs))
     out.append(("2", disj([diff("=", a1[0], b1[0], 0), diff("=", an[last], bn[last], 0)])))
     return out
 
@@ -212,8 +216,7 @@ def empty_slots(problem: Problem, encoding: str) -> list[Node]:
         ]
 
     def empty(j: int) -> Node:
-        axis = (j + 1) % 2
-        return diff("=", vertices[j][axis], vertices[j - 1][axis], 0)
+        return diff("=", vertices[j][moving(j)], vertices[j - 1][moving(j)], 0)
 
     return [conj([empty(k + 1), disj([empty(1), empty(k)])]) for k in range(1, len(vertices) - 1)]
 
