@@ -171,3 +171,17 @@ def test_a_map_without_its_problem_list_is_a_usage_error(tmp_path: Path) -> None
     lone.write_text((ROOT / "scenes" / "maps" / "maze-32-32-4.map").read_text())
     with pytest.raises(UsageError, match=r"lone\*\.scen"):
         family(str(tmp_path / "out"), [], seeds=0, maps=[str(lone)])
+
+
+def test_bad_maps_on_the_command_line(tmp_path: Path) -> None:
+    """A missing map, or one without its .scen: one line, exit 2, no output folder; and
+    --encoding stair on a 3D scene with --solve: exit 2."""
+    lone = tmp_path / "lone.map"
+    lone.write_text((ROOT / "scenes" / "maps" / "maze-32-32-4.map").read_text())
+    for bad in (str(tmp_path / "nosuch.map"), str(lone)):
+        out = tmp_path / "out"
+        done = planc("family", str(out), "--seeds", "0", "--maps", bad)
+        assert done.returncode == 2 and done.stderr.strip().count("\n") == 0, done.stderr
+        assert bad in done.stderr and not out.exists()
+    solved = planc("--solve", "scenes/drone-building.yaml", "--encoding", "stair")
+    assert solved.returncode == 2 and "planar" in solved.stderr and solved.stdout == ""
