@@ -13,6 +13,7 @@ import sys
 import time
 import uuid
 from pathlib import Path
+from typing import Any
 
 import pytest
 from conftest import ROOT
@@ -92,21 +93,44 @@ def test_a_child_left_holding_stdout_does_not_hold_planc(tmp_path: Path, marker:
     assert_none_left(marker)
 
 
-@pytest.mark.parametrize(("signum", "code"), [(signal.SIGTERM, 143), (signal.SIGINT, 130)])
-def test_a_signal_to_planc_ends_the_solver_group(tmp_path: Path, marker: str, signum: int, code: int) -> None:
-    solver = wrapper(tmp_path, child(marker))
+def solving(tmp_path: Path, marker: str, sigint: Any = signal.SIG_DFL) -> subprocess.Popen[bytes]:
+    """planc solving with a solver that hangs, once the solver's child runs.
+
+    `sigint` is the SIGINT disposition planc inherits.  A shell without job control starts
+    background commands (`cmd &`, and so test suites run by such a CI) with SIGINT ignored,
+    and Python keeps an inherited SIG_IGN: without setting it here, the SIGINT case failed
+    whenever the suite itself ran that way (the flaky 20 s time-out)."""
     proc = subprocess.Popen(
-        [*PLANC, "--solve", MAZE, "--solver-cmd", solver],
+        [*PLANC, "--solve", MAZE, "--solver-cmd", wrapper(tmp_path, child(marker))],
         cwd=ROOT,
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
+        preexec_fn=lambda: signal.signal(signal.SIGINT, sigint),
     )
     deadline = time.monotonic() + 20
     while not marked(marker) and time.monotonic() < deadline:
         time.sleep(0.05)
     assert marked(marker), "the solver's child never started"
+    return proc
+
+
+@pytest.mark.parametrize(("signum", "code"), [(signal.SIGTERM, 143), (signal.SIGINT, 130)])
+@pytest.mark.parametrize(
+    "inherited", [signal.SIG_DFL, signal.SIG_IGN], ids=["sigint-default", "sigint-ignored"]
+)
+def test_a_signal_to_planc_ends_the_solver_group(
+    tmp_path: Path, marker: str, signum: int, code: int, inherited: Any
+) -> None:
+    proc = solving(tmp_path, marker, inherited)
     t0 = time.monotonic()
     proc.send_signal(signum)
+    if signum == signal.SIGINT and inherited == signal.SIG_IGN:
+        # POSIX convention (nohup, `planc ... &` in a script): an ignored SIGINT stays
+        # ignored; planc goes on, and SIGTERM still ends it and its solver
+        with pytest.raises(subprocess.TimeoutExpired):
+            proc.wait(timeout=1)
+        proc.send_signal(signal.SIGTERM)
+        code = 143
     _, err = proc.communicate(timeout=20)
     assert proc.returncode == code, err
     assert time.monotonic() - t0 < 5

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import io
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -11,7 +12,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from smtlib_planner.errors import SceneError
+from smtlib_planner.errors import MAX_SHOWN, SceneError
 from smtlib_planner.scene.load import load_scene
 from smtlib_planner.smt.compile import emit
 
@@ -77,7 +78,11 @@ def _outcome(text: str) -> None:
     try:
         scene = load_scene(text, "fuzz.yaml")
     except SceneError as exc:
-        assert exc.lines() and all(p.startswith("fuzz.yaml:") or p.startswith("--") for p in exc.lines())
+        lines = exc.lines()
+        if re.fullmatch(r"\.\.\. and \d+ more", lines[-1]):  # the problems past those shown
+            lines = lines[:-1]
+            assert len(lines) <= MAX_SHOWN, lines
+        assert lines and all(p.startswith("fuzz.yaml:") or p.startswith("--") for p in lines), lines
         assert all("\n" not in p for p in exc.lines())
         return
     if len(scene.obstacles) * scene.segments <= 20_000:
@@ -134,6 +139,18 @@ def test_mutated_scenes(text: str) -> None:
     ],
 )
 def test_hostile_inputs(text: str) -> None:
+    _outcome(text)
+
+
+def test_many_problems_end_with_a_count_line() -> None:
+    """A 3D space over 2D obstacles gives a problem per coordinate: more than are shown."""
+    maze = (ROOT / "scenes" / "maze-32-32-4-1.yaml").read_text()
+    text = re.sub(r"(?m)^space: \[(\d+), (\d+)\]", r"space: [\1, \2, 21]", maze)
+    assert text != maze
+    with pytest.raises(SceneError) as caught:
+        load_scene(text, "fuzz.yaml")
+    assert len(caught.value.problems) > MAX_SHOWN
+    assert re.fullmatch(r"\.\.\. and \d+ more", caught.value.lines()[-1])
     _outcome(text)
 
 
