@@ -85,8 +85,23 @@ class GridTooLarge(SolverError):
 
 
 class Terminated(BaseException):
-    """planc got SIGTERM: unwinds like an interrupt, so every solver it started ends."""
+    """planc got SIGTERM (or SIGHUP): unwinds like an interrupt, so every solver it
+    started ends and no temporary file is left; `signum` gives the exit code 128 + n."""
+
+    def __init__(self, signum: int = 15) -> None:
+        super().__init__(signum)
+        self.signum = signum
+
+
+class InternalError(PlancError):
+    """A bug of planc's (an exception nobody foresaw): exit 4, the traceback under --debug."""
+
+    exit_code = 4
 
 
 class StdoutClosed(Exception):
     """Whoever reads planc's standard output has gone away (not an error of planc's)."""
+
+
+class StdoutFailed(UsageError):
+    """Standard output cannot be written (a full disk): the answer was not delivered."""

@@ -163,11 +163,10 @@ def plot(scene: Scene, result: dict[str, Any], path: str) -> None:
     else:
         _spatial(fig.add_subplot(1, 1, 1, projection="3d"), scene, points, smooth, _colours(result))
     fig.suptitle(_title(scene, result))
-    tmp = f"{path}.tmp{os.path.splitext(path)[1]}"
+    from .files import output
+
     try:
-        fig.savefig(tmp, dpi=110)
-        os.replace(tmp, path)
+        with output(path, "wb") as out:
+            fig.savefig(out, dpi=110, format=os.path.splitext(path)[1][1:].lower())
     finally:
         plt.close(fig)
-        if os.path.exists(tmp):
-            os.unlink(tmp)

@@ -107,10 +107,10 @@ def write_log(
         lines.append(f"{len(runs)} runs")
         lines += [_values(run) for run in runs]
         lines.append(".")
-    tmp = path + ".tmp"
-    with open(tmp, "w") as f:
+    from ..files import output
+
+    with output(path) as f:
         f.write("\n".join(lines) + "\n")
-    os.replace(tmp, path)
 
 
 def _values(run: Run) -> str:

@@ -338,12 +338,12 @@ def _on_cluster(tasks: Sequence[Any], work: Callable[[Any], Any], scheduler: str
 
 def write_csv(path: str, rows: list[dict[str, str]], columns: list[str]) -> None:
     """Write through a temporary file, so an interrupted run leaves the last good table."""
-    tmp = path + ".tmp"
-    with open(tmp, "w", newline="") as f:
+    from ..files import output
+
+    with output(path, newline="") as f:
         writer = csv.DictWriter(f, fieldnames=columns)
         writer.writeheader()
         writer.writerows(rows)
-    os.replace(tmp, path)
 
 
 def ompl_runs(runs: list[tuple[Task, Solved]]) -> list[ompl_log.Run]:

@@ -7,7 +7,7 @@ import os
 import time
 
 from ..errors import UsageError
-from .common import seconds, solver_signals
+from .common import seconds
 
 DESCRIPTION = (
     "Regenerate the paper's Table I (OUT/table1.csv and OUT/table1.md, each row beside the "
@@ -47,8 +47,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    with solver_signals():
-        return _run(args)
+    return _run(args)
 
 
 def _run(args: argparse.Namespace) -> int:

@@ -8,7 +8,7 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from typing import Any
 
-from ..errors import StdoutClosed, Terminated
+from ..errors import StdoutClosed, StdoutFailed, Terminated
 
 
 def seconds(text: str) -> float:
@@ -50,28 +50,35 @@ def print_result(result: dict[str, object], fmt: str | None) -> None:
 
 @contextmanager
 def stdout_guard() -> Iterator[None]:
-    """Tell a closed standard output apart from any other broken pipe (a solver's)."""
+    """Tell a closed standard output apart from any other broken pipe (a solver's), and
+    a standard output that cannot be written (a full disk, /dev/full) from an answer."""
     try:
         yield
     except BrokenPipeError:
         raise StdoutClosed() from None
+    except OSError as exc:
+        raise StdoutFailed(f"cannot write standard output: {exc.strerror or exc}") from None
 
 
 @contextmanager
-def solver_signals() -> Iterator[None]:
-    """While solvers may run: SIGTERM unwinds planc like Ctrl-C (`Terminated`), so the
-    `finally` blocks end every solver's process group (only the main thread can set it)."""
+def unwinding_signals() -> Iterator[None]:
+    """SIGTERM and SIGHUP unwind planc like Ctrl-C (`Terminated`), so the `finally`
+    blocks end every solver's process group and remove every temporary file (only the
+    main thread can set handlers; an ignored SIGHUP, as under nohup, stays ignored)."""
     import signal
 
     def terminate(signum: int, frame: Any) -> None:
-        raise Terminated()
+        raise Terminated(signum)
 
+    previous: dict[int, Any] = {}
     try:
-        previous = signal.signal(signal.SIGTERM, terminate)
+        for signum in (int(signal.SIGTERM), int(signal.SIGHUP)):
+            if signal.getsignal(signum) != signal.SIG_IGN:
+                previous[signum] = signal.signal(signum, terminate)
     except ValueError:  # called from another thread: leave signals alone
-        yield
-        return
+        pass
     try:
         yield
     finally:
-        signal.signal(signal.SIGTERM, previous)
+        for signum, handler in previous.items():
+            signal.signal(signum, handler)

@@ -6,7 +6,7 @@ import argparse
 import collections
 
 from ..errors import UsageError
-from .common import seconds, solver_signals
+from .common import seconds
 
 DESCRIPTION = (
     "Write a family of SMT-LIB benchmark files (OUT/non-incremental/<LOGIC>/<YYYYMMDD>-planc-"
@@ -46,8 +46,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    with solver_signals():
-        return _run(args)
+    return _run(args)
 
 
 def _run(args: argparse.Namespace) -> int:

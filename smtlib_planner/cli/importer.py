@@ -115,15 +115,8 @@ def _segments(scene: Scene, given: int | None) -> tuple[int, str]:
 
 
 def _write(path: str, text: str) -> None:
-    """Through a temporary file renamed into place: no partial scene on an error."""
-    import tempfile
+    """No partial scene on an error (`files.output`)."""
+    from ..files import output
 
-    folder = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(prefix=".planc-", suffix=".yaml", dir=folder)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as out:
-            out.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        os.unlink(tmp)
-        raise
+    with output(path, encoding="utf-8", newline="\n") as out:
+        out.write(text)

@@ -11,11 +11,20 @@ import argparse
 import importlib
 import os
 import sys
+import traceback
 from collections.abc import Callable, Sequence
 from types import ModuleType
 from typing import NamedTuple
 
-from ..errors import PlancError, SceneError, SolverError, StdoutClosed, Terminated
+from ..errors import (
+    InternalError,
+    PlancError,
+    SceneError,
+    SolverError,
+    StdoutClosed,
+    StdoutFailed,
+    Terminated,
+)
 from ..version import __version__
 
 
@@ -34,7 +43,8 @@ COMMANDS = {
 }
 EPILOG = (
     "Exit codes: 0 path found (or compiled), 1 no path within the limits, 2 bad input or usage, "
-    "3 solver failure.  More commands: planc plot SCENE RESULT.json, planc decode SCENE ANSWER, "
+    "3 solver failure, 4 internal error (--debug shows its traceback).  More commands: "
+    "planc plot SCENE RESULT.json, planc decode SCENE ANSWER, "
     "planc family OUT, planc import MAP, planc bench table1|sweep-n|sweep-d|sweep-length|peers, "
     "planc selftest (each with --help)."
 )
@@ -100,12 +110,14 @@ def parse(argv: list[str]) -> argparse.Namespace:
 
 def main(argv: Sequence[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
+    debug = "--debug" in argv  # any command: an internal error's traceback
+    argv = [a for a in argv if a != "--debug"]
     try:
         args = parse(argv)
     except SystemExit as exc:  # argparse: --help/--version (0) or a usage error (2)
         return int(exc.code or 0)
     name = COMMANDS[args.command].module if args.command in COMMANDS else "planc"
-    return _guarded(lambda: int(_module(name).run(args)))
+    return _guarded(lambda: int(_module(name).run(args)), debug)
 
 
 def report(error: PlancError) -> None:
@@ -129,27 +141,45 @@ def _end_solvers() -> None:
         process.end_all()
 
 
-def _guarded(command: Callable[[], int]) -> int:
+def _silence_stdout() -> None:
+    """Point stdout at /dev/null, so the exit-time flush of what could not be written
+    stays quiet (and does not turn the exit code into 120)."""
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, sys.stdout.fileno())
+
+
+def _guarded(command: Callable[[], int], debug: bool = False) -> int:
     """Run a command; every planc error becomes its line(s) on stderr and its exit code.
-    SIGINT and SIGTERM (see `common.solver_signals`) end planc with 130 and 143, and
-    every solver it started with it."""
+    SIGINT, SIGTERM and SIGHUP (see `common.unwinding_signals`) end planc with 130, 143
+    and 129, and every solver it started with it; anything unforeseen is exit 4."""
+    from .common import unwinding_signals
+
     try:
-        return command()
+        with unwinding_signals():
+            return command()
     except PlancError as exc:
+        if isinstance(exc, StdoutFailed):
+            _silence_stdout()
         report(exc)
         return exc.exit_code
     except StdoutClosed:  # `planc scene.yaml | head`: the reader left, not an error
-        devnull = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(devnull, sys.stdout.fileno())  # so the exit-time flush stays quiet
+        _silence_stdout()
         return 0
     except KeyboardInterrupt:
         _end_solvers()
         print("planc: interrupted", file=sys.stderr)
         return 130
-    except Terminated:
+    except Terminated as exc:
         _end_solvers()
         print("planc: terminated", file=sys.stderr)
-        return 143
+        return 128 + exc.signum
+    except Exception as exc:  # a bug of planc's: one line, the traceback only when asked
+        _end_solvers()
+        if debug:
+            traceback.print_exc()
+        hint = "" if debug else " (--debug shows the traceback)"
+        print(f"planc: internal error: {type(exc).__name__}: {str(exc)[:300]}{hint}", file=sys.stderr)
+        return InternalError.exit_code
 
 
 if __name__ == "__main__":

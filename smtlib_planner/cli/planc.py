@@ -8,7 +8,7 @@ import sys
 from ..errors import SolverError, UsageError
 from ..scene.load import read_scene
 from ..scene.model import Scene
-from .common import megabytes, print_result, seconds, solver_signals, stdout_guard
+from .common import megabytes, print_result, seconds, stdout_guard
 
 OVERRIDES = ("segments", "clearance", "max_length")
 
@@ -129,8 +129,7 @@ def run(args: argparse.Namespace) -> int:
         return compile_scene(args)
     if args.output:
         raise UsageError("-o writes the SMT-LIB2 script; it cannot be combined with --solve")
-    with solver_signals():
-        return solve(args)
+    return solve(args)
 
 
 def load(args: argparse.Namespace) -> Scene:

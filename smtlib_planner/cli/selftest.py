@@ -6,7 +6,7 @@ from __future__ import annotations
 import argparse
 
 from ..errors import UsageError
-from .common import seconds, solver_signals
+from .common import seconds
 
 DESCRIPTION = (
     "Differential test: random scenes, every installed SMT solver and both encodings against "
@@ -32,8 +32,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    with solver_signals():
-        return _run(args)
+    return _run(args)
 
 
 def _run(args: argparse.Namespace) -> int:

@@ -3,10 +3,9 @@
 from __future__ import annotations
 
 import gc
-import os
 from collections.abc import Iterator
 from contextlib import contextmanager
-from typing import TextIO
+from typing import IO
 
 from ..scene.model import Scene
 from .encode import SHARED, EncodeOptions, declared_logic, describe, encode, encode_stream
@@ -33,7 +32,7 @@ def build(scene: Scene, options: EncodeOptions = SHARED) -> Problem:
 
 
 def emit(
-    scene: Scene, stream: TextIO, options: EncodeOptions = SHARED, benchmark: BenchmarkInfo | None = None
+    scene: Scene, stream: IO[str], options: EncodeOptions = SHARED, benchmark: BenchmarkInfo | None = None
 ) -> str:
     """Write the script for `scene` to `stream` as it is built; returns its logic.  With
     `benchmark`, an SMT-LIB benchmark file (`printer.BenchmarkInfo`).
@@ -50,16 +49,9 @@ def emit(
 def emit_file(
     scene: Scene, path: str, options: EncodeOptions = SHARED, benchmark: BenchmarkInfo | None = None
 ) -> str:
-    """Write the script to `path` atomically: a temporary file renamed into place."""
-    import tempfile  # 8 ms to import: only when writing a file
+    """Write the script to `path` whole or not at all (`files.output`)."""
+    from ..files import output
 
-    folder = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(prefix=".planc-", suffix=".smt2", dir=folder)
-    try:
-        with os.fdopen(fd, "w", encoding="ascii", newline="\n") as out:
-            logic = emit(scene, out, options, benchmark)
-        os.replace(tmp, path)
-    except BaseException:
-        os.unlink(tmp)
-        raise
+    with output(path, encoding="ascii", newline="\n") as out:
+        logic = emit(scene, out, options, benchmark)
     return logic
