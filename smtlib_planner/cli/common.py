@@ -8,7 +8,7 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from typing import Any
 
-from ..errors import StdoutClosed, StdoutFailed, Terminated
+from ..errors import SolverError, StdoutClosed, StdoutFailed, Terminated
 
 
 def seconds(text: str) -> float:
@@ -46,6 +46,13 @@ def print_result(result: dict[str, object], fmt: str | None) -> None:
     with stdout_guard():
         sys.stdout.write(text)
         sys.stdout.flush()
+
+
+def print_failure(error: SolverError, fmt: str | None) -> None:
+    """With --format json, a failed solve still prints a result that scripts can parse."""
+    if fmt == "json":
+        failed: dict[str, object] = {"status": "unknown", "error": error.message}
+        print_result(failed | ({"detail": error.detail} if error.detail else {}), "json")
 
 
 @contextmanager

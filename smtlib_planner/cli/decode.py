@@ -6,8 +6,8 @@ from __future__ import annotations
 import argparse
 import sys
 
-from ..errors import UsageError
-from .common import print_result
+from ..errors import SolverError, UsageError
+from .common import print_failure, print_result
 
 DESCRIPTION = (
     "Read a solver's answer to `planc SCENE` (sat and the get-value list, or unsat; any "
@@ -41,14 +41,33 @@ def run(args: argparse.Namespace) -> int:
         raise UsageError("the scene and the answer cannot both come from standard input")
     overrides = {k: getattr(args, k) for k in ("segments", "clearance", "max_length") if getattr(args, k)}
     scene = read_scene(args.scene, overrides)
-    if args.answer == "-":
-        text, source = sys.stdin.read(), "<stdin>"
-    else:
-        try:
-            with open(args.answer) as f:
-                text, source = f.read(), args.answer
-        except OSError as exc:
-            raise UsageError(f"{args.answer}: cannot read: {exc.strerror}") from None
-    result = decode(scene, text, encoding=args.encoding, source=f"answer {source}")
+    try:
+        text, source = _read_answer(args.answer)
+        result = decode(scene, text, encoding=args.encoding, source=f"answer {source}")
+    except SolverError as exc:
+        print_failure(exc, args.format)
+        raise
     print_result(result.to_dict(), args.format)
     return result.exit_code
+
+
+def _read_answer(name: str) -> tuple[str, str]:
+    """The answer's text and what to call it: at most what planc keeps of a pipe
+    solver's output, UTF-8; more, or other bytes, is an unreadable answer (exit 3)."""
+    from ..solvers.process import OUTPUT_LIMIT
+
+    source = "<stdin>" if name == "-" else name
+    try:
+        if name == "-":
+            data = sys.stdin.buffer.read(OUTPUT_LIMIT + 1)
+        else:
+            with open(name, "rb") as f:
+                data = f.read(OUTPUT_LIMIT + 1)
+    except OSError as exc:
+        raise UsageError(f"{name}: cannot read: {exc.strerror}") from None
+    if len(data) > OUTPUT_LIMIT:
+        raise SolverError(f"answer {source} is longer than {OUTPUT_LIMIT >> 20} MB (a solver's is cut there)")
+    try:
+        return data.decode("utf-8"), source
+    except UnicodeDecodeError as exc:
+        raise SolverError(f"answer {source} is not text (byte {exc.start} is not UTF-8)") from None

@@ -8,7 +8,7 @@ import sys
 from ..errors import SolverError, UsageError
 from ..scene.load import read_scene
 from ..scene.model import Scene
-from .common import megabytes, print_result, seconds, stdout_guard
+from .common import megabytes, print_failure, print_result, seconds, stdout_guard
 
 OVERRIDES = ("segments", "clearance", "max_length")
 
@@ -197,9 +197,7 @@ def solve(args: argparse.Namespace) -> int:
             strategy=args.strategy or "auto", explain=bool(args.explain),
         )  # fmt: skip
     except SolverError as exc:
-        if args.format == "json":  # scripts still get a result to parse
-            failed: dict[str, object] = {"status": "unknown", "error": exc.message}
-            print_result(failed | ({"detail": exc.detail} if exc.detail else {}), "json")
+        print_failure(exc, args.format)
         raise
     out = result.to_dict()
     if args.plot:

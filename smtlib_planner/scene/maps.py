@@ -26,6 +26,7 @@ from .model import Box, Scene
 # (not passable from terrain): blocked for a robot on the ground.
 PASSABLE = frozenset(".GS")
 TERRAIN = frozenset(".GS@OTW")
+MAX_CELLS = 10**8  # map cells or image pixels read, checked from the header before any allocation
 
 
 class GridMap(NamedTuple):
@@ -64,13 +65,65 @@ def _fail(source: str, line: int, field: str, message: str) -> SceneError:
 def read_map(path: str) -> GridMap:
     """A Moving AI `.map`, or a ROS map_server `.yaml` (by its first line: `type octile`)."""
     try:
-        with open(path, encoding="utf-8", errors="replace") as f:
-            text = f.read()
+        with open(path, "rb") as f:
+            head = f.read(1 << 12).decode("utf-8", errors="replace")
+            if head.lstrip().startswith("type "):
+                height, width = _movingai_size(head, path)  # refused here when too large
+                rest = f.read(height * (width + 2) + (1 << 16))  # the rows, CRLF, a blank tail
+            else:
+                rest = f.read(1 << 20)  # a map YAML is a few lines
+            if f.read(1):
+                raise _fail(path, 0, "", "has more text than its header says (or is not a map)")
     except OSError as exc:
         raise _fail(path, 0, "", f"cannot read: {exc.strerror}") from None
-    if text.lstrip().startswith("type "):
+    text = head + rest.decode("utf-8", errors="replace")
+    if head.lstrip().startswith("type "):
         return read_movingai(text, path)
     return read_ros(text, path)
+
+
+def check_size(width: int, height: int, source: str, line: int, field: str) -> None:
+    """A map of at least 2 x 2 cells (its scene's space is [W-1, H-1]) and at most
+    `MAX_CELLS`."""
+    if width < 2 or height < 2:
+        message = f"a map needs 2 columns and 2 rows at least (space [W-1, H-1]), got {width} x {height}"
+        raise _fail(source, line, field, message)
+    if width * height > MAX_CELLS:
+        message = f"{width} x {height} cells is more than planc reads ({MAX_CELLS:.0e})"
+        raise _fail(source, line, field, message)
+
+
+def _header(lines: list[str], source: str) -> tuple[int, int, int]:
+    """A Moving AI header's height and width, and the index of the first map row."""
+    header: dict[str, tuple[str, int]] = {}
+    for i, line in enumerate(lines):
+        words = line.split()
+        if not words:
+            continue
+        if words[0] == "map" and len(words) == 1:
+            size = []
+            for key in ("height", "width"):
+                value, at = header.get(key, ("", 0))
+                if not (value.isascii() and value.isdigit()) or int(value) < 1:
+                    raise _fail(source, at, key, f"must be a positive integer, got {value or 'nothing'}")
+                size.append(int(value))
+            check_size(size[1], size[0], source, header["height"][1], "height")
+            return size[0], size[1], i + 1
+        if len(words) != 2 or words[0] not in ("type", "height", "width"):
+            raise _fail(source, i + 1, "header", f"expected 'type', 'height', 'width' or 'map', got {line!r}")
+        if words[0] in header:
+            raise _fail(source, i + 1, "header", f"a second {words[0]!r} line")
+        header[words[0]] = (words[1], i + 1)
+    raise _fail(source, len(lines), "header", "no 'map' line")
+
+
+def _movingai_size(head: str, source: str) -> tuple[int, int]:
+    """Height and width from the first bytes of a `.map` (its header is 4 short lines)."""
+    lines = head.splitlines()
+    if not head.endswith(("\n", "\r")):
+        lines = lines[:-1]  # the last line may be cut
+    height, width, _ = _header(lines, source)
+    return height, width
 
 
 def read_movingai(text: str, source: str) -> GridMap:
@@ -78,30 +131,13 @@ def read_movingai(text: str, source: str) -> GridMap:
     import numpy as np
 
     lines = text.splitlines()
-    header: dict[str, str] = {}
-    row0 = 0
-    for i, line in enumerate(lines):
-        words = line.split()
-        if not words:
-            continue
-        if words[0] == "map":
-            row0 = i + 1
-            break
-        if len(words) != 2 or words[0] not in ("type", "height", "width"):
-            raise _fail(source, i + 1, "header", f"expected 'type', 'height', 'width' or 'map', got {line!r}")
-        header[words[0]] = words[1]
-    else:
-        raise _fail(source, len(lines), "header", "no 'map' line")
-    size = []
-    for key in ("height", "width"):
-        value = header.get(key, "")
-        if not value.isdigit() or int(value) < 1:
-            raise _fail(source, 0, key, f"must be a positive integer, got {value or 'nothing'}")
-        size.append(int(value))
-    height, width = size
+    height, width, row0 = _header(lines, source)
     rows = lines[row0 : row0 + height]
     if len(rows) < height:
         raise _fail(source, len(lines), "map", f"{len(rows)} rows, the header says height {height}")
+    extra = next((i for i in range(row0 + height, len(lines)) if lines[i].strip()), None)
+    if extra is not None:
+        raise _fail(source, extra + 1, "map", f"more than {height} rows, the header says height {height}")
     for r, row in enumerate(rows):
         row = row.rstrip("\r")
         bad = next((c for c, ch in enumerate(row) if ch not in TERRAIN), None)
@@ -189,6 +225,11 @@ def read_ros(text: str, source: str) -> GridMap:
         if mode == "scale" and alpha is not None:
             blocked |= alpha < 255
     resolution = data.get("resolution")
+    if resolution is not None and (
+        isinstance(resolution, bool) or not isinstance(resolution, (int, float)) or not 0 < resolution < 1e300
+    ):
+        where = lines.get("resolution", 0)
+        raise _fail(source, where, "resolution", f"must be a positive number of metres, got {resolution!r}")
     note = (
         f"resolution {resolution} m per cell, origin {data.get('origin')}" if resolution is not None else ""
     )
@@ -204,12 +245,17 @@ def _pixels(image: str, source: str, line: int) -> tuple[Any, Any]:
     except ImportError:  # pragma: no cover - Pillow comes with matplotlib
         raise _fail(source, line, "image", "reading map images needs Pillow: pip install pillow") from None
     try:
-        with Image.open(image) as opened:
+        with Image.open(image) as opened:  # reads the header only
+            check_size(*opened.size, source, line, "image")
             opened.load()
             mode = opened.mode
             picture = opened.convert("RGBA") if mode == "P" else opened
             mode = "RGBA" if mode == "P" else mode
             values = np.asarray(picture)
+    except Image.DecompressionBombError:  # its header says more than twice Pillow's limit
+        raise _fail(
+            source, line, "image", f"{image}: more pixels than planc reads ({MAX_CELLS:.0e})"
+        ) from None
     except (OSError, UnidentifiedImageError, ValueError) as exc:
         raise _fail(source, line, "image", f"{image}: cannot read: {exc}") from None
     if mode in ("I;16", "I;16B", "I", "I;16L"):

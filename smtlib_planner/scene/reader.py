@@ -13,6 +13,7 @@ from .model import Point
 
 MAX_NUMBER_CHARS = 400
 MAX_EXPONENT = 1000
+MAX_MAGNITUDE: int = 10**300  # results, JSON and plots also carry numbers as doubles (1.8e308 at most)
 MAX_KEPT = 1000  # problems kept as records; beyond, only counted
 
 _INT_RE = re.compile(r"[-+]?[0-9]+\Z")
@@ -27,7 +28,7 @@ def parse_number(text: str, integer: bool) -> Num:
     if len(text) > MAX_NUMBER_CHARS:
         raise ValueError(f"has more than {MAX_NUMBER_CHARS} characters")
     if _INT_RE.match(text):
-        return int(text)
+        return _bounded(int(text))
     match = _DEC_RE.match(text)
     if match is None:
         raise ValueError(f"must be a number, got {text!r}")
@@ -35,7 +36,13 @@ def parse_number(text: str, integer: bool) -> Num:
         raise ValueError(f"must be an integer (domain: int), got {text!r}")
     if match.group(1) is not None and abs(int(match.group(1))) > MAX_EXPONENT:
         raise ValueError(f"exponent of {text!r} is beyond +-{MAX_EXPONENT}")
-    return exact(Fraction(text))
+    return _bounded(exact(Fraction(text)))
+
+
+def _bounded(value: Num) -> Num:
+    if not -MAX_MAGNITUDE < value < MAX_MAGNITUDE:
+        raise ValueError("must be less than 1e300 in magnitude (results carry numbers as doubles too)")
+    return value
 
 
 def _integers(items: list[YNode]) -> tuple[int, ...] | None:
@@ -46,7 +53,7 @@ def _integers(items: list[YNode]) -> tuple[int, ...] | None:
         value = item.value
         if item.kind != "scalar" or item.tag is not None or not item.plain:
             return None
-        if type(value) is int:
+        if type(value) is int and -MAX_MAGNITUDE < value < MAX_MAGNITUDE:
             out.append(value)
         elif type(value) is str and len(value) <= 30 and _INT_RE.match(value):
             out.append(int(value))
@@ -114,7 +121,11 @@ class Reader:
                 self.fail(node, field, f"must be a finite number, got {value!r}")
                 return None
             value = Fraction(repr(value))  # the decimal the float was written as
-        number = exact(value)
+        try:
+            number = _bounded(exact(value))
+        except ValueError as exc:
+            self.fail(node, field, str(exc))
+            return None
         if integer and not isinstance(number, int):
             self.fail(node, field, f"must be an integer (domain: int), got {value}")
             return None

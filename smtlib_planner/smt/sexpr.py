@@ -10,6 +10,8 @@ from ..numbers import Num, exact
 
 SExpr = str | list["SExpr"]
 
+MAX_DEPTH = 200  # nesting read from a solver (its models nest 3 deep; planc's text 10)
+MAX_DIGITS = 4000  # digits of a numeral (Python's int() refuses past 4300)
 _TOKEN = re.compile(r"""\(|\)|\|[^|]*\||"(?:[^"]|"")*"|;[^\n]*|[^\s()";|]+""")
 _BLANK = re.compile(r"\s*")
 
@@ -25,6 +27,8 @@ def parse_all(text: str) -> list[SExpr]:
     top: list[SExpr] = []
     for token in tokens:
         if token == "(":
+            if len(stack) == MAX_DEPTH:
+                raise SExprError(f"nested deeper than {MAX_DEPTH} levels")
             stack.append(top)
             top = []
         elif token == ")":
@@ -62,6 +66,8 @@ def to_number(e: SExpr) -> Num:
     """Value of a constant term: 5, 5.0, (- n), (/ a b), and z3's (- (/ 7.0 2.0)); an int
     when it is whole (models are mostly integers, and ints are cheaper to decode)."""
     if isinstance(e, str):
+        if len(e) > MAX_DIGITS and e[:1].isdigit():
+            raise SExprError(f"a numeral of {len(e)} digits (at most {MAX_DIGITS} are read)")
         if e.isascii() and e.isdigit():
             return int(e)
         if _DECIMAL.match(e):

@@ -224,9 +224,12 @@ class PipeSolver:
             if timer is not None:
                 timer.start()
             _widen_pipe(proc.stdin)
-            with contextlib.suppress(OSError):  # a solver that stops reading: its output says why
+            unread = False
+            try:
                 produce(proc.stdin.write)
                 proc.stdin.close()
+            except OSError:  # a solver that stops reading: its output may say why
+                unread = True
             _settle(proc, out)
         finally:
             if timer is not None:
@@ -241,9 +244,13 @@ class PipeSolver:
             raise SolverError(message, bounded(err.text()))
         try:
             # names() only now: a streamed formula is complete once it has been written
-            return parse_answer(self.name, out.text(), err.text(), proc.returncode, names())
+            answer = parse_answer(self.name, out.text(), err.text(), proc.returncode, names())
         except SolverError as exc:
             raise _explained(exc, self.argv, self.memory_mb) from None
+        if unread:  # whatever it printed, it was not the answer to this script
+            message = f"solver {self.name} closed its input before reading the whole script"
+            raise SolverError(f"{message} (it answered {answer.status})", bounded(err.text()))
+        return answer
 
 
 def _explained(exc: SolverError, argv: Sequence[str], memory_mb: int | None) -> SolverError:
