@@ -118,6 +118,7 @@ def plan(
     `presolve=False` always asks the solver.  The result's `time["total"]` is the whole
     call, every solve of a minimisation included."""
     t0 = time.perf_counter()
+    _check_limits(timeout, memory)
     goals = _goals(minimize)
     options = _options(encoding, strategy, minimize_mode, goals, solver)
     adapter = solver_for(solver, solver_cmd, memory)  # a named solver is checked before anything else
@@ -223,6 +224,16 @@ def _lazy(
             f"the shared or stair encoding and no --minimize-mode fresh; {adapter.name} here has not"
         )
     return able and (strategy == "lazy" or len(scene.obstacles) >= LAZY_FROM)
+
+
+def _check_limits(timeout: object, memory: object) -> None:
+    """A timeout is a positive, finite number of seconds; memory a whole number of MB >= 1."""
+    if timeout is not None:
+        number = isinstance(timeout, (int, float)) and not isinstance(timeout, bool)
+        if not (number and 0 < timeout < float("inf")):  # type: ignore[operator]
+            raise UsageError(f"timeout must be a positive number of seconds, got {timeout!r}")
+    if memory is not None and (isinstance(memory, bool) or not isinstance(memory, int) or memory < 1):
+        raise UsageError(f"memory must be a whole number of megabytes, at least 1, got {memory!r}")
 
 
 def _goals(minimize: str | Sequence[str] | None) -> list[str]:

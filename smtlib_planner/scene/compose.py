@@ -246,18 +246,24 @@ class _Nowhere:
     line = column = -1
 
 
-def from_value(value: Any, source: str) -> YNode:
+MAX_VALUE_DEPTH = 64  # a scene given as a value nests 4 deep; a list that holds itself never ends
+
+
+def from_value(value: Any, source: str, depth: int = 0) -> YNode:
     """A node tree for a Python value (a scene given as a mapping, or a `Scene` taken
     apart), so it is validated by the same reader as a file.  Numbers stay Python numbers
     (the reader takes int, Fraction and finite float exactly); bools stay bools, which the
     reader rejects as numbers; strings are quoted scalars; a node is itself (`IntBox`)."""
     if isinstance(value, YNode):
         return value
+    if depth == MAX_VALUE_DEPTH and isinstance(value, (Mapping, list, tuple)):
+        message = f"nested deeper than {MAX_VALUE_DEPTH} levels (a list or mapping that holds itself?)"
+        raise SceneError([SceneProblem(source, 0, 0, "scene", message)])
     if isinstance(value, Mapping):
-        pairs = [(from_value(str(k), source), from_value(v, source)) for k, v in value.items()]
+        pairs = [(from_value(str(k), source), from_value(v, source, depth + 1)) for k, v in value.items()]
         return YNode("map", pairs, None, True, _Nowhere)
     if isinstance(value, (list, tuple)):
-        return YNode("seq", [from_value(v, source) for v in value], None, True, _Nowhere)
+        return YNode("seq", [from_value(v, source, depth + 1) for v in value], None, True, _Nowhere)
     if value is None:
         return YNode("scalar", "", None, True, _Nowhere)
     if isinstance(value, str):

@@ -172,6 +172,6 @@ class Reader:
                 self.fail(key_node, field, f"duplicate key {key!r}")
             else:
                 seen.add(key)
-                if not value_node.is_null:
+                if not value_node.is_null or value_node.tag is not None:  # `key: !!tag` is a tag too
                     out[key] = value_node
         return out

@@ -467,10 +467,22 @@ def incremental_checks(
     return "\n".join(lines) + "\n"
 
 
-def conjunction(problem: Problem) -> str:
-    """Every assertion in one term, (and ...): what solvers that read terms parse."""
+def conjunction(problem: Problem, per: int | None = None) -> list[str]:
+    """Every assertion as terms that solvers reading terms parse: one (and ...) when
+    `per` is None, else terms of at most `per` assertions or zones' formula (5) each, so
+    a caller can stop between two."""
     printer = Printer()
-    return "(and " + " ".join([printer(node) for _, node in problem.assertions]) + ")"
+    if per is None:
+        return ["(and " + " ".join([printer(node) for _, node in problem.assertions]) + ")"]
+    parts: list[str] = []
+    small: list[str] = []
+    for _, node in problem.assertions:
+        if node[0] in ("clears", "clears1"):  # a zone table: `per` zones a term
+            parts += ["(and " + text + ")" for text, _ in printer.clear_pieces(node, "", "", per)]
+        else:
+            small.append(printer(node))
+    parts += ["(and " + " ".join(small[i : i + per]) + ")" for i in range(0, len(small), per)]
+    return parts or ["true"]
 
 
 def _comment(line: str) -> str:

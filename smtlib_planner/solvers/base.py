@@ -5,6 +5,7 @@ Adapters import this module, `answer` and `process`, never the registry above th
 
 from __future__ import annotations
 
+import threading
 import time
 from collections.abc import Callable, Mapping, Sequence
 from typing import Protocol
@@ -17,6 +18,38 @@ from ..smt.formula import Node, Problem, logic_of
 from ..smt.printer import CHUNK, conjunction, write_problem
 
 Write = Callable[[str], object]
+TERM_PARTS = 512  # assertions per term parsed in-process: a timeout is checked between two
+
+
+class StopTimer:
+    """Calls `stop()` once `timeout` seconds after the block starts, unless the block
+    has ended first; never after it has ended (so never on a freed solver context).
+    `fired` tells whether it did."""
+
+    def __init__(self, timeout: float | None, stop: Callable[[], object]) -> None:
+        self.fired = False
+        self._stop = stop
+        self._lock = threading.Lock()
+        self._ended = False
+        self._timer = None if timeout is None else threading.Timer(timeout, self._fire)
+
+    def _fire(self) -> None:
+        with self._lock:
+            if not self._ended:
+                self.fired = True
+                self._stop()
+
+    def __enter__(self) -> StopTimer:
+        if self._timer is not None:
+            self._timer.daemon = True
+            self._timer.start()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        with self._lock:
+            self._ended = True
+        if self._timer is not None:
+            self._timer.cancel()
 
 
 class Answer:
@@ -49,7 +82,7 @@ class Job:
         self._problem: Problem | None = None
         self._text: str | None = None
         self._logic: str | None = None
-        self._conjunction: str | None = None
+        self._conjunction: list[str] | None = None
         self.compile_seconds = 0.0
 
     @property
@@ -89,12 +122,13 @@ class Job:
         self.compile_seconds += time.perf_counter() - t0
 
     @property
-    def conjunction(self) -> str:
-        """The formula alone as one term, (and ...), for solvers that parse terms."""
+    def conjunction(self) -> list[str]:
+        """The formula alone as terms, (and ...) of `TERM_PARTS` assertions each, for
+        solvers that parse terms (a deadline can be checked between two parts)."""
         if self._conjunction is None:
             problem = self.problem
             t0 = time.perf_counter()
-            self._conjunction = conjunction(problem)
+            self._conjunction = conjunction(problem, TERM_PARTS)
             self.compile_seconds += time.perf_counter() - t0
         return self._conjunction
 

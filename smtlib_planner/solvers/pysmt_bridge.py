@@ -5,17 +5,17 @@ pysmt is imported only here, lazily: `planc scene.yaml` never pays for it.
 
 from __future__ import annotations
 
+import contextlib
 import ctypes.util
 import sys
-import threading
 import time
 from fractions import Fraction
 from typing import Any
 
 from ..errors import SolverError, SolverUnavailable
 from ..smt.formula import Node, Problem, clears_of, expand_clear, pinned_clears_of
-from .base import Answer, Job
-from .process import find_yices_library
+from .base import Answer, Job, StopTimer
+from .process import YICES_LOCK, find_yices_library
 
 _BACKENDS = ("z3", "cvc5", "yices")
 
@@ -152,10 +152,15 @@ class PysmtSolver:
         formula = env.formula_manager.And([convert(node) for _, node in problem.assertions])
         job.compile_seconds += time.perf_counter() - t0
         logic = convert_logic_from_string(job.logic)
+        # yices' library is shared with yices-lib: one lock for both (see `process.YICES_LOCK`)
+        lock = YICES_LOCK if self.backend == "yices" else contextlib.nullcontext()
         try:
-            with env.factory.Solver(
-                name=self.backend, logic=logic, solver_options=self._options(timeout)
-            ) as solver:
+            with (
+                lock,
+                env.factory.Solver(
+                    name=self.backend, logic=logic, solver_options=self._options(timeout)
+                ) as solver,
+            ):
                 solver.add_assertion(formula)
                 sat = self._solve(solver, timeout)
                 if not sat:
@@ -168,20 +173,17 @@ class PysmtSolver:
     def _solve(self, solver: Any, timeout: float | None) -> bool:
         from pysmt.exceptions import SolverReturnedUnknownResultError
 
-        timer = None
+        stop: Any = lambda: None  # noqa: E731
         if timeout is not None and self.backend == "yices":
             import yices_api
 
             # yices has no time limit of its own: stop the search from a timer thread
-            timer = threading.Timer(timeout, yices_api.yices_stop_search, args=(solver.yices,))
-            timer.start()
+            stop = lambda: yices_api.yices_stop_search(solver.yices)  # noqa: E731
         t0 = time.perf_counter()
         try:
-            return bool(solver.solve())
+            with StopTimer(timeout if self.backend == "yices" else None, stop):
+                return bool(solver.solve())
         except (SolverReturnedUnknownResultError, AssertionError):
             if timeout is not None and time.perf_counter() - t0 >= timeout * 0.95:
                 raise SolverError(f"solver {self.name} timed out after {timeout:g} s") from None
             raise SolverError(f"solver {self.name} answered unknown") from None
-        finally:
-            if timer is not None:
-                timer.cancel()
