@@ -29,6 +29,7 @@ already written and files over the library's 50 MB.
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import datetime
 import hashlib
@@ -43,6 +44,7 @@ from typing import Any, NamedTuple
 
 from ..api import benchmark_source, benchmark_status, load_scene
 from ..errors import GridTooLarge, SolverError, SolverUnavailable, UsageError
+from ..files import output
 from ..numbers import exact
 from ..planner.decider import empty_segments
 from ..planner.path import blocked_reason
@@ -191,6 +193,26 @@ def _named(scene: Scene, family: str) -> Scene:
     return scene._replace(name=f"{family}-{base[0]}-N{scene.segments}{limit}{seed}")
 
 
+def target(instance: Instance, day: str) -> str:
+    """Where `instance`'s file goes, under OUT: the library's folder layout."""
+    kind = "incremental" if instance.family == "incremental" else "non-incremental"
+    folder = os.path.join(kind, declared_logic(instance.scene), f"{day}-planc-{instance.family}")
+    return os.path.join(folder, f"{instance.scene.name}.smt2")
+
+
+def _distinct(todo: Sequence[Instance], sources: Sequence[str], day: str) -> None:
+    """Two inputs that would write one file: a usage error, before any work."""
+    first: dict[str, str] = {}
+    for instance, source in zip(todo, sources, strict=True):
+        path = target(instance, day)
+        if path in first:
+            raise UsageError(
+                f"{first[path]} and {source} would both write {os.path.basename(path)}; "
+                "rename one of them, or make them in two families"
+            )
+        first[path] = source
+
+
 def write_one(task: tuple[str, Instance, str, str, float]) -> tuple[str, dict[str, str] | None]:
     """Decide the status, write the file (if it is small enough): the task's key with its
     manifest row, or with None when it was left out."""
@@ -209,11 +231,9 @@ def write_one(task: tuple[str, Instance, str, str, float]) -> tuple[str, dict[st
         text = buffer.getvalue()
     if len(text) > MAX_BYTES:
         return key, None  # over the library's 50 MB
-    kind = "incremental" if instance.family == "incremental" else "non-incremental"
-    folder = os.path.join(kind, logic, f"{day}-planc-{instance.family}")
-    path = os.path.join(folder, f"{scene.name}.smt2")
-    os.makedirs(os.path.join(out_dir, folder), exist_ok=True)
-    with open(os.path.join(out_dir, path), "w", encoding="ascii", newline="\n") as f:
+    path = target(instance, day)
+    os.makedirs(os.path.join(out_dir, os.path.dirname(path)), exist_ok=True)
+    with output(os.path.join(out_dir, path), encoding="ascii", newline="\n") as f:
         f.write(text)
     body = text.split("(set-info :category", 1)[1].split("\n", 1)[1]  # the formula, not the header
     w, m, _ = instance.row if instance.row else ("", "", "")
@@ -303,15 +323,21 @@ def family(
         "families": list(families), "timeout": timeout, "maps": [os.path.abspath(p) for p in maps],
     }  # fmt: skip
     todo = instances(rows, seeds, families)
+    sources = [f"{i.family} {i.scene.name}" for i in todo]
     for path in scenes:
         scene = load_scene(path)
         name = os.path.splitext(os.path.basename(path))[0]
         todo.append(Instance("crafted", "crafted", scene._replace(name=f"crafted-{name}"), None, None))
-    todo += map_instances(maps)
-    os.makedirs(out_dir, exist_ok=True)
+        sources.append(path)
+    mapped = map_instances(maps)
+    todo += mapped
+    sources += [f"map problem {i.scene.name}" for i in mapped]
     progress = os.path.join(out_dir, PROGRESS)
     day, done = (None, {}) if fresh else _resume(progress, options, out_dir)
     day = day or f"{datetime.date.today():%Y%m%d}"
+    _distinct(todo, sources, day)
+    _finished(out_dir, options, fresh, progress)
+    os.makedirs(out_dir, exist_ok=True)
     keys = [f"{i}:{instance.family}:{instance.scene.name}" for i, instance in enumerate(todo)]
     results = {key: done[key] for key in keys if key in done}
     pairs = zip(keys, todo, strict=True)
@@ -335,9 +361,56 @@ def family(
         seen.add(row["sha256"])
         manifest.append(row)
     manifest.sort(key=lambda r: r["path"])
+    _check_on_disk(out_dir, manifest)
     write_csv(os.path.join(out_dir, "manifest.csv"), manifest, COLUMNS)
+    with output(os.path.join(out_dir, OPTIONS), encoding="utf-8") as f:
+        f.write(json.dumps({"day": day, "options": options}, indent=1) + "\n")
     os.remove(progress)
     return manifest
+
+
+OPTIONS = "family-options.json"  # what a finished family in OUT was made with
+
+
+def _finished(out_dir: str, options: dict[str, object], fresh: bool, progress: str) -> None:
+    """A finished family in `out_dir` (a manifest, no progress record) is made again only
+    with the same options, or with `fresh`, which first removes the files it lists."""
+    manifest = os.path.join(out_dir, "manifest.csv")
+    if os.path.exists(progress) or not os.path.exists(manifest):
+        return
+    try:
+        with open(os.path.join(out_dir, OPTIONS), encoding="utf-8") as f:
+            made = _json(f.read()) or {}
+    except OSError:
+        made = {}
+    if not fresh and made.get("options") != json.loads(json.dumps(options)):
+        raise UsageError(
+            f"{out_dir} holds a finished family made with other options; pass --fresh to replace it "
+            "(its files go first), or choose another folder"
+        )
+    for row in read_manifest(out_dir):  # fresh, or the same options: its files are made again
+        with contextlib.suppress(OSError):
+            os.remove(os.path.join(out_dir, row["path"]))
+
+
+def _check_on_disk(out_dir: str, manifest: list[dict[str, str]]) -> None:
+    """The manifest says what the files on disk say: each file there, whole, with the
+    status in its header; no other benchmark file in the family's folders."""
+    listed = {row["path"] for row in manifest}
+    for row in manifest:
+        path = os.path.join(out_dir, row["path"])
+        if not _intact(path, int(row["bytes"])):
+            raise SolverError(f"{row['path']}: missing or changed while the family was written")
+        with open(path, encoding="ascii") as f:
+            head = f.read(1 << 12)
+        if f"(set-info :status {row['status'].split(',')[0]})" not in head and row["family"] != "incremental":
+            raise SolverError(f"{row['path']}: its status is not {row['status']} as the manifest says")
+    for kind in ("non-incremental", "incremental"):
+        for folder, _, files in os.walk(os.path.join(out_dir, kind)):
+            for name in files:
+                path = os.path.relpath(os.path.join(folder, name), out_dir)
+                if name.endswith(".smt2") and path not in listed:
+                    raise UsageError(f"{out_dir} holds {path}, which this family did not write; remove it")
 
 
 def _resume(
