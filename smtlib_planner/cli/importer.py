@@ -8,7 +8,8 @@ import os
 import sys
 from typing import TYPE_CHECKING
 
-from ..errors import GridTooLarge, SceneError, SceneProblem, UsageError
+from ..errors import GridTooLarge, InternalError, SceneError, SceneProblem, UsageError
+from .common import stdout_guard
 
 if TYPE_CHECKING:
     from ..scene.model import Scene
@@ -91,8 +92,11 @@ def run(args: argparse.Namespace) -> int:
     if grid.note:
         notes.append(grid.note)
     text = "".join(f"# {line}\n" for line in notes) + scene.to_yaml()
+    _readable(text, args.output or "<stdout>")
     if args.output is None:
-        sys.stdout.write(text)
+        with stdout_guard():
+            sys.stdout.write(text)
+            sys.stdout.flush()
     else:
         _write(args.output, text)
     print(f"planc import: {notes[1].split(';')[0]}; {notes[2]}", file=sys.stderr)
@@ -112,6 +116,16 @@ def _segments(scene: Scene, given: int | None) -> tuple[int, str]:
     if answer.segments is None:
         return DEFAULT_SEGMENTS, "no path at any N (planc's grid planner): the goal is walled off"
     return max(answer.segments, 1), "the fewest with which a path exists (planc's grid planner)"
+
+
+def _readable(text: str, source: str) -> None:
+    """The scene about to be written reads back as a valid scene (else it is planc's bug)."""
+    from ..scene.load import load_scene
+
+    try:
+        load_scene(text, source)
+    except SceneError as exc:
+        raise InternalError(f"planc import made a scene that planc rejects: {exc.lines()[0]}") from None
 
 
 def _write(path: str, text: str) -> None:
