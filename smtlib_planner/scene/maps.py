@@ -15,6 +15,7 @@ most N straight runs; clearance k > 1 keeps k - 1 free cells between path and wa
 from __future__ import annotations
 
 import os
+import warnings
 from typing import Any, NamedTuple
 
 from ..errors import SceneError, SceneProblem
@@ -245,7 +246,10 @@ def _pixels(image: str, source: str, line: int) -> tuple[Any, Any]:
     except ImportError:  # pragma: no cover - Pillow comes with matplotlib
         raise _fail(source, line, "image", "reading map images needs Pillow: pip install pillow") from None
     try:
-        with Image.open(image) as opened:  # reads the header only
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", Image.DecompressionBombWarning)  # sizes are checked here
+            opened = Image.open(image)  # reads the header only
+        with opened:
             check_size(*opened.size, source, line, "image")
             opened.load()
             mode = opened.mode
