@@ -10,6 +10,24 @@ import sys
 from pathlib import Path
 
 import pytest
+from hypothesis import HealthCheck, settings
+
+# Hypothesis profiles, chosen by HYPOTHESIS_PROFILE: "ci" (the default) draws the same
+# examples on every run (derandomized, no example database), so the suite passes or fails
+# every time; "thorough" draws fresh random examples, 10 times as many, to hunt for new
+# failures (a failure prints the seed that replays it: `--hypothesis-seed`).
+SCALE = {"ci": 1.0, "thorough": 10.0}
+_COMMON = {"deadline": None, "suppress_health_check": [HealthCheck.too_slow], "print_blob": True}
+settings.register_profile("ci", derandomize=True, database=None, **_COMMON)
+settings.register_profile("thorough", derandomize=False, **_COMMON)
+PROFILE = os.environ.get("HYPOTHESIS_PROFILE", "ci")
+settings.load_profile(PROFILE)
+
+
+def examples(n: int) -> settings:
+    """A property test's budget: `n` examples under the ci profile, scaled by the one in force."""
+    return settings(max_examples=max(1, round(n * SCALE.get(PROFILE, 1.0))))
+
 
 ROOT = Path(__file__).resolve().parent.parent
 BIN_PATH = os.path.dirname(sys.executable) + os.pathsep + os.environ.get("PATH", "")

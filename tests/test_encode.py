@@ -5,8 +5,8 @@ from fractions import Fraction
 
 import pytest
 from bruteforce import feasible
-from conftest import SOLVER_CMDS, first_word, run_solver
-from hypothesis import HealthCheck, given, settings
+from conftest import SOLVER_CMDS, examples, first_word, run_solver
+from hypothesis import given
 from hypothesis import strategies as st
 from strategies import tiny_int_scenes
 
@@ -25,7 +25,7 @@ def script(scene: Scene, encoding: str) -> str:
     return out.getvalue()
 
 
-@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@examples(150)
 @given(tiny_int_scenes())
 def test_sat_agrees_with_brute_force(scene: Scene) -> None:
     """Every encoding, every solver: sat exactly when an integer path exists."""
@@ -74,7 +74,7 @@ def _inside(inner: Zone, outer: Zone) -> bool:
     )
 
 
-@settings(max_examples=300, deadline=None)
+@examples(300)
 @given(zone_lists())
 def test_outermost_keeps_exactly_the_zones_inside_no_other(zone_list: list[Zone]) -> None:
     """By definition, pair by pair; the numpy path (beyond SMALL_ZONE_COUNT zones) as well."""

@@ -9,7 +9,8 @@ import sys
 from pathlib import Path
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from conftest import examples
+from hypothesis import given
 from hypothesis import strategies as st
 
 from smtlib_planner.errors import MAX_SHOWN, SceneError
@@ -89,7 +90,7 @@ def _outcome(text: str) -> None:
         emit(scene, io.StringIO())
 
 
-@settings(max_examples=1500, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@examples(1500)
 @given(st.text(max_size=300))
 def test_random_text(text: str) -> None:
     _outcome(text)
@@ -115,7 +116,7 @@ def mutated(draw: st.DrawFn) -> str:
     return text
 
 
-@settings(max_examples=3000, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@examples(3000)
 @given(mutated())
 def test_mutated_scenes(text: str) -> None:
     _outcome(text)

@@ -4,7 +4,8 @@ from fractions import Fraction
 
 import pytest
 from bruteforce import shortest_within
-from hypothesis import HealthCheck, given, settings
+from conftest import examples
+from hypothesis import given
 from strategies import tiny_int_scenes
 
 from smtlib_planner.errors import GridTooLarge
@@ -14,7 +15,7 @@ from smtlib_planner.scene.model import Box, Scene
 from smtlib_planner.solvers.grid import Grid, fewest_segments, shortest_layers, solve_grid
 
 
-@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@examples(200)
 @given(tiny_int_scenes())
 def test_grid_matches_brute_force(scene: Scene) -> None:
     """Fewest segments and the shortest length within N agree with the integer search."""

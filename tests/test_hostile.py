@@ -11,6 +11,7 @@ import importlib
 import json
 import os
 import resource
+import shlex
 import signal
 import stat
 import struct
@@ -23,6 +24,7 @@ from pathlib import Path
 
 import pytest
 from conftest import ROOT, planc
+from fakes import fake
 
 import smtlib_planner as api
 from smtlib_planner.errors import SceneError, SolverError, UsageError
@@ -188,10 +190,8 @@ def test_3_an_unreadable_answer_is_exit_3_and_json_still_parses(
 
 
 def test_3_a_deep_answer_from_a_solver_is_exit_3(tmp_path: Path) -> None:
-    solver = tmp_path / "deep.sh"
-    solver.write_text("#!/bin/sh\ncat > /dev/null\necho sat\nprintf '%.0s(' $(seq 3000)\necho\n")
-    solver.chmod(0o755)
-    one_line(planc("--solve", MAZE, "--solver-cmd", str(solver)), 3, "nested deeper than 200")
+    solver = shlex.join(fake(tmp_path, "deep"))
+    one_line(planc("--solve", MAZE, "--solver-cmd", solver), 3, "nested deeper than 200")
 
 
 def test_3_a_number_past_doubles_is_a_scene_error() -> None:
@@ -352,11 +352,9 @@ def test_4_8_the_api_refuses_bad_limits() -> None:
 
 def test_5_a_solver_that_closed_its_input_early_is_exit_3(tmp_path: Path) -> None:
     scene = big_scene(tmp_path)
-    solver = tmp_path / "early.sh"
-    solver.write_text("#!/bin/sh\nexec 0<&-\necho unsat\n")
-    solver.chmod(0o755)
-    one_line(planc("--solve", str(scene), "--solver-cmd", str(solver), "--no-presolve"), 3,
-             "closed its input before reading the whole script")  # fmt: skip
+    solver = shlex.join(fake(tmp_path, "close-input"))
+    done = planc("--solve", str(scene), "--solver-cmd", solver, "--no-presolve")
+    one_line(done, 3, "closed its input before reading the whole script")
 
 
 # 7. SIGTERM leaves no temporary file ------------------------------------------------------

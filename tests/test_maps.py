@@ -10,8 +10,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import planc
-from hypothesis import given, settings
+from conftest import examples, planc
+from hypothesis import given
 from hypothesis import strategies as st
 
 from smtlib_planner import api
@@ -157,7 +157,7 @@ def read_movingai_text(lines: list[str]):  # type: ignore[no-untyped-def]
     return read_movingai(text, "test.map")
 
 
-@settings(max_examples=200, deadline=None)
+@examples(200)
 @given(st.integers(1, 14), st.integers(1, 14), st.integers(0, 2**31), st.floats(0.05, 0.9))
 def test_the_cover_is_exact_and_no_larger_than_the_row_runs(
     rows: int, cols: int, seed: int, p: float

@@ -5,7 +5,8 @@ from __future__ import annotations
 from fractions import Fraction
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from conftest import examples
+from hypothesis import given
 from hypothesis import strategies as st
 from strategies import small_scenes
 
@@ -67,7 +68,7 @@ def optimum(scene: Scene, goals: list[str], mode: str) -> Result:
         return minimize(scene, goals, incremental)
 
 
-@settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@examples(120)
 @given(scenes, MODES)
 def test_fewest_segments_is_exact(scene: Scene, mode: str) -> None:
     result = optimum(scene, ["segments"], mode)
@@ -80,7 +81,7 @@ def test_fewest_segments_is_exact(scene: Scene, mode: str) -> None:
     assert violations(scene, result.path) == []
 
 
-@settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@examples(120)
 @given(scenes, MODES)
 def test_shortest_length_is_exact(scene: Scene, mode: str) -> None:
     scene = scene._replace(max_length=None)
@@ -100,7 +101,7 @@ def test_goals() -> None:
             parse_goals(bad)
 
 
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@examples(60)
 @given(scenes, MODES)
 def test_segments_then_length_is_exact(scene: Scene, mode: str) -> None:
     """Fewest segments, then the shortest path among those: the grid's layer at that count."""
@@ -136,7 +137,7 @@ def test_cli_modes_agree() -> None:
     assert values["incremental"] == values["fresh"]
 
 
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@examples(60)
 @given(scenes, st.sampled_from([None, "low", "high"]))
 def test_shortest_length_whatever_the_hint(scene: Scene, hint_kind: str | None) -> None:
     """Without the grid's hint, or with a wrong one, the search still finds the optimum."""

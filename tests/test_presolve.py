@@ -4,8 +4,8 @@ import itertools
 import json
 from pathlib import Path
 
-from conftest import planc
-from hypothesis import given, settings
+from conftest import examples, planc
+from hypothesis import given
 from strategies import small_scenes
 
 from smtlib_planner.planner.path import length, violations
@@ -46,7 +46,7 @@ def test_one_detour_when_no_direct_path() -> None:
     assert result.presolve == "detour" and result.path == [(0, 0), (2, 0), (2, 10), (10, 10)]
 
 
-@settings(max_examples=300, deadline=None)
+@examples(300)
 @given(small_scenes(max_boxes=6))
 def test_presolve_answers_only_what_is_true(scene: Scene) -> None:
     """blocked: no path at all; a path: valid, and the grid planner agrees."""
@@ -76,7 +76,7 @@ def _orders_by_hand(scene: Scene) -> list[list[tuple[object, ...]]]:
     return paths
 
 
-@settings(max_examples=300, deadline=None)
+@examples(300)
 @given(small_scenes(max_boxes=6))
 def test_direct_path_is_valid_shortest_and_found_whenever_one_exists(scene: Scene) -> None:
     path = direct_path(scene)

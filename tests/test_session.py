@@ -4,51 +4,21 @@ crash, hang, garbage, a lie) is a solver error and the next script gets a new pr
 from __future__ import annotations
 
 import sys
-import textwrap
 from pathlib import Path
 
 import pytest
-from hypothesis import HealthCheck, given, settings
-from hypothesis import strategies as st
-from strategies import small_scenes
+from fakes import fake
 
 from smtlib_planner.bench.selftest import case
 from smtlib_planner.errors import SolverError
 from smtlib_planner.planner.runner import run
 from smtlib_planner.scene.generate import random_scene
-from smtlib_planner.scene.model import Scene
 from smtlib_planner.solvers.grid import solve_grid
 from smtlib_planner.solvers.registry import SPECS, batch_solver
 from smtlib_planner.solvers.session import SessionSolver, session
 
 BATCH = sorted(name for name, spec in SPECS.items() if spec.session is not None)
 
-# An interactive fake: reads each script up to planc's (echo "planc-K"), then behaves.
-PROLOGUE = """
-import os, sys
-def scripts():
-    lines = []
-    for line in sys.stdin:
-        lines.append(line)
-        if line.startswith('(echo "planc-'):
-            yield "".join(lines), line.split('"')[1]
-            lines = []
-for text, mark in scripts():
-    names = text.split('(get-value (')[1].split(')')[0].split() if '(get-value (' in text else []
-    zeros = '(' + ' '.join(f'({n} 0)' for n in names) + ')'
-"""
-FAKES = {
-    "crash": "os.kill(os.getpid(), 11)",
-    "hang": "import time; time.sleep(60)",
-    "garbage": "print('hello, I am not a solver'); print(mark, flush=True)",
-    "error-then-sat": "print('(error \"no logic\")'); print('sat'); print(zeros); print(mark, flush=True)",
-    "unknown": "print('unknown'); print(mark, flush=True)",
-    "sat-no-model": "print('sat'); print(mark, flush=True)",
-    "sat-lying": "print('sat'); print(zeros); print(mark, flush=True)",
-    "unbalanced": "print('sat'); print('((o 0) (x0'); print(mark, flush=True)",
-    "silent": "print(mark, flush=True)",
-    "exit-after-sat": "print('sat'); print(zeros, flush=True); sys.exit(0)",
-}
 MESSAGES = {
     "crash": "ended without answering (signal 11)",
     "hang": "timed out after 1 s",
@@ -64,14 +34,7 @@ MESSAGES = {
 SAT_SCENE = next(s for s in (case(5, i) for i in range(200)) if solve_grid(s).status == "sat" and s.obstacles)
 
 
-def fake(tmp_path: Path, behaviour: str) -> list[str]:
-    script = tmp_path / f"{behaviour}.py"
-    body = textwrap.indent(textwrap.dedent(FAKES[behaviour]), "    ")
-    script.write_text(f"{PROLOGUE}{body}\n")
-    return [sys.executable, str(script)]
-
-
-@pytest.mark.parametrize("behaviour", sorted(FAKES))
+@pytest.mark.parametrize("behaviour", sorted(MESSAGES))
 def test_failing_session_solver_is_never_believed(tmp_path: Path, behaviour: str) -> None:
     adapter = SessionSolver(f"fake-{behaviour}", fake(tmp_path, behaviour))
     with pytest.raises(SolverError, match=MESSAGES[behaviour].replace("(", r"\(").replace(")", r"\)")):
@@ -112,13 +75,6 @@ def test_one_process_answers_many_scenes(name: str) -> None:
         assert proc is not None
         pids.add(proc.pid)
     assert len(pids) == 1
-
-
-@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(st.one_of(small_scenes("int"), small_scenes("real")), st.sampled_from(BATCH))
-def test_sessions_agree_with_grid(scene: Scene, name: str) -> None:
-    adapter = batch_solver(name)
-    assert run(scene, adapter, timeout=60, presolve=False).status == solve_grid(scene).status
 
 
 def test_a_solver_that_never_reads_is_timed_out(tmp_path: Path) -> None:

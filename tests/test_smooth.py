@@ -9,8 +9,8 @@ import math
 from fractions import Fraction
 from pathlib import Path
 
-from conftest import planc
-from hypothesis import HealthCheck, given, settings
+from conftest import examples, planc
+from hypothesis import given
 from hypothesis import strategies as st
 from strategies import small_scenes
 
@@ -74,7 +74,7 @@ def _l1(path) -> Fraction:
 SCENES = st.one_of(*(small_scenes(domain, max_boxes=6, max_segments=8) for domain in ("int", "real")))
 
 
-@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@examples(150)
 @given(SCENES)
 def test_smoothed_paths_never_touch_an_obstacle(scene: Scene) -> None:
     answer = solve_grid(scene)

@@ -3,15 +3,16 @@
 from __future__ import annotations
 
 import json
+import shlex
 import subprocess
 import sys
-import textwrap
 import time
 from fractions import Fraction
 from pathlib import Path
 
 import pytest
 from conftest import planc, solver_binary
+from fakes import fake
 
 from smtlib_planner.errors import SolverError, SolverUnavailable
 from smtlib_planner.solvers.answer import parse_answer
@@ -21,21 +22,6 @@ from smtlib_planner.solvers.registry import default_solver, get_solver
 ROOT = Path(__file__).resolve().parent.parent
 MAZE = str(ROOT / "scenes" / "maze.yaml")
 
-# A fake solver reads the whole script, then behaves as told.
-FAKES = {
-    "crash": "import os, signal; os.kill(os.getpid(), signal.SIGSEGV)",
-    "hang": "import time; time.sleep(60)",
-    "garbage": "print('hello, I am not a solver')",
-    "error-then-sat": "print('(error \"line 12: unknown logic\")'); print('sat'); print('((o 0))')",
-    "unknown": "print('unknown')",
-    "sat-no-model": "print('sat')",
-    "sat-error-model": "print('sat'); print('(error \"model not available\")')",
-    "sat-lying": "print('sat'); names = text.split('(get-value (')[1].split(')')[0].split()\n"
-    "print('(' + ' '.join(f'({n} 0)' for n in names) + ')')",
-    "unbalanced": "print('sat'); print('((o 0) (x0')",
-    "silent": "pass",
-    "exit-1-sat": "import sys; print('sat'); print('((o 0))'); sys.exit(1)",
-}
 MESSAGES = {
     "crash": "crashed (signal 11)",
     "hang": "timed out after 1 s",
@@ -51,18 +37,18 @@ MESSAGES = {
 }
 
 
-def fake(tmp_path: Path, behaviour: str) -> str:
-    script = tmp_path / f"{behaviour}.py"
-    body = textwrap.dedent(FAKES[behaviour])
-    script.write_text(f"import sys\ntext = sys.stdin.read()\n{body}\n")
-    return f"{sys.executable} {script}"
-
-
-@pytest.mark.parametrize("behaviour", sorted(FAKES))
+@pytest.mark.parametrize("behaviour", sorted(MESSAGES))
 def test_failing_solver_exits_3(tmp_path: Path, behaviour: str) -> None:
     t0 = time.perf_counter()
     done = planc(
-        "--solve", MAZE, "--solver-cmd", fake(tmp_path, behaviour), "--timeout", "1", "--format", "json"
+        "--solve",
+        MAZE,
+        "--solver-cmd",
+        shlex.join(fake(tmp_path, behaviour)),
+        "--timeout",
+        "1",
+        "--format",
+        "json",
     )
     assert done.returncode == 3, done.stdout + done.stderr
     assert MESSAGES[behaviour] in done.stderr, done.stderr
