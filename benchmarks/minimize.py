@@ -25,7 +25,7 @@ from smtlib_planner.planner.path import blocked_reason
 from smtlib_planner.planner.runner import run
 from smtlib_planner.scene.generate import random_scene
 from smtlib_planner.solvers.base import Job
-from smtlib_planner.solvers.registry import get_solver, has_incremental
+from smtlib_planner.solvers.registry import get_solver
 
 SEEDS = 100
 ARGS = sys.argv[1:]
@@ -65,10 +65,11 @@ def main() -> None:
                 t0 = time.perf_counter()
                 fresh = minimize(scene, [goal], decide)
                 times.setdefault(f"{goal} fresh", []).append(time.perf_counter() - t0)
-                if not has_incremental(name):
+                form = get_solver(name).incremental
+                if form is None or not form.available():
                     continue
                 t0 = time.perf_counter()
-                with Decider(scene, [goal], name, timeout=120) as incremental:
+                with Decider(scene, [goal], form, timeout=120) as incremental:
                     again = minimize(scene, [goal], incremental)
                 times.setdefault(f"{goal} incremental", []).append(time.perf_counter() - t0)
                 if fresh.status == "sat":  # every way finds the same optimum

@@ -19,7 +19,9 @@ COPIES = {
     "status choice lists": r"\(\s*\"sat\", \"unsat\", \"unknown\"\s*\)",
     "category choice lists": r"\(\s*\"crafted\", \"random\", \"industrial\"\s*\)",
     "`encoding ==` / `!=` branches": r"encoding\s*[!=]=\s*\"",
-    "incremental = solver_cmd ... minimize_mode": r"solver_cmd is None and minimize_mode|not args.solver_cmd and args.minimize_mode",
+    "incremental = solver_cmd ... minimize_mode": (
+        r"solver_cmd is None and minimize_mode|not args.solver_cmd and args.minimize_mode"
+    ),
     "has_incremental(...name) lookups": r"has_incremental\(",
 }
 

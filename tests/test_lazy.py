@@ -90,7 +90,7 @@ def test_the_minimize_searches_load_obstacles_lazily_too() -> None:
     )
     assert auto.segments == full.segments == auto.minimize["segments"]["value"]
     assert auto.path is not None and violations(many, auto.path) == []
-    with pytest.raises(UsageError, match="minimize-mode fresh"):
+    with pytest.raises(UsageError, match="minimize_mode fresh"):
         api.plan(many, solver="yices", minimize="segments", minimize_mode="fresh", strategy="lazy")
 
 

@@ -19,9 +19,14 @@ from smtlib_planner.scene.model import Scene
 from smtlib_planner.smt.encode import EncodeOptions
 from smtlib_planner.solvers.base import Job
 from smtlib_planner.solvers.grid import Grid, fewest_segments, shortest_layers
-from smtlib_planner.solvers.registry import get_solver, has_incremental
+from smtlib_planner.solvers.registry import get_solver
 
 YICES = get_solver("yices")
+
+
+def has_form(name: str) -> bool:
+    form = get_solver(name).incremental
+    return form is not None and form.available()
 
 
 def decide(scene: Scene) -> Result:
@@ -61,10 +66,12 @@ def optimum(scene: Scene, goals: list[str], mode: str) -> Result:
     if mode == "fresh":
         return minimize(scene, goals, decide)
     name = mode.removesuffix("-lazy").removesuffix("-stair")
-    if not has_incremental(name):
+    if not has_form(name):
         pytest.skip(f"{name} has no incremental form here")
     options = EncodeOptions("stair" if "-stair" in mode and scene.dim == 2 else "shared")
-    with Decider(scene, goals, name, timeout=60, lazy=mode.endswith("-lazy"), options=options) as incremental:
+    form = get_solver(name).incremental
+    assert form is not None
+    with Decider(scene, goals, form, timeout=60, lazy=mode.endswith("-lazy"), options=options) as incremental:
         return minimize(scene, goals, incremental)
 
 
@@ -131,7 +138,7 @@ def test_cli_modes_agree() -> None:
         done = subprocess.run(argv, capture_output=True, text=True, cwd=root, timeout=300)
         assert done.returncode == 0, done.stderr
         report = json.loads(done.stdout)["minimize"]
-        expected_mode = mode if has_incremental("yices") or mode == "fresh" else "fresh"
+        expected_mode = mode if has_form("yices") or mode == "fresh" else "fresh"
         assert report["mode"] == expected_mode
         values[mode] = (report["segments"]["value"], report["length"]["value"])
     assert values["incremental"] == values["fresh"]

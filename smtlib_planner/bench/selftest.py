@@ -22,6 +22,7 @@ from fractions import Fraction
 from typing import NamedTuple
 
 from ..api import chosen_options
+from ..choices import ENCODINGS as ENCODING_NAMES
 from ..errors import PlancError
 from ..numbers import Num, exact
 from ..planner.lazy import solve_lazy
@@ -29,13 +30,13 @@ from ..planner.presolve import presolve
 from ..planner.runner import run
 from ..scene.model import Box, Scene
 from ..smt.encode import EncodeOptions
-from ..solvers.base import Job
+from ..solvers.base import Job, incremental_form
 from ..solvers.grid import solve_grid
-from ..solvers.registry import default_names, get_solver, has_incremental
+from ..solvers.registry import default_names, get_solver
 from .tasks import run_tasks
 
 AUTO = EncodeOptions("auto")
-ENCODINGS = (EncodeOptions("shared"), EncodeOptions("paper"), EncodeOptions("stair"))
+ENCODINGS = tuple(EncodeOptions(name) for name in ENCODING_NAMES)
 
 
 def random_case(rng: random.Random) -> Scene:
@@ -100,10 +101,11 @@ def disagreements(scene: Scene, solver_names: Sequence[str], timeout: float) -> 
             if status != expected:
                 found.append(f"{name}/{options.encoding}: {status}, grid: {expected}")
     for name in solver_names:  # the lazy strategy, on each solver's incremental form
-        if not has_incremental(name):
+        adapter = get_solver(name)
+        if incremental_form(adapter) is None:
             continue
         try:
-            status = solve_lazy(scene, name, timeout, options=chosen_options(scene, AUTO)).status
+            status = solve_lazy(scene, adapter, timeout, options=chosen_options(scene, AUTO)).status
         except PlancError as exc:
             status = f"error ({exc})"
         if status != expected:

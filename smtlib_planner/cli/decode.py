@@ -6,6 +6,7 @@ from __future__ import annotations
 import argparse
 import sys
 
+from ..choices import ENCODING_CHOICES, FORMATS
 from ..errors import SolverError, UsageError
 from .common import print_failure, print_result
 
@@ -23,14 +24,14 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument(
         "--encoding",
-        choices=("shared", "paper", "stair", "auto"),
+        choices=ENCODING_CHOICES,
         default="shared",
         help="as compiled (shared)",
     )
     p.add_argument("--segments", metavar="N", help="as compiled with --segments")
     p.add_argument("--clearance", metavar="D", help="as compiled with --clearance")
     p.add_argument("--max-length", metavar="L", dest="max_length", help="as compiled with --max-length")
-    p.add_argument("--format", choices=("yaml", "json"), help="result format (default yaml)")
+    p.add_argument("--format", choices=FORMATS, help="result format (default yaml)")
 
 
 def run(args: argparse.Namespace) -> int:

@@ -4,11 +4,16 @@ from __future__ import annotations
 
 import argparse
 import sys
+from typing import TYPE_CHECKING
 
+from ..choices import CATEGORIES, ENCODING_CHOICES, FORMATS, LAZY_FROM, MINIMIZE_MODES, STATUSES, STRATEGIES
 from ..errors import SolverError, UsageError
 from ..scene.load import read_scene
 from ..scene.model import Scene
 from .common import megabytes, print_failure, print_result, seconds, stdout_guard
+
+if TYPE_CHECKING:
+    from ..planner.options import PlanOptions
 
 OVERRIDES = ("segments", "clearance", "max_length")
 
@@ -20,7 +25,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument(
         "--encoding",
-        choices=("shared", "paper", "stair", "auto"),
+        choices=ENCODING_CHOICES,
         help="shared: N+1 vertex variables (the default of the text); paper: the paper's letter, "
         "source and destination per segment joined by formula (3); stair (planar scenes): N+1 "
         "slots alternating x and y, one new variable each; auto: stair where planar, else shared "
@@ -38,10 +43,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         "no get-value, (exit) last; the status decided by solving (yices and z3 agree, the path "
         "checked, the grid planner too where cheap)",
     )
-    files.add_argument("--status", choices=("sat", "unsat", "unknown"), help="set the status by hand")
-    files.add_argument(
-        "--category", choices=("crafted", "random", "industrial"), help="the file's category (crafted)"
-    )
+    files.add_argument("--status", choices=STATUSES, help="set the status by hand")
+    files.add_argument("--category", choices=CATEGORIES, help="the file's category (crafted)")
     p.add_argument("--solve", action="store_true", help="solve the scene and print the checked path")
     group = p.add_argument_group("solving (planc --solve SCENE)")
     dests = [action.dest for action in _solve_arguments(group)]
@@ -67,7 +70,7 @@ def _solve_arguments(group: argparse._ArgumentGroup) -> list[argparse.Action]:
             type=megabytes,
             help="limit on the solver's address space (a solver binary: set in its process only)",
         ),
-        add("--format", choices=("yaml", "json"), help="result format (default yaml)"),
+        add("--format", choices=FORMATS, help="result format (default yaml)"),
         add("--plot", metavar="FILE.png|FILE.svg", help="also draw the scene and the path"),
         add(
             "--minimize",
@@ -77,17 +80,17 @@ def _solve_arguments(group: argparse._ArgumentGroup) -> list[argparse.Action]:
         ),
         add(
             "--minimize-mode",
-            choices=("incremental", "fresh"),
+            choices=MINIMIZE_MODES,
             help="incremental (default): one solver process answers every question by "
             "check-sat-assuming (yices, z3, yices-lib, cvc5); fresh: a new solve per question "
             "(any solver; the fallback)",
         ),
         add(
             "--strategy",
-            choices=("auto", "full", "lazy"),
+            choices=STRATEGIES,
             help="full: every obstacle against every segment (the paper's); lazy: obstacles join "
             "the formula as candidate paths hit them, on one incremental solver; auto (default): "
-            "lazy from 400 obstacles where the solver has an incremental form",
+            f"lazy from {LAZY_FROM} obstacles where the solver has an incremental form",
         ),
         add(
             "--explain",
@@ -158,44 +161,41 @@ def compile_scene(args: argparse.Namespace) -> int:
     return 0
 
 
-def _check_solve_flags(args: argparse.Namespace) -> list[str] | None:
-    """Usage errors of the solve flags, found before any work; the goals to minimise."""
-    from ..solvers.registry import ALL
+def plan_options(args: argparse.Namespace) -> PlanOptions:
+    """The flags of `planc --solve` as `PlanOptions`, checked before any work (its errors
+    in terms of the flags)."""
+    from ..planner.options import OptionError, PlanOptions
 
-    if args.solver and args.solver_cmd:
-        raise UsageError("give --solver or --solver-cmd, not both")
     if args.plot:
         from ..plot import check_target
 
         check_target(args.plot)
-    if args.explain and args.solver and args.solver.lower() == ALL:
-        raise UsageError("--explain works with one solver, not --solver all")
-    if args.minimize_mode and not args.minimize:
-        raise UsageError("--minimize-mode needs --minimize")
-    if not args.minimize:
-        return None
-    from ..planner.optimize import parse_goals
-
-    if args.solver and args.solver.lower() == ALL:
-        raise UsageError("--minimize works with one solver, not --solver all")
-    return parse_goals(args.minimize)
+    try:
+        return PlanOptions.make(
+            args.minimize, solver=args.solver, solver_cmd=args.solver_cmd, minimize_mode=args.minimize_mode,
+            smooth=bool(args.smooth), strategy=args.strategy or "auto", explain=bool(args.explain),
+            timeout=args.timeout, memory=args.memory, encoding=args.encoding or "auto",
+            presolve=not args.no_presolve,
+        )  # fmt: skip
+    except OptionError as exc:
+        raise exc.for_flags() from None
 
 
 def solve(args: argparse.Namespace) -> int:
-    """`planc --solve`: the Python API's plan, its result printed (and drawn)."""
+    """`planc --solve`: the one planning core (`planner.core.solve`), its result printed
+    (and drawn)."""
     from .. import api
-    from ..smt.encode import EncodeOptions
+    from ..planner.core import solve as plan
+    from ..planner.options import OptionError
 
-    goals = _check_solve_flags(args)
+    options = plan_options(args)
     try:
-        adapter = api.solver_for(args.solver, args.solver_cmd, args.memory)  # checked before anything else
+        adapter = api.solver_for(options)  # checked before anything else
         scene = load(args)
-        incremental = not args.solver_cmd and args.minimize_mode != "fresh"
-        result = api.plan_loaded(
-            scene, adapter, goals or [], EncodeOptions(args.encoding or "auto"), timeout=args.timeout,
-            smooth=bool(args.smooth), presolve=not args.no_presolve, incremental=incremental,
-            strategy=args.strategy or "auto", explain=bool(args.explain),
-        )  # fmt: skip
+        try:
+            result = plan(scene, options, adapter)
+        except OptionError as exc:  # one that depends on the scene (an encoding in 3D)
+            raise exc.for_flags() from None
     except SolverError as exc:
         print_failure(exc, args.format)
         raise

@@ -16,20 +16,20 @@ question is answered once its path clears every obstacle, or unsat.
 A `decide(variant)` closure answers the same questions as a fresh solve of `variant`
 (the scene with other N or L), so `optimize` runs either way unchanged; every path it
 returns is checked against the variant by `runner.checked_path`.  The solver is
-the registry's incremental form of the named one (`registry.incremental_solver`).
+a solver's incremental form (`Adapter.incremental`, which the registry sets).
 """
 
 from __future__ import annotations
 
 import time
+from collections.abc import Sequence
 from fractions import Fraction
 
 from ..numbers import Num, exact
 from ..scene.model import Scene
 from ..smt.encode import SHARED, EncodeOptions, empty_slots, scale_of
 from ..smt.formula import Node, Problem, boolean, implies, lin
-from ..solvers.base import Job
-from ..solvers.registry import incremental_solver
+from ..solvers.base import IncrementalForm, Job
 from .path import answer_path
 from .runner import Result, checked_path
 
@@ -41,7 +41,7 @@ def empty_segments(problem: Problem, encoding: str = "shared") -> list[tuple[str
     return [(f"act_e{k}", node) for k, node in enumerate(empty_slots(problem, encoding), 1)]
 
 
-def base_scene(scene: Scene, goals: list[str]) -> Scene:
+def base_scene(scene: Scene, goals: Sequence[str]) -> Scene:
     """The scene whose formula every question shares: length variables when needed."""
     if "length" in goals and scene.max_length is None:
         return scene._replace(max_length=scene.segments * max(scene.space))
@@ -54,8 +54,8 @@ class Decider:
     def __init__(
         self,
         scene: Scene,
-        goals: list[str],
-        name: str,
+        goals: Sequence[str],
+        form: IncrementalForm,
         timeout: float | None = None,
         lazy: bool = False,
         options: EncodeOptions = SHARED,
@@ -72,11 +72,8 @@ class Decider:
             self.job = Job(self.base, options)
         self.timeout = timeout
         self.rounds = 0
-        solver = incremental_solver(name, self.job, timeout)
-        if solver is None:
-            raise ValueError(f"solver {name} has no incremental form")
-        self.solver = solver
-        self.name = name
+        self.solver = form(self.job, timeout)
+        self.name = form.name
         self.bounds: dict[Num, str] = {}
         self.pending_bools: list[str] = []
         self.pending_nodes: list[Node] = []

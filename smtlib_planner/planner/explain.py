@@ -42,7 +42,7 @@ from ..numbers import json_number
 from ..scene.model import Point, Scene
 from ..smt.encode import SHARED, EncodeOptions, scale_of, zone_assertions
 from ..smt.formula import boolean, conj, implies
-from ..solvers.base import Adapter, Job
+from ..solvers.base import Adapter, IncrementalForm, Job, incremental_form
 from .lazy import Zones
 from .path import answer_path, violations
 
@@ -90,17 +90,14 @@ class IncrementalOracle:
 
     cores = True
 
-    def __init__(self, scene: Scene, name: str, timeout: float | None, options: EncodeOptions) -> None:
-        from ..solvers.registry import incremental_solver
-
+    def __init__(
+        self, scene: Scene, form: IncrementalForm, timeout: float | None, options: EncodeOptions
+    ) -> None:
         self.scene = scene
-        self.name = name
+        self.name = form.name
         self.options = options._replace(scale=scale_of(scene))
         self.job = Job(scene._replace(obstacles=()), self.options)
-        solver = incremental_solver(name, self.job, timeout, cores=True)
-        if solver is None:
-            raise SolverUnavailable(f"solver {name} has no incremental form here")
-        self.solver = solver
+        self.solver = form(self.job, timeout, cores=True)
         self.sent: set[int] = set()
         self.checks = 0
 
@@ -250,18 +247,18 @@ def explain(
     """The result's `blocking` and `explain` fields for an unsat scene (None when a path
     clears every obstacle: the scene was not unsat).  `start`: obstacles known to block
     (a lazy solve's active set); `timeout` bounds the whole explanation."""
-    from ..solvers.registry import has_incremental
+    from .options import refinement
 
     if shrink not in SHRINKS:
         raise ValueError(f"shrink {shrink!r}: choose {' or '.join(SHRINKS)}")
     clock = Clock(timeout)
     oracle: Oracle
-    able = incremental and adapter.uses_smt and options.encoding != "paper" and has_incremental(adapter.name)
-    oracle = (
-        IncrementalOracle(scene, adapter.name, timeout, options)
-        if able
-        else OneShotOracle(scene, adapter, options)
-    )
+    able = incremental and refinement(adapter, options.encoding) is None
+    form = incremental_form(adapter) if able else None
+    if form is not None:
+        oracle = IncrementalOracle(scene, form, timeout, options)
+    else:
+        oracle = OneShotOracle(scene, adapter, options)
     zones = Zones(scene, scale_of(scene))
     search = Search(oracle, zones, clock)
     try:

@@ -30,8 +30,8 @@ from ..numbers import Num
 from ..scene.model import Point, Scene
 from ..smt.encode import SHARED, EncodeOptions, scale_of, zone_assertions
 from ..smt.formula import Node
-from ..solvers.base import Job
-from ..solvers.registry import incremental_solver
+from ..solvers.base import Adapter, Job, incremental_form
+from ..solvers.registry import get_solver
 from .path import answer_path
 from .runner import Result, checked_path
 
@@ -216,27 +216,31 @@ class Loader:
 
 def solve_lazy(
     scene: Scene,
-    name: str,
+    solver: Adapter | str,
     timeout: float | None = None,
     policy: str = POLICY,
     options: EncodeOptions = SHARED,
 ) -> Result:
-    """The scene solved lazily on solver `name`'s incremental form (see the module doc)."""
+    """The scene solved lazily on `solver`'s incremental form (an adapter, or a registry
+    name; see the module doc)."""
     t0 = time.perf_counter()
+    adapter = get_solver(solver) if isinstance(solver, str) else solver
+    form = incremental_form(adapter)
+    if form is None:
+        raise SolverError(f"solver {adapter.name} has no incremental form: the lazy strategy needs one")
+    name = form.name
     deadline = None if timeout is None else t0 + timeout
     options = options._replace(scale=scale_of(scene))
     loader = Loader(scene, options, policy)
     job = Job(scene._replace(obstacles=()), options)
-    solver = incremental_solver(name, job, timeout)
-    if solver is None:
-        raise SolverError(f"solver {name} has no incremental form: the lazy strategy needs one")
+    incremental = form(job, timeout)
     nodes = loader.first()
     rounds, solve_seconds = 0, 0.0
     try:
         while True:
             t2 = time.perf_counter()
             left = None if deadline is None else max(deadline - t2, 0.001)
-            answer = solver.ask([], nodes, [], left)
+            answer = incremental.ask([], nodes, [], left)
             solve_seconds += time.perf_counter() - t2
             rounds += 1
             if answer.status != "sat":
@@ -246,7 +250,7 @@ def solve_lazy(
                 break
             nodes = more
     finally:
-        solver.close()
+        incremental.close()
     found = checked_path(scene, name, job.problem, answer)
     times = {"compile": loader.compile_seconds + job.compile_seconds, "solve": solve_seconds}
     times["total"] = time.perf_counter() - t0

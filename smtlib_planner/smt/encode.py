@@ -31,12 +31,37 @@ from collections.abc import Iterator, Sequence
 from fractions import Fraction
 from typing import NamedTuple
 
+from ..choices import ENCODINGS
 from ..numbers import Num, exact, show_point
 from ..scene.model import Box, Scene, Zone
 from .formula import FALSE, TRUE, Node, Problem, Sort, conj, diff, disj, lin
 from .zones import zones
 
-ENCODINGS = ("shared", "paper", "stair")
+
+class Encoding(NamedTuple):
+    """One encoding as data: its name, how the script's header names its vertices, whether
+    it is for planar scenes only, and why the incremental questions (the lazy strategy,
+    incremental minimising and explaining) cannot take it (None: they can)."""
+
+    name: str
+    vertices: str
+    planar_only: bool = False
+    not_incremental: str | None = None
+
+
+ENCODING = {
+    "shared": Encoding("shared", "i = 0..N (vertex 0 is the start, N the goal)"),
+    "paper": Encoding(
+        "paper",
+        "si / di = source / destination of segment i = 1..N",
+        not_incremental="the paper encoding gives each segment its own source and destination "
+        "(joined by formula (3)), and the incremental questions are written on shared vertices",
+    ),
+    "stair": Encoding(
+        "stair", "slot j = 1..N+1 moves x (j odd, to xj) or y (j even, to yj); x0, y0 the start", True
+    ),
+}
+assert tuple(ENCODING) == ENCODINGS
 
 
 class EncodeOptions(NamedTuple):
@@ -361,11 +386,7 @@ def describe(scene: Scene, options: EncodeOptions) -> list[str]:
     """Header lines: what the scene is and what each variable means."""
     encoding = options.encoding
     axes = ", ".join(AXES[: scene.dim])
-    vertex = "i = 0..N (vertex 0 is the start, N the goal)"
-    if encoding == "paper":
-        vertex = "si / di = source / destination of segment i = 1..N"
-    if encoding == "stair":
-        vertex = "slot j = 1..N+1 moves x (j odd, to xj) or y (j even, to yj); x0, y0 the start"
+    vertex = ENCODING[encoding].vertices
     lines = [
         f"scene: {scene.name or '(unnamed)'} from {scene.source}",
         f"space {show_point(scene.space)}, start {show_point(scene.start)}, goal {show_point(scene.goal)}, "

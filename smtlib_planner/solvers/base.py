@@ -151,6 +151,8 @@ class Adapter(Protocol):
 
     name: str
     uses_smt: bool  # False for planners that answer without SMT (the grid): no logic to report
+    # its incremental form, set by the registry for the solvers that have one; None: none
+    incremental: IncrementalForm | None
 
     def available(self) -> bool: ...
 
@@ -177,3 +179,22 @@ class Incremental(Protocol):
         """Declare `bools`, assert `nodes`, check under `assume`; values when sat."""
 
     def close(self) -> None: ...
+
+
+class IncrementalForm(Protocol):
+    """How to start a solver's incremental form for a job (the registry's solvers)."""
+
+    name: str
+
+    def available(self) -> bool:
+        """Whether it is installed here."""
+
+    def __call__(self, job: Job, timeout: float | None = None, cores: bool = False) -> Incremental:
+        """A new incremental solver holding `job`'s formula (see `Incremental`)."""
+
+
+def incremental_form(adapter: Adapter) -> IncrementalForm | None:
+    """`adapter`'s incremental form when it has one installed here, else None (an adapter
+    of a caller's own may not have the attribute at all)."""
+    form: IncrementalForm | None = getattr(adapter, "incremental", None)
+    return form if form is not None and form.available() else None

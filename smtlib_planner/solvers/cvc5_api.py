@@ -16,7 +16,7 @@ from ..errors import SolverError, SolverUnavailable
 from ..smt.formula import Node
 from ..smt.printer import get_value, question
 from .answer import parse_answer
-from .base import Answer, Job
+from .base import Answer, IncrementalForm, Job
 
 
 def available() -> bool:
@@ -26,6 +26,7 @@ def available() -> bool:
 class Cvc5ApiSolver:
     name = "cvc5"
     uses_smt = True
+    incremental: IncrementalForm | None = None  # set by the registry
 
     def available(self) -> bool:
         return available()

@@ -25,7 +25,7 @@ from typing import Any, NamedTuple
 from ..errors import GridTooLarge, SolverError
 from ..numbers import Num, exact
 from ..scene.model import Scene
-from .base import Answer, Job
+from .base import Answer, IncrementalForm, Job
 
 MAX_POINTS = 1 << 24
 MAX_LAYER_CELLS = 1 << 26  # (N + 1) * points kept for a shortest-path reconstruction
@@ -276,6 +276,7 @@ class GridSolver:
 
     name = "grid"
     uses_smt = False
+    incremental: IncrementalForm | None = None  # set by the registry
 
     def available(self) -> bool:
         return True

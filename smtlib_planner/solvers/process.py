@@ -22,7 +22,7 @@ from typing import IO, Any
 
 from ..errors import SolverError, SolverUnavailable
 from .answer import bounded, parse_answer
-from .base import Answer, Job, Write
+from .base import Answer, IncrementalForm, Job, Write
 
 Produce = Callable[[Write], None]
 
@@ -176,6 +176,7 @@ class PipeSolver:
     """Any SMT-LIB2 binary that reads a script on stdin and answers on stdout."""
 
     uses_smt = True
+    incremental: IncrementalForm | None = None  # set by the registry
 
     def __init__(
         self, name: str, argv: Sequence[str], preamble: str = "", memory_mb: int | None = None

@@ -14,7 +14,7 @@ from typing import Any
 
 from ..errors import SolverError, SolverUnavailable
 from ..smt.formula import Node, Problem, clears_of, expand_clear, pinned_clears_of
-from .base import Answer, Job, StopTimer
+from .base import Answer, IncrementalForm, Job, StopTimer
 from .process import YICES_LOCK, find_yices_library
 
 _BACKENDS = ("z3", "cvc5", "yices")
@@ -120,6 +120,7 @@ class PysmtSolver:
         self.name = f"pysmt-{backend}"
 
     uses_smt = True
+    incremental: IncrementalForm | None = None  # set by the registry
 
     def discard(self) -> None:
         """Nothing kept: every check has its own environment."""

@@ -15,7 +15,7 @@ from collections.abc import Callable
 from typing import Any, NamedTuple
 
 from ..errors import SolverUnavailable, UsageError
-from .base import Adapter, Incremental, Job
+from .base import Adapter, Incremental, IncrementalForm, Job
 from .process import PipeSolver, find_command
 from .session import PipeIncremental, SessionSolver
 
@@ -128,6 +128,8 @@ def spec_of(name: str) -> SolverSpec:
 class FallbackSolver:
     """A binary when installed, else the same solver in-process."""
 
+    incremental: IncrementalForm | None = None
+
     def __init__(self, pipe: PipeSolver, inprocess: Callable[[], Adapter]) -> None:
         self.name = pipe.name
         self.pipe = pipe
@@ -150,20 +152,56 @@ class FallbackSolver:
         self.chosen().discard()
 
 
+class RegistryIncremental:
+    """A registry solver's incremental form (`base.IncrementalForm`): its binary with
+    check-sat-assuming when installed, else its in-process one; looked up when first
+    asked, so an adapter costs nothing until a strategy needs it."""
+
+    def __init__(self, spec: SolverSpec) -> None:
+        self.name = spec.name
+        self.spec = spec
+        self._form: str | bool | None = False  # False: not looked up yet
+
+    def form(self) -> str | None:
+        if self._form is False:
+            self._form = _incremental_form(self.spec)
+        return self._form  # type: ignore[return-value]
+
+    def available(self) -> bool:
+        return self.form() is not None
+
+    def __call__(self, job: Job, timeout: float | None = None, cores: bool = False) -> Incremental:
+        form, spec = self.form(), self.spec
+        if form == "pipe":
+            assert spec.incremental is not None
+            return PipeIncremental(spec.name, spec.incremental.argv, job, spec.incremental.preamble, cores)
+        if form == "inprocess":
+            assert spec.inprocess_incremental is not None
+            incremental: Incremental = _construct(spec.inprocess_incremental, job, timeout, cores)
+            return incremental
+        raise SolverUnavailable(f"solver {spec.name} has no incremental form installed here")
+
+
 def _adapter(spec: SolverSpec, memory_mb: int | None = None) -> Adapter:
     def inprocess() -> Adapter:
         assert spec.inprocess is not None
         adapter: Adapter = _construct(spec.inprocess, *spec.args)
         return adapter
 
+    adapter: Adapter
     if memory_mb is not None:  # a limit for the solver's own process: its binary only
         if spec.pipe is None or find_command(spec.pipe.argv[0]) is None:
             raise UsageError(f"--memory limits a solver binary; {spec.name} would run inside planc's process")
+        # no incremental form: its process would not be under the limit
         return PipeSolver(spec.name, spec.pipe.argv, spec.pipe.preamble, memory_mb)
     if spec.pipe is None:
-        return inprocess()
-    pipe = PipeSolver(spec.name, spec.pipe.argv, spec.pipe.preamble)
-    return FallbackSolver(pipe, inprocess) if spec.inprocess is not None else pipe
+        adapter = inprocess()
+    else:
+        pipe = PipeSolver(spec.name, spec.pipe.argv, spec.pipe.preamble)
+        adapter = FallbackSolver(pipe, inprocess) if spec.inprocess is not None else pipe
+    if spec.incremental is not None or spec.inprocess_incremental is not None:
+        adapter.incremental = RegistryIncremental(spec)
+    return adapter
 
 
 def get_solver(name: str, memory_mb: int | None = None) -> Adapter:
@@ -189,33 +227,6 @@ def _incremental_form(spec: SolverSpec) -> str | None:
     if spec.inprocess_incremental is not None and _adapter(spec._replace(pipe=None)).available():
         return "inprocess"
     return None
-
-
-def incremental_solver(
-    name: str, job: Job, timeout: float | None = None, cores: bool = False
-) -> Incremental | None:
-    """The incremental form of solver `name` for `job`, or None when it has none here;
-    with `cores`, one that names the assumptions each unsat answer used."""
-    spec = spec_of(name)
-    form = _incremental_form(spec)
-    if form == "pipe":
-        assert spec.incremental is not None
-        return PipeIncremental(spec.name, spec.incremental.argv, job, spec.incremental.preamble, cores)
-    if form == "inprocess":
-        assert spec.inprocess_incremental is not None
-        incremental: Incremental = _construct(spec.inprocess_incremental, job, timeout, cores)
-        return incremental
-    return None
-
-
-def has_incremental(name: str) -> bool:
-    """Whether solver `name` has an incremental form here (an adapter of the caller's own,
-    not in the registry, has none)."""
-    try:
-        spec = spec_of(name)
-    except SolverUnavailable:
-        return False
-    return _incremental_form(spec) is not None
 
 
 def default_names() -> list[str]:

@@ -23,7 +23,7 @@ from ..errors import SolverError
 from ..smt.formula import Node
 from ..smt.printer import get_value, question
 from .answer import bounded, last_line, parse_answer
-from .base import Answer, Job, Write
+from .base import Answer, IncrementalForm, Job, Write
 from .process import (
     ERR_KEEP,
     GRACE,
@@ -218,6 +218,7 @@ class SessionSolver:
     """An adapter that answers each job through the shared session of its binary."""
 
     uses_smt = True
+    incremental: IncrementalForm | None = None  # set by the registry
 
     def __init__(self, name: str, argv: Sequence[str], preamble: str = "") -> None:
         self.name = name

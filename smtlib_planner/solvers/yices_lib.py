@@ -27,7 +27,7 @@ from typing import Any
 from ..errors import SolverError, SolverUnavailable
 from ..smt.formula import Node
 from ..smt.printer import Printer
-from .base import Answer, Job, StopTimer
+from .base import Answer, IncrementalForm, Job, StopTimer
 from .process import YICES_LOCK, find_yices_library
 
 GC_TERMS = 1 << 21  # terms in yices' table before finished problems' terms are freed
@@ -307,6 +307,7 @@ class YicesLibSolver:
 
     name = "yices-lib"
     uses_smt = True
+    incremental: IncrementalForm | None = None  # set by the registry
 
     def available(self) -> bool:
         return find_yices_library() is not None

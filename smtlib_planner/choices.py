@@ -1,0 +1,24 @@
+"""Every choice list of planc's options, once: argparse's `choices=`, the API's checks
+(`planner.options.PlanOptions`) and the encoder read them from here.  Nothing but
+constants, so the command line can build its parser without importing the pipeline."""
+
+from __future__ import annotations
+
+from typing import Literal, get_args
+
+Strategy = Literal["auto", "full", "lazy"]
+MinimizeMode = Literal["incremental", "fresh"]
+Goal = Literal["segments", "length"]
+STRATEGIES: tuple[str, ...] = get_args(Strategy)
+ENCODINGS = ("shared", "paper", "stair")  # `smt.encode.ENCODING` describes each
+ENCODING_CHOICES = ("auto", *ENCODINGS)  # auto: stair where planar, else shared
+MINIMIZE_MODES: tuple[str, ...] = get_args(MinimizeMode)
+GOALS: tuple[str, ...] = get_args(Goal)
+STATUSES = ("sat", "unsat", "unknown")
+CATEGORIES = ("crafted", "random", "industrial")
+FORMATS = ("yaml", "json")
+ALL = "all"  # the solver name that asks every installed solver
+
+# Obstacles from which `auto` is lazy (where the solver has an incremental form): a first
+# guess, not measured yet.
+LAZY_FROM = 400

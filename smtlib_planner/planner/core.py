@@ -1,0 +1,130 @@
+"""The one way a plan is made: `api.plan`, `planc --solve` and `--solver all` all call
+`solve` with a loaded scene, a `PlanOptions` and the solver it named.
+
+1. `options.resolve(scene, solver)`: the encoding and the strategy, once;
+2. the presolve (a start or goal in a zone: unsat; a clear direct path or one detour:
+   sat), unless `presolve` is off;
+3. the strategy: `full` (the whole formula, one solve), `lazy` (obstacles join the
+   formula as candidate paths hit them), or with `minimize` a search of decisions, on one
+   incremental solver where it can refine, else by fresh solves;
+4. on unsat, `explain`; on sat, `smooth`;
+5. the times: compile and solve of every solve summed, `total` the whole call.
+"""
+
+from __future__ import annotations
+
+import time
+
+from ..errors import SolverError, UsageError
+from ..numbers import json_number
+from ..scene.model import Scene
+from ..solvers.base import Adapter, Job, incremental_form
+from ..solvers.registry import installed
+from .options import PlanOptions, Resolved
+from .runner import Result, presolved, run, run_all
+
+
+def solve(
+    scene: Scene, options: PlanOptions, adapter: Adapter | None, started: float | None = None
+) -> Result:
+    """Plan a path for `scene` with `adapter` (None: every installed solver, compared),
+    check it, and report how it was found (see the module doc)."""
+    t0 = time.perf_counter() if started is None else started
+    plan = options.resolve(scene, adapter)
+    if adapter is None:
+        # every solver is asked: the presolve only answers a blocked start or goal
+        result = run_all(scene, installed(), options.timeout, plan.encode, options.presolve)
+        if result.presolve is None:
+            result.extra["encoding"] = plan.encode.encoding
+    elif options.minimize:
+        result = _minimized(scene, options, adapter, plan)
+        result.extra["encoding"] = plan.encode.encoding
+    else:
+        result = _decided(scene, options, adapter, plan)
+    if options.explain and result.status == "unsat":
+        if adapter is None:
+            raise UsageError("explain works with one solver, not all")
+        _explained(result, scene, adapter, options, plan)
+    if options.smooth and result.path is not None:
+        from .smooth import smooth
+
+        result.extra["smooth"] = smooth(scene, result.path).to_dict(json_number)
+    result.domain = scene.domain
+    result.times["total"] = time.perf_counter() - t0
+    return result
+
+
+def _decided(scene: Scene, options: PlanOptions, adapter: Adapter, plan: Resolved) -> Result:
+    """One answer at the scene's N: the presolve's, else the strategy's."""
+    answered = presolved(scene, adapter, direct=True) if options.presolve else None
+    if answered is not None:
+        return answered
+    if plan.strategy == "lazy":
+        from .lazy import solve_lazy
+
+        result = solve_lazy(scene, adapter, options.timeout, options=plan.encode)
+    else:
+        result = run(scene, adapter, Job(scene, plan.encode), options.timeout, presolve=False)
+        if not adapter.uses_smt:
+            return result
+        result.extra["strategy"] = "full"
+    result.extra["encoding"] = plan.encode.encoding
+    return result
+
+
+def _minimized(scene: Scene, options: PlanOptions, adapter: Adapter, plan: Resolved) -> Result:
+    """The optimum for `options.minimize`, by one incremental solver where it can refine
+    (with the lazy strategy, its obstacles loaded as paths hit them), else by fresh solves
+    (each after the presolve's blocked check); the times of every solve summed."""
+    from .decider import Decider
+    from .optimize import minimize as minimize_goals
+
+    spent = {"compile": 0.0, "solve": 0.0}
+
+    def counted(result: Result) -> Result:
+        for key in spent:
+            spent[key] += result.times.get(key, 0.0)
+        return result
+
+    def fresh(variant: Scene) -> Result:
+        return counted(run(variant, adapter, Job(variant, plan.encode), options.timeout))
+
+    t0 = time.perf_counter()
+    decider = None
+    lazy = plan.strategy == "lazy"
+    form = incremental_form(adapter) if plan.incremental and options.minimize_mode != "fresh" else None
+    if form is not None:
+        decider = Decider(scene, options.minimize, form, options.timeout, lazy, plan.encode)
+        spent["compile"] += decider.job.compile_seconds  # the base formula, built once
+    try:
+        decide = (lambda variant: counted(decider(variant))) if decider is not None else fresh
+        result = minimize_goals(scene, list(options.minimize), decide)
+    finally:
+        if decider is not None:
+            decider.close()
+    result.times.update(spent)
+    if "minimize" in result.extra:
+        result.extra["minimize"]["seconds"] = round(time.perf_counter() - t0, 6)
+        result.extra["minimize"]["mode"] = "incremental" if decider is not None else "fresh"
+    result.extra["strategy"] = "lazy" if lazy and decider is not None else "full"
+    if decider is not None and decider.loader is not None:
+        result.extra["lazy"] = decider.loader.report(decider.rounds)
+    return result
+
+
+def _explained(result: Result, scene: Scene, adapter: Adapter, options: PlanOptions, plan: Resolved) -> None:
+    """`blocking` and `explain` added to an unsat result (see `planner.explain`)."""
+    from .explain import explain
+
+    t0 = time.perf_counter()
+    # not from a lazy solve's active set (`result.support`): grown afresh by hits alone, the
+    # sets came 1.5-2.0x sooner, and smaller on two scenes of three (benchmarks/records/explain.md)
+    found = explain(
+        scene, adapter, incremental=plan.incremental, timeout=options.timeout, options=plan.encode
+    )
+    if found is None:
+        raise SolverError(
+            f"{result.solver} found no path, but a search for why found one that clears every obstacle"
+        )
+    result.extra.update(found)
+    result.times["explain"] = time.perf_counter() - t0

@@ -1,0 +1,149 @@
+"""How a plan is made, as one frozen value: `PlanOptions`, validated once when it is made
+(by the command line from its flags, by the API from keyword arguments), its `auto`
+choices resolved once per scene and solver (`PlanOptions.resolve`).
+
+The choice lists are `choices.py`'s, once: argparse's `choices=` and these checks read them.
+Errors speak of options (`minimize_mode needs minimize`); the command line turns them
+into its flags (`OptionError.for_flags`: `--minimize-mode needs --minimize`).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any, NamedTuple
+
+from ..choices import ALL, ENCODING_CHOICES, GOALS, LAZY_FROM, MINIMIZE_MODES, STRATEGIES
+from ..errors import UsageError
+from ..scene.model import Scene
+from ..smt.encode import ENCODING, EncodeOptions
+from ..solvers.base import Adapter, incremental_form
+
+
+class OptionError(UsageError):
+    """A bad combination or value of options.  `template` names them by `{}`: the API
+    says `minimize_mode`, the command line `--minimize-mode` (`for_flags`)."""
+
+    def __init__(self, template: str, *options: str) -> None:
+        self.template = template
+        self.options = options
+        super().__init__(template.format(*options))
+
+    def for_flags(self) -> UsageError:
+        return UsageError(self.template.format(*("--" + o.replace("_", "-") for o in self.options)))
+
+
+def goals_of(minimize: str | Sequence[str] | None) -> tuple[str, ...]:
+    """`minimize` ("segments", "length", "segments,length" or a sequence of them) as goals."""
+    if minimize is None:
+        return ()
+    goals = [g.strip() for g in minimize.split(",")] if isinstance(minimize, str) else list(minimize)
+    if any(g not in GOALS for g in goals) or len(set(goals)) != len(goals) or not goals:
+        raise OptionError(f"{{}}: {minimize!r} must be segments, length or segments,length", "minimize")
+    return tuple(goals)
+
+
+@dataclass(frozen=True)
+class PlanOptions:
+    """Everything but the scene that decides how a plan is made (see `api.plan`)."""
+
+    solver: str | Adapter | None = None  # a registry name, "all", or an adapter; None: the fastest
+    solver_cmd: str | None = None
+    minimize: tuple[str, ...] = ()
+    minimize_mode: str | None = None
+    smooth: bool = False
+    strategy: str = "auto"
+    explain: bool = False
+    timeout: float | None = None
+    memory: int | None = None
+    encoding: str = "auto"
+    presolve: bool = True
+
+    def __post_init__(self) -> None:
+        _choice(self.strategy, STRATEGIES, "strategy")
+        _choice(self.encoding, ENCODING_CHOICES, "encoding")
+        if self.minimize_mode is not None:
+            _choice(self.minimize_mode, MINIMIZE_MODES, "minimize_mode")
+            if not self.minimize:
+                raise OptionError("{} needs {}", "minimize_mode", "minimize")
+        if self.minimize:
+            goals_of(self.minimize)
+        if self.solver is not None and self.solver_cmd is not None:
+            raise OptionError("give {} or {}, not both", "solver", "solver_cmd")
+        if self.timeout is not None and not _positive(self.timeout):
+            raise OptionError(f"{{}} must be a positive number of seconds, got {self.timeout!r}", "timeout")
+        if self.memory is not None and (
+            isinstance(self.memory, bool) or not isinstance(self.memory, int) or self.memory < 1
+        ):
+            raise OptionError(f"{{}} must be a whole number of MB, at least 1, got {self.memory!r}", "memory")
+        if self.strategy == "lazy" and self.minimize_mode == "fresh":
+            raise OptionError("{} lazy loads a minimisation's obstacles on its incremental questions, "
+                              "not with {} fresh", "strategy", "minimize_mode")  # fmt: skip
+        if self.all_solvers:
+            for name, wanted in (("minimize", self.minimize), ("explain", self.explain)):
+                if wanted:
+                    raise OptionError(f"{{}} works with one solver, not {{}} {ALL}", name, "solver")
+            if self.strategy == "lazy":
+                raise OptionError(f"{{}} lazy works with one solver, not {{}} {ALL}", "strategy", "solver")
+
+    @classmethod
+    def make(cls, minimize: str | Sequence[str] | None = None, **given: Any) -> PlanOptions:
+        """From keyword arguments as the API takes them (`minimize` as text or a list)."""
+        return cls(minimize=goals_of(minimize), **given)
+
+    @property
+    def all_solvers(self) -> bool:
+        return isinstance(self.solver, str) and self.solver.lower() == ALL
+
+    def resolve(self, scene: Scene, adapter: Adapter | None) -> Resolved:
+        """The `auto` choices made for `scene` and `adapter` (None: every solver), once."""
+        name = self.encoding
+        if name == "auto":
+            name = "stair" if scene.dim == 2 else "shared"
+        if ENCODING[name].planar_only and scene.dim != 2:
+            message = f"the {name} encoding ({{}}) is for planar scenes; this one is {scene.dim}D"
+            raise OptionError(message, "encoding")
+        encode = EncodeOptions(name)
+        why_not = None if adapter is None else refinement(adapter, name)
+        if self.strategy == "lazy" and why_not is not None:
+            raise OptionError(f"{{}} lazy needs a solver with an incremental form: {why_not}", "strategy")
+        if self.strategy == "full" or adapter is None or why_not is not None:
+            return Resolved(encode, "full", why_not)
+        lazy = self.strategy == "lazy" or len(scene.obstacles) >= LAZY_FROM
+        return Resolved(encode, "lazy" if lazy else "full", None)
+
+
+class Resolved(NamedTuple):
+    """`PlanOptions` made concrete for one scene: the encoding, the strategy ("full" or
+    "lazy"), and why the solver cannot refine (None when it can)."""
+
+    encode: EncodeOptions
+    strategy: str
+    cannot_refine: str | None
+
+    @property
+    def incremental(self) -> bool:
+        return self.cannot_refine is None
+
+
+def refinement(adapter: Adapter, encoding: str) -> str | None:
+    """Why `adapter` on `encoding` cannot answer incremental questions (the lazy strategy,
+    incremental minimising and explaining), or None when it can: it must be an SMT solver
+    with an incremental form here (the registry's solvers; not a `--solver-cmd` binary,
+    whose protocol planc cannot know), and the encoding must allow them."""
+    if not adapter.uses_smt:
+        return f"{adapter.name} is not an SMT solver"
+    if incremental_form(adapter) is None:
+        return f"{adapter.name} has no incremental form here (yices, z3, cvc5 and yices-lib have)"
+    return ENCODING[encoding].not_incremental
+
+
+def _choice(value: object, choices: tuple[str, ...], option: str) -> None:
+    if value not in choices:
+        raise OptionError(f"{{}} {value!r}: choose {', '.join(choices)}", option)
+
+
+def _positive(value: object) -> bool:
+    number = isinstance(value, (int, float)) and not isinstance(value, bool)
+    return number and 0 < value < math.inf  # type: ignore[operator]
