@@ -36,13 +36,12 @@ import hashlib
 import io
 import json
 import os
-import subprocess
 import time
 from collections.abc import Sequence
 from fractions import Fraction
 from typing import Any, NamedTuple
 
-from ..api import benchmark_source, benchmark_status, load_scene
+from ..api import benchmark_status, load_scene
 from ..errors import GridTooLarge, SolverError, SolverUnavailable, UsageError
 from ..files import output
 from ..numbers import exact
@@ -50,13 +49,15 @@ from ..planner.decider import empty_segments
 from ..planner.path import blocked_reason
 from ..scene.generate import random_scene, small_boxes_scene
 from ..scene.model import Scene
+from ..smt.benchmark import source as benchmark_source
 from ..smt.compile import emit
 from ..smt.encode import SHARED, EncodeOptions, declared_logic, describe
 from ..smt.formula import boolean, implies
 from ..smt.printer import BenchmarkInfo, incremental_checks, write_problem
 from ..solvers.base import Job
 from ..solvers.grid import solve_grid
-from ..solvers.process import find_command
+from ..solvers.process import run_script
+from ..solvers.registry import incremental_binary
 from .table1 import Row
 from .tasks import run_tasks, write_csv
 
@@ -251,7 +252,7 @@ def write_one(task: tuple[str, Instance, str, str, float]) -> tuple[str, dict[st
     return key, row
 
 
-INCREMENTAL = {"yices": ["yices-smt2", "--incremental"], "z3": ["z3", "-in"]}
+INCREMENTAL = ("yices", "z3")  # the solvers that confirm an incremental file's statuses
 
 
 def incremental_text(
@@ -275,17 +276,15 @@ def incremental_text(
     text = buffer.getvalue()
     expected = [status for _, status in checks]
     seconds = {}
-    for name, argv in INCREMENTAL.items():
-        exe = find_command(argv[0])
-        if exe is None:
+    for name in INCREMENTAL:
+        argv = incremental_binary(name)
+        if argv is None:
             continue
         t0 = time.perf_counter()
-        done = subprocess.run([exe, *argv[1:]], input=text, capture_output=True, text=True, timeout=timeout)
+        answered = run_script(name, argv, text, timeout).split()
         seconds[name] = time.perf_counter() - t0
-        if done.stdout.split() != expected:
-            raise SolverError(
-                f"{scene.name}: {name} answered {done.stdout.split()}, the grid planner {expected}"
-            )
+        if answered != expected:
+            raise SolverError(f"{scene.name}: {name} answered {answered}, the grid planner {expected}")
     if not seconds:
         raise SolverUnavailable("an incremental family's statuses need yices or z3 to confirm them")
     return text, ",".join(expected), seconds

@@ -141,23 +141,14 @@ def load(args: argparse.Namespace) -> Scene:
 
 
 def compile_scene(args: argparse.Namespace) -> int:
-    from ..api import chosen_options
-    from ..smt.compile import emit, emit_file
-    from ..smt.encode import EncodeOptions
+    from ..api import compile_loaded
 
     scene = load(args)
-    options = chosen_options(scene, EncodeOptions(args.encoding or "shared"))
-    info = None
-    if args.benchmark:
-        from ..api import benchmark_info
-
-        info = benchmark_info(scene, args.status, args.category or "crafted", options=options)
-    if args.output:
-        emit_file(scene, args.output, options, info)
-    else:
-        with stdout_guard():
-            emit(scene, sys.stdout, options, info)
-            sys.stdout.flush()
+    category = args.category or "crafted"
+    with stdout_guard():
+        compile_loaded(scene, args.encoding or "shared", bool(args.benchmark), args.status, category,
+                       output=args.output or sys.stdout)  # fmt: skip
+        sys.stdout.flush()
     return 0
 
 

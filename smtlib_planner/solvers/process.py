@@ -254,6 +254,22 @@ class PipeSolver:
         return answer
 
 
+def run_script(name: str, argv: Sequence[str], text: str, timeout: float | None) -> str:
+    """Everything solver `name` prints for the whole script `text` (an incremental
+    benchmark's answers), run in its own process group like every solver; past `timeout`,
+    a `SolverError`."""
+    proc = start_solver(name, argv)
+    try:
+        out, _ = proc.communicate(text, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        raise SolverError(f"solver {name} timed out after {timeout:g} s") from None
+    finally:
+        kill_group(proc)
+        with _LIVE_LOCK:
+            _LIVE.pop(proc.pid, None)
+    return out
+
+
 def _explained(exc: SolverError, argv: Sequence[str], memory_mb: int | None) -> SolverError:
     """`exc` with what planc knows of why: a memory limit in force, a known solver that
     cannot read stdin the way it was invoked."""

@@ -229,6 +229,15 @@ def _incremental_form(spec: SolverSpec) -> str | None:
     return None
 
 
+def incremental_binary(name: str) -> tuple[str, ...] | None:
+    """The argv of solver `name`'s incremental binary (check-sat-assuming, push/pop), or
+    None when it has none installed here."""
+    spec = spec_of(name)
+    if spec.incremental is None or find_command(spec.incremental.argv[0]) is None:
+        return None
+    return spec.incremental.argv
+
+
 def default_names() -> list[str]:
     """The candidates for the default solver, fastest first."""
     return [spec.name for spec in SPECS.values() if spec.default]
