@@ -29,8 +29,9 @@ from ..numbers import Num, exact
 from ..scene.model import Scene
 from ..smt.encode import SHARED, EncodeOptions, empty_slots, scale_of
 from ..smt.formula import Node, Problem, boolean, implies, lin
-from ..solvers.base import IncrementalForm, Job
+from ..solvers.base import Answer, IncrementalForm, Job
 from .path import answer_path
+from .refine import refine
 from .runner import Result, checked_path
 
 
@@ -117,14 +118,19 @@ class Decider:
         self.pending_bools, self.pending_nodes = [], []
         compiled = self.job.compile_seconds + self._loading()
         t1 = time.perf_counter()
-        answer = self.solver.ask(bools, nodes, assume, self.timeout)
-        self.rounds += 1
-        while self.loader is not None and answer.status == "sat":  # until its path is clear
-            more = self.loader.more(answer_path(self.job.problem, answer), self.name)
-            if more is None:
-                break
-            answer = self.solver.ask([], more, assume, self.timeout)
-            self.rounds += 1
+        loader = self.loader
+        if loader is None:
+            answer, rounds = self.solver.ask(bools, nodes, assume, self.timeout), 1
+        else:  # until its path is clear
+            first = [bools]  # declared with the first question only
+
+            def ask(added: list[Node]) -> Answer:
+                return self.solver.ask(first.pop() if first else [], added, assume, self.timeout)
+
+            answer, rounds = refine(
+                ask, lambda a: loader.more(answer_path(self.job.problem, a), self.name), nodes
+            )
+        self.rounds += rounds
         compile_seconds = self.job.compile_seconds + self._loading() - compiled  # the base script, once
         solve = time.perf_counter() - t1 - compile_seconds
         self.solves += 1

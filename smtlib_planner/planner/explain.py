@@ -45,6 +45,7 @@ from ..smt.formula import boolean, conj, implies
 from ..solvers.base import Adapter, IncrementalForm, Job, incremental_form
 from .lazy import Zones
 from .path import answer_path, violations
+from .refine import refine
 
 SHRINKS = ("deletion", "quickxplain")
 SHRINK = "deletion"  # by measurement: benchmarks/explain.py
@@ -185,15 +186,20 @@ class Search:
     def grow(self, start: set[int]) -> frozenset[int] | None:
         """A blocking set (the last answer's core, when given), or None: a path clears
         every obstacle of the scene."""
-        active = set(start)
-        while True:
-            probe = self.ask(active)
-            if probe.status == "unsat":
-                return probe.core if probe.core is not None else frozenset(active)
+        active = frozenset(start)
+
+        def more(probe: Probe) -> frozenset[int] | None:
+            nonlocal active
             new = self.paths[-1][1] - active  # the zones its path hits (`ask`)
             if not new:
                 return None
             active |= new
+            return active
+
+        probe, _ = refine(self.ask, more, active)
+        if probe.status == "unsat":
+            return probe.core if probe.core is not None else frozenset(active)
+        return None
 
     def deletion(self, blocking: frozenset[int]) -> frozenset[int]:
         kept = set(blocking)

@@ -30,9 +30,10 @@ from ..numbers import Num
 from ..scene.model import Point, Scene
 from ..smt.encode import SHARED, EncodeOptions, scale_of, zone_assertions
 from ..smt.formula import Node
-from ..solvers.base import Adapter, Job, incremental_form
+from ..solvers.base import Adapter, Answer, Job, incremental_form
 from ..solvers.registry import get_solver
 from .path import answer_path
+from .refine import refine
 from .runner import Result, checked_path
 
 POLICIES = ("auto", "hit", "near")
@@ -234,21 +235,18 @@ def solve_lazy(
     loader = Loader(scene, options, policy)
     job = Job(scene._replace(obstacles=()), options)
     incremental = form(job, timeout)
-    nodes = loader.first()
-    rounds, solve_seconds = 0, 0.0
+    solve_seconds = 0.0
+
+    def ask(nodes: list[Node]) -> Answer:
+        nonlocal solve_seconds
+        t2 = time.perf_counter()
+        left = None if deadline is None else max(deadline - t2, 0.001)
+        answer = incremental.ask([], nodes, [], left)
+        solve_seconds += time.perf_counter() - t2
+        return answer
+
     try:
-        while True:
-            t2 = time.perf_counter()
-            left = None if deadline is None else max(deadline - t2, 0.001)
-            answer = incremental.ask([], nodes, [], left)
-            solve_seconds += time.perf_counter() - t2
-            rounds += 1
-            if answer.status != "sat":
-                break
-            more = loader.more(answer_path(job.problem, answer), name)
-            if more is None:
-                break
-            nodes = more
+        answer, rounds = refine(ask, lambda a: loader.more(answer_path(job.problem, a), name), loader.first())
     finally:
         incremental.close()
     found = checked_path(scene, name, job.problem, answer)
