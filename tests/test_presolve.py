@@ -9,7 +9,7 @@ from hypothesis import given
 from strategies import small_scenes
 
 from smtlib_planner.planner.path import length, violations
-from smtlib_planner.planner.presolve import direct_path, presolve
+from smtlib_planner.planner.presolve import Presolved, direct_path, presolve
 from smtlib_planner.planner.runner import run
 from smtlib_planner.scene.model import Box, Scene
 from smtlib_planner.solvers.base import Answer, Job
@@ -38,7 +38,7 @@ def test_no_direct_path_when_every_order_is_blocked() -> None:
 
 def test_one_detour_when_no_direct_path() -> None:
     boxed = WALL._replace(obstacles=(Box((3, -1), (6, 6)), Box((-1, 5), (1, 8))))
-    assert presolve(boxed) == ("sat", "detour", [(0, 0), (2, 0), (2, 10), (10, 10)])
+    assert presolve(boxed) == Presolved("sat", "detour", path=[(0, 0), (2, 0), (2, 10), (10, 10)])
     assert presolve(boxed._replace(segments=2)) is None  # the detour needs 3 segments
     assert presolve(boxed._replace(max_length=19)) is None  # and is 24 long (L1 distance 20)
     assert presolve(boxed, direct=False) is None
@@ -53,12 +53,13 @@ def test_presolve_answers_only_what_is_true(scene: Scene) -> None:
     answer = presolve(scene)
     if answer is None:
         return
-    status, kind, found = answer
+    status, kind = answer.status, answer.kind
     assert status == solve_grid(scene).status
     if kind == "blocked":
-        assert isinstance(found, str) and status == "unsat"
+        assert answer.reason and answer.path is None and status == "unsat"
     else:
-        assert isinstance(found, list) and not violations(scene, found)
+        found = answer.path
+        assert found is not None and answer.reason is None and not violations(scene, found)
         assert len(found) - 1 <= scene.dim + (kind == "detour")
 
 

@@ -25,12 +25,13 @@ from .path import blocked_reason, hits, length
 
 
 class Presolved(NamedTuple):
-    """An answer without a solver: ("unsat", "blocked", why) or ("sat", "direct" |
-    "detour", path)."""
+    """An answer without a solver: unsat, "blocked", and the `reason`; or sat, "direct"
+    or "detour", and the `path`."""
 
     status: str
     kind: str
-    found: str | list[Point]
+    reason: str | None = None
+    path: list[Point] | None = None
 
 
 def presolve(scene: Scene, direct: bool = True) -> Presolved | None:
@@ -40,14 +41,14 @@ def presolve(scene: Scene, direct: bool = True) -> Presolved | None:
     zones = scene.zones()
     reason = blocked_reason(scene, zones)
     if reason is not None:
-        return Presolved("unsat", "blocked", reason)
+        return Presolved("unsat", "blocked", reason=reason)
     if not direct:
         return None
     path = _direct(scene, zones)
     if path is not None:
-        return Presolved("sat", "direct", path)
+        return Presolved("sat", "direct", path=path)
     path = _detour(scene, zones)
-    return None if path is None else Presolved("sat", "detour", path)
+    return None if path is None else Presolved("sat", "detour", path=path)
 
 
 def direct_path(scene: Scene) -> list[Point] | None:

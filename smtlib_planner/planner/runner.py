@@ -65,6 +65,16 @@ class Result:
         return dict(self.times)
 
     @property
+    def strategy(self) -> str | None:
+        """How the SMT solver was asked ("full" or "lazy"); None when none was."""
+        return self.extra.get("strategy")
+
+    @property
+    def encoding(self) -> str | None:
+        """The encoding the SMT solver was given; None when none was."""
+        return self.extra.get("encoding")
+
+    @property
     def minimize(self) -> dict[str, Any] | None:
         """With `minimize`: per goal its optimum, the proof and the number of solves."""
         return self.extra.get("minimize")
@@ -138,15 +148,18 @@ def presolved(scene: Scene, adapter: Adapter, direct: bool) -> Result | None:
     answered = presolve_scene(scene, direct)
     if answered is None:
         return None
-    logic = _logic(adapter, scene)
-    status, kind, found = answered
-    if isinstance(found, str):  # no solver can find a path from inside a zone
-        result = Result(status, PRESOLVE, logic, reason=found, presolve=kind)
-    else:
-        problems = violations(scene, found)
+    if answered.path is not None:
+        problems = violations(scene, answered.path)
         if problems:  # pragma: no cover - the presolve only joins checked-clear segments
-            raise AssertionError(f"the {kind} path fails the check: {problems[0]}")
-        result = Result(status, PRESOLVE, logic, found, presolve=kind)
+            raise AssertionError(f"the {answered.kind} path fails the check: {problems[0]}")
+    result = Result(
+        answered.status,
+        PRESOLVE,
+        _logic(adapter, scene),
+        answered.path,
+        answered.reason,
+        presolve=answered.kind,
+    )
     result.times = {"compile": 0.0, "solve": 0.0, "total": time.perf_counter() - t0}
     return result
 
