@@ -12,8 +12,9 @@ import pytest
 from conftest import ROOT, planc
 
 from smtlib_planner import api
-from smtlib_planner.errors import UsageError
+from smtlib_planner.errors import SceneError, UsageError
 from smtlib_planner.planner.options import OptionError, PlanOptions, refinement
+from smtlib_planner.scene.model import Box, Scene
 from smtlib_planner.solvers.registry import command_solver, get_solver
 
 CASES = [
@@ -134,3 +135,20 @@ def test_a_resolved_plan_is_made_once_per_scene() -> None:
     assert PlanOptions().resolve(drone, yices).encode.encoding == "shared"
     with pytest.raises(OptionError, match="for planar scenes"):
         PlanOptions(encoding="stair").resolve(drone, yices)
+
+
+@pytest.mark.parametrize(
+    "obstacles",
+    [[[(2, 2), (4, 4)]], [{"lo": (2, 2), "hi": (4, 4)}], [5], [[(2, 2)]]],
+    ids=["short-form", "mapping", "a-number", "one-corner"],
+)
+def test_a_scene_built_in_code_takes_what_a_file_takes(obstacles: list[Any]) -> None:
+    """The short forms of a file are read; anything else is a SceneError, never an
+    AttributeError."""
+    scene = Scene((10, 10), (0, 0), (10, 10), obstacles, 3)  # type: ignore[arg-type]
+    if obstacles in ([5], [[(2, 2)]]):
+        with pytest.raises(SceneError, match=r"obstacles\[0\]"):
+            api.plan(scene)
+    else:
+        assert api.load_scene(scene).obstacles == (Box((2, 2), (4, 4)),)
+        assert api.plan(scene).status == "sat"

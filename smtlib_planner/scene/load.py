@@ -50,8 +50,11 @@ def checked(scene: Scene, **changes: Any) -> Scene:
     fields["obstacles"] = list(scene.obstacles)
     fields.update(changes)
     valid = scene_from_mapping(fields, scene.source)
-    if valid.obstacles == tuple(Box(b.lo, b.hi, b.name) for b in scene.obstacles):
-        valid = valid._replace(obstacles=scene.obstacles)  # their line numbers kept
+    given = scene.obstacles  # a Scene built in code may hold the short forms of a file
+    if all(isinstance(b, Box) for b in given) and valid.obstacles == tuple(
+        Box(b.lo, b.hi, b.name) for b in given
+    ):
+        valid = valid._replace(obstacles=tuple(given))  # their line numbers kept
     return valid
 
 
