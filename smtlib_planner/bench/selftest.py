@@ -29,7 +29,7 @@ from ..planner.lazy import solve_lazy
 from ..planner.presolve import presolve
 from ..planner.runner import run
 from ..scene.model import Box, Scene
-from ..smt.encode import EncodeOptions
+from ..smt.encode import ENCODING, EncodeOptions
 from ..solvers.base import Job, incremental_form
 from ..solvers.grid import solve_grid
 from ..solvers.registry import default_names, get_solver
@@ -90,7 +90,7 @@ def disagreements(scene: Scene, solver_names: Sequence[str], timeout: float) -> 
     expected = solve_grid(scene).status
     found = []
     for options in ENCODINGS:
-        if options.encoding == "stair" and scene.dim != 2:
+        if ENCODING[options.encoding].planar_only and scene.dim != 2:
             continue
         job = Job(scene, options)
         for name in solver_names:

@@ -3,6 +3,7 @@ of its declared logic (the SMT-LIB logic definitions), independently of the prin
 
 from __future__ import annotations
 
+from ..choices import STATUSES
 from .printer import ATOM_KIND
 from .sexpr import SExpr, is_numeral, parse_all, show
 
@@ -107,7 +108,7 @@ def check_benchmark(text: str) -> list[str]:
         problems.append("the SMT-LIB version must be 2.6")
     if commands[4][2] not in CATEGORIES:
         problems.append(f"category {commands[4][2]} is not one of {', '.join(CATEGORIES)}")
-    if commands[5][2] not in ("sat", "unsat", "unknown"):
+    if commands[5][2] not in STATUSES:
         problems.append(f"status {commands[5][2]} is not sat, unsat or unknown")
     for banned in ("set-option", "get-value", "get-model", "get-assignment", "push", "pop"):
         if banned in heads:
@@ -135,7 +136,7 @@ def check_incremental(text: str) -> list[str]:
         before = commands[i - 1]
         if not (isinstance(before, list) and before[:2] == ["set-info", ":status"] and len(before) == 3):
             problems.append(f"command {i + 1}: a check without its (set-info :status ...) before it")
-        elif before[2] not in ("sat", "unsat", "unknown"):
+        elif before[2] not in STATUSES:
             problems.append(f"command {i}: status {before[2]} is not sat, unsat or unknown")
     for banned in ("set-option", "get-value", "get-model", "get-assignment"):
         if banned in heads:

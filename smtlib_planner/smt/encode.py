@@ -39,26 +39,42 @@ from .zones import zones
 
 
 class Encoding(NamedTuple):
-    """One encoding as data: its name, how the script's header names its vertices, whether
-    it is for planar scenes only, and why the incremental questions (the lazy strategy,
-    incremental minimising and explaining) cannot take it (None: they can)."""
+    """One encoding as data: what sets it apart, read by the layout, the shape formulas,
+    formula (5) and the incremental questions, instead of tests of its name.
+
+    `vertices`: how the script's header names its vertices; `planar_only`; `slots`: the
+    stair layout (N+1 slots alternating x and y, one new variable each); `segment_ends`:
+    each segment has its own source and destination, joined by formula (3); `pins_folded`:
+    start and goal are vertices pinned to constants, folded into formula (5); `turns`:
+    formula (2b) applies; `not_incremental`: why the incremental questions (the lazy
+    strategy, incremental minimising and explaining) cannot take it (None: they can)."""
 
     name: str
     vertices: str
     planar_only: bool = False
+    slots: bool = False
+    segment_ends: bool = False
+    pins_folded: bool = False
+    turns: bool = False
     not_incremental: str | None = None
 
 
 ENCODING = {
-    "shared": Encoding("shared", "i = 0..N (vertex 0 is the start, N the goal)"),
+    "shared": Encoding(
+        "shared", "i = 0..N (vertex 0 is the start, N the goal)", pins_folded=True, turns=True
+    ),
     "paper": Encoding(
         "paper",
         "si / di = source / destination of segment i = 1..N",
+        segment_ends=True,
         not_incremental="the paper encoding gives each segment its own source and destination "
         "(joined by formula (3)), and the incremental questions are written on shared vertices",
     ),
     "stair": Encoding(
-        "stair", "slot j = 1..N+1 moves x (j odd, to xj) or y (j even, to yj); x0, y0 the start", True
+        "stair",
+        "slot j = 1..N+1 moves x (j odd, to xj) or y (j even, to yj); x0, y0 the start",
+        planar_only=True,
+        slots=True,
     ),
 }
 assert tuple(ENCODING) == ENCODINGS
@@ -178,11 +194,11 @@ def _layout(scene: Scene, encoding: str, scale: int = 1) -> tuple[Problem, list[
     """The declarations: every variable, the path vertices, the segments' end points."""
     if encoding not in ENCODINGS:
         raise ValueError(f"unknown encoding {encoding!r}")
-    if encoding == "stair":
+    if ENCODING[encoding].slots:
         return _stair_layout(scene, scale)
     pool = VarPool(scene.dim)
     n = scene.segments
-    if encoding == "shared":
+    if not ENCODING[encoding].segment_ends:
         verts = [pool.vertex(str(i)) for i in range(n + 1)]
         segs = list(itertools.pairwise(verts))
     else:
@@ -234,7 +250,7 @@ def empty_slots(problem: Problem, encoding: str) -> list[Node]:
     paper: vertex k equals vertex k-1.  Stair: slot k+1 is empty, and slot 1 or slot k
     is (an s-segment path fills slots 1..s or 2..s+1)."""
     vertices = problem.vertices
-    if encoding != "stair":
+    if not ENCODING[encoding].slots:
         return [
             conj(diff("=", a, b, 0) for a, b in zip(vertices[k], vertices[k - 1], strict=True))
             for k in range(1, len(vertices))
@@ -253,14 +269,15 @@ def _shape(
     """Formulas (1), (2), (2b) and (3): they depend on N, the space and the names only,
     so scenes of one shape (a Table I row) share them, built once."""
     out: list[tuple[str, Node]] = []
-    ends = [v for seg in segs for v in seg] if encoding == "paper" else [segs[0][0]] + [b for _, b in segs]
+    spec = ENCODING[encoding]
+    ends = [v for seg in segs for v in seg] if spec.segment_ends else [segs[0][0]] + [b for _, b in segs]
     out.extend(("1", _bounds(v, space)) for v in ends)
     same = [_same(a, b) for a, b in segs]
     out.extend(("2", _one_axis(agree)) for agree in same)
-    if encoding == "shared" and turns:
+    if spec.turns and turns:
         for first, then in itertools.pairwise(same):
             out.extend(("2b", disj([first[axis], then[axis]])) for axis in range(len(space)))
-    if encoding == "paper":
+    if spec.segment_ends:
         for (_, prev_end), (start, _) in itertools.pairwise(segs):
             out.append(("3", conj(diff("=", x, y, 0) for x, y in zip(start, prev_end, strict=True))))
     return tuple(out)
@@ -271,14 +288,15 @@ def _assertions(
 ) -> Iterator[tuple[str, Node]]:
     """Formulas (1)-(6), labelled by formula, in the order they are printed."""
     encoding = options.encoding
-    if encoding == "stair":
+    spec = ENCODING[encoding]
+    if spec.slots:
         yield from _stair_shape(tuple(segs), tuple(scene.space))
     else:
         yield from _shape(encoding, tuple(segs), tuple(scene.space), options.turns)
     yield "4", _pinned(segs[0][0], scene.start)
     yield "4", _pinned(segs[-1][1], scene.goal)
     zone_list = zones(scene)
-    if encoding == "stair":  # the pins propagate at once: no folding needed
+    if spec.slots:  # the pins propagate at once: no folding needed
         table = tuple(zone_list)
         yield from (("5", ("clears", a, b, ORIGIN, table)) for a, b in (segs if table else ()))
         if scene.max_length is not None:
@@ -286,7 +304,7 @@ def _assertions(
         return
     # Shared: the start and goal vertices are constants (formula (4)); their clearance
     # atoms are folded, which halves the first and last segments' formulas.
-    known = {segs[0][0]: scene.start, segs[-1][1]: scene.goal} if encoding == "shared" else {}
+    known = {segs[0][0]: scene.start, segs[-1][1]: scene.goal} if spec.pins_folded else {}
     table = tuple(zone_list)
     for a, b in segs if table else ():
         if a in known and b in known:  # one segment from start to goal: constants only

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+from ..choices import STATUSES
 from ..errors import SExprError, SolverError
 from ..numbers import Num
 from ..smt.sexpr import SExpr, parse_all, show, to_number
@@ -60,7 +61,7 @@ def parse_answer(
             errors = "\n".join(show(e, DETAIL_CHARS) for e in items[i:] if _is_error(e))
             message = f"solver {name} reported an error before answering: {show(item)}"
             raise SolverError(message, bounded(errors, err))
-        if item in ("sat", "unsat", "unknown"):
+        if item in STATUSES:
             at = i
             break
         if item != "success":
