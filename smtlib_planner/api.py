@@ -187,9 +187,7 @@ def decode(scene: SceneLike, answer: str, *, encoding: str = "shared", source: s
     problem = Job(chosen, options).problem
     found = parse_answer(source, answer, "", 0, problem.names())
     path = checked_path(chosen, source, problem, found)
-    result = Result(found.status, "decode", declared_logic(chosen), path)
-    result.domain = chosen.domain
-    return result
+    return Result(found.status, "decode", declared_logic(chosen), path, domain=chosen.domain)
 
 
 STATUS_SOLVERS = ("yices", "z3")  # two SMT solvers must agree; the grid planner too where cheap

@@ -14,6 +14,7 @@
 from __future__ import annotations
 
 import time
+from dataclasses import replace
 
 from ..errors import SolverError, UsageError
 from ..numbers import json_number
@@ -21,7 +22,7 @@ from ..scene.model import Scene
 from ..solvers.base import Adapter, Job, incremental_form
 from ..solvers.registry import installed
 from .options import PlanOptions, Resolved
-from .runner import Result, presolved, run, run_all
+from .runner import MinimizeReport, Result, presolved, run, run_all
 
 
 def solve(
@@ -31,27 +32,25 @@ def solve(
     check it, and report how it was found (see the module doc)."""
     t0 = time.perf_counter() if started is None else started
     plan = options.resolve(scene, adapter)
+    encoding = plan.encode.encoding
     if adapter is None:
         # every solver is asked: the presolve only answers a blocked start or goal
         result = run_all(scene, installed(), options.timeout, plan.encode, options.presolve)
         if result.presolve is None:
-            result.extra["encoding"] = plan.encode.encoding
+            result = replace(result, encoding=encoding)
     elif options.minimize:
-        result = _minimized(scene, options, adapter, plan)
-        result.extra["encoding"] = plan.encode.encoding
+        result = replace(_minimized(scene, options, adapter, plan), encoding=encoding)
     else:
         result = _decided(scene, options, adapter, plan)
     if options.explain and result.status == "unsat":
         if adapter is None:
             raise UsageError("explain works with one solver, not all")
-        _explained(result, scene, adapter, options, plan)
+        result = _explained(result, scene, adapter, options, plan)
     if options.smooth and result.path is not None:
         from .smooth import smooth
 
-        result.extra["smooth"] = smooth(scene, result.path).to_dict(json_number)
-    result.domain = scene.domain
-    result.times["total"] = time.perf_counter() - t0
-    return result
+        result = replace(result, smooth=smooth(scene, result.path).to_dict(json_number))
+    return replace(result, domain=scene.domain).timed(total=time.perf_counter() - t0)
 
 
 def _decided(scene: Scene, options: PlanOptions, adapter: Adapter, plan: Resolved) -> Result:
@@ -67,9 +66,8 @@ def _decided(scene: Scene, options: PlanOptions, adapter: Adapter, plan: Resolve
         result = run(scene, adapter, Job(scene, plan.encode), options.timeout, presolve=False)
         if not adapter.uses_smt:
             return result
-        result.extra["strategy"] = "full"
-    result.extra["encoding"] = plan.encode.encoding
-    return result
+        result = replace(result, strategy="full")
+    return replace(result, encoding=plan.encode.encoding)
 
 
 def _minimized(scene: Scene, options: PlanOptions, adapter: Adapter, plan: Resolved) -> Result:
@@ -102,18 +100,19 @@ def _minimized(scene: Scene, options: PlanOptions, adapter: Adapter, plan: Resol
     finally:
         if decider is not None:
             decider.close()
-    result.times.update(spent)
-    if "minimize" in result.extra:
-        result.extra["minimize"]["seconds"] = round(time.perf_counter() - t0, 6)
-        result.extra["minimize"]["mode"] = "incremental" if decider is not None else "fresh"
-    result.extra["strategy"] = "lazy" if lazy and decider is not None else "full"
-    if decider is not None and decider.loader is not None:
-        result.extra["lazy"] = decider.loader.report(decider.rounds)
-    return result
+    report = result.minimize
+    if report is not None:
+        mode = "incremental" if decider is not None else "fresh"
+        report = MinimizeReport(**report, seconds=round(time.perf_counter() - t0, 6), mode=mode)
+    loaded = decider.loader.report(decider.rounds) if decider is not None and decider.loader else None
+    strategy = "lazy" if lazy and decider is not None else "full"
+    return replace(result.timed(**spent), minimize=report, strategy=strategy, lazy=loaded)
 
 
-def _explained(result: Result, scene: Scene, adapter: Adapter, options: PlanOptions, plan: Resolved) -> None:
-    """`blocking` and `explain` added to an unsat result (see `planner.explain`)."""
+def _explained(
+    result: Result, scene: Scene, adapter: Adapter, options: PlanOptions, plan: Resolved
+) -> Result:
+    """An unsat result with `blocking` and `explain` (see `planner.explain`)."""
     from .explain import explain
 
     t0 = time.perf_counter()
@@ -126,5 +125,5 @@ def _explained(result: Result, scene: Scene, adapter: Adapter, options: PlanOpti
         raise SolverError(
             f"{result.solver} found no path, but a search for why found one that clears every obstacle"
         )
-    result.extra.update(found)
-    result.times["explain"] = time.perf_counter() - t0
+    explained = replace(result, blocking=found["blocking"], explain=found["explain"])
+    return explained.timed(explain=time.perf_counter() - t0)

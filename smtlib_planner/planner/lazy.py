@@ -34,7 +34,7 @@ from ..solvers.base import Adapter, Answer, Job, incremental_form
 from ..solvers.registry import get_solver
 from .path import answer_path
 from .refine import refine
-from .runner import Result, checked_path
+from .runner import LazyReport, Result, checked_path
 
 POLICIES = ("auto", "hit", "near")
 POLICY = "auto"  # by measurement: benchmarks/lazy_policy.py
@@ -206,13 +206,10 @@ class Loader:
         self.compile_seconds += time.perf_counter() - t0
         return nodes
 
-    def report(self, rounds: int) -> dict[str, Any]:
-        return {
-            "rounds": rounds,
-            "obstacles": len(self.active),
-            "of": len(self.scene.obstacles),
-            "policy": self.policy,
-        }
+    def report(self, rounds: int) -> LazyReport:
+        return LazyReport(
+            rounds=rounds, obstacles=len(self.active), of=len(self.scene.obstacles), policy=self.policy
+        )
 
 
 def solve_lazy(
@@ -252,9 +249,8 @@ def solve_lazy(
     found = checked_path(scene, name, job.problem, answer)
     times = {"compile": loader.compile_seconds + job.compile_seconds, "solve": solve_seconds}
     times["total"] = time.perf_counter() - t0
-    result = Result(answer.status, name, job.logic, found, times=times)
-    if answer.status == "unsat":
-        result.support = frozenset(loader.active)
-    result.extra["strategy"] = "lazy"
-    result.extra["lazy"] = loader.report(rounds)
-    return result
+    support = frozenset(loader.active) if answer.status == "unsat" else None
+    report = loader.report(rounds)
+    return Result(
+        answer.status, name, job.logic, found, times=times, strategy="lazy", lazy=report, support=support
+    )

@@ -16,15 +16,15 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from dataclasses import replace
 from fractions import Fraction
-from typing import Any
 
 from ..errors import GridTooLarge, SolverError, UsageError
 from ..numbers import exact
 from ..scene.model import Scene
 from ..solvers.grid import solve_grid
 from .path import length
-from .runner import Result
+from .runner import GoalReport, MinimizeReport, Result
 
 Decide = Callable[[Scene], Result]
 GOALS = ("segments", "length")
@@ -42,11 +42,11 @@ def _segments(result: Result) -> int:
     return len(result.path) - 1
 
 
-def fewest_segments(scene: Scene, best: Result, decide: Decide) -> tuple[Result, dict[str, Any]]:
+def fewest_segments(scene: Scene, best: Result, decide: Decide) -> tuple[Result, GoalReport]:
     """The fewest segments, given a sat `best`; binary search below its count."""
     lo, hi = 0, _segments(best)  # unsat known for lo (0 segments unless start == goal)
     if hi == 0:
-        return best, {"value": 0, "solves": 0}
+        return best, GoalReport(value=0, solves=0)
     solves = 0
     while hi - lo > 1:
         mid = (lo + hi) // 2
@@ -56,7 +56,7 @@ def fewest_segments(scene: Scene, best: Result, decide: Decide) -> tuple[Result,
             best, hi = result, min(_segments(result), mid)
         else:
             lo = mid
-    info: dict[str, Any] = {"value": hi, "solves": solves}
+    info = GoalReport(value=hi, solves=solves)
     info["proof"] = f"unsat with at most {hi - 1} segments" if hi > 1 else "a single segment is needed"
     return best, info
 
@@ -75,7 +75,7 @@ def _grid_hint(scene: Scene) -> Fraction | None:
 
 def shortest_length(
     scene: Scene, best: Result, decide: Decide, hint: Fraction | None = None
-) -> tuple[Result, dict[str, Any]]:
+) -> tuple[Result, GoalReport]:
     """The shortest L1 length within the scene's N, given a sat `best`; `hint`, a
     likely optimum, is asked about first, then one step below it."""
     assert best.path is not None
@@ -103,7 +103,7 @@ def shortest_length(
     if Fraction(length(best.path or [])) > value:  # a solver path off the grid: ask for the optimum
         solves += 1
         best = decide(scene._replace(max_length=exact(value)))
-    info: dict[str, Any] = {
+    info: GoalReport = {
         "value": value.numerator if value.denominator == 1 else str(value),  # JSON: exact text
         "solves": solves,
     }
@@ -121,13 +121,12 @@ def minimize(scene: Scene, goals: list[str], decide: Decide, hints: bool = True)
     best = decide(scene)
     if best.status != "sat":
         return best
-    report: dict[str, Any] = {}
+    report = MinimizeReport()
     for goal in goals:
         if goal == "segments":
             best, report["segments"] = fewest_segments(scene, best, decide)
-            scene = scene._replace(segments=max(report["segments"]["value"], 1))
+            scene = scene._replace(segments=max(int(report["segments"]["value"]), 1))
         else:
             hint = _grid_hint(scene) if hints else None
             best, report["length"] = shortest_length(scene, best, decide, hint)
-    best.extra["minimize"] = report
-    return best
+    return replace(best, minimize=report)

@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import time
-from typing import Any
+from dataclasses import dataclass, field, replace
+from typing import Any, TypedDict
 
 from ..errors import GridTooLarge, SolverError
 from ..numbers import Num, json_number
@@ -17,35 +18,75 @@ from .presolve import presolve as presolve_scene
 PRESOLVE = "presolve"  # the result's `solver` when the presolve answered and no solver ran
 
 
+class LazyReport(TypedDict):
+    """How the lazy strategy went: questions asked, obstacles loaded of all, its policy."""
+
+    rounds: int
+    obstacles: int
+    of: int
+    policy: str
+
+
+class GoalReport(TypedDict, total=False):
+    """One minimised goal: its optimum, the solves it took, what proves it optimal."""
+
+    value: int | str
+    solves: int
+    proof: str
+
+
+class MinimizeReport(TypedDict, total=False):
+    segments: GoalReport
+    length: GoalReport
+    seconds: float
+    mode: str  # "incremental" or "fresh"
+
+
+# the result's reports, in the order the JSON result has always given them
+REPORTS = (
+    "minimize",
+    "agreement",
+    "skipped",
+    "strategy",
+    "lazy",
+    "encoding",
+    "blocking",
+    "explain",
+    "smooth",
+)
+TIMES = ("compile", "solve", "total", "explain")  # the order of `time`'s keys
+
+
+@dataclass(frozen=True)
 class Result:
-    """What `planc --solve` reports (the contract's JSON result is `to_dict()`).
+    """What `planc --solve` reports (the contract's JSON result is `to_dict()`); a new one
+    is made for every change (`dataclasses.replace`).
 
     `status` is "sat" (with `path`), "unsat" (no path within the limits) or "unknown";
     `path` the checked vertices from start to goal; `solver` what answered ("presolve"
-    when no solver ran); `time` seconds: compile, solve and the whole run (`total`)."""
+    when no solver ran); `times` seconds: compile, solve and the whole run (`total`).
+    The typed reports: `strategy` and `encoding` (how an SMT solver was asked), `lazy`,
+    `minimize`, `agreement` and `skipped` (`--solver all`), `blocking` and `explain`,
+    `smooth`; `support` (not printed): on unsat, obstacles known to have no path alone."""
 
-    def __init__(
-        self,
-        status: str,
-        solver: str,
-        logic: str | None,
-        path: list[tuple[Num, ...]] | None = None,
-        reason: str | None = None,
-        times: dict[str, float] | None = None,
-        presolve: str | None = None,
-    ) -> None:
-        self.status = status
-        self.presolve = presolve  # "blocked", "direct" or "detour" when no solver was asked
-        self.solver = solver
-        self.logic = logic
-        self.path = path
-        self.reason = reason
-        self.times = times or {}
-        self.extra: dict[str, Any] = {}
-        # unsat: obstacles (indices) known to have no path alone, when a strategy found them
-        self.support: frozenset[int] | None = None
-
-        self.domain = "int"  # the scene's: a real scene's result also has exact coordinates
+    status: str
+    solver: str
+    logic: str | None
+    path: list[tuple[Num, ...]] | None = None
+    reason: str | None = None
+    times: dict[str, float] = field(default_factory=dict)
+    presolve: str | None = None  # "blocked", "direct" or "detour" when no solver was asked
+    domain: str = "int"  # the scene's: a real scene's result also has exact coordinates
+    strategy: str | None = None
+    encoding: str | None = None
+    lazy: LazyReport | None = None
+    minimize: MinimizeReport | None = None
+    agreement: dict[str, str] | None = None
+    skipped: dict[str, str] | None = None
+    blocking: list[dict[str, Any]] | None = None
+    explain: dict[str, Any] | None = None
+    smooth: dict[str, Any] | None = None
+    support: frozenset[int] | None = None
 
     @property
     def exit_code(self) -> int:
@@ -65,29 +106,14 @@ class Result:
         return dict(self.times)
 
     @property
-    def strategy(self) -> str | None:
-        """How the SMT solver was asked ("full" or "lazy"); None when none was."""
-        return self.extra.get("strategy")
+    def extra(self) -> dict[str, Any]:
+        """The reports that are there, by name, in the JSON result's order."""
+        reports = ((key, getattr(self, key)) for key in REPORTS)
+        return {key: value for key, value in reports if value is not None}
 
-    @property
-    def encoding(self) -> str | None:
-        """The encoding the SMT solver was given; None when none was."""
-        return self.extra.get("encoding")
-
-    @property
-    def minimize(self) -> dict[str, Any] | None:
-        """With `minimize`: per goal its optimum, the proof and the number of solves."""
-        return self.extra.get("minimize")
-
-    @property
-    def blocking(self) -> list[dict[str, Any]] | None:
-        """With `explain` on an unsat result: the irreducible blocking obstacles."""
-        return self.extra.get("blocking")
-
-    @property
-    def smooth(self) -> dict[str, Any] | None:
-        """With `smooth`: the arcs and the clearance the smoothed path keeps."""
-        return self.extra.get("smooth")
+    def timed(self, **times: float) -> Result:
+        """This result with `times` added (or replaced)."""
+        return replace(self, times={**self.times, **times})
 
     def __repr__(self) -> str:
         return f"Result(status={self.status!r}, solver={self.solver!r}, segments={self.segments})"
@@ -108,7 +134,8 @@ class Result:
         if self.presolve:
             out["presolve"] = self.presolve
         out.update(self.extra)
-        out["time"] = {k: round(v, 6) for k, v in self.times.items()}
+        known = [k for k in TIMES if k in self.times] + [k for k in self.times if k not in TIMES]
+        out["time"] = {k: round(self.times[k], 6) for k in known}
         return out
 
 
@@ -152,16 +179,9 @@ def presolved(scene: Scene, adapter: Adapter, direct: bool) -> Result | None:
         problems = violations(scene, answered.path)
         if problems:  # pragma: no cover - the presolve only joins checked-clear segments
             raise AssertionError(f"the {answered.kind} path fails the check: {problems[0]}")
-    result = Result(
-        answered.status,
-        PRESOLVE,
-        _logic(adapter, scene),
-        answered.path,
-        answered.reason,
-        presolve=answered.kind,
-    )
-    result.times = {"compile": 0.0, "solve": 0.0, "total": time.perf_counter() - t0}
-    return result
+    logic = _logic(adapter, scene)
+    times = {"compile": 0.0, "solve": 0.0, "total": time.perf_counter() - t0}
+    return Result(answered.status, PRESOLVE, logic, answered.path, answered.reason, times, answered.kind)
 
 
 def checked_path(
@@ -216,7 +236,4 @@ def run_all(
         shown = ", ".join(f"{n} {s}" for n, s in statuses.items())
         raise SolverError(f"solvers disagree: {shown}")
     first = next(iter(results.values()))
-    first.extra["agreement"] = statuses
-    if skipped:
-        first.extra["skipped"] = skipped
-    return first
+    return replace(first, agreement=statuses, skipped=skipped or None)
