@@ -19,33 +19,30 @@ import io
 import os
 import time
 from collections.abc import Mapping, Sequence
-from typing import IO, Any
+from typing import IO, TYPE_CHECKING, Any
 
 from .choices import CATEGORIES, STATUSES
 from .errors import GridTooLarge, SolverError, SolverUnavailable, UsageError
-from .planner.core import solve
-from .planner.options import OptionError, PlanOptions
 from .planner.runner import Result, checked_path, run
 from .scene.load import checked, read_scene, scene_from_mapping
 from .scene.model import Scene
-from .smt.benchmark import source as benchmark_source
 from .smt.compile import emit, emit_file
-from .smt.encode import SHARED, EncodeOptions, declared_logic
+from .smt.encode import SHARED, EncodeOptions, declared_logic, resolve_encoding
 from .smt.printer import BenchmarkInfo
 from .solvers.answer import parse_answer
 from .solvers.base import Adapter, Job
 from .solvers.process import check_command
 from .solvers.registry import ALL, command_solver, default_solver, get_solver
 
+if TYPE_CHECKING:
+    from .planner.options import PlanOptions
+
 SceneLike = Scene | str | os.PathLike[str] | Mapping[str, Any]
 
 
 def chosen_options(scene: Scene, options: EncodeOptions) -> EncodeOptions:
-    """`options` with the encoding `auto` resolved for `scene` (stair where it is planar:
-    2.7-4x faster to solve on maps, BENCHMARKS.md Decisions; shared in 3D); a `UsageError`
-    for a planar-only encoding in 3D (`PlanOptions.resolve`)."""
-    encode = PlanOptions(encoding=options.encoding).resolve(scene, None).encode
-    return options._replace(encoding=encode.encoding)
+    """`options` with the encoding `auto` resolved for `scene` (`encode.resolve_encoding`)."""
+    return options._replace(encoding=resolve_encoding(scene, options.encoding))
 
 
 def load_scene(source: SceneLike) -> Scene:
@@ -69,6 +66,8 @@ def solver_for(
     a registry name (default: the fastest installed), a command line of any SMT-LIB2
     binary, or an adapter; or those of a `PlanOptions`.  None for "all" (every installed
     solver, compared)."""
+    from .planner.options import OptionError, PlanOptions  # only where a plan is made
+
     if isinstance(solver, PlanOptions):
         given = solver
         solver, solver_cmd, memory = given.solver, given.solver_cmd, given.memory
@@ -123,6 +122,8 @@ def plan(
     `presolve=False` always asks the solver.  The result's `time["total"]` is the whole
     call, every solve of a minimisation included.  The options are checked before
     anything runs (`planner.options.PlanOptions`); the plan is `planner.core.solve`."""
+    from .planner.options import PlanOptions
+
     t0 = time.perf_counter()
     options = PlanOptions.make(
         minimize, solver=solver, solver_cmd=solver_cmd, minimize_mode=minimize_mode, smooth=smooth,
@@ -135,6 +136,8 @@ def plan(
     changes = {k: v for k, v in limits.items() if v is not None}
     if changes:
         chosen = checked(chosen, **changes)
+    from .planner.core import solve  # the planner's modules: only where a plan is made
+
     return solve(chosen, options, adapter, started=t0)
 
 
@@ -167,7 +170,7 @@ def compile_loaded(
     output: str | IO[str] | None = None,
 ) -> str:
     """`compile_scene` for a scene planc's loader returned (what `planc SCENE` runs)."""
-    options = chosen_options(scene, EncodeOptions(PlanOptions(encoding=encoding).encoding))
+    options = EncodeOptions(resolve_encoding(scene, encoding))
     info = benchmark_info(scene, status, category, timeout, options) if benchmark else None
     if isinstance(output, str):
         return emit_file(scene, output, options, info)
@@ -183,7 +186,7 @@ def decode(scene: SceneLike, answer: str, *, encoding: str = "shared", source: s
     or unsat), the path checked against the scene, as `plan` gives it.  A missing value,
     an unreadable answer or a path that fails the check is a `SolverError`."""
     chosen = load_scene(scene)
-    options = chosen_options(chosen, EncodeOptions(PlanOptions(encoding=encoding).encoding))
+    options = EncodeOptions(resolve_encoding(chosen, encoding))
     problem = Job(chosen, options).problem
     found = parse_answer(source, answer, "", 0, problem.names())
     path = checked_path(chosen, source, problem, found)
@@ -207,7 +210,9 @@ def benchmark_info(
         status = benchmark_status(scene, timeout, options)[0]
     elif status not in STATUSES:
         raise UsageError(f"status {status!r}: choose {', '.join(STATUSES)}")
-    return BenchmarkInfo(status, category, benchmark_source(scene, options.encoding))
+    from .smt.benchmark import source
+
+    return BenchmarkInfo(status, category, source(scene, options.encoding))
 
 
 def benchmark_status(

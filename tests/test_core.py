@@ -133,7 +133,7 @@ def test_a_resolved_plan_is_made_once_per_scene() -> None:
     assert lazy.strategy == "lazy"
     drone = api.load_scene(ROOT / "scenes" / "drone-building.yaml")
     assert PlanOptions().resolve(drone, yices).encode.encoding == "shared"
-    with pytest.raises(OptionError, match="for planar scenes"):
+    with pytest.raises(UsageError, match="the stair encoding is for planar scenes; this one is 3D"):
         PlanOptions(encoding="stair").resolve(drone, yices)
 
 

@@ -11,7 +11,6 @@ import argparse
 import importlib
 import os
 import sys
-import traceback
 from collections.abc import Callable, Sequence
 from types import ModuleType
 from typing import NamedTuple
@@ -176,6 +175,8 @@ def _guarded(command: Callable[[], int], debug: bool = False) -> int:
     except Exception as exc:  # a bug of planc's: one line, the traceback only when asked
         _end_solvers()
         if debug:
+            import traceback  # 5 imports: only when a bug's traceback is asked for
+
             traceback.print_exc()
         hint = "" if debug else " (--debug shows the traceback)"
         print(f"planc: internal error: {type(exc).__name__}: {str(exc)[:300]}{hint}", file=sys.stderr)

@@ -14,7 +14,6 @@
 from __future__ import annotations
 
 import time
-from dataclasses import replace
 
 from ..errors import SolverError, UsageError
 from ..numbers import json_number
@@ -22,7 +21,7 @@ from ..scene.model import Scene
 from ..solvers.base import Adapter, Job, incremental_form
 from ..solvers.registry import installed
 from .options import PlanOptions, Resolved
-from .runner import MinimizeReport, Result, presolved, run, run_all
+from .runner import Result, presolved, run, run_all
 
 
 def solve(
@@ -37,9 +36,9 @@ def solve(
         # every solver is asked: the presolve only answers a blocked start or goal
         result = run_all(scene, installed(), options.timeout, plan.encode, options.presolve)
         if result.presolve is None:
-            result = replace(result, encoding=encoding)
+            result = result._replace(encoding=encoding)
     elif options.minimize:
-        result = replace(_minimized(scene, options, adapter, plan), encoding=encoding)
+        result = _minimized(scene, options, adapter, plan)._replace(encoding=encoding)
     else:
         result = _decided(scene, options, adapter, plan)
     if options.explain and result.status == "unsat":
@@ -49,8 +48,8 @@ def solve(
     if options.smooth and result.path is not None:
         from .smooth import smooth
 
-        result = replace(result, smooth=smooth(scene, result.path).to_dict(json_number))
-    return replace(result, domain=scene.domain).timed(total=time.perf_counter() - t0)
+        result = result._replace(smooth=smooth(scene, result.path).to_dict(json_number))
+    return result._replace(domain=scene.domain).timed(total=time.perf_counter() - t0)
 
 
 def _decided(scene: Scene, options: PlanOptions, adapter: Adapter, plan: Resolved) -> Result:
@@ -66,8 +65,8 @@ def _decided(scene: Scene, options: PlanOptions, adapter: Adapter, plan: Resolve
         result = run(scene, adapter, Job(scene, plan.encode), options.timeout, presolve=False)
         if not adapter.uses_smt:
             return result
-        result = replace(result, strategy="full")
-    return replace(result, encoding=plan.encode.encoding)
+        result = result._replace(strategy="full")
+    return result._replace(encoding=plan.encode.encoding)
 
 
 def _minimized(scene: Scene, options: PlanOptions, adapter: Adapter, plan: Resolved) -> Result:
@@ -103,10 +102,10 @@ def _minimized(scene: Scene, options: PlanOptions, adapter: Adapter, plan: Resol
     report = result.minimize
     if report is not None:
         mode = "incremental" if decider is not None else "fresh"
-        report = MinimizeReport(**report, seconds=round(time.perf_counter() - t0, 6), mode=mode)
+        report = {**report, "seconds": round(time.perf_counter() - t0, 6), "mode": mode}
     loaded = decider.loader.report(decider.rounds) if decider is not None and decider.loader else None
     strategy = "lazy" if lazy and decider is not None else "full"
-    return replace(result.timed(**spent), minimize=report, strategy=strategy, lazy=loaded)
+    return result.timed(**spent)._replace(minimize=report, strategy=strategy, lazy=loaded)
 
 
 def _explained(
@@ -125,5 +124,5 @@ def _explained(
         raise SolverError(
             f"{result.solver} found no path, but a search for why found one that clears every obstacle"
         )
-    explained = replace(result, blocking=found["blocking"], explain=found["explain"])
+    explained = result._replace(blocking=found["blocking"], explain=found["explain"])
     return explained.timed(explain=time.perf_counter() - t0)

@@ -23,7 +23,7 @@ import itertools
 import math
 import time
 from fractions import Fraction
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from ..errors import SolverError
 from ..numbers import Num
@@ -34,7 +34,10 @@ from ..solvers.base import Adapter, Answer, Job, incremental_form
 from ..solvers.registry import get_solver
 from .path import answer_path
 from .refine import refine
-from .runner import LazyReport, Result, checked_path
+from .runner import Result, checked_path
+
+if TYPE_CHECKING:
+    from .runner import LazyReport
 
 POLICIES = ("auto", "hit", "near")
 POLICY = "auto"  # by measurement: benchmarks/lazy_policy.py

@@ -16,15 +16,18 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import replace
 from fractions import Fraction
+from typing import TYPE_CHECKING
 
 from ..errors import GridTooLarge, SolverError, UsageError
 from ..numbers import exact
 from ..scene.model import Scene
 from ..solvers.grid import solve_grid
 from .path import length
-from .runner import GoalReport, MinimizeReport, Result
+from .runner import Result
+
+if TYPE_CHECKING:
+    from .runner import GoalReport, MinimizeReport
 
 Decide = Callable[[Scene], Result]
 GOALS = ("segments", "length")
@@ -46,7 +49,7 @@ def fewest_segments(scene: Scene, best: Result, decide: Decide) -> tuple[Result,
     """The fewest segments, given a sat `best`; binary search below its count."""
     lo, hi = 0, _segments(best)  # unsat known for lo (0 segments unless start == goal)
     if hi == 0:
-        return best, GoalReport(value=0, solves=0)
+        return best, {"value": 0, "solves": 0}
     solves = 0
     while hi - lo > 1:
         mid = (lo + hi) // 2
@@ -56,7 +59,7 @@ def fewest_segments(scene: Scene, best: Result, decide: Decide) -> tuple[Result,
             best, hi = result, min(_segments(result), mid)
         else:
             lo = mid
-    info = GoalReport(value=hi, solves=solves)
+    info: GoalReport = {"value": hi, "solves": solves}
     info["proof"] = f"unsat with at most {hi - 1} segments" if hi > 1 else "a single segment is needed"
     return best, info
 
@@ -121,7 +124,7 @@ def minimize(scene: Scene, goals: list[str], decide: Decide, hints: bool = True)
     best = decide(scene)
     if best.status != "sat":
         return best
-    report = MinimizeReport()
+    report: MinimizeReport = {}
     for goal in goals:
         if goal == "segments":
             best, report["segments"] = fewest_segments(scene, best, decide)
@@ -129,4 +132,4 @@ def minimize(scene: Scene, goals: list[str], decide: Decide, hints: bool = True)
         else:
             hint = _grid_hint(scene) if hints else None
             best, report["length"] = shortest_length(scene, best, decide, hint)
-    return replace(best, minimize=report)
+    return best._replace(minimize=report)

@@ -11,13 +11,12 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
 from typing import Any, NamedTuple
 
 from ..choices import ALL, ENCODING_CHOICES, GOALS, LAZY_FROM, MINIMIZE_MODES, STRATEGIES
 from ..errors import UsageError
 from ..scene.model import Scene
-from ..smt.encode import ENCODING, EncodeOptions
+from ..smt.encode import ENCODING, EncodeOptions, resolve_encoding
 from ..solvers.base import Adapter, incremental_form
 
 
@@ -44,10 +43,7 @@ def goals_of(minimize: str | Sequence[str] | None) -> tuple[str, ...]:
     return tuple(goals)
 
 
-@dataclass(frozen=True)
-class PlanOptions:
-    """Everything but the scene that decides how a plan is made (see `api.plan`)."""
-
+class _Options(NamedTuple):
     solver: str | Adapter | None = None  # a registry name, "all", or an adapter; None: the fastest
     solver_cmd: str | None = None
     minimize: tuple[str, ...] = ()
@@ -60,7 +56,19 @@ class PlanOptions:
     encoding: str = "auto"
     presolve: bool = True
 
-    def __post_init__(self) -> None:
+
+class PlanOptions(_Options):
+    """Everything but the scene that decides how a plan is made (see `api.plan`),
+    immutable and checked when it is made."""
+
+    __slots__ = ()
+
+    def __new__(cls, *args: Any, **given: Any) -> PlanOptions:
+        self = super().__new__(cls, *args, **given)
+        self._check()
+        return self
+
+    def _check(self) -> None:
         _choice(self.strategy, STRATEGIES, "strategy")
         _choice(self.encoding, ENCODING_CHOICES, "encoding")
         if self.minimize_mode is not None:
@@ -98,12 +106,7 @@ class PlanOptions:
 
     def resolve(self, scene: Scene, adapter: Adapter | None) -> Resolved:
         """The `auto` choices made for `scene` and `adapter` (None: every solver), once."""
-        name = self.encoding
-        if name == "auto":
-            name = "stair" if scene.dim == 2 else "shared"
-        if ENCODING[name].planar_only and scene.dim != 2:
-            message = f"the {name} encoding ({{}}) is for planar scenes; this one is {scene.dim}D"
-            raise OptionError(message, "encoding")
+        name = resolve_encoding(scene, self.encoding)
         encode = EncodeOptions(name)
         why_not = None if adapter is None else refinement(adapter, name)
         if self.strategy == "lazy" and why_not is not None:

@@ -3,8 +3,9 @@
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field, replace
-from typing import Any, TypedDict
+from collections.abc import Mapping
+from types import MappingProxyType
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 from ..errors import GridTooLarge, SolverError
 from ..numbers import Num, json_number
@@ -18,28 +19,29 @@ from .presolve import presolve as presolve_scene
 PRESOLVE = "presolve"  # the result's `solver` when the presolve answered and no solver ran
 
 
-class LazyReport(TypedDict):
-    """How the lazy strategy went: questions asked, obstacles loaded of all, its policy."""
+if TYPE_CHECKING:  # the reports' shapes, for the type checker (dicts at run time)
+    from typing import TypedDict
 
-    rounds: int
-    obstacles: int
-    of: int
-    policy: str
+    class LazyReport(TypedDict):
+        """How the lazy strategy went: questions asked, obstacles loaded of all, its policy."""
 
+        rounds: int
+        obstacles: int
+        of: int
+        policy: str
 
-class GoalReport(TypedDict, total=False):
-    """One minimised goal: its optimum, the solves it took, what proves it optimal."""
+    class GoalReport(TypedDict, total=False):
+        """One minimised goal: its optimum, the solves it took, what proves it optimal."""
 
-    value: int | str
-    solves: int
-    proof: str
+        value: int | str
+        solves: int
+        proof: str
 
-
-class MinimizeReport(TypedDict, total=False):
-    segments: GoalReport
-    length: GoalReport
-    seconds: float
-    mode: str  # "incremental" or "fresh"
+    class MinimizeReport(TypedDict, total=False):
+        segments: GoalReport
+        length: GoalReport
+        seconds: float
+        mode: str  # "incremental" or "fresh"
 
 
 # the result's reports, in the order the JSON result has always given them
@@ -57,10 +59,9 @@ REPORTS = (
 TIMES = ("compile", "solve", "total", "explain")  # the order of `time`'s keys
 
 
-@dataclass(frozen=True)
-class Result:
-    """What `planc --solve` reports (the contract's JSON result is `to_dict()`); a new one
-    is made for every change (`dataclasses.replace`).
+class Result(NamedTuple):
+    """What `planc --solve` reports (the contract's JSON result is `to_dict()`); immutable,
+    a new one is made for every change (`_replace`, `timed`).
 
     `status` is "sat" (with `path`), "unsat" (no path within the limits) or "unknown";
     `path` the checked vertices from start to goal; `solver` what answered ("presolve"
@@ -74,7 +75,7 @@ class Result:
     logic: str | None
     path: list[tuple[Num, ...]] | None = None
     reason: str | None = None
-    times: dict[str, float] = field(default_factory=dict)
+    times: Mapping[str, float] = MappingProxyType({})
     presolve: str | None = None  # "blocked", "direct" or "detour" when no solver was asked
     domain: str = "int"  # the scene's: a real scene's result also has exact coordinates
     strategy: str | None = None
@@ -113,7 +114,7 @@ class Result:
 
     def timed(self, **times: float) -> Result:
         """This result with `times` added (or replaced)."""
-        return replace(self, times={**self.times, **times})
+        return self._replace(times={**self.times, **times})
 
     def __repr__(self) -> str:
         return f"Result(status={self.status!r}, solver={self.solver!r}, segments={self.segments})"
@@ -236,4 +237,4 @@ def run_all(
         shown = ", ".join(f"{n} {s}" for n, s in statuses.items())
         raise SolverError(f"solvers disagree: {shown}")
     first = next(iter(results.values()))
-    return replace(first, agreement=statuses, skipped=skipped or None)
+    return first._replace(agreement=statuses, skipped=skipped or None)

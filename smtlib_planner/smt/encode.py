@@ -31,7 +31,8 @@ from collections.abc import Iterator, Sequence
 from fractions import Fraction
 from typing import NamedTuple
 
-from ..choices import ENCODINGS
+from ..choices import ENCODING_CHOICES, ENCODINGS
+from ..errors import UsageError
 from ..numbers import Num, exact, show_point
 from ..scene.model import Box, Scene, Zone
 from .formula import FALSE, TRUE, Node, Problem, Sort, conj, diff, disj, lin
@@ -78,6 +79,19 @@ ENCODING = {
     ),
 }
 assert tuple(ENCODING) == ENCODINGS
+
+
+def resolve_encoding(scene: Scene, name: str) -> str:
+    """The encoding `name` for `scene` ("auto": stair where planar, 2.7-4x faster to solve
+    on maps, BENCHMARKS.md Decisions; shared in 3D); a `UsageError` for an unknown name or
+    a planar-only encoding in 3D."""
+    if name == "auto":
+        return "stair" if scene.dim == 2 else "shared"
+    if name not in ENCODING:
+        raise UsageError(f"encoding {name!r}: choose {', '.join(ENCODING_CHOICES)}")
+    if ENCODING[name].planar_only and scene.dim != 2:
+        raise UsageError(f"the {name} encoding is for planar scenes; this one is {scene.dim}D")
+    return name
 
 
 class EncodeOptions(NamedTuple):
