@@ -210,9 +210,8 @@ class Loader:
         return nodes
 
     def report(self, rounds: int) -> LazyReport:
-        return LazyReport(
-            rounds=rounds, obstacles=len(self.active), of=len(self.scene.obstacles), policy=self.policy
-        )
+        of = len(self.scene.obstacles)
+        return {"rounds": rounds, "obstacles": len(self.active), "of": of, "policy": self.policy}
 
 
 def solve_lazy(
