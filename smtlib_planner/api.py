@@ -131,11 +131,15 @@ def plan(
         presolve=presolve,
     )  # fmt: skip
     adapter = solver_for(options)  # a named solver is checked before anything else
-    chosen = load_scene(scene)
     limits = {"segments": segments, "clearance": clearance, "max_length": max_length}
     changes = {k: v for k, v in limits.items() if v is not None}
-    if changes:
-        chosen = checked(chosen, **changes)
+    if isinstance(scene, Scene):  # checked once, with the changes (it may leave N to them)
+        chosen = checked(scene, **changes)
+    elif isinstance(scene, Mapping):
+        chosen = scene_from_mapping({**scene, **changes})
+    else:
+        chosen = load_scene(scene)
+        chosen = checked(chosen, **changes) if changes else chosen
     from .planner.core import solve  # the planner's modules: only where a plan is made
 
     return solve(chosen, options, adapter, started=t0)
@@ -150,34 +154,24 @@ def compile_scene(
     category: str = "crafted",
     timeout: float | None = 60,
     output: str | IO[str] | None = None,
+    validated: bool = False,
 ) -> str:
     """The SMT-LIB2 script planc emits for `scene` (`planc SCENE` prints the same;
     `encoding` "auto" is what `plan` solves by default).  With `benchmark`, an SMT-LIB
     benchmark file: `status` as given, else decided by solving (`benchmark_status`);
     `category` crafted, random or industrial.  Returns the text; with `output` (a path,
     written whole or not at all, or a stream) the text goes there as it is printed, and
-    the logic is returned instead."""
-    return compile_loaded(load_scene(scene), encoding, benchmark, status, category, timeout, output)
-
-
-def compile_loaded(
-    scene: Scene,
-    encoding: str = "shared",
-    benchmark: bool = False,
-    status: str | None = None,
-    category: str = "crafted",
-    timeout: float | None = 60,
-    output: str | IO[str] | None = None,
-) -> str:
-    """`compile_scene` for a scene planc's loader returned (what `planc SCENE` runs)."""
-    options = EncodeOptions(resolve_encoding(scene, encoding))
-    info = benchmark_info(scene, status, category, timeout, options) if benchmark else None
+    the logic is returned instead.  `validated`: `scene` is a `Scene` that planc's loader
+    returned (`load_scene`, `read_scene`), used as it is, not checked again."""
+    chosen = scene if validated and isinstance(scene, Scene) else load_scene(scene)
+    options = EncodeOptions(resolve_encoding(chosen, encoding))
+    info = benchmark_info(chosen, status, category, timeout, options) if benchmark else None
     if isinstance(output, str):
-        return emit_file(scene, output, options, info)
+        return emit_file(chosen, output, options, info)
     if output is not None:
-        return emit(scene, output, options, info)
+        return emit(chosen, output, options, info)
     out = io.StringIO()
-    emit(scene, out, options, info)
+    emit(chosen, out, options, info)
     return out.getvalue()
 
 

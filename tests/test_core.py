@@ -152,3 +152,12 @@ def test_a_scene_built_in_code_takes_what_a_file_takes(obstacles: list[Any]) -> 
     else:
         assert api.load_scene(scene).obstacles == (Box((2, 2), (4, 4)),)
         assert api.plan(scene).status == "sat"
+
+
+def test_a_scene_in_code_may_leave_obstacles_and_n_to_the_call() -> None:
+    scene = Scene((10, 10), (0, 0), (10, 10))  # no obstacles, N not given
+    assert api.plan(scene, segments=2).segments == 2
+    with pytest.raises(SceneError, match=r"segments: missing \(required; or give it as an override"):
+        api.plan(scene)
+    mapping = {"space": [10, 10], "start": [0, 0], "goal": [10, 10]}
+    assert api.plan(mapping, segments=3).status == "sat"

@@ -141,13 +141,13 @@ def load(args: argparse.Namespace) -> Scene:
 
 
 def compile_scene(args: argparse.Namespace) -> int:
-    from ..api import compile_loaded
+    from ..api import compile_scene as compile_to
 
     scene = load(args)
-    category = args.category or "crafted"
+    options = {"status": args.status, "category": args.category or "crafted"}
     with stdout_guard():
-        compile_loaded(scene, args.encoding or "shared", bool(args.benchmark), args.status, category,
-                       output=args.output or sys.stdout)  # fmt: skip
+        compile_to(scene, encoding=args.encoding or "shared", benchmark=bool(args.benchmark), **options,
+                   output=args.output or sys.stdout, validated=True)  # fmt: skip
         sys.stdout.flush()
     return 0
 

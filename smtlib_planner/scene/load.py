@@ -48,6 +48,8 @@ def checked(scene: Scene, **changes: Any) -> Scene:
     file would be: a `Scene` built in code gets the same checks as one read from YAML."""
     fields = {key: value for key, value in scene._asdict().items() if key in KEYS}
     fields["obstacles"] = list(scene.obstacles)
+    if fields["segments"] == 0:  # a Scene built in code without N: missing, unless given now
+        del fields["segments"]
     fields.update(changes)
     valid = scene_from_mapping(fields, scene.source)
     given = scene.obstacles  # a Scene built in code may hold the short forms of a file
@@ -177,7 +179,7 @@ def _limits(
     """segments, clearance and max_length, each checked against its range."""
     segments = _number(r, fields, overrides, "segments", True)
     if segments.value is None and segments.name == "segments" and "segments" not in fields:
-        r.fail(root, "segments", "missing (required; or give --segments N)")
+        r.fail(root, "segments", "missing (required; or give it as an override: --segments N, segments=N)")
     elif segments.value is not None and not 1 <= segments.value <= MAX_SEGMENTS:
         r.fail(segments.node, segments.name, f"must be between 1 and {MAX_SEGMENTS}, got {segments.value}")
     clearance = _number(r, fields, overrides, "clearance", integer)

@@ -44,8 +44,8 @@ class Scene(NamedTuple):
     space: Point
     start: Point
     goal: Point
-    obstacles: tuple[Box, ...]
-    segments: int
+    obstacles: tuple[Box, ...] = ()
+    segments: int = 0  # 0 in a Scene built in code: not given yet (`plan(scene, segments=N)`)
     clearance: Num = 1
     max_length: Num | None = None
     domain: Domain = "int"
