@@ -12,7 +12,8 @@ from strategies import small_scenes
 
 from smtlib_planner.errors import UsageError
 from smtlib_planner.planner.decider import Decider
-from smtlib_planner.planner.optimize import minimize, parse_goals
+from smtlib_planner.planner.optimize import minimize
+from smtlib_planner.planner.options import goals_of
 from smtlib_planner.planner.path import length, violations
 from smtlib_planner.planner.runner import Result, run
 from smtlib_planner.scene.model import Scene
@@ -102,10 +103,11 @@ def test_shortest_length_is_exact(scene: Scene, mode: str) -> None:
 
 
 def test_goals() -> None:
-    assert parse_goals("segments,length") == ["segments", "length"]
+    assert goals_of("segments,length") == ("segments", "length") == goals_of(["segments", "length"])
+    assert goals_of(None) == ()
     for bad in ("speed", "length,length", ""):
-        with pytest.raises(UsageError, match="--minimize"):
-            parse_goals(bad)
+        with pytest.raises(UsageError, match=r"minimize: .* must be segments, length or segments,length"):
+            goals_of(bad)
 
 
 @examples(60)

@@ -19,7 +19,7 @@ from collections.abc import Callable
 from fractions import Fraction
 from typing import TYPE_CHECKING
 
-from ..errors import GridTooLarge, SolverError, UsageError
+from ..errors import GridTooLarge, SolverError
 from ..numbers import exact
 from ..scene.model import Scene
 from ..solvers.grid import solve_grid
@@ -30,14 +30,6 @@ if TYPE_CHECKING:
     from .runner import GoalReport, MinimizeReport
 
 Decide = Callable[[Scene], Result]
-GOALS = ("segments", "length")
-
-
-def parse_goals(text: str) -> list[str]:
-    goals = [g.strip() for g in text.split(",")]
-    if any(g not in GOALS for g in goals) or len(set(goals)) != len(goals):
-        raise UsageError(f"--minimize: {text!r} must be segments, length or segments,length")
-    return goals
 
 
 def _segments(result: Result) -> int:
