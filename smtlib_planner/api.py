@@ -8,7 +8,7 @@ without them (`benchmarks/startup.py` counts the start-up).
 Nothing here prints or exits: bad input raises `SceneError` (or `UsageError` for a bad
 argument), a failing solver `SolverError`, all of them `PlancError`s.  A call changes no
 module state that another call could see (the module-level caches are memos of pure
-functions keyed by value: formula shapes, the last scene's zones), so calls may run in
+functions: the shape formulas of a layout, the last scene's zones), so calls may run in
 several threads at once (each solver binary runs in its own process; yices' in-process
 library is serialised, `process.YICES_LOCK`).
 """

@@ -24,6 +24,8 @@ from ..errors import SolverError, UsageError
 from ..planner.runner import run
 from ..scene.generate import random_scene
 from ..scene.model import Scene
+from ..smt.printer import Shapes
+from ..solvers.base import Job
 from ..solvers.process import kill_all
 from ..solvers.registry import batch_solver
 from . import ompl_log
@@ -72,11 +74,16 @@ def scene_of(task: Task) -> Scene:
     return random_scene((w, w, w), m, n, task.seed, clearance=d, max_length=limit)
 
 
+# A worker's memo of shape formulas (`printer.Shapes`): the scenes of a Table I row share
+# formulas (1)-(3), printed once per worker; the harness owns it, not the library.
+SHAPES: Shapes = {}
+
+
 def instance(task: Task) -> Solved:
     """The task as `planc --solve` runs it, end to end (presolve, compile, solve, check)."""
     adapter, scene = batch_solver(task.solver), scene_of(task)
     t0 = time.perf_counter()
-    result = run(scene, adapter, timeout=task.timeout, direct=True)
+    result = run(scene, adapter, Job(scene, shapes=SHAPES), timeout=task.timeout, direct=True)
     seconds = time.perf_counter() - t0
     length = None if result.length is None else float(result.length)
     return Solved(
@@ -88,7 +95,7 @@ def solver_only(task: Task) -> Solved:
     """The same instance solved on the full encoding, no presolve."""
     adapter, scene = batch_solver(task.solver), scene_of(task)
     t0 = time.perf_counter()
-    status = run(scene, adapter, timeout=task.timeout, presolve=False).status
+    status = run(scene, adapter, Job(scene, shapes=SHAPES), timeout=task.timeout, presolve=False).status
     return Solved(task.key, task.seed, status, time.perf_counter() - t0, False)
 
 

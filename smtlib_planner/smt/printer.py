@@ -304,11 +304,13 @@ def _joined(lines: list[str], per: int) -> Iterator[tuple[str, int]]:
 
 
 # Formulas (1), (2), (2b) and (3) depend only on N, the space and the variable names, so
-# many scenes share them (all of a Table I row): their lines are kept by value, across
-# scripts.  They hold no linear atoms, so the printer's `linear` flag needs nothing of them.
+# many scenes share them (all of a Table I row): a caller that prints many scripts (the
+# benchmark harness) passes one `Shapes` memo, keyed by value, to keep their lines across
+# scripts; a single call keeps none.  They hold no linear atoms, so the printer's `linear`
+# flag needs nothing of them.
 SHAPE_LABELS = frozenset(("1", "2", "2b", "3"))
 SHAPE_LIMIT = 1 << 14
-_SHAPE_LINES: dict[Node, str] = {}
+Shapes = dict[Node, str]
 
 
 def write_problem(
@@ -320,8 +322,10 @@ def write_problem(
     chunk_size: int = CHUNK,
     ending: bool = True,
     benchmark: BenchmarkInfo | None = None,
+    shapes: Shapes | None = None,
 ) -> str:
-    """Stream the whole script to `write`; returns the logic it declared.
+    """Stream the whole script to `write`; returns the logic it declared (`shapes`: the
+    caller's memo of shape formulas' lines, see `SHAPE_LABELS`).
 
     With `benchmark`, the script is an SMT-LIB benchmark file: the library's header in its
     order, no options, no `get-value`, `(exit)` last.
@@ -339,7 +343,7 @@ def write_problem(
     head = _benchmark_head(benchmark, logic) if benchmark is not None else _options(logic)
     write("\n".join(_head(problem, header, logic, head)) + "\n")
     printer = Printer()
-    chunk = _assert_lines(assertions, printer, write, chunk_size)
+    chunk = _assert_lines(assertions, printer, write, chunk_size, shapes)
     if ending:
         chunk.append("(check-sat)")
         chunk.append(get_value(problem.names()) if benchmark is None else "(exit)")
@@ -388,12 +392,15 @@ def _head(problem: Problem, header: Iterable[str], logic: str, commands: list[st
 
 
 def _assert_lines(
-    assertions: Iterable[tuple[str, Node]], printer: Printer, write: Write, chunk_size: int
+    assertions: Iterable[tuple[str, Node]],
+    printer: Printer,
+    write: Write,
+    chunk_size: int,
+    lines: Shapes | None,
 ) -> list[str]:
     """Print the assertions, `chunk_size` lines per `write`; returns the lines not yet written."""
     chunk: list[str] = []
     label = None
-    lines = _SHAPE_LINES
     for lab, node in assertions:
         if lab != label:
             chunk.append(f"; formula ({lab})")
@@ -406,7 +413,7 @@ def _assert_lines(
                 write(piece + "\n")
             printer.trim()
             continue
-        if lab in SHAPE_LABELS:  # the same text in every scene of its shape: printed once
+        if lines is not None and lab in SHAPE_LABELS:  # the same text in every scene of its shape
             line = lines.get(node)
             if line is None:
                 if len(lines) > SHAPE_LIMIT:

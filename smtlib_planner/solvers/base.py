@@ -15,7 +15,7 @@ from ..scene.model import Point, Scene
 from ..smt.compile import build, no_gc
 from ..smt.encode import SHARED, EncodeOptions, declared_logic, describe, encode_stream
 from ..smt.formula import Node, Problem, logic_of
-from ..smt.printer import CHUNK, conjunction, write_problem
+from ..smt.printer import CHUNK, Shapes, conjunction, write_problem
 
 Write = Callable[[str], object]
 TERM_PARTS = 512  # assertions per term parsed in-process: a timeout is checked between two
@@ -76,9 +76,10 @@ class Job:
     """A scene to solve; the formula and the text are built once, when first asked for,
     and the time spent building them is counted in `compile_seconds`."""
 
-    def __init__(self, scene: Scene, options: EncodeOptions = SHARED) -> None:
+    def __init__(self, scene: Scene, options: EncodeOptions = SHARED, shapes: Shapes | None = None) -> None:
         self.scene = scene
         self.options = options
+        self.shapes = shapes  # the caller's memo of shape formulas (`printer.Shapes`), if any
         self._problem: Problem | None = None
         self._text: str | None = None
         self._logic: str | None = None
@@ -114,11 +115,15 @@ class Job:
                 problem, assertions = encode_stream(self.scene, self.options)
                 self._logic = declared_logic(self.scene)
                 try:
-                    write_problem(problem, header, write, self._logic, assertions, size, ending)
+                    write_problem(
+                        problem, header, write, self._logic, assertions, size, ending, shapes=self.shapes
+                    )
                 finally:  # complete only when every assertion went out
                     self._problem = problem if next(assertions, None) is None else None
             else:
-                write_problem(self._problem, header, write, self.logic, None, size, ending)
+                write_problem(
+                    self._problem, header, write, self.logic, None, size, ending, shapes=self.shapes
+                )
         self.compile_seconds += time.perf_counter() - t0
 
     @property
