@@ -177,14 +177,21 @@ def compile_scene(
 
 def decode(scene: SceneLike, answer: str, *, encoding: str = "shared", source: str = "answer") -> Result:
     """The result of what a solver printed for `planc SCENE` (sat and the get-value list,
-    or unsat), the path checked against the scene, as `plan` gives it.  A missing value,
+    or unsat), the path checked against the scene, as `plan` gives it (with the encoding
+    it was read in, and the time it took).  A missing value,
     an unreadable answer or a path that fails the check is a `SolverError`."""
+    t0 = time.perf_counter()
     chosen = load_scene(scene)
     options = EncodeOptions(resolve_encoding(chosen, encoding))
-    problem = Job(chosen, options).problem
+    job = Job(chosen, options)
+    problem = job.problem
     found = parse_answer(source, answer, "", 0, problem.names())
     path = checked_path(chosen, source, problem, found)
-    return Result(found.status, "decode", declared_logic(chosen), path, domain=chosen.domain)
+    times = {"compile": job.compile_seconds, "total": time.perf_counter() - t0}
+    logic = declared_logic(chosen)
+    return Result(
+        found.status, "decode", logic, path, times=times, domain=chosen.domain, encoding=options.encoding
+    )
 
 
 STATUS_SOLVERS = ("yices", "z3")  # two SMT solvers must agree; the grid planner too where cheap

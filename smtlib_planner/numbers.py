@@ -43,3 +43,8 @@ def decimal(v: Num) -> str:
     text = str(scaled).rjust(digits + 1, "0")
     sign = "-" if v < 0 else ""
     return f"{sign}{text[:-digits]}.{text[-digits:]}"
+
+
+def count(n: int, noun: str) -> str:
+    """`n` and `noun`, plural unless n is 1: "1 segment", "3 obstacles"."""
+    return f"{n} {noun}{'s' * (n != 1)}"

@@ -155,3 +155,14 @@ def test_the_stair_encoding_is_for_planar_scenes(tmp_path: Path) -> None:
     assert json.loads(cube)["encoding"] == "shared"
     every = planc("--solve", "scenes/maze.yaml", "--solver", "all", "--no-presolve", "--format", "json")
     assert json.loads(every.stdout)["encoding"] == "stair"
+
+
+def test_a_decoded_result_names_its_encoding_and_times() -> None:
+    text = api.compile_scene(ROOT / "scenes" / "maze.yaml", encoding="stair")
+    z3 = solver_binary("z3")
+    if z3 is None:
+        pytest.skip("z3 is not installed")
+    answer = subprocess.run([z3, "-in"], input=text, capture_output=True, text=True, timeout=60).stdout
+    result = api.decode(ROOT / "scenes" / "maze.yaml", answer, encoding="stair").to_dict()
+    assert result["encoding"] == "stair" and result["status"] == "sat"
+    assert set(result["time"]) == {"compile", "total"}

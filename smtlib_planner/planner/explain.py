@@ -38,7 +38,7 @@ from collections.abc import Collection, Iterable
 from typing import Any, NamedTuple, Protocol
 
 from ..errors import GridTooLarge, SolverError, SolverUnavailable
-from ..numbers import json_number
+from ..numbers import count, json_number
 from ..scene.model import Point, Scene
 from ..smt.encode import SHARED, EncodeOptions, scale_of, zone_assertions
 from ..smt.formula import boolean, conj, implies
@@ -322,11 +322,9 @@ def verify(
         raise SolverError(
             f"the blocking set of solver {name} is not blocking: {how} found a path with it alone"
         )
-    n = len(witnesses)
-    return (
-        f"{how}: no path with the {len(blocking)} obstacles alone; {n} path{'s' * (n != 1)} "
-        f"validated, one without each of them"
-    )
+    alone = "the obstacle" if len(blocking) == 1 else f"the {len(blocking)} obstacles"
+    paths = count(len(witnesses), "path")
+    return f"{how}: no path with {alone} alone; {paths} validated, one without each of them"
 
 
 def second_opinion(part: Scene, name: str, clock: Clock) -> tuple[str, str]:

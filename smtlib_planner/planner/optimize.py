@@ -20,7 +20,7 @@ from fractions import Fraction
 from typing import TYPE_CHECKING
 
 from ..errors import GridTooLarge, SolverError
-from ..numbers import exact
+from ..numbers import count, exact
 from ..scene.model import Scene
 from ..solvers.grid import solve_grid
 from .path import length
@@ -52,7 +52,9 @@ def fewest_segments(scene: Scene, best: Result, decide: Decide) -> tuple[Result,
         else:
             lo = mid
     info: GoalReport = {"value": hi, "solves": solves}
-    info["proof"] = f"unsat with at most {hi - 1} segments" if hi > 1 else "a single segment is needed"
+    info["proof"] = (
+        f"unsat with at most {count(hi - 1, 'segment')}" if hi > 1 else "a single segment is needed"
+    )
     return best, info
 
 
