@@ -66,13 +66,11 @@ def solver_for(
     a registry name (default: the fastest installed), a command line of any SMT-LIB2
     binary, or an adapter; or those of a `PlanOptions`.  None for "all" (every installed
     solver, compared)."""
-    from .planner.options import OptionError, PlanOptions  # only where a plan is made
+    from .planner.options import PlanOptions  # only where a plan is made
 
-    if isinstance(solver, PlanOptions):
-        given = solver
-        solver, solver_cmd, memory = given.solver, given.solver_cmd, given.memory
-    elif solver is not None and solver_cmd is not None:
-        raise OptionError("give {} or {}, not both", "solver", "solver_cmd")
+    # the three alone are checked as options are (one rule: not both, memory >= 1)
+    given = solver if isinstance(solver, PlanOptions) else PlanOptions(solver, solver_cmd, memory=memory)
+    solver, solver_cmd, memory = given.solver, given.solver_cmd, given.memory
     if solver_cmd is not None:
         command = command_solver(solver_cmd, memory_mb=memory)
         check_command(command.name, command.argv)

@@ -50,10 +50,8 @@ def output(path: str, mode: str = "w", **open_args: Any) -> Iterator[IO[Any]]:
     if info is not None and stat.S_ISDIR(info.st_mode):
         raise UsageError(f"cannot write {path}: it is a directory")
     if info is not None and not stat.S_ISREG(info.st_mode):  # a device, a FIFO: in place
-        with _writing(path):
-            stream = open(target, mode, **open_args)  # noqa: SIM115 - closed below
-            with stream:
-                yield stream
+        with _writing(path), open(target, mode, **open_args) as stream:
+            yield stream
         return
     with _writing(path), _replacing(target, info) as fd, os.fdopen(fd, mode, **open_args) as stream:
         yield stream
