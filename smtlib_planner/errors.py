@@ -18,7 +18,20 @@ class PlancError(Exception):
 
 
 class UsageError(PlancError):
-    """A bad command line."""
+    """A bad argument: of the command line, or of an API call."""
+
+
+class OptionError(UsageError):
+    """A bad combination or value of options.  `template` names them by `{}`: the API
+    says `minimize_mode`, the command line `--minimize-mode` (`for_flags`)."""
+
+    def __init__(self, template: str, *options: str) -> None:
+        self.template = template
+        self.options = options
+        super().__init__(template.format(*options))
+
+    def for_flags(self) -> UsageError:
+        return UsageError(self.template.format(*("--" + o.replace("_", "-") for o in self.options)))
 
 
 class SceneProblem(NamedTuple):

@@ -12,8 +12,8 @@ import pytest
 from conftest import ROOT, planc
 
 from smtlib_planner import api
-from smtlib_planner.errors import SceneError, UsageError
-from smtlib_planner.planner.options import OptionError, PlanOptions, refinement
+from smtlib_planner.errors import OptionError, SceneError, UsageError
+from smtlib_planner.planner.options import PlanOptions, refinement
 from smtlib_planner.scene.model import Box, Scene
 from smtlib_planner.solvers.registry import command_solver, get_solver
 
@@ -115,6 +115,28 @@ def test_options_are_checked_once_in_their_own_words(
     if cli_flags is not None:
         done = planc("--solve", "scenes/maze.yaml", *cli_flags)
         assert done.returncode == 2 and cli_says in done.stderr, done.stderr
+
+
+@pytest.mark.parametrize(
+    ("given", "api_says", "cli_flags"),
+    [
+        ({"solver": "yices-lib", "memory": 100}, "memory limits a solver binary; yices-lib would run",
+         ["--solver", "yices-lib", "--memory", "100"]),
+        ({"solver_cmd": " "}, "solver_cmd: empty command", ["--solver-cmd", " "]),
+        ({"solver_cmd": "z3 'open"}, "solver_cmd: No closing quotation", ["--solver-cmd", "z3 'open"]),
+    ],
+)  # fmt: skip
+def test_the_registry_speaks_of_options_too(
+    given: dict[str, Any], api_says: str, cli_flags: list[str]
+) -> None:
+    """A solver the registry cannot make as asked: the API names the option, the CLI its flag."""
+    with pytest.raises(OptionError) as caught:
+        api.plan(ROOT / "scenes" / "maze.yaml", **given)
+    assert str(caught.value).startswith(api_says) and "--" not in str(caught.value)
+    done = planc("--solve", "scenes/maze.yaml", *cli_flags)
+    assert done.returncode == 2 and done.stderr.startswith("planc: --" + api_says.replace("_", "-")), (
+        done.stderr
+    )
 
 
 def test_what_refines_says_why_not() -> None:

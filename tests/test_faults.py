@@ -178,7 +178,7 @@ def test_the_memory_limit_holds_in_the_solver_only(tmp_path: Path, marker: str) 
     solver = wrapper(tmp_path, f"cat > /dev/null\n{grab}\necho sat")
     done, _ = planc("--solve", MAZE, "--solver-cmd", solver, "--memory", "200", "--timeout", "30")
     assert done.returncode == 3, done.stdout + done.stderr
-    assert "--memory 200 MB" in done.stderr.splitlines()[0] and "MemoryError" in done.stderr
+    assert "memory limit of 200 MB" in done.stderr.splitlines()[0] and "MemoryError" in done.stderr
     assert_none_left(marker)
     free, _ = planc("--solve", MAZE, "--solver", "yices", "--memory", "200")  # a real solver fits
     assert free.returncode == 0, free.stderr

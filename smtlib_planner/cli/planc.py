@@ -155,7 +155,8 @@ def compile_scene(args: argparse.Namespace) -> int:
 def plan_options(args: argparse.Namespace) -> PlanOptions:
     """The flags of `planc --solve` as `PlanOptions`, checked before any work (its errors
     in terms of the flags)."""
-    from ..planner.options import OptionError, PlanOptions
+    from ..errors import OptionError
+    from ..planner.options import PlanOptions
 
     if args.plot:
         from ..plot import check_target
@@ -176,16 +177,16 @@ def solve(args: argparse.Namespace) -> int:
     """`planc --solve`: the one planning core (`planner.core.solve`), its result printed
     (and drawn)."""
     from .. import api
+    from ..errors import OptionError
     from ..planner.core import solve as plan
-    from ..planner.options import OptionError
 
     options = plan_options(args)
     try:
-        adapter = api.solver_for(options)  # checked before anything else
-        scene = load(args)
         try:
+            adapter = api.solver_for(options)  # checked before anything else
+            scene = load(args)
             result = plan(scene, options, adapter)
-        except OptionError as exc:  # one that depends on the scene (an encoding in 3D)
+        except OptionError as exc:  # the solver's (--memory) or the scene's (an encoding in 3D)
             raise exc.for_flags() from None
     except SolverError as exc:
         print_failure(exc, args.format)

@@ -13,8 +13,6 @@
 
 from __future__ import annotations
 
-import time
-
 from ..errors import SolverError, UsageError
 from ..numbers import json_number
 from ..scene.model import Scene
@@ -22,6 +20,7 @@ from ..solvers.base import Adapter, Job, incremental_form
 from ..solvers.registry import installed
 from .options import PlanOptions, Resolved
 from .runner import Result, presolved, run, run_all
+from .timings import Timings
 
 
 def solve(
@@ -29,7 +28,7 @@ def solve(
 ) -> Result:
     """Plan a path for `scene` with `adapter` (None: every installed solver, compared),
     check it, and report how it was found (see the module doc)."""
-    t0 = time.perf_counter() if started is None else started
+    timings = Timings(started)
     plan = options.resolve(scene, adapter)
     encoding = plan.encode.encoding
     if adapter is None:
@@ -49,7 +48,7 @@ def solve(
         from .smooth import smooth
 
         result = result._replace(smooth=smooth(scene, result.path).to_dict(json_number))
-    return result._replace(domain=scene.domain).timed(total=time.perf_counter() - t0)
+    return result._replace(domain=scene.domain).timed(total=timings.since())
 
 
 def _decided(scene: Scene, options: PlanOptions, adapter: Adapter, plan: Resolved) -> Result:
@@ -76,23 +75,21 @@ def _minimized(scene: Scene, options: PlanOptions, adapter: Adapter, plan: Resol
     from .decider import Decider
     from .optimize import minimize as minimize_goals
 
-    spent = {"compile": 0.0, "solve": 0.0}
+    spent = Timings()
 
     def counted(result: Result) -> Result:
-        for key in spent:
-            spent[key] += result.times.get(key, 0.0)
+        spent.add(result.times)
         return result
 
     def fresh(variant: Scene) -> Result:
         return counted(run(variant, adapter, Job(variant, plan.encode), options.timeout))
 
-    t0 = time.perf_counter()
     decider = None
     lazy = plan.strategy == "lazy"
     form = incremental_form(adapter) if plan.incremental and options.minimize_mode != "fresh" else None
     if form is not None:
         decider = Decider(scene, options.minimize, form, options.timeout, lazy, plan.encode)
-        spent["compile"] += decider.job.compile_seconds  # the base formula, built once
+        spent.add({"compile": decider.job.compile_seconds})  # the base formula, built once
     try:
         decide = (lambda variant: counted(decider(variant))) if decider is not None else fresh
         result = minimize_goals(scene, list(options.minimize), decide)
@@ -102,10 +99,10 @@ def _minimized(scene: Scene, options: PlanOptions, adapter: Adapter, plan: Resol
     report = result.minimize
     if report is not None:
         mode = "incremental" if decider is not None else "fresh"
-        report = {**report, "seconds": round(time.perf_counter() - t0, 6), "mode": mode}
+        report = {**report, "seconds": round(spent.since(), 6), "mode": mode}
     loaded = decider.loader.report(decider.rounds) if decider is not None and decider.loader else None
     strategy = "lazy" if lazy and decider is not None else "full"
-    return result.timed(**spent)._replace(minimize=report, strategy=strategy, lazy=loaded)
+    return result.timed(**spent.seconds)._replace(minimize=report, strategy=strategy, lazy=loaded)
 
 
 def _explained(
@@ -114,15 +111,16 @@ def _explained(
     """An unsat result with `blocking` and `explain` (see `planner.explain`)."""
     from .explain import explain
 
-    t0 = time.perf_counter()
+    timings = Timings()
     # not from a lazy solve's active set (`result.support`): grown afresh by hits alone, the
     # sets came 1.5-2.0x sooner, and smaller on two scenes of three (benchmarks/records/explain.md)
-    found = explain(
-        scene, adapter, incremental=plan.incremental, timeout=options.timeout, options=plan.encode
-    )
+    with timings.lap("explain"):
+        found = explain(
+            scene, adapter, incremental=plan.incremental, timeout=options.timeout, options=plan.encode
+        )
     if found is None:
         raise SolverError(
             f"{result.solver} found no path, but a search for why found one that clears every obstacle"
         )
     explained = result._replace(blocking=found["blocking"], explain=found["explain"])
-    return explained.timed(explain=time.perf_counter() - t0)
+    return explained.timed(**timings.seconds)

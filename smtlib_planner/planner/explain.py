@@ -162,7 +162,7 @@ class Clock:
             return None
         left = self.deadline - time.perf_counter()
         if left <= 0:
-            raise SolverError(f"--explain timed out after {self.timeout:g} s")
+            raise SolverError(f"explain timed out after {self.timeout:g} s")
         return left
 
 

@@ -35,6 +35,7 @@ from ..solvers.registry import get_solver
 from .path import answer_path
 from .refine import refine
 from .runner import Result, checked_path
+from .timings import Timings
 
 if TYPE_CHECKING:
     from .runner import LazyReport
@@ -223,34 +224,30 @@ def solve_lazy(
 ) -> Result:
     """The scene solved lazily on `solver`'s incremental form (an adapter, or a registry
     name; see the module doc)."""
-    t0 = time.perf_counter()
+    timings = Timings()
     adapter = get_solver(solver) if isinstance(solver, str) else solver
     form = incremental_form(adapter)
     if form is None:
         raise SolverError(f"solver {adapter.name} has no incremental form: the lazy strategy needs one")
     name = form.name
-    deadline = None if timeout is None else t0 + timeout
+    deadline = None if timeout is None else timings.started + timeout
     options = options._replace(scale=scale_of(scene))
     loader = Loader(scene, options, policy)
     job = Job(scene._replace(obstacles=()), options)
     incremental = form(job, timeout)
-    solve_seconds = 0.0
 
     def ask(nodes: list[Node]) -> Answer:
-        nonlocal solve_seconds
-        t2 = time.perf_counter()
-        left = None if deadline is None else max(deadline - t2, 0.001)
-        answer = incremental.ask([], nodes, [], left)
-        solve_seconds += time.perf_counter() - t2
-        return answer
+        left = None if deadline is None else max(deadline - time.perf_counter(), 0.001)
+        with timings.lap("solve"):
+            return incremental.ask([], nodes, [], left)
 
     try:
         answer, rounds = refine(ask, lambda a: loader.more(answer_path(job.problem, a), name), loader.first())
     finally:
         incremental.close()
     found = checked_path(scene, name, job.problem, answer)
-    times = {"compile": loader.compile_seconds + job.compile_seconds, "solve": solve_seconds}
-    times["total"] = time.perf_counter() - t0
+    timings.add({"compile": loader.compile_seconds + job.compile_seconds, "solve": 0.0})
+    times = {**timings.seconds, "total": timings.since()}
     support = frozenset(loader.active) if answer.status == "unsat" else None
     report = loader.report(rounds)
     return Result(

@@ -14,23 +14,10 @@ from collections.abc import Sequence
 from typing import Any, NamedTuple
 
 from ..choices import ALL, ENCODING_CHOICES, GOALS, LAZY_FROM, MINIMIZE_MODES, STRATEGIES
-from ..errors import UsageError
+from ..errors import OptionError
 from ..scene.model import Scene
 from ..smt.encode import ENCODING, EncodeOptions, resolve_encoding
 from ..solvers.base import Adapter, incremental_form
-
-
-class OptionError(UsageError):
-    """A bad combination or value of options.  `template` names them by `{}`: the API
-    says `minimize_mode`, the command line `--minimize-mode` (`for_flags`)."""
-
-    def __init__(self, template: str, *options: str) -> None:
-        self.template = template
-        self.options = options
-        super().__init__(template.format(*options))
-
-    def for_flags(self) -> UsageError:
-        return UsageError(self.template.format(*("--" + o.replace("_", "-") for o in self.options)))
 
 
 def goals_of(minimize: str | Sequence[str] | None) -> tuple[str, ...]:

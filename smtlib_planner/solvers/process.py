@@ -273,7 +273,7 @@ def run_script(name: str, argv: Sequence[str], text: str, timeout: float | None)
 def _explained(exc: SolverError, argv: Sequence[str], memory_mb: int | None) -> SolverError:
     """`exc` with what planc knows of why: a memory limit in force, a known solver that
     cannot read stdin the way it was invoked."""
-    memory = f" (under --memory {memory_mb} MB: likely out of memory)" if memory_mb is not None else ""
+    memory = "" if memory_mb is None else f" (under a memory limit of {memory_mb} MB: likely out of memory)"
     return SolverError(exc.message + memory + hint(argv), exc.detail)
 
 

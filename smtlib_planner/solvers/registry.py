@@ -14,7 +14,7 @@ import os
 from collections.abc import Callable
 from typing import Any, NamedTuple
 
-from ..errors import SolverUnavailable, UsageError
+from ..errors import OptionError, SolverUnavailable
 from .base import Adapter, Incremental, IncrementalForm, Job
 from .process import PipeSolver, find_command
 from .session import PipeIncremental, SessionSolver
@@ -191,7 +191,8 @@ def _adapter(spec: SolverSpec, memory_mb: int | None = None) -> Adapter:
     adapter: Adapter
     if memory_mb is not None:  # a limit for the solver's own process: its binary only
         if spec.pipe is None or find_command(spec.pipe.argv[0]) is None:
-            raise UsageError(f"--memory limits a solver binary; {spec.name} would run inside planc's process")
+            inside = f"{spec.name} would run inside planc's process"
+            raise OptionError(f"{{}} limits a solver binary; {inside}", "memory")
         # no incremental form: its process would not be under the limit
         return PipeSolver(spec.name, spec.pipe.argv, spec.pipe.preamble, memory_mb)
     if spec.pipe is None:
@@ -267,9 +268,9 @@ def command_solver(command: str, memory_mb: int | None = None) -> PipeSolver:
     try:
         argv = shlex.split(command)
     except ValueError as exc:
-        raise UsageError(f"--solver-cmd: {exc}") from None
+        raise OptionError(f"{{}}: {exc}", "solver_cmd") from None
     if not argv:
-        raise UsageError("--solver-cmd: empty command")
+        raise OptionError("{}: empty command", "solver_cmd")
     words = [os.path.basename(a) for a in argv[:2]]
     interpreted = len(words) > 1 and words[0].startswith(("python", "sh", "bash", "perl", "node"))
     return PipeSolver(" ".join(words) if interpreted else words[0], argv, memory_mb=memory_mb)
