@@ -104,6 +104,39 @@ class PlanOptions(_Options):
         return Resolved(encode, "lazy" if lazy else "full", None)
 
 
+class Features(NamedTuple):
+    """What `auto` may look at: cheap to compute (one pass over the obstacles)."""
+
+    dim: int
+    obstacles: int
+    segments: int
+    near: int  # obstacles whose clearance zone meets the box that start and goal span
+    coverage: float  # the zones' volumes summed, over the space's (overlaps count twice)
+    grid: int  # points of the compressed grid: per axis, the distinct zone faces and ends
+
+
+def features(scene: Scene) -> Features:
+    d = scene.clearance
+    span = [sorted(pair) for pair in zip(scene.start, scene.goal)]
+    faces: list[set[object]] = [{a, b} for a, b in span]
+    near, volume = 0, 0.0
+    for box in scene.obstacles:
+        lo, hi = box.lo, box.hi
+        meets = True
+        size = 1.0
+        for axis, (a, b) in enumerate(span):
+            faces[axis].add(lo[axis] - d)
+            faces[axis].add(hi[axis] + d)
+            meets = meets and lo[axis] - d < b and hi[axis] + d > a
+            size *= float(hi[axis] - lo[axis] + 2 * d)
+        near += meets
+        volume += size
+    space = math.prod(float(w) for w in scene.space) or 1.0
+    return Features(
+        scene.dim, len(scene.obstacles), scene.segments, near, volume / space, math.prod(map(len, faces))
+    )
+
+
 class Resolved(NamedTuple):
     """`PlanOptions` made concrete for one scene: the encoding, the strategy ("full" or
     "lazy"), and why the solver cannot refine (None when it can)."""

@@ -1,0 +1,217 @@
+"""The corpus on which planc's `auto` strategy is fitted and validated (`benchmarks/auto.py`).
+
+Every scene is a hard question: its fewest segments k (by the grid planner) and k - 1,
+so each instance has a sat and an unsat twin.  Five families:
+
+- `maps`: the Moving AI maps beside planc (`../shared/maps`), split **by map**: the fit
+  set sees five maps, the validation set five others.  Per map, from 40 problems of its
+  `.scen` (evenly spaced), the two with the most segments k.
+- `gen2d`: maps that planc makes (cities of irregular blocks, rooms with doors, mazes of
+  several corridor widths, caves, random noise; 128-384 cells a side), split by seed and by
+  size: the fit set never sees a validation map's seed.
+- `gen3d`: 3D spaces of many small boxes (`small_boxes_scene`), at k, k - 1 and a
+  generous N = 18-20, split by seed.
+- `table1`: the paper's larger Table I rows (random boxes in 3D, at the paper's N) whose
+  start and goal are free, split by seed.
+
+`corpus(split)` lists (family, label, scene); the split is "fit" or "validate".
+"""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+from _common import ROOT
+
+from smtlib_planner.errors import GridTooLarge
+from smtlib_planner.scene.generate import _inside, random_scene, small_boxes_scene
+from smtlib_planner.scene.maps import GridMap, Problem, read_map, read_scen, to_scene
+from smtlib_planner.scene.model import Scene
+from smtlib_planner.solvers.grid import solve_grid
+
+MAPS = ROOT.parent / "shared" / "maps"
+FIT_MAPS = ("Boston_0_256", "den520d", "maze-32-32-4", "random-64-64-20", "room-64-64-16")
+VALIDATE_MAPS = ("orz900d", "lak303d", "maze-128-128-2", "warehouse-20-40-10-2-1", "empty-48-48")
+SPLITS = {"fit": (0, 1), "validate": (2, 3)}  # generated scenes' seeds
+MAX_K = 60  # a question past it takes any solver minutes: not a useful timing
+PER_MAP = 2
+
+
+def corpus(split: str) -> Iterator[tuple[str, str, Scene]]:
+    names = FIT_MAPS if split == "fit" else VALIDATE_MAPS
+    for name in names:
+        grid = read_map(str(MAPS / f"{name}.map"))
+        problems = read_scen(str(MAPS / f"{name}-random-1.scen"))
+        step = max(1, len(problems) // 40)
+        yield from _questions("maps", name, grid, problems[::step])
+    for seed in SPLITS[split]:
+        for kind, size in (("city", 256), ("rooms", 192), ("maze", 128), ("cave", 256), ("noise", 160)):
+            grid = GridMap(MAKERS[kind](size, seed), f"<{kind}-{size}-{seed}>", "movingai")
+            yield from _questions("gen2d", f"{kind}-{size}-s{seed}", grid, _problems(grid, seed))
+        for side, m, n in ((640, 512, 18), (1280, 4096, 20), (1280, 16384, 20)):
+            scene = small_boxes_scene(side, m, n, seed)
+            yield "gen3d", f"boxes-{side}-M{m}-s{seed} N={n}", scene  # a generous N, as users give
+            yield from _twins("gen3d", f"boxes-{side}-M{m}-s{seed}", scene)
+    for w, m, n in TABLE1_ROWS:  # at the paper's N, where the start and goal are free
+        for seed in range(6 * SPLITS[split][0], 6 * SPLITS[split][0] + 12):
+            scene = random_scene((w, w, w), m, n, seed)
+            if not any(
+                _inside(p, b.zone(scene.clearance))
+                for b in scene.obstacles
+                for p in (scene.start, scene.goal)
+            ):
+                yield "table1", f"{w}:{m}:{n} s{seed}", scene
+
+
+TABLE1_ROWS = ((160, 128, 14), (320, 256, 16), (640, 128, 14), (640, 512, 18))
+
+
+def _twins(family: str, label: str, scene: Scene, limit: int = MAX_K) -> Iterator[tuple[str, str, Scene]]:
+    """The scene at its fewest segments k and at k - 1 (nothing when k is 1 or unknown)."""
+    try:
+        k = solve_grid(scene._replace(segments=limit)).segments
+    except GridTooLarge:
+        k = _lazy_k(scene, limit)
+    if k is None or k < 2 or k > limit:
+        return
+    for n in (k, k - 1):
+        yield family, f"{label} N={n} (k={k})", scene._replace(segments=n)
+
+
+def _lazy_k(scene: Scene, limit: int) -> int | None:
+    """The fewest segments by planc itself, where the grid is too large for the grid planner."""
+    from smtlib_planner import api
+
+    result = api.plan(scene._replace(segments=limit), minimize="segments", timeout=120)
+    return result.segments
+
+
+def _questions(
+    family: str, name: str, grid: GridMap, problems: list[Problem]
+) -> Iterator[tuple[str, str, Scene]]:
+    ranked = []
+    for i, problem in enumerate(problems):
+        try:
+            scene, _ = to_scene(grid, problem, MAX_K)
+        except Exception:  # a problem whose start or goal is blocked on this map: skipped
+            continue
+        k = solve_grid(scene).segments
+        if k is not None and 2 <= k <= MAX_K:
+            ranked.append((k, i, scene))
+    ranked.sort(key=lambda t: (-t[0], t[1]))
+    for k, i, scene in ranked[:PER_MAP]:
+        for n in (k, k - 1):
+            yield family, f"{name} p{i} N={n} (k={k})", scene._replace(segments=n, name=f"{name}-p{i}")
+
+
+def _problems(grid: GridMap, seed: int, count: int = 30) -> list[Problem]:
+    """`count` start/goal pairs of free cells far apart, drawn with `seed`."""
+    import numpy as np
+
+    rows, cols = np.nonzero(~grid.blocked)
+    rng = random.Random(f"auto-problems:{grid.source}:{seed}")
+    out = []
+    for _ in range(count):
+        a, b = rng.randrange(len(rows)), rng.randrange(len(rows))
+        out.append(Problem((int(cols[a]), int(rows[a])), (int(cols[b]), int(rows[b])), grid.source))
+    return out
+
+
+def _city(size: int, seed: int) -> Any:
+    """Blocks of buildings between streets; each block carved into irregular lots."""
+    import numpy as np
+
+    rng = np.random.default_rng([seed, 1])
+    blocked = np.zeros((size, size), dtype=bool)
+    r = 2
+    while r < size - 4:
+        h = int(rng.integers(8, 24))
+        c = 2
+        while c < size - 4:
+            w = int(rng.integers(8, 24))
+            block = blocked[r : min(r + h, size - 2), c : min(c + w, size - 2)]
+            block[...] = True
+            for _ in range(int(rng.integers(0, 5))):  # courtyards and notches
+                y, x = int(rng.integers(0, block.shape[0])), int(rng.integers(0, block.shape[1]))
+                block[y : y + int(rng.integers(1, 6)), x : x + int(rng.integers(1, 6))] = False
+            c += w + int(rng.integers(2, 5))
+        r += h + int(rng.integers(2, 5))
+    return blocked
+
+
+def _rooms(size: int, seed: int) -> Any:
+    """A grid of rooms of random widths, each wall with a door of random place."""
+    import numpy as np
+
+    rng = np.random.default_rng([seed, 2])
+    blocked = np.zeros((size, size), dtype=bool)
+    cuts = [0]
+    while cuts[-1] < size - 12:
+        cuts.append(cuts[-1] + int(rng.integers(8, 20)))
+    for a in cuts[1:]:
+        blocked[a, :] = True
+        blocked[:, a] = True
+    for i, a in enumerate(cuts[1:]):
+        for lo, hi in zip(cuts, [*cuts[1:], size]):
+            if hi - lo > 3:
+                d = int(rng.integers(lo + 1, hi - 2))
+                blocked[a, d : d + 2] = False
+                d = int(rng.integers(lo + 1, hi - 2))
+                blocked[d : d + 2, a] = False
+    return blocked
+
+
+def _maze(size: int, seed: int) -> Any:
+    """A depth-first maze with corridors and walls 1-4 cells wide (by seed)."""
+    import numpy as np
+
+    width = 1 + seed % 4
+    rng = random.Random(f"maze:{size}:{seed}")
+    cell = width + 1
+    n = (size - 1) // cell
+    blocked = np.ones((size, size), dtype=bool)
+    seen = {(0, 0)}
+    stack = [(0, 0)]
+    while stack:
+        x, y = stack[-1]
+        blocked[1 + y * cell : 1 + y * cell + width, 1 + x * cell : 1 + x * cell + width] = False
+        nxt = [(x + dx, y + dy) for dx, dy in ((1, 0), (-1, 0), (0, 1), (0, -1))]
+        nxt = [p for p in nxt if 0 <= p[0] < n and 0 <= p[1] < n and p not in seen]
+        if not nxt:
+            stack.pop()
+            continue
+        px, py = rng.choice(nxt)
+        x0, x1 = sorted((x, px))
+        y0, y1 = sorted((y, py))
+        blocked[1 + y0 * cell : 1 + y1 * cell + width, 1 + x0 * cell : 1 + x1 * cell + width] = False
+        seen.add((px, py))
+        stack.append((px, py))
+    return blocked
+
+
+def _cave(size: int, seed: int) -> Any:
+    """Caves: random noise smoothed by a cellular automaton (game-map-like)."""
+    import numpy as np
+
+    rng = np.random.default_rng([seed, 4])
+    blocked = rng.random((size, size)) < 0.45
+    for _ in range(5):
+        p = np.pad(blocked, 1, constant_values=True)
+        around = sum(
+            p[1 + dy : 1 + dy + size, 1 + dx : 1 + dx + size] for dy in (-1, 0, 1) for dx in (-1, 0, 1)
+        )
+        blocked = around >= 5
+    return blocked
+
+
+def _noise(size: int, seed: int) -> Any:
+    """Random blocked cells, 20% of them (like Moving AI's random maps)."""
+    import numpy as np
+
+    return np.random.default_rng([seed, 5]).random((size, size)) < 0.2
+
+
+MAKERS = {"city": _city, "rooms": _rooms, "maze": _maze, "cave": _cave, "noise": _noise}
