@@ -66,14 +66,15 @@ def read(path: str) -> list[dict[str, str]]:
     with open(path, encoding="utf-8") as f:
         head, *lines = f.read().splitlines()
     keys = head.split("\t")
-    return [dict(zip(keys, line.split("\t"))) for line in lines]
+    return [dict(zip(keys, line.split("\t"), strict=True)) for line in lines]
 
 
 def table(path: str) -> None:
     rows = read(path)
     print(f"<!-- python benchmarks/auto.py table {path} -->")
     print(
-        "| family | scene | status | obstacles | N | full s | lazy s | default s | shared s | default ran | default / best |"
+        "| family | scene | status | obstacles | N | full s | lazy s | default s | shared s | default ran "
+        "| default / best |"
     )
     print("|---|---|---|---:|---:|---:|---:|---:|---:|---|---:|")
     sums: dict[str, dict[str, float]] = defaultdict(lambda: defaultdict(float))
@@ -86,17 +87,20 @@ def table(path: str) -> None:
             sums[key]["best"] += best
         print(
             f"| {r['family']} | {r['scene']} | {r['status']} | {int(r['obstacles']):,} | {r['segments']} "
-            f"| {t['full']:.2f} | {t['lazy']:.2f} | {t['default']:.2f} | {t['shared']:.2f} | {r['default_ran']} "
+            f"| {t['full']:.2f} | {t['lazy']:.2f} | {t['default']:.2f} | {t['shared']:.2f} "
+            f"| {r['default_ran']} "
             f"| {t['default'] / best:.2f} |"
         )
     print()
     print(
-        "| family | full s | lazy s | default s | shared s | best of full, lazy s | default / best | default / shared |"
+        "| family | full s | lazy s | default s | shared s | best of full, lazy s | default / best "
+        "| default / shared |"
     )
     print("|---|---:|---:|---:|---:|---:|---:|---:|")
     for key, s in sums.items():
         print(
-            f"| {key} | {s['full']:.2f} | {s['lazy']:.2f} | {s['default']:.2f} | {s['shared']:.2f} | {s['best']:.2f} "
+            f"| {key} | {s['full']:.2f} | {s['lazy']:.2f} | {s['default']:.2f} | {s['shared']:.2f} "
+            f"| {s['best']:.2f} "
             f"| {s['default'] / s['best']:.2f} | {s['default'] / s['shared']:.2f} |"
         )
 

@@ -1,7 +1,7 @@
 """The corpus on which planc's `auto` strategy is fitted and validated (`benchmarks/auto.py`).
 
 Every scene is a hard question: its fewest segments k (by the grid planner) and k - 1,
-so each instance has a sat and an unsat twin.  Five families:
+so each instance has a sat and an unsat twin.  Four families:
 
 - `maps`: the Moving AI maps beside planc (`../shared/maps`), split **by map**: the fit
   set sees five maps, the validation set five others.  Per map, from 40 problems of its
@@ -19,6 +19,7 @@ so each instance has a sat and an unsat twin.  Five families:
 
 from __future__ import annotations
 
+import os
 import random
 from collections.abc import Iterator
 from pathlib import Path
@@ -32,7 +33,7 @@ from smtlib_planner.scene.maps import GridMap, Problem, read_map, read_scen, to_
 from smtlib_planner.scene.model import Scene
 from smtlib_planner.solvers.grid import solve_grid
 
-MAPS = ROOT.parent / "shared" / "maps"
+MAPS = Path(os.environ.get("PLANC_MAPS", ROOT.parent / "shared" / "maps"))  # where the .map files are
 FIT_MAPS = ("Boston_0_256", "den520d", "maze-32-32-4", "random-64-64-20", "room-64-64-16")
 VALIDATE_MAPS = ("orz900d", "lak303d", "maze-128-128-2", "warehouse-20-40-10-2-1", "empty-48-48")
 SPLITS = {"fit": (0, 1), "validate": (2, 3)}  # generated scenes' seeds
@@ -154,8 +155,8 @@ def _rooms(size: int, seed: int) -> Any:
     for a in cuts[1:]:
         blocked[a, :] = True
         blocked[:, a] = True
-    for i, a in enumerate(cuts[1:]):
-        for lo, hi in zip(cuts, [*cuts[1:], size]):
+    for a in cuts[1:]:
+        for lo, hi in zip(cuts, [*cuts[1:], size], strict=True):
             if hi - lo > 3:
                 d = int(rng.integers(lo + 1, hi - 2))
                 blocked[a, d : d + 2] = False

@@ -117,7 +117,7 @@ class Features(NamedTuple):
 
 def features(scene: Scene) -> Features:
     d = scene.clearance
-    span = [sorted(pair) for pair in zip(scene.start, scene.goal)]
+    span = [sorted(pair) for pair in zip(scene.start, scene.goal, strict=True)]
     faces: list[set[object]] = [{a, b} for a, b in span]
     near, volume = 0, 0.0
     for box in scene.obstacles:
