@@ -1,7 +1,7 @@
 """planc's default against `--strategy full` and `--strategy lazy`, on the corpus of
 `auto_corpus.py` (one split: fit or validate), side by side in one run.
 
-    python benchmarks/auto.py measure SPLIT > benchmarks/records/auto-SPLIT.tsv
+    python benchmarks/auto.py measure SPLIT [FAMILY] > benchmarks/records/auto-SPLIT.tsv
     python benchmarks/auto.py table benchmarks/records/auto-validate.tsv > benchmarks/records/auto-validate.md
 
 `measure`: per scene, the cheap features `planner.options.features` computes and the
@@ -43,9 +43,9 @@ def timed(scene: Scene, strategy: str, encoding: str) -> tuple[str, float, str]:
     return result.status, time.perf_counter() - t0, result.strategy or ""
 
 
-def measure(split: str) -> None:
+def measure(split: str, only: str | None = None) -> None:
     print("\t".join(("family", "scene", "status", *FEATURES, *RUNS, "default_ran")), flush=True)
-    for family, label, scene in corpus(split):
+    for family, label, scene in corpus(split, only):
         seconds: dict[str, list[float]] = defaultdict(list)
         statuses, ran = set(), ""
         for _ in range(ROUNDS):
@@ -107,6 +107,6 @@ def table(path: str) -> None:
 
 if __name__ == "__main__":
     if sys.argv[1] == "measure":
-        measure(sys.argv[2])
+        measure(sys.argv[2], sys.argv[3] if len(sys.argv) > 3 else None)
     else:
         table(sys.argv[2])

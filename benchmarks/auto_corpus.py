@@ -11,8 +11,8 @@ so each instance has a sat and an unsat twin.  Four families:
   size: the fit set never sees a validation map's seed.
 - `gen3d`: 3D spaces of many small boxes (`small_boxes_scene`), at k, k - 1 and a
   generous N = 18-20, split by seed.
-- `table1`: the paper's larger Table I rows (random boxes in 3D, at the paper's N) whose
-  start and goal are free, split by seed.
+- `table1`: the paper's Table I rows (random boxes in 3D, at the paper's N) whose start and
+  goal are free (the rows of more obstacles have next to none), split by seed.
 
 `corpus(split)` lists (family, label, scene); the split is "fit" or "validate".
 """
@@ -41,7 +41,14 @@ MAX_K = 60  # a question past it takes any solver minutes: not a useful timing
 PER_MAP = 2
 
 
-def corpus(split: str) -> Iterator[tuple[str, str, Scene]]:
+def corpus(split: str, only: str | None = None) -> Iterator[tuple[str, str, Scene]]:
+    """The split's scenes (of the family `only`, when given)."""
+    for family, label, scene in _corpus(split):
+        if only in (None, family):
+            yield family, label, scene
+
+
+def _corpus(split: str) -> Iterator[tuple[str, str, Scene]]:
     names = FIT_MAPS if split == "fit" else VALIDATE_MAPS
     for name in names:
         grid = read_map(str(MAPS / f"{name}.map"))
@@ -57,7 +64,7 @@ def corpus(split: str) -> Iterator[tuple[str, str, Scene]]:
             yield "gen3d", f"boxes-{side}-M{m}-s{seed} N={n}", scene  # a generous N, as users give
             yield from _twins("gen3d", f"boxes-{side}-M{m}-s{seed}", scene)
     for w, m, n in TABLE1_ROWS:  # at the paper's N, where the start and goal are free
-        for seed in range(6 * SPLITS[split][0], 6 * SPLITS[split][0] + 12):
+        for seed in range(SPLITS[split][0] % 2, 48, 2):  # even seeds to fit, odd to validate
             scene = random_scene((w, w, w), m, n, seed)
             if not any(
                 _inside(p, b.zone(scene.clearance))
@@ -67,7 +74,7 @@ def corpus(split: str) -> Iterator[tuple[str, str, Scene]]:
                 yield "table1", f"{w}:{m}:{n} s{seed}", scene
 
 
-TABLE1_ROWS = ((160, 128, 14), (320, 256, 16), (640, 128, 14), (640, 512, 18))
+TABLE1_ROWS = ((160, 16, 10), (320, 32, 12), (640, 32, 12), (320, 64, 14), (640, 64, 14))
 
 
 def _twins(family: str, label: str, scene: Scene, limit: int = MAX_K) -> Iterator[tuple[str, str, Scene]]:

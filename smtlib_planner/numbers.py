@@ -46,5 +46,5 @@ def decimal(v: Num) -> str:
 
 
 def count(n: int, noun: str) -> str:
-    """`n` and `noun`, plural unless n is 1: "1 segment", "3 obstacles"."""
-    return f"{n} {noun}{'s' * (n != 1)}"
+    """`n` and `noun`, plural unless n is 1: "1 segment", "16,384 obstacles"."""
+    return f"{n:,} {noun}{'s' * (n != 1)}"

@@ -40,6 +40,8 @@ def solve(
         result = _minimized(scene, options, adapter, plan)._replace(encoding=encoding)
     else:
         result = _decided(scene, options, adapter, plan)
+    if plan.chosen is not None and result.strategy is not None:
+        result = result._replace(chosen=plan.chosen)
     if options.explain and result.status == "unsat":
         if adapter is None:
             raise UsageError("explain works with one solver, not all")

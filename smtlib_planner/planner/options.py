@@ -14,6 +14,7 @@ from collections.abc import Sequence
 from typing import Any, NamedTuple
 
 from ..choices import ALL, ENCODING_CHOICES, GOALS, LAZY_FROM, MINIMIZE_MODES, STRATEGIES
+from .. import numbers
 from ..errors import OptionError
 from ..scene.model import Scene
 from ..smt.encode import ENCODING, EncodeOptions, resolve_encoding
@@ -98,10 +99,12 @@ class PlanOptions(_Options):
         why_not = None if adapter is None else refinement(adapter, name)
         if self.strategy == "lazy" and why_not is not None:
             raise OptionError(f"{{}} lazy needs a solver with an incremental form: {why_not}", "strategy")
-        if self.strategy == "full" or adapter is None or why_not is not None:
-            return Resolved(encode, "full", why_not)
-        lazy = self.strategy == "lazy" or len(scene.obstacles) >= LAZY_FROM
-        return Resolved(encode, "lazy" if lazy else "full", None)
+        if self.strategy != "auto":
+            return Resolved(encode, self.strategy, why_not)
+        if adapter is None or why_not is not None:
+            return Resolved(encode, "full", why_not, why_not)
+        strategy, chosen = choose_strategy(features(scene))
+        return Resolved(encode, strategy, None, chosen)
 
 
 class Features(NamedTuple):
@@ -137,6 +140,15 @@ def features(scene: Scene) -> Features:
     )
 
 
+def choose_strategy(f: Features) -> tuple[str, str]:
+    """`auto`'s strategy for a scene with features `f`, and why, in words (the rule and
+    its measurement: `benchmarks/auto.py`, BENCHMARKS.md "The default strategy")."""
+    obstacles = f"{f.dim}D, {numbers.count(f.obstacles, 'obstacle')}"
+    if f.obstacles >= LAZY_FROM:
+        return "lazy", obstacles
+    return "full", obstacles
+
+
 class Resolved(NamedTuple):
     """`PlanOptions` made concrete for one scene: the encoding, the strategy ("full" or
     "lazy"), and why the solver cannot refine (None when it can)."""
@@ -144,6 +156,7 @@ class Resolved(NamedTuple):
     encode: EncodeOptions
     strategy: str
     cannot_refine: str | None
+    chosen: str | None = None  # why `auto` chose the strategy, in words (None: it was given)
 
     @property
     def incremental(self) -> bool:

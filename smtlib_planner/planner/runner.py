@@ -50,6 +50,7 @@ REPORTS = (
     "agreement",
     "skipped",
     "strategy",
+    "chosen",
     "lazy",
     "encoding",
     "blocking",
@@ -66,7 +67,8 @@ class Result(NamedTuple):
     `status` is "sat" (with `path`), "unsat" (no path within the limits) or "unknown";
     `path` the checked vertices from start to goal; `solver` what answered ("presolve"
     when no solver ran); `times` seconds: compile, solve and the whole run (`total`).
-    The typed reports: `strategy` and `encoding` (how an SMT solver was asked), `lazy`,
+    The typed reports: `strategy` and `encoding` (how an SMT solver was asked; `chosen`:
+    why, when `auto` chose), `lazy`,
     `minimize`, `agreement` and `skipped` (`--solver all`), `blocking` and `explain`,
     `smooth`; `support` (not printed): on unsat, obstacles known to have no path alone."""
 
@@ -79,6 +81,7 @@ class Result(NamedTuple):
     presolve: str | None = None  # "blocked", "direct" or "detour" when no solver was asked
     domain: str = "int"  # the scene's: a real scene's result also has exact coordinates
     strategy: str | None = None
+    chosen: str | None = None  # why `auto` chose the strategy, when it did
     encoding: str | None = None
     lazy: LazyReport | None = None
     minimize: MinimizeReport | None = None
