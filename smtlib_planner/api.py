@@ -188,7 +188,15 @@ def decode(scene: SceneLike, answer: str, *, encoding: str = "shared", source: s
     times = {"compile": job.compile_seconds, "total": time.perf_counter() - t0}
     logic = declared_logic(chosen)
     return Result(
-        found.status, "decode", logic, path, times=times, domain=chosen.domain, encoding=options.encoding
+        found.status,
+        "decode",
+        logic,
+        path,
+        times=times,
+        domain=chosen.domain,
+        encoding=options.encoding,
+        frame=chosen.frame,
+        cover=chosen.cover,
     )
 
 

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import collections
 import itertools
+import json
 from pathlib import Path
 
 import numpy as np
@@ -212,6 +213,19 @@ def test_a_ros_map_on_the_command_line(tmp_path: Path) -> None:
     assert "1 rectangles" in done.stderr and "segments 3" in done.stderr
     solved = planc("--solve", str(out), "--solver", "yices", "--format", "json")
     assert solved.returncode == 0, solved.stderr
+    result = json.loads(solved.stdout)
+    # the map frame: x = ox + (c + 0.5) s, y = oy + (H - 1 - r + 0.5) s, H = 6, s = 0.05
+    assert result["path_world"][0] == [0.025, 0.175] and result["path_world"][-1] == [0.375, 0.175]
+
+
+def test_a_ros_map_frame_follows_its_origin_and_leaves_out_a_rotated_one(tmp_path: Path) -> None:
+    pixels = np.full((4, 5), 254, dtype=np.uint8)
+    grid = read_map(str(_ros_map(tmp_path, pixels, resolution=0.5, origin=[-2.0, 10, 0])))
+    assert grid.frame is not None
+    assert [float(v) for v in grid.frame.world((0, 3))] == [-1.75, 10.25]  # bottom-left cell
+    assert [float(v) for v in grid.frame.world((4, 0))] == [0.25, 11.75]  # top-right cell
+    assert read_map(str(_ros_map(tmp_path, pixels, origin=[0, 0, 0.5]))).frame is None
+    assert read_map(str(MAPS / "maze-32-32-4.map")).frame is None
 
 
 def test_the_command_line_names_bad_cells_and_writes_nothing(tmp_path: Path) -> None:

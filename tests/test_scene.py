@@ -4,8 +4,10 @@ from fractions import Fraction
 
 import pytest
 
+from smtlib_planner import api
 from smtlib_planner.errors import SceneError, SceneProblem
 from smtlib_planner.scene.load import load_scene
+from smtlib_planner.scene.model import Frame
 
 BASE = "space: [10, 10]\nstart: [0, 0]\ngoal: [10, 10]\nsegments: 4\n"
 
@@ -189,6 +191,25 @@ def test_values_are_exact() -> None:
             id="obstacles-not-list",
         ),
         pytest.param("- 1\n- 2\n", "s.yaml:1:1", "scene", "must be a mapping", id="not-mapping"),
+        pytest.param(BASE + "frame: [1, 2]\n", "s.yaml:5:8", "frame", "must be a mapping", id="frame-list"),
+        pytest.param(
+            BASE + "frame: {origin: [0, 0]}\n", "s.yaml:5:8", "frame.step", "missing", id="frame-no-step"
+        ),
+        pytest.param(
+            BASE + "frame: {origin: [0, 0], step: [1, 0]}\n",
+            "s.yaml:5:31",
+            "frame.step",
+            "nonzero",
+            id="step-0",
+        ),
+        pytest.param(
+            BASE + "frame: {origin: [0], step: [1, 1]}\n",
+            "s.yaml:5:17",
+            "frame.origin",
+            "2 coordinates",
+            id="frame-dim",
+        ),
+        pytest.param(BASE + "cover: loose\n", "s.yaml:5:8", "cover", "must be conservative", id="cover"),
         pytest.param("", "s.yaml:1:1", "scene", "empty", id="empty"),
         pytest.param(
             BASE + "clearance: " + "9" * 500 + "\n", "s.yaml:5:12", "clearance", "more than", id="long-number"
@@ -326,3 +347,14 @@ def test_a_long_flow_style_obstacle_list_reads_as_yaml_reads_it(
     tried = compose._fast_obstacles(text) is not None  # (a comment at column 0 ends the block:
     # the items after it give `obstacles` a value, and the whole file is read by YAML)
     assert tried == (case not in ("a name", "a comment", "a blank line", "two indentations", "tabs"))
+
+
+def test_a_frame_reads_back_and_gives_the_path_in_world_units() -> None:
+    text = BASE + "frame: {origin: [1.5, 100], step: [0.25, -0.5]}\ncover: conservative\n"
+    scene = load_scene(text, "s.yaml")
+    assert scene.frame == Frame((Fraction(3, 2), 100), (Fraction(1, 4), Fraction(-1, 2)))
+    assert load_scene(scene.to_yaml(), "again.yaml")._replace(source="s.yaml") == scene
+    result = api.plan(scene, solver="yices").to_dict()
+    world = [[1.5 + 0.25 * x, 100 - 0.5 * y] for x, y in result["path"]]
+    assert result["path_world"] == world and result["cover"] == "conservative"
+    assert "path_world" not in api.plan(load_scene(BASE, "s.yaml"), solver="yices").to_dict()

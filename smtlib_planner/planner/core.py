@@ -50,7 +50,8 @@ def solve(
         from .smooth import smooth
 
         result = result._replace(smooth=smooth(scene, result.path).to_dict(json_number))
-    return result._replace(domain=scene.domain).timed(total=timings.since())
+    result = result._replace(domain=scene.domain, frame=scene.frame, cover=scene.cover)
+    return result.timed(total=timings.since())
 
 
 def _decided(scene: Scene, options: PlanOptions, adapter: Adapter, plan: Resolved) -> Result:

@@ -13,8 +13,8 @@ import math
 from collections.abc import Sequence
 from typing import Any, NamedTuple
 
-from ..choices import ALL, ENCODING_CHOICES, GOALS, LAZY_FROM, MINIMIZE_MODES, STRATEGIES
 from .. import numbers
+from ..choices import ALL, ENCODING_CHOICES, GOALS, LAZY_FROM, MINIMIZE_MODES, STRATEGIES
 from ..errors import OptionError
 from ..scene.model import Scene
 from ..smt.encode import ENCODING, EncodeOptions, resolve_encoding

@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 
 from ..errors import GridTooLarge, SolverError
 from ..numbers import Num, json_number
-from ..scene.model import Point, Scene
+from ..scene.model import Frame, Point, Scene
 from ..smt.encode import SHARED, EncodeOptions, declared_logic
 from ..smt.formula import Problem
 from ..solvers.base import Adapter, Answer, Job
@@ -56,6 +56,7 @@ REPORTS = (
     "blocking",
     "explain",
     "smooth",
+    "cover",
 )
 TIMES = ("compile", "solve", "total", "explain")  # the order of `time`'s keys
 
@@ -90,7 +91,9 @@ class Result(NamedTuple):
     blocking: list[dict[str, Any]] | None = None
     explain: dict[str, Any] | None = None
     smooth: dict[str, Any] | None = None
+    cover: str | None = None  # the scene's: "conservative" for a world's cover (a mesh import)
     support: frozenset[int] | None = None
+    frame: Frame | None = None  # the scene's world coordinates: the result also gives `path_world`
 
     @property
     def exit_code(self) -> int:
@@ -131,6 +134,8 @@ class Result(NamedTuple):
             out["path"] = [[json_number(v) for v in p] for p in self.path]
             if exact:
                 out["path_exact"] = [[str(v) for v in p] for p in self.path]
+            if self.frame is not None:
+                out["path_world"] = [[json_number(v) for v in self.frame.world(p)] for p in self.path]
             out["segments"] = len(self.path) - 1
             out["length"] = json_number(length(self.path))
         if self.reason:

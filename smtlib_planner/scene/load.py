@@ -10,10 +10,15 @@ from typing import Any, NamedTuple
 from ..errors import SceneError, SceneProblem
 from ..numbers import Num
 from .compose import YNode, compose, from_value, int_box
-from .model import Box, Domain, Point, Scene
+from .model import Box, Domain, Frame, Point, Scene
 from .reader import Reader, parse_number
 
-KEYS = ("name", "space", "start", "goal", "obstacles", "clearance", "segments", "max_length", "domain")
+KEYS = (
+    "name", "space", "start", "goal", "obstacles", "clearance", "segments", "max_length", "domain", "frame",
+    "cover",
+)  # fmt: skip
+FRAME_KEYS = ("origin", "step")
+COVERS = ("conservative",)
 OBSTACLE_KEYS = ("lo", "hi", "name")
 MAX_SEGMENTS = 10_000
 
@@ -48,6 +53,11 @@ def checked(scene: Scene, **changes: Any) -> Scene:
     file would be: a `Scene` built in code gets the same checks as one read from YAML."""
     fields = {key: value for key, value in scene._asdict().items() if key in KEYS}
     fields["obstacles"] = list(scene.obstacles)
+    for key in ("frame", "cover"):
+        if fields[key] is None:
+            del fields[key]
+    if scene.frame is not None:
+        fields["frame"] = scene.frame._asdict()
     if fields["segments"] == 0:  # a Scene built in code without N: missing, unless given now
         del fields["segments"]
     fields.update(changes)
@@ -80,6 +90,8 @@ def _scene(root: YNode, source: str, overrides: Mapping[str, str] | None) -> Sce
     obstacles = _obstacles(r, fields.get("obstacles"), integer, len(space) if space else None)
     limits = _limits(r, root, fields, overrides or {}, integer)
     name = r.text(fields["name"], "name") if "name" in fields else None
+    frame = _frame(r, fields["frame"], len(space) if space else None) if "frame" in fields else None
+    cover = _cover(r, fields["cover"]) if "cover" in fields else None
     error = r.error()
     if error is not None:
         raise error
@@ -96,7 +108,35 @@ def _scene(root: YNode, source: str, overrides: Mapping[str, str] | None) -> Sce
         domain=domain,
         name=name,
         source=source,
+        frame=frame,
+        cover=cover,
     )
+
+
+def _frame(r: Reader, node: YNode, dim: int | None) -> Frame | None:
+    if node.kind != "map":
+        r.fail(node, "frame", "must be a mapping {origin: [...], step: [...]}")
+        return None
+    fields = r.mapping(node, "frame", FRAME_KEYS)
+    values = {}
+    for key in FRAME_KEYS:
+        if key not in fields:
+            r.fail(node, f"frame.{key}", "missing (required)")
+            continue
+        values[key] = r.vector(fields[key], f"frame.{key}", False, dim)
+    origin, step = values.get("origin"), values.get("step")
+    if step is not None and any(s == 0 for s in step):
+        r.fail(fields["step"], "frame.step", "every step must be nonzero")
+        return None
+    return None if origin is None or step is None else Frame(origin, step)
+
+
+def _cover(r: Reader, node: YNode) -> str | None:
+    value = r.text(node, "cover")
+    if value is not None and value not in COVERS:
+        r.fail(node, "cover", f"must be {' or '.join(COVERS)}, got {value!r}")
+        return None
+    return value
 
 
 def _domain(r: Reader, fields: dict[str, YNode]) -> Domain:

@@ -20,7 +20,7 @@ from typing import Any, NamedTuple
 
 from ..errors import SceneError, SceneProblem
 from .cover import cover
-from .model import Box, Scene
+from .model import Box, Frame, Scene
 
 # Moving AI terrain (movingai.com/benchmarks/formats.html): '.' and 'G' passable, 'S'
 # swamp passable from regular terrain; '@' and 'O' out of bounds, 'T' trees, 'W' water
@@ -37,6 +37,7 @@ class GridMap(NamedTuple):
     source: str
     kind: str  # "movingai" or "ros"
     note: str = ""  # what the map file says beyond the cells (a ROS map's resolution)
+    frame: Frame | None = None  # the map frame (a ROS map with a resolution and an unrotated origin)
 
     @property
     def width(self) -> int:
@@ -234,7 +235,23 @@ def read_ros(text: str, source: str) -> GridMap:
     note = (
         f"resolution {resolution} m per cell, origin {data.get('origin')}" if resolution is not None else ""
     )
-    return GridMap(np.asarray(blocked, dtype=bool), source, "ros", note)
+    frame = _map_frame(resolution, data.get("origin"), blocked.shape[0])
+    return GridMap(np.asarray(blocked, dtype=bool), source, "ros", note, frame)
+
+
+def _map_frame(resolution: Any, origin: Any, height: int) -> Frame | None:
+    """The map frame of a ROS map: lattice point (c, r) is the centre of its cell, x = ox +
+    (c + 0.5) s, y = oy + (H - 1 - r + 0.5) s; None without a resolution, or when the
+    origin is not [x, y, yaw] numbers with yaw 0 (a rotated map is not a per-axis frame)."""
+    from fractions import Fraction
+
+    numbers = isinstance(origin, list) and len(origin) == 3
+    numbers = numbers and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in origin)
+    if resolution is None or not numbers or origin[2] != 0 or not all(abs(v) < 1e300 for v in origin):
+        return None
+    s = Fraction(repr(float(resolution)))
+    ox, oy = (Fraction(repr(float(v))) for v in origin[:2])
+    return Frame((ox + s / 2, oy + (height - Fraction(1, 2)) * s), (s, -s))
 
 
 def _pixels(image: str, source: str, line: int) -> tuple[Any, Any]:
@@ -312,6 +329,6 @@ def to_scene(grid: GridMap, problem: Problem, segments: int, name: str | None = 
     boxes = tuple(Box((c0, r0), (c1, r1)) for c0, r0, c1, r1 in cover(grid.blocked))
     scene = Scene(
         space=(grid.width - 1, grid.height - 1), start=problem.start, goal=problem.goal, obstacles=boxes,
-        segments=segments, clearance=1, domain="int", name=name, source=grid.source,
+        segments=segments, clearance=1, domain="int", name=name, source=grid.source, frame=grid.frame,
     )  # fmt: skip
     return scene, int(grid.blocked.sum())

@@ -35,6 +35,17 @@ class Box(NamedTuple):
         return tuple(v - clearance for v in self.lo), tuple(v + clearance for v in self.hi)
 
 
+class Frame(NamedTuple):
+    """World coordinates of a scene: world = origin + step * coordinate, per axis (a
+    negative step flips the axis).  Exact numbers, as read."""
+
+    origin: Point
+    step: Point
+
+    def world(self, point: Sequence[Num]) -> tuple[Num, ...]:
+        return tuple(o + s * v for o, s, v in zip(self.origin, self.step, point, strict=True))
+
+
 _LAST_ZONES: tuple[tuple[Box, ...], Num, list[Zone]] | None = None
 
 
@@ -51,6 +62,8 @@ class Scene(NamedTuple):
     domain: Domain = "int"
     name: str | None = None
     source: str = "<scene>"
+    frame: Frame | None = None  # world coordinates, when the scene has them
+    cover: str | None = None  # "conservative": the obstacles cover a world's (a mesh import's)
 
     @property
     def dim(self) -> int:
@@ -103,6 +116,10 @@ class Scene(NamedTuple):
         if scene.max_length is not None:
             lines.append(f"max_length: {decimal(scene.max_length)}")
         lines.append(f"domain: {scene.domain}")
+        if scene.frame is not None:
+            lines.append(f"frame: {{origin: {vec(scene.frame.origin)}, step: {vec(scene.frame.step)}}}")
+        if scene.cover is not None:
+            lines.append(f"cover: {scene.cover}")
         return "\n".join(lines) + "\n"
 
 
