@@ -1,5 +1,7 @@
-"""`planc import MAP`: a grid map (Moving AI `.map` with a `.scen` problem, or a ROS
-map_server YAML) as a scene file on the cell lattice (see `scene/maps.py`)."""
+"""`planc import`: a grid map (Moving AI `.map` with a `.scen` problem, or a ROS map_server
+YAML) as a scene file on the cell lattice (see `scene/maps.py`); a mesh or voxel file, or
+an OMPL.app problem (`.cfg`), as a scene whose boxes conservatively cover the world for a
+robot box (see `scene/mesh.py`, `scene/ompl_cfg.py`)."""
 
 from __future__ import annotations
 
@@ -8,7 +10,7 @@ import os
 import sys
 from typing import TYPE_CHECKING
 
-from ..errors import GridTooLarge, InternalError, SceneError, SceneProblem, UsageError
+from ..errors import GridTooLarge, InternalError, SceneError, SceneProblem, SolverError, UsageError
 from .common import stdout_guard
 
 if TYPE_CHECKING:
@@ -19,13 +21,22 @@ DESCRIPTION = (
     "--start/--goal) or a ROS map_server .yaml naming a PGM/PNG image (occupied and unknown "
     "cells blocked).  Cell (c, r), row 0 the map's first row, is the point (c, r); the "
     "obstacles are few rectangles covering exactly the blocked cells; clearance 1, domain int. "
-    "A path with at most N segments exists iff a 4-connected walk with at most N straight runs does."
+    "A path with at most N segments exists iff a 4-connected walk with at most N straight runs does.  "
+    "Or a 3D world: a mesh (STL, OBJ, PLY, OFF, glTF/GLB, COLLADA) or binvox file with --resolution R, "
+    "--start/--goal X,Y,Z and the robot (--robot MESH or --robot-size SX,SY,SZ), or an OMPL.app "
+    "problem .cfg: every robot position whose box meets the world is blocked (cover: conservative), "
+    "in world coordinates through the scene's frame."
 )
+GRID_SUFFIXES = (".map", ".yaml", ".yml")
 DEFAULT_SEGMENTS = 32  # when the grid planner cannot say the fewest (a map too large for it)
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("map", metavar="MAP", help="a Moving AI .map or a ROS map_server .yaml")
+    p.add_argument(
+        "map",
+        metavar="MAP",
+        help="a Moving AI .map, a ROS map_server .yaml, a mesh or voxel file, or an OMPL.app .cfg",
+    )
     p.add_argument("--scen", metavar="FILE.scen", help="a Moving AI problem list for the map")
     p.add_argument("--index", type=int, default=0, metavar="I", help="which problem of --scen, from 0 (0)")
     p.add_argument("--start", metavar="X,Y", help="the start cell (column, row), instead of --scen")
@@ -40,6 +51,14 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         "--clearance", type=int, default=1, metavar="K", help="K - 1 free cells beside the path (1)"
     )
     p.add_argument("-o", "--output", metavar="SCENE.yaml", help="write here (default: standard output)")
+    p.add_argument("--resolution", type=float, metavar="R", help="a 3D world's cell side, in its units")
+    p.add_argument(
+        "--robot", metavar="MESH", help="a 3D world's robot: its bounding box about its vertices' mean"
+    )
+    p.add_argument(
+        "--robot-size", metavar="SX,SY,SZ", help="a 3D world's robot: a box of these sides, centred"
+    )
+    p.add_argument("--bounds", metavar="X0,Y0,Z0,X1,Y1,Z1", help="where the robot's reference point may go")
 
 
 def _cell(text: str, flag: str) -> tuple[int, int]:
@@ -49,7 +68,31 @@ def _cell(text: str, flag: str) -> tuple[int, int]:
     return int(parts[0]), int(parts[1])
 
 
+def _numbers(text: str | None, flag: str, count: int) -> tuple[float, ...] | None:
+    import math
+
+    if text is None:
+        return None
+    parts = text.replace(" ", "").split(",")
+    try:
+        values = tuple(float(p) for p in parts)
+    except ValueError:
+        values = ()
+    if len(values) != count or not all(math.isfinite(v) for v in values):
+        raise SceneError(
+            [SceneProblem(flag, 0, 0, "", f"expected {count} numbers separated by commas, got {text!r}")]
+        )
+    return values
+
+
 def run(args: argparse.Namespace) -> int:
+    if not args.map.lower().endswith(GRID_SUFFIXES):
+        return run_world(args)
+    for flag in ("resolution", "robot", "robot_size", "bounds"):
+        if getattr(args, flag) is not None:
+            raise UsageError(
+                f"--{flag.replace('_', '-')} is for a 3D world (a mesh or a .cfg), not a grid map"
+            )
     from ..scene.maps import Problem, read_map, read_scen, to_scene
 
     grid = read_map(args.map)
@@ -134,3 +177,116 @@ def _write(path: str, text: str) -> None:
 
     with output(path, encoding="utf-8", newline="\n") as out:
         out.write(text)
+
+
+def run_world(args: argparse.Namespace) -> int:
+    """`planc import MESH ...` or `planc import PROBLEM.cfg`."""
+    import numpy as np
+
+    from ..scene import mesh
+
+    if args.scen is not None or args.clearance != 1:
+        raise UsageError("--scen and --clearance are for grid maps; a 3D world takes --robot or --robot-size")
+    if args.segments is not None and args.segments < 1:
+        raise UsageError("--segments must be >= 1")
+    if args.map.lower().endswith(".cfg"):
+        from ..scene.ompl_cfg import read_cfg
+
+        for flag in ("start", "goal", "robot", "robot_size", "bounds"):
+            if getattr(args, flag) is not None:
+                raise UsageError(f"--{flag.replace('_', '-')}: an OMPL.app problem gives it in its .cfg")
+        problem = read_cfg(args.map)
+        start: tuple[float, ...]
+        goal: tuple[float, ...]
+        bounds: tuple[tuple[float, ...], tuple[float, ...]] | None
+        world, start, goal, bounds, name = (
+            problem.world,
+            problem.start,
+            problem.goal,
+            problem.bounds,
+            problem.name,
+        )
+        below, above = -problem.robot.min(axis=0), problem.robot.max(axis=0)
+        robot_note = f"the robot of {args.map}, about its vertices' mean, at the start orientation"
+        resolution = args.resolution
+    else:
+        if args.resolution is None or args.start is None or args.goal is None:
+            raise UsageError("a 3D world needs --resolution R, --start X,Y,Z and --goal X,Y,Z")
+        if (args.robot is None) == (args.robot_size is None):
+            raise UsageError("give the robot: --robot MESH or --robot-size SX,SY,SZ (one of them)")
+        world = mesh.read_world(args.map)
+        given_start, given_goal = _numbers(args.start, "--start", 3), _numbers(args.goal, "--goal", 3)
+        assert given_start is not None and given_goal is not None
+        start, goal = given_start, given_goal
+        corners = _numbers(args.bounds, "--bounds", 6)
+        bounds = None if corners is None else (corners[:3], corners[3:])
+        if args.robot is not None:
+            robot = mesh.read_world(args.robot).triangles.reshape(-1, 3)
+            robot = robot - robot.mean(axis=0)
+            below, above = -robot.min(axis=0), robot.max(axis=0)
+            robot_note = f"the robot {args.robot}, about its vertices' mean"
+        else:
+            size = _numbers(args.robot_size, "--robot-size", 3)
+            assert size is not None
+            if min(size) < 0:
+                raise UsageError("--robot-size: every side must be >= 0")
+            below = above = np.asarray(size) / 2
+            robot_note = f"a robot box of {args.robot_size}, centred"
+        resolution = args.resolution
+        name = os.path.splitext(os.path.basename(args.map))[0]
+    if resolution is None:  # an OMPL.app problem without --resolution: 64 cells along the longest side
+        points = world.triangles.reshape(-1, 3) if len(world.triangles) else world.voxels.reshape(-1, 3)
+        lo, hi = (
+            (np.asarray(bounds[0]), np.asarray(bounds[1]))
+            if bounds
+            else (points.min(axis=0), points.max(axis=0))
+        )
+        resolution = float((hi - lo).max()) / 64
+    import time
+
+    t0 = time.perf_counter()
+    covered = mesh.cover_world(world, resolution, start, goal, below, above, bounds, args.segments or 1, name)
+    scene = covered.scene
+    segments, how = (args.segments, "as given") if args.segments else _world_segments(scene)
+    scene = scene._replace(segments=segments)
+    loose = mesh.looseness(world, scene, below, above)
+    seconds = time.perf_counter() - t0
+    step = float(scene.frame.step[0]) if scene.frame else resolution
+    notes = [
+        f"planc import {args.map}: start {list(start)}, goal {list(goal)}, {robot_note}",
+        f"{covered.cells[0]} x {covered.cells[1]} x {covered.cells[2]} cells of side {resolution:g}, "
+        f"{covered.blocked:,} blocked, covered by {len(scene.obstacles):,} boxes; looseness {loose:.1%} "
+        "(free robot positions the cover blocks, sampled)",
+        f"world = origin + {step:g} x coordinate (frame); every robot position whose box meets the world "
+        "is blocked (cover: conservative)",
+        f"segments {segments}: {how}",
+    ]
+    text = "".join(f"# {line}\n" for line in notes) + scene.to_yaml()
+    _readable(text, args.output or "<stdout>")
+    if args.output is None:
+        with stdout_guard():
+            sys.stdout.write(text)
+            sys.stdout.flush()
+    else:
+        _write(args.output, text)
+    print(
+        f"planc import: {notes[1].split(';')[0]}; looseness {loose:.1%}; {seconds:.2f} s; {notes[3]}",
+        file=sys.stderr,
+    )
+    return 0
+
+
+def _world_segments(scene: Scene) -> tuple[int, str]:
+    """The fewest segments a path needs, by planc's grid planner, where it can tell."""
+    from ..scene.load import MAX_SEGMENTS
+    from ..solvers.grid import solve_grid
+
+    try:
+        answer = solve_grid(scene._replace(segments=MAX_SEGMENTS), timeout=30)  # to the fixpoint
+    except GridTooLarge:
+        return DEFAULT_SEGMENTS, "the world is too large for the grid planner to find the fewest"
+    except SolverError:
+        return DEFAULT_SEGMENTS, "the grid planner found no fewest within 30 s"
+    if answer.segments is None:
+        return DEFAULT_SEGMENTS, "no path at any N (planc's grid planner): the world walls the goal off"
+    return max(answer.segments, 1), "the fewest with which a path exists (planc's grid planner)"

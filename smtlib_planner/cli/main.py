@@ -38,7 +38,7 @@ COMMANDS = {
     "plot": Command("plot", "draw a scene and a result saved as JSON"),
     "decode": Command("decode", "a solver's answer to planc SCENE, as the checked result"),
     "family": Command("family", "a family of SMT-LIB benchmark files with trusted statuses"),
-    "import": Command("importer", "a grid map (Moving AI .map/.scen, ROS map_server) as a scene"),
+    "import": Command("importer", "a grid map (Moving AI, ROS), a 3D mesh or an OMPL.app problem as a scene"),
 }
 EPILOG = (
     "Exit codes: 0 path found (or compiled), 1 no path within the limits, 2 bad input or usage, "
