@@ -42,7 +42,13 @@ def main() -> None:
         "--no-presolve --strategy full": ["--no-presolve", "--strategy", "full"],
     }
     print("# python benchmarks/pipe_overhead.py: min of", ROUNDS, "wall times, seconds")
-    print("| scene | yices-smt2 FILE | " + " | ".join(runs) + " | " + " | ".join(f"{r} / yices" for r in runs) + " |")
+    print(
+        "| scene | yices-smt2 FILE | "
+        + " | ".join(runs)
+        + " | "
+        + " | ".join(f"{r} / yices" for r in runs)
+        + " |"
+    )
     print("|---|---:|" + "---:|" * (2 * len(runs)))
     totals = dict.fromkeys(["yices", *runs], 0.0)
     with tempfile.TemporaryDirectory() as tmp:

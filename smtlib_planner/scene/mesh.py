@@ -78,7 +78,8 @@ def read_world(path: str) -> World:
     if not os.path.isfile(path):
         raise fail(path, "", "cannot read: no such file")
     try:
-        loaded: Any = trimesh.load(path)
+        as_written: dict[str, Any] = {} if path.lower().endswith(".binvox") else {"process": False}  # NaN too
+        loaded: Any = trimesh.load(path, **as_written)
     except Exception as exc:  # trimesh raises many kinds for a file it cannot parse
         raise fail(
             path, "", f"not a mesh or voxel file trimesh can read ({type(exc).__name__}: {exc})"

@@ -1,0 +1,315 @@
+"""3D worlds in (`planc import MESH` / `PROBLEM.cfg`, `scene/mesh.py`): the cover blocks every
+robot position that collides, checked by a triangle-box test of the tests' own (the
+triangle clipped by the box's six planes, sharing nothing with the importer's separating
+axes); every path found is free for the swept robot box; closed rooms are unsat, doors
+are found; bad input is one line, exit 2 and no file."""
+
+from __future__ import annotations
+
+import itertools
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+import trimesh
+from conftest import ROOT, examples, planc
+from hypothesis import given
+from hypothesis import strategies as st
+
+from smtlib_planner import api
+from smtlib_planner.errors import SceneError
+from smtlib_planner.scene import mesh
+from smtlib_planner.scene.ompl_cfg import read_cfg
+
+MESHES = ROOT.parent / "shared" / "meshes"
+
+
+def clip_meets(tri: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> bool:
+    """Whether the triangle meets the closed box [lo, hi]: clip it by the box's six planes
+    (Sutherland-Hodgman) and see whether anything is left."""
+    poly = [np.asarray(v, dtype=float) for v in tri]
+    for axis in range(3):
+        for bound, keep in ((lo[axis], lambda x, b: x >= b - 1e-12), (hi[axis], lambda x, b: x <= b + 1e-12)):
+            out: list[np.ndarray] = []
+            for i, p in enumerate(poly):
+                q = poly[(i + 1) % len(poly)]
+                pin, qin = keep(p[axis], bound), keep(q[axis], bound)
+                if pin:
+                    out.append(p)
+                if pin != qin and q[axis] != p[axis]:
+                    t = (bound - p[axis]) / (q[axis] - p[axis])
+                    out.append(p + t * (q - p))
+            poly = out
+            if not poly:
+                return False
+    return True
+
+
+def swept_is_free(
+    world_tri: np.ndarray, path: list[list[float]], below: np.ndarray, above: np.ndarray
+) -> bool:
+    """Every point of the path is free for the robot box: each axis-parallel segment's
+    swept robot box is a box, and it meets no triangle."""
+    for p, q in itertools.pairwise(path):
+        lo = np.minimum(p, q) - below
+        hi = np.maximum(p, q) + above
+        if any(clip_meets(t, lo, hi) for t in world_tri):
+            return False
+    return True
+
+
+def blocked_in(scene: object, points: np.ndarray) -> np.ndarray:
+    out = np.zeros(len(points), dtype=bool)
+    for lo, hi in scene.zones():  # type: ignore[attr-defined]
+        out |= ((points > np.array(lo, dtype=float)) & (points < np.array(hi, dtype=float))).all(axis=1)
+    return out
+
+
+def office() -> trimesh.Trimesh:
+    """A 10 x 10 x 3 room of walls 0.2 thick, with a door 1.2 wide and 2 high in the wall x = 5."""
+    parts = [
+        trimesh.creation.box(
+            extents=(10, 0.2, 3), transform=trimesh.transformations.translation_matrix((5, 0, 1.5))
+        ),
+        trimesh.creation.box(
+            extents=(10, 0.2, 3), transform=trimesh.transformations.translation_matrix((5, 10, 1.5))
+        ),
+        trimesh.creation.box(
+            extents=(0.2, 10, 3), transform=trimesh.transformations.translation_matrix((0, 5, 1.5))
+        ),
+        trimesh.creation.box(
+            extents=(0.2, 10, 3), transform=trimesh.transformations.translation_matrix((10, 5, 1.5))
+        ),
+        # the middle wall x = 5 with a door at 4.4 <= y <= 5.6, z <= 2
+        trimesh.creation.box(
+            extents=(0.2, 4.4, 3), transform=trimesh.transformations.translation_matrix((5, 2.2, 1.5))
+        ),
+        trimesh.creation.box(
+            extents=(0.2, 4.4, 3), transform=trimesh.transformations.translation_matrix((5, 7.8, 1.5))
+        ),
+        trimesh.creation.box(
+            extents=(0.2, 1.2, 1), transform=trimesh.transformations.translation_matrix((5, 5, 2.5))
+        ),
+        trimesh.creation.box(
+            extents=(10, 10, 0.2), transform=trimesh.transformations.translation_matrix((5, 5, 0))
+        ),
+        trimesh.creation.box(
+            extents=(10, 10, 0.2), transform=trimesh.transformations.translation_matrix((5, 5, 3))
+        ),
+    ]
+    return trimesh.util.concatenate(parts)
+
+
+def world_of(m: trimesh.Trimesh, source: str = "<mesh>") -> mesh.World:
+    tri = np.asarray(m.triangles, dtype=float)
+    return mesh.World(tri, np.zeros((0, 2, 3)), mesh.closed_triangles(np.asarray(m.faces), tri), source)
+
+
+@given(
+    seed=st.integers(0, 10**6),
+    count=st.integers(1, 6),
+    robot=st.tuples(*[st.floats(0, 0.3)] * 3),
+    resolution=st.sampled_from([0.13, 0.2, 0.25]),
+)
+@examples(25)
+def test_every_colliding_robot_position_is_blocked(
+    seed: int, count: int, robot: tuple[float, float, float], resolution: float
+) -> None:
+    rng = np.random.default_rng(seed)
+    tri = rng.random((count, 3, 3)) * 2
+    world = mesh.World(tri, np.zeros((0, 2, 3)), np.zeros(count, dtype=bool), "<random>")
+    half = np.array(robot) / 2
+    covered = mesh.cover_world(world, resolution, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), half, half,
+                               ((-0.5, -0.5, -0.5), (2.5, 2.5, 2.5)), 4, "r")  # fmt: skip
+    scene = covered.scene
+    origin = np.array([float(v) for v in scene.frame.origin])  # type: ignore[union-attr]
+    points = rng.random((300, 3)) * 3 - 0.5
+    collide = np.array([any(clip_meets(t, p - half, p + half) for t in tri) for p in points])
+    blocked = blocked_in(scene, points - origin)
+    assert not (collide & ~blocked).any(), points[collide & ~blocked][:3]
+
+
+def test_the_cover_is_conservative_for_closed_solids_and_voxels() -> None:
+    solid = trimesh.creation.box(
+        extents=(2, 2, 2), transform=trimesh.transformations.translation_matrix((2, 2, 2))
+    )
+    world = world_of(solid)
+    assert world.closed.all()
+    covered = mesh.cover_world(world, 0.25, (0.2, 0.2, 0.2), (3.8, 3.8, 3.8), np.zeros(3), np.zeros(3),
+                               ((0, 0, 0), (4, 4, 4)), 3, "solid")  # fmt: skip
+    inside = np.array([[2.0, 2.0, 2.0], [1.5, 2.5, 1.2], [2.9, 1.1, 2.2]])  # no triangle near: filled
+    assert blocked_in(covered.scene, inside).all()
+    voxels = mesh.read_world(str(MESHES / "chair.binvox"))
+    assert len(voxels.voxels) > 1000
+    lo, hi = voxels.voxels.min(axis=(0, 1)), voxels.voxels.max(axis=(0, 1))
+    robot = np.full(3, 0.01)
+    covered = mesh.cover_world(voxels, 0.03, tuple(lo - 0.04), tuple(hi + 0.04), robot, robot,
+                               (tuple(lo - 0.05), tuple(hi + 0.05)), 3, "chair")  # fmt: skip
+    origin = np.array([float(v) for v in covered.scene.frame.origin])  # type: ignore[union-attr]
+    centres = voxels.voxels.mean(axis=1)
+    assert blocked_in(covered.scene, centres - origin).all()
+
+
+def test_the_office_door_is_found_and_the_path_is_free_for_the_robot() -> None:
+    m = office()
+    world = world_of(m)
+    half = np.array([0.25, 0.25, 0.25])
+    covered = mesh.cover_world(world, 0.2, (2.5, 5.0, 1.0), (7.5, 5.0, 1.0), half, half, None, 4, "office")
+    result = api.plan(covered.scene, solver="yices")
+    assert result.status == "sat"
+    path = result.to_dict()["path_world"]
+    assert path[0] == [2.5, 5, 1] and path[-1] == [7.5, 5, 1]
+    assert swept_is_free(world.triangles, path, half, half)
+    # a robot taller than the door (2 high, its floor 0.1 thick) cannot pass
+    tall = np.array([0.25, 0.25, 1.0])
+    covered = mesh.cover_world(world, 0.2, (2.5, 5.0, 1.4), (7.5, 5.0, 1.4), tall, tall, None, 6, "office")
+    assert api.plan(covered.scene, solver="yices").status == "unsat"
+
+
+def test_a_closed_room_is_unsat_at_every_n_the_grid_planner_can_tell() -> None:
+    room = trimesh.util.concatenate(office_walls())
+    world = world_of(room)
+    half = np.full(3, 0.1)
+    covered = mesh.cover_world(world, 0.25, (2.5, 5.0, 1.5), (12.0, 5.0, 1.5), half, half,
+                               ((-1, -1, -1), (13, 11, 4)), 8, "closed")  # fmt: skip
+    assert api.plan(covered.scene, solver="yices").status == "unsat"
+    from smtlib_planner.solvers.grid import solve_grid
+
+    assert solve_grid(covered.scene._replace(segments=10_000)).segments is None
+
+
+def office_walls() -> list[trimesh.Trimesh]:
+    """A closed room: four walls, a floor and a ceiling."""
+    t = trimesh.transformations.translation_matrix
+    return [
+        trimesh.creation.box(extents=(10, 0.2, 3), transform=t((5, 0, 1.5))),
+        trimesh.creation.box(extents=(10, 0.2, 3), transform=t((5, 10, 1.5))),
+        trimesh.creation.box(extents=(0.2, 10, 3), transform=t((0, 5, 1.5))),
+        trimesh.creation.box(extents=(0.2, 10, 3), transform=t((10, 5, 1.5))),
+        trimesh.creation.box(extents=(10, 10, 0.2), transform=t((5, 5, 0))),
+        trimesh.creation.box(extents=(10, 10, 0.2), transform=t((5, 5, 3))),
+    ]
+
+
+def slot_world(folder: Path) -> Path:
+    """A wall x = 5 with a slot 0.6 wide (y) and 2.4 high (z): a robot 2 x 0.4 x 0.4 long
+    along x passes it as it is; turned 90 degrees about z (0.4 x 2 x 0.4) it does not."""
+    t = trimesh.transformations.translation_matrix
+    parts = [
+        trimesh.creation.box(extents=(0.2, 4.7, 6), transform=t((5, 2.35, 3))),
+        trimesh.creation.box(extents=(0.2, 4.7, 6), transform=t((5, 7.65, 3))),
+        trimesh.creation.box(extents=(0.2, 0.6, 1.8), transform=t((5, 5, 0.9))),
+        trimesh.creation.box(extents=(0.2, 0.6, 1.8), transform=t((5, 5, 5.1))),
+    ]
+    trimesh.util.concatenate(parts).export(str(folder / "slot.stl"))
+    trimesh.creation.box(extents=(2, 0.4, 0.4)).export(str(folder / "robot.stl"))
+    return folder / "slot.stl"
+
+
+CFG = """[problem]
+world = slot.stl
+robot = robot.stl
+start.x = 2
+start.y = 5
+start.z = 3
+start.theta = {theta}
+start.axis.x = 0
+start.axis.y = 0
+start.axis.z = 1
+goal.x = 8
+goal.y = 5
+goal.z = 3
+goal.theta = {goal_theta}
+goal.axis.x = 0
+goal.axis.y = 0
+goal.axis.z = 1
+volume.min.x = 0
+volume.min.y = 0
+volume.min.z = 0
+volume.max.x = 10
+volume.max.y = 10
+volume.max.z = 6
+"""
+
+
+def test_an_ompl_problem_passes_the_slot_only_in_the_orientation_that_fits(tmp_path: Path) -> None:
+    slot_world(tmp_path)
+    for theta, status in ((0, 0), (1.5707963267948966, 1)):
+        cfg = tmp_path / f"slot-{status}.cfg"
+        cfg.write_text(CFG.format(theta=theta, goal_theta=theta))
+        out = tmp_path / f"slot-{status}.yaml"
+        done = planc("import", str(cfg), "--resolution", "0.1", "--segments", "3", "-o", str(out))
+        assert done.returncode == 0, done.stderr
+        solved = planc("--solve", str(out), "--solver", "yices", "--format", "json")
+        assert solved.returncode == status, solved.stdout + solved.stderr
+        result = json.loads(solved.stdout)
+        assert result["cover"] == "conservative"
+        if status == 0:
+            problem = read_cfg(str(cfg))
+            world = problem.world.triangles
+            assert swept_is_free(
+                world, result["path_world"], -problem.robot.min(axis=0), problem.robot.max(axis=0)
+            )
+    cfg = tmp_path / "turned.cfg"
+    cfg.write_text(CFG.format(theta=0, goal_theta=1.0))
+    done = planc("import", str(cfg), "--resolution", "0.1", "-o", str(tmp_path / "turned.yaml"))
+    assert done.returncode == 2 and "orientation" in done.stderr and not (tmp_path / "turned.yaml").exists()
+
+
+def test_a_z_up_collada_world_is_turned_y_up_as_assimp_does(tmp_path: Path) -> None:
+    box = trimesh.creation.box(
+        extents=(1, 2, 3), transform=trimesh.transformations.translation_matrix((5, 1, 2))
+    )
+    text = trimesh.exchange.dae.export_collada(box).decode()
+    (tmp_path / "w.dae").write_text(text.replace("<up_axis>Y_UP</up_axis>", "<up_axis>Z_UP</up_axis>"))
+    trimesh.creation.box(extents=(0.2, 0.2, 0.2)).export(str(tmp_path / "r.stl"))
+    (tmp_path / "p.cfg").write_text(
+        "[problem]\nworld = w.dae\nrobot = r.stl\nstart.x = 0\nstart.y = 0\nstart.z = 0\n"
+        "goal.x = 1\ngoal.y = 1\ngoal.z = 1\n"
+    )
+    problem = read_cfg(str(tmp_path / "p.cfg"))
+    lo, hi = problem.world.triangles.min(axis=(0, 1)), problem.world.triangles.max(axis=(0, 1))
+    # (x, y, z) -> (x, z, -y): x 4.5..5.5, y (was z) 0.5..3.5, z (was -y) -2..0
+    assert np.allclose(lo, [4.5, 0.5, -2]) and np.allclose(hi, [5.5, 3.5, 0])
+    assert np.allclose(problem.robot.mean(axis=0), 0)
+
+
+@pytest.mark.parametrize(
+    ("make", "flags", "phrase"),
+    [
+        (lambda d: d.joinpath("empty.stl").write_text(""), [], "no triangle"),
+        (lambda d: d.joinpath("junk.obj").write_text("this is not\na mesh\n"), [], "no triangle"),
+        (lambda d: d.joinpath("nan.obj").write_text("v 0 0 0\nv nan 1 0\nv 0 0 1\nf 1 2 3\n"), [], "finite"),
+        (lambda d: office().export(str(d / "o.stl")), ["--start", "5,2,1"], "lies in the cover"),
+        (lambda d: office().export(str(d / "o.stl")), ["--resolution", "0.001"], "at most 20,000,000"),
+        (lambda d: office().export(str(d / "o.stl")), ["--start", "50,5,1"], "outside the space"),
+    ],
+)
+def test_a_bad_world_is_one_line_exit_2_and_no_file(
+    tmp_path: Path, make: object, flags: list[str], phrase: str
+) -> None:
+    make(tmp_path)  # type: ignore[operator]
+    source = next(p for p in tmp_path.iterdir())
+    given = {"--resolution": "0.25", "--start": "2.5,5,1", "--goal": "7.5,5,1", "--robot-size": "0.4,0.4,0.4"}
+    given.update(dict(zip(flags[::2], flags[1::2], strict=True)))
+    out = tmp_path / "scene.yaml"
+    done = planc("import", str(source), *[x for kv in given.items() for x in kv], "-o", str(out))
+    assert done.returncode == 2 and phrase in done.stderr and len(done.stderr.splitlines()) == 1, done.stderr
+    assert not out.exists()
+
+
+def test_the_building_imports_and_its_storeys_are_closed() -> None:
+    world = mesh.read_world(str(MESHES / "3storybuilding.glb"))
+    half = np.full(3, 0.2)
+    bounds = ((-30.0, -1.0, -5.0), (40.0, 12.0, 70.0))
+    inside = mesh.cover_world(world, 1.1, (-12.0, 1.5, 20.0), (36.0, 1.5, 20.0), half, half, bounds, 6, "b")
+    assert api.plan(inside.scene, solver="yices").status == "unsat"  # each storey is a closed box
+    above = mesh.cover_world(world, 1.1, (-12.0, 10.5, 20.0), (36.0, 1.5, 20.0), half, half, bounds, 6, "b")
+    result = api.plan(above.scene, solver="yices", presolve=False)
+    assert result.status == "sat" and swept_is_free(
+        world.triangles, result.to_dict()["path_world"], half, half
+    )
+    on_a_wall = tuple(float(v) for v in world.triangles[68].mean(axis=0))
+    with pytest.raises(SceneError, match="lies in the cover"):
+        mesh.cover_world(world, 1.1, on_a_wall, (36.0, 1.5, 20.0), half, half, bounds, 6, "b")
