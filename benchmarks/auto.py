@@ -1,7 +1,7 @@
 """planc's default against `--strategy full` and `--strategy lazy`, on the corpus of
 `auto_corpus.py` (one split: fit or validate), side by side in one run.
 
-    python benchmarks/auto.py measure SPLIT [FAMILY] > benchmarks/records/auto-SPLIT.tsv
+    python benchmarks/auto.py measure SPLIT [FAMILY] [--done=TSV] > benchmarks/records/auto-SPLIT.tsv
     python benchmarks/auto.py table benchmarks/records/auto-validate.tsv > benchmarks/records/auto-validate.md
 
 `measure`: per scene, the cheap features `planner.options.features` computes and the
@@ -43,9 +43,14 @@ def timed(scene: Scene, strategy: str, encoding: str) -> tuple[str, float, str]:
     return result.status, time.perf_counter() - t0, result.strategy or ""
 
 
-def measure(split: str, only: str | None = None) -> None:
-    print("\t".join(("family", "scene", "status", *FEATURES, *RUNS, "default_ran")), flush=True)
+def measure(split: str, only: str | None = None, done: str | None = None) -> None:
+    """Print the TSV (with `done`, a TSV of an earlier run: only the scenes it lacks, no header)."""
+    seen = {r["scene"] for r in read(done)} if done else set()
+    if not done:
+        print("\t".join(("family", "scene", "status", *FEATURES, *RUNS, "default_ran")), flush=True)
     for family, label, scene in corpus(split, only):
+        if label in seen:
+            continue
         seconds: dict[str, list[float]] = defaultdict(list)
         statuses, ran = set(), ""
         for _ in range(ROUNDS):
@@ -107,6 +112,8 @@ def table(path: str) -> None:
 
 if __name__ == "__main__":
     if sys.argv[1] == "measure":
-        measure(sys.argv[2], sys.argv[3] if len(sys.argv) > 3 else None)
+        rest = [a for a in sys.argv[3:] if not a.startswith("--done=")]
+        done = next((a.split("=", 1)[1] for a in sys.argv[3:] if a.startswith("--done=")), None)
+        measure(sys.argv[2], rest[0] if rest else None, done)
     else:
         table(sys.argv[2])

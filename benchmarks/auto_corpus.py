@@ -159,6 +159,7 @@ def _rooms(size: int, seed: int) -> Any:
     cuts = [0]
     while cuts[-1] < size - 12:
         cuts.append(cuts[-1] + int(rng.integers(8, 20)))
+    cuts = [a for a in cuts if a < size - 1]
     for a in cuts[1:]:
         blocked[a, :] = True
         blocked[:, a] = True
