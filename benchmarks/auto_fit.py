@@ -8,10 +8,10 @@ A rule picks lazy or full from a scene's features (`planner.options.features`). 
 candidates: lazy from T obstacles (one T, or one per dimension), optionally only where the
 zones' coverage is at most C.  A rule's score on a split is the worst, over the families
 and the whole split, of sum(seconds of the strategy it picks) / sum(seconds of the better
-of full and lazy per scene): 1.0 is an oracle.  Sums weigh the slow scenes; so among the
-rules within 2% of the best score on the fit split, the one with the smallest geometric
-mean of the per-scene ratios is taken (a small scene counts as much as a large one), the
-simplest (fewest conditions) among equals.
+of full and lazy per scene): 1.0 is an oracle.  Among the rules within 2% of the best
+score on the fit split, the simplest (fewest conditions) is taken, and of those the one
+with the smallest geometric mean of the per-scene ratios (sums weigh the slow scenes; the
+mean counts a small scene as much as a large one).
 """
 
 from __future__ import annotations
@@ -76,7 +76,7 @@ def main() -> None:
     scored = [(score(fit, rule)[0], n, text, rule) for n, text, rule in candidates()]
     top = min(s for s, *_ in scored)
     near = [(per_scene(fit, rule), n, s, text, rule) for s, n, text, rule in scored if s <= top * 1.02]
-    _, _, _, text, rule = min(near, key=lambda x: x[:2])
+    _, _, _, text, rule = min(near, key=lambda x: (x[1], x[0]))  # fewest conditions, then per scene
     chosen = (0, 0, text, rule)
     current = next(c for c in candidates() if c[1] == "lazy from 400 obstacles")
     print(f"<!-- python benchmarks/auto_fit.py {sys.argv[1]} {sys.argv[2]} -->")

@@ -168,9 +168,9 @@ class Lattice(NamedTuple):
 
 
 class Blocked(NamedTuple):
-    """The blocked cells, and what in each blocks it: `solid` cells (inside a closed part,
-    or meeting a voxel) block whole; a surface cell's triangles lie within its `tight` box
-    (per cell id in `ids`, sorted: the union of each triangle's bounding box cut to the cell)."""
+    """The blocked cells, and what in each blocks it: `solid` cells (inside a closed part)
+    block whole; what blocks any other cell lies within its `tight` box (per cell id in
+    `ids`, sorted: the union of each triangle's bounding box, or voxel, cut to the cell)."""
 
     cells: Any  # bool, the lattice's shape
     solid: Any  # bool, the lattice's shape
@@ -202,11 +202,16 @@ def blocked_cells(world: World, lattice: Lattice) -> Blocked:
             start = stop
         if world.closed.any():
             _fill_inside(solid, tri[world.closed], lattice)
-    for box_lo, box_hi in world.voxels:  # cell i meets [l, h] iff i <= h' and i + 1 >= l'
-        i0 = np.clip(np.ceil((box_lo - low) / step - EPS).astype(np.int64) - 1, 0, None)
-        i1 = np.minimum(np.floor((box_hi - low) / step + EPS).astype(np.int64), top)
-        if (i0 <= i1).all():
-            solid[i0[0] : i1[0] + 1, i0[1] : i1[1] + 1, i0[2] : i1[2] + 1] = True
+    if len(world.voxels):  # cell i meets [l, h] iff i <= h' and i + 1 >= l'; cut to the cell
+        v_lo, v_hi = world.voxels[:, 0], world.voxels[:, 1]
+        i0 = np.clip(np.ceil((v_lo - low) / step - EPS).astype(np.int64) - 1, 0, None)
+        i1 = np.minimum(np.floor((v_hi - low) / step + EPS).astype(np.int64), top)
+        keep = (i0 <= i1).all(axis=1)
+        owner, cell = _cells(i0[keep], i1[keep])
+        corner = low + cell * step
+        t_lo = np.maximum(v_lo[keep][owner], corner)
+        t_hi = np.maximum(np.minimum(v_hi[keep][owner], corner + step), t_lo)
+        found.append((np.ravel_multi_index(cell.T, lattice.shape), t_lo, t_hi))
     cells = solid.copy()
     if not found:
         return Blocked(cells, solid, np.zeros(0, dtype=np.int64), np.zeros((0, 3)), np.zeros((0, 3)))
@@ -219,16 +224,23 @@ def blocked_cells(world: World, lattice: Lattice) -> Blocked:
     return Blocked(cells, solid, ids, np.minimum.reduceat(t_lo, first), np.maximum.reduceat(t_hi, first))
 
 
-def _mark_triangles(tri: Any, lo: Any, hi: Any, lattice: Lattice, half: Any) -> tuple[Any, Any, Any]:
-    """The (flat id, tight low, tight high) of every (triangle, cell) pair that meets."""
+def _cells(lo: Any, hi: Any) -> tuple[Any, Any]:
+    """Every cell of the index boxes lo..hi (rows, inclusive): which box, and the cell."""
     import numpy as np
 
     sizes = hi - lo + 1
     counts = np.prod(sizes, axis=1)
-    owner = np.repeat(np.arange(len(tri)), counts)
+    owner = np.repeat(np.arange(len(lo)), counts)
     rank = np.arange(len(owner)) - np.repeat(np.cumsum(counts) - counts, counts)
     sy, sz = sizes[owner, 1], sizes[owner, 2]
-    cell = lo[owner] + np.stack([rank // (sy * sz), (rank // sz) % sy, rank % sz], axis=1)
+    return owner, lo[owner] + np.stack([rank // (sy * sz), (rank // sz) % sy, rank % sz], axis=1)
+
+
+def _mark_triangles(tri: Any, lo: Any, hi: Any, lattice: Lattice, half: Any) -> tuple[Any, Any, Any]:
+    """The (flat id, tight low, tight high) of every (triangle, cell) pair that meets."""
+    import numpy as np
+
+    owner, cell = _cells(lo, hi)
     corner = lattice.low + cell * lattice.step
     centre = corner + 0.5 * lattice.step
     t = tri[owner]
@@ -313,7 +325,7 @@ def frac(v: float) -> Fraction:
     return Fraction(repr(float(v)))
 
 
-SUB = 4  # lattice units per cell: the zones' margin (the clearance, one unit) is a quarter of a cell
+SUB = 16  # lattice units per cell: the zones' margin (the clearance, one unit) is 1/16 of a cell
 EPS_S = 1e-6  # scene units of rounding, outward, when a world box becomes an obstacle
 
 
