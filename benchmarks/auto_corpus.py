@@ -64,7 +64,7 @@ def _corpus(split: str) -> Iterator[tuple[str, str, Scene]]:
             yield "gen3d", f"boxes-{side}-M{m}-s{seed} N={n}", scene  # a generous N, as users give
             yield from _twins("gen3d", f"boxes-{side}-M{m}-s{seed}", scene)
     for w, m, n in TABLE1_ROWS:  # at the paper's N, where the start and goal are free
-        for seed in range(SPLITS[split][0] % 2, 48, 2):  # even seeds to fit, odd to validate
+        for seed in range(0 if split == "fit" else 1, 48, 2):  # even seeds to fit, odd to validate
             scene = random_scene((w, w, w), m, n, seed)
             if not any(
                 _inside(p, b.zone(scene.clearance))

@@ -19,6 +19,8 @@ CATEGORIES = ("crafted", "random", "industrial")
 FORMATS = ("yaml", "json")
 ALL = "all"  # the solver name that asks every installed solver
 
-# Obstacles from which `auto` is lazy (where the solver has an incremental form): a first
-# guess, not measured yet.
-LAZY_FROM = 400
+# Obstacles from which `auto` is lazy (where the solver has an incremental form): fitted on
+# one corpus and validated on another it never saw (benchmarks/auto_fit.py,
+# benchmarks/records/auto-fit.md): within 1.09x of the better of full and lazy per family
+# of the validation corpus, 1.07x in total.
+LAZY_FROM = 50

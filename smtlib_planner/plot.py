@@ -126,25 +126,53 @@ def _spatial(
     smooth: list[list[float]],
     colours: dict[int, tuple[str, str]],
 ) -> None:
+    """A 3D scene in world units when it has a frame: the obstacles as one collection (the
+    blocking ones, when there are, as another on top), the path, start and goal."""
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
+    world = _to_world(scene)
+    plain: list[Any] = []
     for i, box in enumerate(scene.obstacles):
-        faces = _box_faces([_f(v) for v in box.lo], [_f(v) for v in box.hi])
-        face, edge = colours.get(i, OBSTACLE)
-        alpha = 0.6 if i in colours else 0.25
-        ax.add_collection3d(Poly3DCollection(faces, facecolor=face, edgecolor=edge, alpha=alpha))
+        lo, hi = world(box.lo), world(box.hi)
+        faces = _box_faces(
+            [min(a, b) for a, b in zip(lo, hi, strict=True)], [max(a, b) for a, b in zip(lo, hi, strict=True)]
+        )
+        if i in colours:
+            face, edge = colours[i]
+            ax.add_collection3d(Poly3DCollection(faces, facecolor=face, edgecolor=edge, alpha=0.6))
+        else:
+            plain += faces
+    if plain:
+        face, edge = OBSTACLE
+        ax.add_collection3d(
+            Poly3DCollection(plain, facecolor=face, edgecolor=edge, alpha=0.25, linewidths=0.3)
+        )
+    points = [world(p) for p in points]
+    smooth = [world(p) for p in smooth]
     if points and smooth:
         ax.plot(*zip(*points, strict=True), color="#1f5fbf", linewidth=1, linestyle=":", label="path")
         ax.plot(*zip(*smooth, strict=True), color="#1f5fbf", linewidth=2, label="smoothed")
     elif points:
         ax.plot(*zip(*points, strict=True), color="#1f5fbf", linewidth=2, marker=".")
-    ax.scatter(*[[_f(v)] for v in scene.start], color="green", s=60, label="start")
-    ax.scatter(*[[_f(v)] for v in scene.goal], color="red", marker="*", s=120, label="goal")
-    w, h, z = (_f(v) for v in scene.space)
-    ax.set_xlim(0, w)
-    ax.set_ylim(0, h)
-    ax.set_zlim(0, z)
+    ax.scatter(*[[v] for v in world(scene.start)], color="green", s=60, label="start")
+    ax.scatter(*[[v] for v in world(scene.goal)], color="red", marker="*", s=120, label="goal")
+    corners = [world((0, 0, 0)), world(scene.space)]
+    for axis, setter in enumerate((ax.set_xlim, ax.set_ylim, ax.set_zlim)):
+        setter(min(c[axis] for c in corners), max(c[axis] for c in corners))
+    ax.set_box_aspect([abs(corners[1][k] - corners[0][k]) or 1 for k in range(3)])
+    unit = " (world)" if scene.frame is not None else ""
+    ax.set_xlabel("x" + unit)
+    ax.set_ylabel("y" + unit)
+    ax.set_zlabel("z" + unit)
     ax.legend(loc="upper left", fontsize=8)
+
+
+def _to_world(scene: Scene) -> Any:
+    """Scene coordinates to what a plot shows: world units through the frame, if any."""
+    frame = scene.frame
+    if frame is None:
+        return lambda p: [_f(v) for v in p]
+    return lambda p: [_f(v) for v in frame.world(p)]
 
 
 def plot(scene: Scene, result: dict[str, Any], path: str) -> None:

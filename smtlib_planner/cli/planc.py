@@ -90,7 +90,8 @@ def _solve_arguments(group: argparse._ArgumentGroup) -> list[argparse.Action]:
             choices=STRATEGIES,
             help="full: every obstacle against every segment (the paper's); lazy: obstacles join "
             "the formula as candidate paths hit them, on one incremental solver; auto (default): "
-            f"lazy from {LAZY_FROM} obstacles where the solver has an incremental form",
+            f"lazy from {LAZY_FROM} obstacles where the solver has an incremental form, else full (fitted "
+            "on one corpus of maps and 3D scenes, validated on another: BENCHMARKS.md, The default strategy)",
         ),
         add(
             "--explain",

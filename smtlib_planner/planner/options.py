@@ -143,10 +143,8 @@ def features(scene: Scene) -> Features:
 def choose_strategy(f: Features) -> tuple[str, str]:
     """`auto`'s strategy for a scene with features `f`, and why, in words (the rule and
     its measurement: `benchmarks/auto.py`, BENCHMARKS.md "The default strategy")."""
-    obstacles = f"{f.dim}D, {numbers.count(f.obstacles, 'obstacle')}"
-    if f.obstacles >= LAZY_FROM:
-        return "lazy", obstacles
-    return "full", obstacles
+    why = f"{f.dim}D, {numbers.count(f.obstacles, 'obstacle')} (lazy from {LAZY_FROM})"
+    return ("lazy" if f.obstacles >= LAZY_FROM else "full"), why
 
 
 class Resolved(NamedTuple):
