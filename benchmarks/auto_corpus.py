@@ -9,8 +9,8 @@ so each instance has a sat and an unsat twin.  Four families:
 - `gen2d`: maps that planc makes (cities of irregular blocks, rooms with doors, mazes of
   several corridor widths, caves, random noise; 128-384 cells a side), split by seed and by
   size: the fit set never sees a validation map's seed.
-- `gen3d`: 3D spaces of many small boxes (`small_boxes_scene`), at k, k - 1 and a
-  generous N = 18-20, split by seed.
+- `gen3d`: 3D spaces of many small boxes (`small_boxes_scene`, 100 to 16,384 of them at
+  the density of `benchmarks/scale.py`), at k, k - 1 and a generous N = 12-20, split by seed.
 - `table1`: the paper's Table I rows (random boxes in 3D, at the paper's N) whose start and
   goal are free (the rows of more obstacles have next to none), split by seed.
 
@@ -59,7 +59,13 @@ def _corpus(split: str) -> Iterator[tuple[str, str, Scene]]:
         for kind, size in (("city", 256), ("rooms", 192), ("maze", 128), ("cave", 256), ("noise", 160)):
             grid = GridMap(MAKERS[kind](size, seed), f"<{kind}-{size}-{seed}>", "movingai")
             yield from _questions("gen2d", f"{kind}-{size}-s{seed}", grid, _problems(grid, seed))
-        for side, m, n in ((640, 512, 18), (1280, 4096, 20), (1280, 16384, 20)):
+        for side, m, n in (
+            (371, 100, 12),
+            (545, 316, 12),
+            (640, 512, 18),
+            (1280, 4096, 20),
+            (1280, 16384, 20),
+        ):
             scene = small_boxes_scene(side, m, n, seed)
             yield "gen3d", f"boxes-{side}-M{m}-s{seed} N={n}", scene  # a generous N, as users give
             yield from _twins("gen3d", f"boxes-{side}-M{m}-s{seed}", scene)

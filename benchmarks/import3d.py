@@ -21,7 +21,7 @@ from _common import ROOT
 from smtlib_planner import api
 from smtlib_planner.scene import mesh
 
-MESHES = ROOT.parent / "shared" / "meshes"
+MESHES = ROOT / "scenes" / "meshes"
 
 
 def _boxes(parts: list[tuple[tuple[float, ...], tuple[float, ...], float]], source: str) -> mesh.World:

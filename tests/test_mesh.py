@@ -22,7 +22,7 @@ from smtlib_planner.errors import SceneError
 from smtlib_planner.scene import mesh
 from smtlib_planner.scene.ompl_cfg import read_cfg
 
-MESHES = ROOT.parent / "shared" / "meshes"
+MESHES = ROOT / "scenes" / "meshes"
 
 
 def clip_meets(tri: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> bool:
