@@ -313,3 +313,23 @@ def test_the_building_imports_and_its_storeys_are_closed() -> None:
     on_a_wall = tuple(float(v) for v in world.triangles[68].mean(axis=0))
     with pytest.raises(SceneError, match="lies in the cover"):
         mesh.cover_world(world, 1.1, on_a_wall, (36.0, 1.5, 20.0), half, half, bounds, 6, "b")
+
+
+def test_an_octomap_tree_comes_in_as_its_occupied_leaves(tmp_path: Path) -> None:
+    octomap = pytest.importorskip("octomap")  # a compiled binding: its wheels are for Linux
+    tree = octomap.OcTree(0.1)
+    for x in np.arange(0.05, 1.0, 0.1):  # a wall of leaves at x = 0.5..0.6, open above z = 0.6
+        for z in np.arange(0.05, 0.6, 0.1):
+            tree.updateNode(np.array([0.55, x, z]), True)
+    tree.updateInnerOccupancy()
+    assert tree.writeBinary(str(tmp_path / "wall.bt").encode())
+    world = mesh.read_world(str(tmp_path / "wall.bt"))
+    assert len(world.voxels) == 60 and np.allclose(world.voxels[:, 1] - world.voxels[:, 0], 0.1, atol=1e-5)
+    half = np.full(3, 0.02)
+    low = mesh.cover_world(world, 0.05, (0.2, 0.5, 0.2), (0.9, 0.5, 0.2), half, half,
+                           ((0, 0, 0), (1, 1, 1)), 1, "wall")  # fmt: skip
+    assert api.plan(low.scene, solver="yices").status == "unsat"  # straight through the wall: no
+    result = api.plan(low.scene, solver="yices", segments=3)
+    assert result.status == "sat" and max(p[2] for p in result.to_dict()["path_world"]) > 0.6
+    origin = np.array([float(v) for v in low.scene.frame.origin])  # type: ignore[union-attr]
+    assert blocked_in(low.scene, world.voxels.mean(axis=1) - origin).all()

@@ -1,4 +1,5 @@
-"""3D worlds in: a mesh (any format trimesh reads) or a binvox voxel file, as a scene whose
+"""3D worlds in: a mesh (any format trimesh reads), a binvox voxel file or an OctoMap `.bt`
+tree (through octomap-python, where its wheel installs), as a scene whose
 boxes conservatively cover every robot position that collides.
 
 The robot is a box that translates: at reference point p it occupies [p - a, p + b] (a, b
@@ -77,6 +78,8 @@ def read_world(path: str) -> World:
         raise fail(path, "", "reading meshes needs trimesh (pip install trimesh)") from None
     if not os.path.isfile(path):
         raise fail(path, "", "cannot read: no such file")
+    if path.lower().endswith(".bt"):
+        return read_octomap(path)
     try:
         as_written: dict[str, Any] = {} if path.lower().endswith(".binvox") else {"process": False}  # NaN too
         loaded: Any = trimesh.load(path, **as_written)
@@ -102,6 +105,32 @@ def read_world(path: str) -> World:
         raise fail(path, "", "the mesh has no triangle")
     _finite(path, triangles)
     return World(triangles, np.zeros((0, 2, 3)), closed_triangles(np.asarray(loaded.faces), triangles), path)
+
+
+def read_octomap(path: str) -> World:
+    """An OctoMap binary tree (`.bt`): its occupied leaves as voxels (a cube of the leaf's
+    size about its centre, grown by a millionth of it for the tree's float32 centres)."""
+    import numpy as np
+
+    try:
+        import octomap
+    except ImportError:
+        raise fail(
+            path, "", "reading OctoMap .bt files needs octomap-python (pip install octomap-python)"
+        ) from None
+    tree = octomap.OcTree(0.1)
+    if not tree.readBinary(path.encode()):
+        raise fail(path, "", "not an OctoMap binary tree (.bt) octomap can read")
+    rows = [
+        (*leaf.getCoordinate(), leaf.getSize()) for leaf in tree.begin_leafs() if tree.isNodeOccupied(leaf)
+    ]
+    if not rows:
+        raise fail(path, "", "the tree has no occupied voxel")
+    leaves = np.asarray(rows, dtype=float)
+    half = leaves[:, 3:4] / 2 * (1 + 1e-6)
+    voxels = np.stack([leaves[:, :3] - half, leaves[:, :3] + half], axis=1)
+    _finite(path, voxels)
+    return World(np.zeros((0, 3, 3)), voxels, np.zeros(0, dtype=bool), path)
 
 
 def _finite(path: str, values: Any) -> None:
