@@ -8,12 +8,16 @@ boxes per 10^4 blocked cells, the looseness (the share of free robot positions t
 blocks, 4,000 sampled, the exact test `mesh.collides`), the import's seconds, and the plan
 (`api.plan`, default options: presolve, auto) with its status and seconds.  Goals at
 R = side / 64: import under 10 s, at most 2,000 boxes per 10^4 blocked cells, looseness
-under 10%, the plan under 10 s.
+under 10%, the plan under 10 s.  Then, at R = side / 64, OMPL's RRTConnect
+(`bench.ompl_peer`, RRT_BUDGET seconds, seed 1) on the same boxes beside planc (`--solver
+grid` too, the exact planner): RRTConnect ignores N and proves nothing when it finds
+nothing.
 """
 
 from __future__ import annotations
 
 import time
+from typing import Any
 
 import numpy as np
 from _common import ROOT
@@ -22,6 +26,7 @@ from smtlib_planner import api
 from smtlib_planner.scene import mesh
 
 MESHES = ROOT / "scenes" / "meshes"
+RRT_BUDGET = 10.0
 
 
 def _boxes(parts: list[tuple[tuple[float, ...], tuple[float, ...], float]], source: str) -> mesh.World:
@@ -78,6 +83,7 @@ def main() -> None:
     print("| world | R | cells | blocked | boxes | boxes per 10^4 blocked | looseness | import s | plan "
           "| plan s |")  # fmt: skip
     print("|---|---:|---:|---:|---:|---:|---:|---:|---|---:|")
+    peers: list[tuple[str, Any, Any, float]] = []
     for label, world, start, goal, r in worlds():
         points = world.triangles.reshape(-1, 3) if len(world.triangles) else world.voxels.reshape(-1, 3)
         side = float((points.max(axis=0) - points.min(axis=0)).max())
@@ -95,12 +101,43 @@ def main() -> None:
             plan_s = time.perf_counter() - t0
             per = 1e4 * covered.boxes / max(covered.blocked, 1)
             cells = "x".join(map(str, covered.cells))
+            if cuts == 64:
+                peers.append((label, covered.scene, result, plan_s))
             print(
                 f"| {label} | side/{cuts} = {resolution:.3g} | {cells} | {covered.blocked:,} "
                 f"| {covered.boxes:,} | {per:,.0f} | {loose:.1%} | {seconds:.2f} "
                 f"| {result.status} ({result.solver}) | {plan_s:.2f} |",
                 flush=True,
             )
+
+    from smtlib_planner.bench import ompl_peer
+
+    print()
+    print("| world (R = side / 64) | boxes | planc | planc s | grid s | RRTConnect |")
+    print("|---|---:|---|---:|---:|---|")
+    for label, scene, result, plan_s in peers:
+        try:
+            grid = f"{_grid(scene):.2f}"
+        except Exception as exc:  # too large for the grid planner
+            grid = type(exc).__name__
+        if ompl_peer.available():
+            answer = ompl_peer.plan(scene, RRT_BUDGET, seed=1)
+            rrt = f"{answer.seconds:.2f} s" + ("" if answer.valid else " (fails the exact check)")
+            rrt = rrt if answer.found else f"none in {RRT_BUDGET:g} s"
+        else:
+            rrt = "not installed"
+        print(
+            f"| {label} | {len(scene.obstacles):,} | {result.status} | {plan_s:.2f} | {grid} | {rrt} |",
+            flush=True,
+        )
+
+
+def _grid(scene: Any) -> float:
+    from smtlib_planner.solvers.grid import solve_grid
+
+    t0 = time.perf_counter()
+    solve_grid(scene)
+    return time.perf_counter() - t0
 
 
 if __name__ == "__main__":

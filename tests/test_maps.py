@@ -295,3 +295,14 @@ def test_a_bad_ros_map_is_one_located_line_and_no_file(
     lines = done.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith(f"{meta}:{line}:") and phrase in lines[0], lines
     assert not out.exists()
+
+
+def test_import_finds_the_problem_list_beside_the_map(tmp_path: Path) -> None:
+    maze = str(MAPS / "maze-32-32-4.map")
+    beside = planc("import", maze, "--index", "3")
+    given = planc("import", maze, "--scen", str(MAPS / "maze-32-32-4-random-1.scen"), "--index", "3")
+    assert beside.returncode == 0 and beside.stdout == given.stdout
+    lonely = tmp_path / "lonely.map"
+    lonely.write_text((MAPS / "maze-32-32-4.map").read_text())
+    done = planc("import", str(lonely))
+    assert done.returncode == 2 and "no lonely*.scen problem list beside it" in done.stderr

@@ -16,6 +16,7 @@ def test_solve_plot_png_is_a_picture(tmp_path: Path, scene: str) -> None:
     png = tmp_path / f"{scene}.png"
     done = planc("--solve", str(ROOT / "scenes" / f"{scene}.yaml"), "--plot", str(png))
     assert done.returncode in (0, 1), done.stderr
+    assert done.stderr == f"wrote {png}\n"  # stdout holds the result
     image = matplotlib.image.imread(png)
     assert image.shape[0] > 200 and image.std() > 0.05  # opens as an image, not blank
     assert [p.name for p in tmp_path.iterdir()] == [png.name]  # no temporary left
@@ -62,3 +63,23 @@ def test_plot_errors_exit_2(args: tuple[str, ...], phrase: str) -> None:
     assert done.returncode == 2
     assert phrase in done.stderr and "Traceback" not in done.stderr
     assert not (ROOT / "out.jpg").exists() and not (ROOT / "out.png").exists()
+
+
+def test_plot_refuses_a_result_of_another_scene(tmp_path: Path) -> None:
+    maze = tmp_path / "maze.json"
+    maze.write_text(planc("--solve", str(ROOT / "scenes" / "maze.yaml"), "--format", "json").stdout)
+    walled = tmp_path / "walled.json"
+    walled.write_text(
+        planc("--solve", "--explain", str(ROOT / "scenes" / "walled-in.yaml"), "--format", "json").stdout
+    )
+    for scene, result, phrase in (
+        ("warehouse-aisles", maze, "its path starts at [2, 2], the scene at [0, 0]"),
+        ("sealed-room", walled, "it names obstacle 4, and the scene has 4"),
+        ("office-floor", walled, "its blocking obstacle"),
+    ):
+        out = tmp_path / f"{scene}.png"
+        done = planc("plot", str(ROOT / "scenes" / f"{scene}.yaml"), str(result), "-o", str(out))
+        assert done.returncode == 2 and phrase in done.stderr and "not a result of" in done.stderr, (
+            done.stderr
+        )
+        assert not out.exists()

@@ -358,3 +358,12 @@ def test_a_frame_reads_back_and_gives_the_path_in_world_units() -> None:
     world = [[1.5 + 0.25 * x, 100 - 0.5 * y] for x, y in result["path"]]
     assert result["path_world"] == world and result["cover"] == "conservative"
     assert "path_world" not in api.plan(load_scene(BASE, "s.yaml"), solver="yices").to_dict()
+
+
+def test_problems_come_in_the_file_order() -> None:
+    text = (
+        "space: [10, 10]\nstart: [0, 0]\ngoal: [10, 10]\nobstacles:\n  - {lo: [1, 1], hi: [0, 0]}\n"
+        "segments: -1\nclearance: -2\nextra: 1\n"
+    )
+    lines = [int(line.split(":")[1]) for line in scene_err(text)]
+    assert lines == sorted(lines) and len(lines) == 4

@@ -91,7 +91,7 @@ MAP_SEGMENTS = 400  # the grid planner's bound when it finds a map problem's few
 def map_instances(paths: Sequence[str]) -> list[Instance]:
     """The maps families' instances: per map, MAP_PROBLEMS problems of its `.scen` (the
     last one and others evenly before it) at k and k - 1, in both planar encodings."""
-    from ..scene.maps import read_map, read_scen, to_scene
+    from ..scene.maps import read_map, read_scen, scen_of, to_scene
 
     out = []
     for path in paths:
@@ -112,18 +112,6 @@ def map_instances(paths: Sequence[str]) -> list[Instance]:
                     named = _named(scene._replace(segments=n), family)
                     out.append(Instance(family, "industrial", named, None, None, encoding=encoding))
     return out
-
-
-def scen_of(path: str) -> str:
-    """The Moving AI problem list beside a `.map`: `<name>.map.scen`, else the first
-    `<name>*.scen` in its folder."""
-    if os.path.exists(path + ".scen"):
-        return path + ".scen"
-    folder, stem = os.path.split(os.path.splitext(path)[0])
-    found = sorted(f for f in os.listdir(folder or ".") if f.startswith(stem) and f.endswith(".scen"))
-    if not found:
-        raise UsageError(f"{path}: no {stem}*.scen problem list beside it")
-    return os.path.join(folder, found[0])
 
 
 def instances(rows: Sequence[Row], seeds: int, families: Sequence[str] = DEFAULT) -> list[Instance]:

@@ -37,7 +37,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         metavar="MAP",
         help="a Moving AI .map, a ROS map_server .yaml, a mesh or voxel file, or an OMPL.app .cfg",
     )
-    p.add_argument("--scen", metavar="FILE.scen", help="a Moving AI problem list for the map")
+    p.add_argument(
+        "--scen",
+        metavar="FILE.scen",
+        help="a Moving AI problem list for the map (default: the one beside it)",
+    )
     p.add_argument("--index", type=int, default=0, metavar="I", help="which problem of --scen, from 0 (0)")
     p.add_argument("--start", metavar="X,Y", help="the start cell (column, row), instead of --scen")
     p.add_argument("--goal", metavar="X,Y", help="the goal cell (column, row), instead of --scen")
@@ -93,9 +97,11 @@ def run(args: argparse.Namespace) -> int:
             raise UsageError(
                 f"--{flag.replace('_', '-')} is for a 3D world (a mesh or a .cfg), not a grid map"
             )
-    from ..scene.maps import Problem, read_map, read_scen, to_scene
+    from ..scene.maps import Problem, read_map, read_scen, scen_of, to_scene
 
     grid = read_map(args.map)
+    if args.scen is None and not (args.start or args.goal) and args.map.lower().endswith(".map"):
+        args.scen = scen_of(args.map)  # the problem list beside the map, as `planc family --maps` finds it
     if args.scen is not None:
         if args.start or args.goal:
             raise UsageError("give --scen or --start and --goal, not both")

@@ -197,5 +197,6 @@ def solve(args: argparse.Namespace) -> int:
         from ..plot import plot
 
         plot(scene, out, args.plot)
+        print(f"wrote {args.plot}", file=sys.stderr)  # stdout holds the result
     print_result(out, args.format)
     return result.exit_code

@@ -4,8 +4,12 @@ from __future__ import annotations
 
 import argparse
 import os
+from typing import TYPE_CHECKING, Any
 
 from ..errors import UsageError
+
+if TYPE_CHECKING:
+    from ..scene.model import Scene
 
 DESCRIPTION = "Draw a scene and a saved result."
 
@@ -34,9 +38,50 @@ def run(args: argparse.Namespace) -> int:
         raise UsageError(f"{args.result}: not JSON: {exc}") from None
     if not isinstance(result, dict) or "status" not in result:
         raise UsageError(f"{args.result}: not a planc result (no 'status')")
+    mismatch = _mismatch(scene, result)
+    if mismatch:
+        raise UsageError(f"{args.result}: not a result of {args.scene}: {mismatch}")
     try:
         plot(scene, result, target)
     except (TypeError, ValueError, ZeroDivisionError) as exc:
         raise UsageError(f"{args.result}: unreadable path: {exc}") from None
     print(f"wrote {target}")
     return 0
+
+
+def _mismatch(scene: Scene, result: dict[str, Any]) -> str | None:
+    """Why `result` cannot be `scene`'s (its path's ends, its space, its blocking
+    obstacles), or None."""
+    from fractions import Fraction
+
+    def exact(p: Any) -> tuple[Fraction, ...] | None:
+        try:
+            return tuple(Fraction(str(v)) for v in p)
+        except (TypeError, ValueError, ZeroDivisionError):
+            return None
+
+    path = result.get("path_exact") or result.get("path")
+    if isinstance(path, list) and path:
+        ends = exact(path[0]), exact(path[-1])
+        if ends[0] != tuple(Fraction(v) for v in scene.start):
+            return f"its path starts at {path[0]}, the scene at {list(scene.start)}"
+        if ends[1] != tuple(Fraction(v) for v in scene.goal):
+            return f"its path ends at {path[-1]}, the scene's goal is {list(scene.goal)}"
+        for p in path:
+            q = exact(p)
+            if (
+                q is None
+                or len(q) != scene.dim
+                or not all(0 <= v <= w for v, w in zip(q, scene.space, strict=True))
+            ):
+                return f"its path leaves the scene's space {list(scene.space)} at {p}"
+    for item in result.get("blocking") or []:
+        index = item.get("index") if isinstance(item, dict) else None
+        if not isinstance(index, int) or not 0 <= index < len(scene.obstacles):
+            return f"it names obstacle {index}, and the scene has {len(scene.obstacles)}"
+        box = scene.obstacles[index]
+        same = exact(item.get("lo", ())) == tuple(map(Fraction, box.lo))
+        if not same or exact(item.get("hi", ())) != tuple(map(Fraction, box.hi)):
+            theirs, ours = f"{item.get('lo')} to {item.get('hi')}", f"{list(box.lo)} to {list(box.hi)}"
+            return f"its blocking obstacle {index} is {theirs}, the scene's is {ours}"
+    return None

@@ -154,6 +154,20 @@ def read_movingai(text: str, source: str) -> GridMap:
     return GridMap(~passable.reshape(height, width), source, "movingai")
 
 
+def scen_of(path: str) -> str:
+    """The Moving AI problem list beside a `.map`: `<name>.map.scen`, else the first
+    `<name>*.scen` in its folder."""
+    if os.path.exists(path + ".scen"):
+        return path + ".scen"
+    folder, stem = os.path.split(os.path.splitext(path)[0])
+    found = sorted(f for f in os.listdir(folder or ".") if f.startswith(stem) and f.endswith(".scen"))
+    if not found:
+        raise _fail(
+            path, 0, "", f"no {stem}*.scen problem list beside it: give --scen FILE, or --start and --goal"
+        )
+    return os.path.join(folder, found[0])
+
+
 def read_scen(path: str) -> list[Problem]:
     """A Moving AI `.scen`: `version 1`, then per line bucket, map, width, height, start x,
     start y, goal x, goal y, optimal length (tab-separated)."""

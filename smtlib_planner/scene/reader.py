@@ -86,7 +86,11 @@ class Reader:
         self.add(SceneProblem("" if flag else self.source, line, col, field, message))
 
     def error(self) -> SceneError | None:
-        return SceneError(self.problems, self.omitted) if self.problems else None
+        """Every problem found, in the file's order (those with no line, from flags, first)."""
+        if not self.problems:
+            return None
+        ordered = sorted(self.problems, key=lambda p: (p.line != 0, p.line, p.col))
+        return SceneError(ordered, self.omitted)
 
     def check_tag(self, node: YNode, field: str) -> bool:
         if node.tag is not None:
