@@ -21,13 +21,13 @@ import time
 from collections.abc import Mapping, Sequence
 from typing import IO, TYPE_CHECKING, Any
 
-from .choices import CATEGORIES, STATUSES
+from .choices import CATEGORIES, ENCODINGS, STATUSES
 from .errors import GridTooLarge, SolverError, SolverUnavailable, UsageError
 from .planner.runner import Result, checked_path, run
 from .scene.load import checked, read_scene, scene_from_mapping
 from .scene.model import Scene
 from .smt.compile import emit, emit_file
-from .smt.encode import SHARED, EncodeOptions, declared_logic, resolve_encoding
+from .smt.encode import ENCODING, SHARED, EncodeOptions, declared_logic, resolve_encoding
 from .smt.printer import BenchmarkInfo
 from .solvers.answer import parse_answer
 from .solvers.base import Adapter, Job
@@ -173,17 +173,33 @@ def compile_scene(
     return out.getvalue()
 
 
-def decode(scene: SceneLike, answer: str, *, encoding: str = "shared", source: str = "answer") -> Result:
+def decode(scene: SceneLike, answer: str, *, encoding: str | None = None, source: str = "answer") -> Result:
     """The result of what a solver printed for `planc SCENE` (sat and the get-value list,
     or unsat), the path checked against the scene, as `plan` gives it (with the encoding
-    it was read in, and the time it took).  A missing value,
-    an unreadable answer or a path that fails the check is a `SolverError`."""
+    it was read in, and the time it took).  `encoding` None: the one whose variables the
+    answer gives (shared, then stair, then paper; an unsat answer names none, and reads
+    as shared).  A missing value (its message names the encoding the answer is for, when
+    another one fits), an unreadable answer or a path that fails the check is a
+    `SolverError`."""
     t0 = time.perf_counter()
     chosen = load_scene(scene)
-    options = EncodeOptions(resolve_encoding(chosen, encoding))
-    job = Job(chosen, options)
-    problem = job.problem
-    found = parse_answer(source, answer, "", 0, problem.names())
+    tried = (
+        [encoding]
+        if encoding is not None
+        else [e for e in ENCODINGS if not (ENCODING[e].planar_only and chosen.dim != 2)]
+    )
+    jobs = [Job(chosen, EncodeOptions(resolve_encoding(chosen, e))) for e in tried]
+    failure: SolverError | None = None
+    for job in jobs:
+        try:
+            found = parse_answer(source, answer, "", 0, job.problem.names())
+            break
+        except SolverError as exc:
+            failure = failure or exc
+    else:
+        assert failure is not None
+        raise _for_encoding(chosen, source, answer, failure, tried) from None
+    problem, options = job.problem, job.options
     path = checked_path(chosen, source, problem, found)
     times = {"compile": job.compile_seconds, "total": time.perf_counter() - t0}
     logic = declared_logic(chosen)
@@ -198,6 +214,23 @@ def decode(scene: SceneLike, answer: str, *, encoding: str = "shared", source: s
         frame=chosen.frame,
         cover=chosen.cover,
     )
+
+
+def _for_encoding(
+    scene: Scene, source: str, answer: str, failure: SolverError, tried: list[str]
+) -> SolverError:
+    """`failure` with the encoding the answer is for, when one that was not tried fits."""
+    if "gave no value" not in failure.message:
+        return failure
+    for other in ENCODINGS:
+        if other in tried or (ENCODING[other].planar_only and scene.dim != 2):
+            continue
+        try:
+            parse_answer(source, answer, "", 0, Job(scene, EncodeOptions(other)).problem.names())
+        except SolverError:
+            continue
+        return SolverError(f"{failure.message}: this answer is for the {other} encoding (--encoding {other})")
+    return failure
 
 
 STATUS_SOLVERS = ("yices", "z3")  # two SMT solvers must agree; the grid planner too where cheap

@@ -166,3 +166,18 @@ def test_a_decoded_result_names_its_encoding_and_times() -> None:
     result = api.decode(ROOT / "scenes" / "maze.yaml", answer, encoding="stair").to_dict()
     assert result["encoding"] == "stair" and result["status"] == "sat"
     assert set(result["time"]) == {"compile", "total"}
+
+
+@pytest.mark.parametrize("scene", ["maze", "drone-building"])
+def test_decode_reads_the_encoding_from_the_answer(scene: str) -> None:
+    """Without --encoding, decode takes the encoding whose variables the answer gives; an
+    encoding given that does not fit names the one that does."""
+    path = str(ROOT / "scenes" / f"{scene}.yaml")
+    encodings = ["shared", "paper"] + (["stair"] if scene == "maze" else [])
+    for encoding in encodings:
+        answer = solve_text("yices", planc(path, "--encoding", encoding).stdout)
+        result = json.loads(planc("decode", path, "-", "--format", "json", stdin=answer).stdout)
+        assert result["encoding"] == encoding and result["status"] == "sat"
+        other = next(e for e in encodings if e != encoding)
+        wrong = planc("decode", path, "-", "--encoding", other, stdin=answer)
+        assert wrong.returncode == 3 and f"this answer is for the {encoding} encoding" in wrong.stderr

@@ -25,8 +25,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--encoding",
         choices=ENCODING_CHOICES,
-        default="shared",
-        help="as compiled (shared)",
+        help="as compiled (default: the one whose variables the answer gives)",
     )
     p.add_argument("--segments", metavar="N", help="as compiled with --segments")
     p.add_argument("--clearance", metavar="D", help="as compiled with --clearance")
