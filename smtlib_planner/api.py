@@ -213,6 +213,7 @@ def decode(scene: SceneLike, answer: str, *, encoding: str | None = None, source
         encoding=options.encoding,
         frame=chosen.frame,
         cover=chosen.cover,
+        scene=chosen,
     )
 
 

@@ -14,6 +14,7 @@ from collections.abc import Sequence
 from fractions import Fraction
 from typing import Any
 
+from . import numbers
 from .errors import UsageError
 from .numbers import Num
 from .planner.smooth import arc_points
@@ -43,6 +44,8 @@ def _f(v: Num | str) -> float:
 
 def _title(scene: Scene, result: dict[str, Any]) -> str:
     name = scene.name or os.path.basename(scene.source)
+    if not result:  # the scene alone
+        return f"{name}: {numbers.count(len(scene.obstacles), 'obstacle')}, N = {scene.segments}"
     text = f"{name}: {result.get('status', '?')}"
     if "segments" in result:
         text += f", {result['segments']} segments, length {result['length']}"
@@ -175,26 +178,41 @@ def _to_world(scene: Scene) -> Any:
     return lambda p: [_f(v) for v in frame.world(p)]
 
 
+def figure(scene: Scene, result: dict[str, Any] | None = None, ax: Any = None) -> Any:
+    """The picture of `scene` (and of `result`'s path, a --format json result) as a
+    matplotlib `Figure`, made without pyplot (no window, no global state); with `ax`, drawn
+    on it (a 3D scene needs 3D axes) and its figure returned."""
+    from matplotlib.figure import Figure
+
+    result = result or {}
+    points = _path_points(result)
+    smooth = _smooth_points(result, points)
+    if ax is None:
+        fig = Figure(figsize=(7, 6))
+        ax = fig.add_subplot(1, 1, 1, **({"projection": "3d"} if scene.dim == 3 else {}))
+        fig.suptitle(_title(scene, result))
+    else:
+        fig = ax.figure
+        ax.set_title(_title(scene, result))
+    draw = _planar if scene.dim == 2 else _spatial
+    draw(ax, scene, points, smooth, _colours(result))
+    return fig
+
+
+def png(scene: Scene, result: dict[str, Any] | None = None) -> bytes:
+    """The picture as PNG bytes (what a notebook shows: `Scene._repr_png_`, `Result._repr_png_`)."""
+    import io
+
+    out = io.BytesIO()
+    figure(scene, result).savefig(out, dpi=80, format="png")
+    return out.getvalue()
+
+
 def plot(scene: Scene, result: dict[str, Any], path: str) -> None:
     """Draw `scene` with the path of `result` (a --format json result) into `path`."""
     check_target(path)
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    points = _path_points(result)
-    smooth = _smooth_points(result, points)
-    fig = plt.figure(figsize=(7, 6))
-    if scene.dim == 2:
-        _planar(fig.add_subplot(1, 1, 1), scene, points, smooth, _colours(result))
-    else:
-        _spatial(fig.add_subplot(1, 1, 1, projection="3d"), scene, points, smooth, _colours(result))
-    fig.suptitle(_title(scene, result))
+    fig = figure(scene, result)
     from .files import output
 
-    try:
-        with output(path, "wb") as out:
-            fig.savefig(out, dpi=110, format=os.path.splitext(path)[1][1:].lower())
-    finally:
-        plt.close(fig)
+    with output(path, "wb") as out:
+        fig.savefig(out, dpi=110, format=os.path.splitext(path)[1][1:].lower())

@@ -83,3 +83,26 @@ def test_plot_refuses_a_result_of_another_scene(tmp_path: Path) -> None:
             done.stderr
         )
         assert not out.exists()
+
+
+@pytest.mark.parametrize("scene", ["maze", "drone-building"])
+def test_the_notebook_api_draws_scenes_and_results(scene: str) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.figure import Figure
+
+    import smtlib_planner as planc
+
+    loaded = planc.load_scene(ROOT / "scenes" / f"{scene}.yaml")
+    result = planc.plan(loaded, solver="yices")
+    fig = result.plot()
+    assert isinstance(fig, Figure) and result.status in fig.texts[0].get_text()
+    assert isinstance(loaded.plot(), Figure)
+    assert result._repr_png_()[:8] == b"\x89PNG\r\n\x1a\n" == loaded._repr_png_()[:8]
+    own, ax = plt.subplots(subplot_kw={"projection": "3d"} if loaded.dim == 3 else {})
+    assert result.plot(ax=ax) is own and result.status in ax.get_title()
+    plt.close(own)
+    with pytest.raises(ValueError, match="no scene"):
+        result._replace(scene=None).plot()

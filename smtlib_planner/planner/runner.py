@@ -94,6 +94,7 @@ class Result(NamedTuple):
     cover: str | None = None  # the scene's: "conservative" for a world's cover (a mesh import)
     support: frozenset[int] | None = None
     frame: Frame | None = None  # the scene's world coordinates: the result also gives `path_world`
+    scene: Scene | None = None  # what was planned (not printed): `plot` draws the result on it
 
     @property
     def exit_code(self) -> int:
@@ -121,6 +122,21 @@ class Result(NamedTuple):
     def timed(self, **times: float) -> Result:
         """This result with `times` added (or replaced)."""
         return self._replace(times={**self.times, **times})
+
+    def plot(self, ax: Any = None) -> Any:
+        """The result on its scene as a matplotlib Figure (on `ax` when given; `plot.figure`)."""
+        if self.scene is None:
+            raise ValueError("this result carries no scene to draw it on")
+        from ..plot import figure
+
+        return figure(self.scene, self.to_dict(), ax)
+
+    def _repr_png_(self) -> bytes | None:
+        if self.scene is None:
+            return None
+        from ..plot import png
+
+        return png(self.scene, self.to_dict())
 
     def __repr__(self) -> str:
         return f"Result(status={self.status!r}, solver={self.solver!r}, segments={self.segments})"

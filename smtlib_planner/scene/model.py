@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from typing import Literal, NamedTuple
+from typing import Any, Literal, NamedTuple
 
 from ..numbers import Num, decimal
 
@@ -91,6 +91,17 @@ class Scene(NamedTuple):
             numbers += [*box.lo, *box.hi]
         # ints need no Fraction (which costs a second on 100,000 boxes)
         return math.lcm(1, *{v.denominator for v in numbers if not isinstance(v, int)})
+
+    def plot(self, ax: Any = None) -> Any:
+        """The scene as a matplotlib Figure (drawn on `ax` when given; `plot.figure`)."""
+        from ..plot import figure
+
+        return figure(self, None, ax)
+
+    def _repr_png_(self) -> bytes:
+        from ..plot import png
+
+        return png(self)
 
     def to_yaml(self) -> str:
         """The scene as a scene file that `load_scene` reads back to an equal scene
