@@ -25,16 +25,21 @@ WALL = planc.Scene(
 def test_the_readme_example_runs() -> None:
     """The API section of the README, run as written (from the repository's top folder)."""
     text = (ROOT / "README.md").read_text()
-    block = re.search(r"## Python API\n.*?```python\n(.*?)```", text, re.S)
-    assert block is not None
+    section = re.search(r"## Python API\n(.*?)\n## ", text, re.S)
+    assert section is not None
+    blocks = re.findall(r"```python\n(.*?)```", section.group(1), re.S)
+    assert len(blocks) == 2  # the plan, then the notebook's pictures, in one namespace
     import os
 
     cwd = os.getcwd()
     os.chdir(ROOT)
+    names: dict[str, object] = {}
     try:
-        exec(compile(block.group(1), "README.md", "exec"), {})
+        for block in blocks:
+            exec(compile(block, "README.md", "exec"), names)
     finally:
         os.chdir(cwd)
+    assert not (ROOT / "maze.png").exists()
 
 
 def test_plan_takes_a_path_a_mapping_or_a_scene() -> None:
