@@ -55,6 +55,30 @@ __all__ = [
 ]
 
 
+def _figure(scene: Any, result: dict[str, Any] | None, ax: Any) -> Any:
+    from .plot import figure
+
+    return figure(scene, result, ax)
+
+
+def _png(scene: Any, result: dict[str, Any] | None) -> bytes:
+    from .plot import png
+
+    return png(scene, result)
+
+
+def _install_drawing() -> None:
+    """`Scene.plot` and `Result.plot` draw with `plot` (imported on first use), a later
+    layer than theirs: installed here, once, so the model imports nothing above it."""
+    from .scene import model
+
+    if not model.DRAWING:
+        model.DRAWING.append(model.Drawing(_figure, _png))
+
+
+_install_drawing()
+
+
 def __getattr__(name: str) -> Any:
     if name not in _EXPORTS:
         raise AttributeError(f"module 'smtlib_planner' has no attribute {name!r}")

@@ -51,3 +51,24 @@ def test_an_error_in_a_task_reaches_the_caller() -> None:
     tasks = [(n, "") for n in (1, 2, -3, 4)]
     with pytest.raises(ValueError, match="task -3"):
         list(run_tasks(tasks, square, jobs=2, chunksize=1))
+
+
+def test_progress_off_a_terminal_is_a_line_every_interval() -> None:
+    import io
+
+    from smtlib_planner.bench.tasks import Progress
+
+    now = [0.0]
+    out = io.StringIO()  # not a terminal
+    progress = Progress(10, every=30.0, stream=out, clock=lambda: now[0])
+    for _ in range(10):
+        now[0] += 10.0  # a scene every 10 s: a line every third scene, and at the end
+        progress.update()
+    progress.close()
+    lines = out.getvalue().splitlines()
+    assert lines[0] == "planc: 3/10 scenes, 0.1 per s, 70 s left"
+    assert len(lines) == 4 and lines[-1] == "planc: 10/10 scenes, 0.1 per s, 0 s left"
+    quiet = io.StringIO()
+    muted = Progress(10, on=False, stream=quiet)
+    muted.update()
+    assert quiet.getvalue() == ""

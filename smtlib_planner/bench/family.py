@@ -295,6 +295,7 @@ def family(
     families: Sequence[str] = DEFAULT,
     jobs: int = 1,
     scheduler: str | None = None,
+    progress: bool = True,
     timeout: float = 60,
     fresh: bool = False,
 ) -> list[dict[str, str]]:
@@ -319,20 +320,20 @@ def family(
     mapped = map_instances(maps)
     todo += mapped
     sources += [f"map problem {i.scene.name}" for i in mapped]
-    progress = os.path.join(out_dir, PROGRESS)
-    day, done = (None, {}) if fresh else _resume(progress, options, out_dir)
+    record = os.path.join(out_dir, PROGRESS)
+    day, done = (None, {}) if fresh else _resume(record, options, out_dir)
     day = day or f"{datetime.date.today():%Y%m%d}"
     _distinct(todo, sources, day)
-    _finished(out_dir, options, fresh, progress)
+    _finished(out_dir, options, fresh, record)
     os.makedirs(out_dir, exist_ok=True)
     keys = [f"{i}:{instance.family}:{instance.scene.name}" for i, instance in enumerate(todo)]
     results = {key: done[key] for key in keys if key in done}
     pairs = zip(keys, todo, strict=True)
     tasks = [(key, instance, out_dir, day, timeout) for key, instance in pairs if key not in done]
-    with open(progress, "w" if not done else "a", encoding="utf-8") as log:
+    with open(record, "w" if not done else "a", encoding="utf-8") as log:
         if not done:
             log.write(json.dumps({"day": day, "options": options}) + "\n")
-        for key, row in run_tasks(tasks, write_one, jobs=jobs, scheduler=scheduler):
+        for key, row in run_tasks(tasks, write_one, jobs=jobs, scheduler=scheduler, progress=progress):
             log.write(json.dumps({"task": key, "row": row}) + "\n")
             log.flush()
             results[key] = row
@@ -352,7 +353,7 @@ def family(
     write_csv(os.path.join(out_dir, "manifest.csv"), manifest, COLUMNS)
     with output(os.path.join(out_dir, OPTIONS), encoding="utf-8") as f:
         f.write(json.dumps({"day": day, "options": options}, indent=1) + "\n")
-    os.remove(progress)
+    os.remove(record)
     return manifest
 
 

@@ -133,6 +133,7 @@ def peers(
     budget: float = 1.0,
     jobs: int = 1,
     scheduler: str | None = None,
+    progress: bool = True,
     ompl_log: str | None = None,
 ) -> list[dict[str, str]]:
     """planc, the grid planner and RRTConnect on the same scenes: DIR/peers.csv and .md,
@@ -141,7 +142,7 @@ def peers(
     tasks = [PeerTask(r, seed, budget, with_ompl) for r in rows for seed in range(seeds)]
     outs: dict[Row, list[dict[str, Any]]] = {r: [] for r in rows}
     t0 = time.perf_counter()
-    for out in run_tasks(tasks, peer_instance, jobs=jobs, scheduler=scheduler):
+    for out in run_tasks(tasks, peer_instance, jobs=jobs, scheduler=scheduler, progress=progress):
         outs[out["row"]].append(out)
     if ompl_log is not None:
         every = [o for r in rows for o in sorted(outs[r], key=lambda o: o["seed"])]

@@ -14,8 +14,6 @@ from __future__ import annotations
 
 import os
 import random
-import sys
-import time
 from collections import Counter
 from collections.abc import Callable, Sequence
 from fractions import Fraction
@@ -185,15 +183,11 @@ def selftest(
     tasks = [Check(seed, i, out_dir, names, timeout) for i in range(count)]
     counts: Counter[str] = Counter()
     written: list[str] = []
-    t0 = time.monotonic()
-    outcomes = run_tasks(tasks, check_one, jobs=jobs, scheduler=scheduler, chunksize=20)
-    for done, (outcome, path) in enumerate(outcomes, 1):
+    outcomes = run_tasks(tasks, check_one, jobs=jobs, scheduler=scheduler, chunksize=20, progress=progress)
+    for outcome, path in outcomes:
         counts[outcome] += 1
         if path:
             written.append(path)
-        if progress and done % 500 == 0:
-            rate = done / (time.monotonic() - t0)
-            print(f"selftest: {done}/{count} scenes, {dict(counts)}, {rate:.1f}/s", file=sys.stderr)
     return counts, sorted(written)
 
 

@@ -56,6 +56,7 @@ def run_sweep(
     jobs: int = 1,
     timeout: float | None = None,
     scheduler: str | None = None,
+    progress: bool = True,
     ompl_log: str | None = None,
 ) -> str:
     """Run the sweep; returns the CSV path (the PNG lies beside it).  With `ompl_log`,
@@ -68,7 +69,7 @@ def run_sweep(
     ]
     runs: list[tuple[Task, Solved]] = []
     t0 = time.perf_counter()
-    outcomes: dict[object, list[Outcome]] = dict(measure(tasks, jobs, scheduler, None, runs))
+    outcomes: dict[object, list[Outcome]] = dict(measure(tasks, jobs, scheduler, None, runs, progress))
     if ompl_log is not None:
         setup = f"planc bench {sweep.name}: {sweep.figures} of the paper, {sweep.param} swept"
         planners = {f"planc_{solver}": ompl_runs(runs)}

@@ -120,6 +120,7 @@ def table1(
     jobs: int = 1,
     timeout: float | None = None,
     scheduler: str | None = None,
+    progress: bool = True,
     clock: dict[str, float] | None = None,
     ompl_log: str | None = None,
 ) -> list[dict[str, str]]:
@@ -134,7 +135,7 @@ def table1(
     tasks = [Task(r, Spec(*r), seed, name, timeout) for r in todo for seed in range(seeds)]
     runs: list[tuple[Task, Solved]] = []
     t0 = time.perf_counter()
-    for key, outcomes in measure(tasks, jobs, scheduler, clock, runs):
+    for key, outcomes in measure(tasks, jobs, scheduler, clock, runs, progress):
         row: Row = key  # type: ignore[assignment]
         done[row] = summarise(row, outcomes, name, seeds)
         write_csv(csv_path, [done[r] for r in rows if r in done], COLUMNS)  # resumable after each row

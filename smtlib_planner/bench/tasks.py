@@ -105,6 +105,7 @@ def measure(
     scheduler: str | None = None,
     clock: dict[str, float] | None = None,
     runs: list[tuple[Task, Solved]] | None = None,
+    progress: bool = True,
 ) -> Iterator[tuple[object, list[Outcome]]]:
     """Every task as planc runs it, then each presolved one again, solver only (two
     passes, so no end-to-end time is taken while another worker's solver-only run holds
@@ -115,7 +116,7 @@ def measure(
     first: dict[tuple[object, int], Solved] = {}
     solver = tasks[0].solver if tasks else None
     t0 = time.perf_counter()
-    for done in run_tasks(tasks, instance, jobs=jobs, scheduler=scheduler, solver=solver):
+    for done in run_tasks(tasks, instance, jobs=jobs, scheduler=scheduler, solver=solver, progress=progress):
         first[(done.key, done.seed)] = done
     clock["planc"] = time.perf_counter() - t0
     if runs is not None:
@@ -134,7 +135,9 @@ def measure(
         if not pending[key]:
             yield key, outcomes(key)
     t1 = time.perf_counter()
-    for done in run_tasks(again, solver_only, jobs=jobs, scheduler=scheduler, solver=solver):
+    for done in run_tasks(
+        again, solver_only, jobs=jobs, scheduler=scheduler, solver=solver, progress=progress
+    ):
         planc = first[(done.key, done.seed)]
         if done.status != planc.status:
             raise SolverError(
@@ -175,6 +178,54 @@ def warm_up(solver: str) -> None:
     run(random_scene((10, 10, 10), 2, 6, 0, clearance=1), batch_solver(solver), presolve=False)
 
 
+class Progress:
+    """How far a long run is, on stderr: a tqdm bar on a terminal; off one (a log, a CI
+    job), a line every `every` seconds: done / total, the rate and the time left; nothing
+    with `on` False (`--quiet`)."""
+
+    def __init__(
+        self, total: int, on: bool = True, every: float = 30.0, stream: Any = None, clock: Any = None
+    ) -> None:
+        clock = time.monotonic if clock is None else clock
+        self.stream = sys.stderr if stream is None else stream
+        self.total, self.done, self.every, self.clock = total, 0, every, clock
+        self.started = self.last = clock()
+        terminal = on and total > 0 and self.stream.isatty()
+        self.lines = on and total > 0 and not terminal
+        self.bar = None
+        if terminal:
+            from tqdm import tqdm
+
+            self.bar = tqdm(total=total, unit="scene", file=self.stream)
+
+    def update(self) -> None:
+        self.done += 1
+        if self.bar is not None:
+            self.bar.update()
+        elif self.lines and (self.clock() - self.last >= self.every or self.done == self.total):
+            self.last = self.clock()
+            spent = max(self.last - self.started, 1e-9)
+            rate = self.done / spent
+            left = (self.total - self.done) / rate if rate else 0.0
+            print(
+                f"planc: {self.done:,}/{self.total:,} scenes, {rate:.1f} per s, {_duration(left)} left",
+                file=self.stream,
+                flush=True,
+            )
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+
+
+def _duration(seconds: float) -> str:
+    if seconds < 90:
+        return f"{seconds:.0f} s"
+    if seconds < 5400:
+        return f"{seconds / 60:.0f} min"
+    return f"{seconds / 3600:.1f} h"
+
+
 def run_tasks(
     tasks: Sequence[Any],
     work: Callable[[Any], Any],
@@ -183,15 +234,15 @@ def run_tasks(
     scheduler: str | None = None,
     solver: str | None = None,
     chunksize: int = 4,
+    progress: bool = True,
 ) -> Iterator[Any]:
     """`work(task)` for every task: here, in `jobs` worker processes (in order), or on the
     dask.distributed cluster at `scheduler` (as they finish).  With `solver`, each local
-    worker is warmed up first (`warm_up`).  A progress bar on a terminal."""
-    from tqdm import tqdm
-
+    worker is warmed up first (`warm_up`).  How far it is on stderr (`Progress`) unless
+    `progress` is False."""
     if solver is not None and scheduler is None and tasks and jobs <= 1:
         warm_up(solver)
-    bar = tqdm(total=len(tasks), unit="scene", disable=not tasks or not sys.stderr.isatty(), file=sys.stderr)
+    bar = Progress(len(tasks), progress)
     if scheduler is not None:
         outcomes = _on_cluster(tasks, work, scheduler)
     elif jobs <= 1:

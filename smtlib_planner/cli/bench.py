@@ -30,6 +30,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--seeds", type=int, default=100, help="scenes per row (100, as the paper)")
     p.add_argument("--solver", metavar="NAME", help="solver (default: the fastest installed)")
     p.add_argument("--jobs", type=int, default=1, help="worker processes (1)")
+    p.add_argument(
+        "--quiet", action="store_true", help="no progress (a bar on a terminal, else a line every 30 s)"
+    )
     p.add_argument("--timeout", type=seconds, help="limit on each solver call")
     p.add_argument("--out", required=True, metavar="DIR", help="output folder")
     p.add_argument(
@@ -70,6 +73,7 @@ def _run(args: argparse.Namespace) -> int:
         budget = args.budget or 1.0
         peers(
             rows, args.out, seeds=args.seeds, budget=budget, jobs=args.jobs, scheduler=args.scheduler,
+            progress=not args.quiet,
             ompl_log=args.ompl_log,
         )  # fmt: skip
         print(f"wrote {os.path.join(args.out, 'peers.csv')} and {os.path.join(args.out, 'peers.md')}")
@@ -85,6 +89,7 @@ def _run(args: argparse.Namespace) -> int:
         jobs=args.jobs,
         timeout=args.timeout,
         scheduler=args.scheduler,
+        progress=not args.quiet,
         ompl_log=args.ompl_log,
     )
     print(f"wrote {csv_path} and {csv_path[:-4]}.png")
@@ -103,6 +108,7 @@ def _table1(args: argparse.Namespace, rows: list[tuple[int, int, int]], solver: 
         jobs=args.jobs,
         timeout=args.timeout,
         scheduler=args.scheduler,
+        progress=not args.quiet,
         clock=clock,
         ompl_log=args.ompl_log,
     )

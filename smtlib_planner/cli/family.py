@@ -36,6 +36,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         help="which families (tablei,phase,length,incremental)",
     )
     p.add_argument("--jobs", type=int, default=1, help="worker processes (1)")
+    p.add_argument(
+        "--quiet", action="store_true", help="no progress (a bar on a terminal, else a line every 30 s)"
+    )
     p.add_argument("--scheduler", metavar="ADDRESS", help="a dask.distributed cluster instead of --jobs")
     p.add_argument("--timeout", type=seconds, default=60.0, help="limit on each status solve (60 s)")
     p.add_argument(
@@ -63,6 +66,7 @@ def _run(args: argparse.Namespace) -> int:
     manifest = family(
         args.out, rows, seeds=args.seeds, scenes=args.scenes, maps=args.maps, families=chosen,
         jobs=args.jobs, scheduler=args.scheduler, timeout=args.timeout, fresh=args.fresh,
+        progress=not args.quiet,
     )  # fmt: skip
     counts = collections.Counter((r["family"], r["logic"], _status(r["status"])) for r in manifest)
     shown = ", ".join(f"{f}/{lg} {st} {n}" for (f, lg, st), n in sorted(counts.items()))

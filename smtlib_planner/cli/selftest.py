@@ -28,7 +28,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         help="run the scenes on a dask.distributed cluster (e.g. tcp://host:8786) instead of --jobs "
         "local processes; its workers need planc and the solvers installed (pip install 'planc[dask]')",
     )
-    p.add_argument("--quiet", action="store_true", help="no progress lines")
+    p.add_argument(
+        "--quiet", action="store_true", help="no progress (a bar on a terminal, else a line every 30 s)"
+    )
 
 
 def run(args: argparse.Namespace) -> int:

@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 
 from ..errors import GridTooLarge, SolverError
 from ..numbers import Num, json_number
-from ..scene.model import Frame, Point, Scene
+from ..scene.model import Frame, Point, Scene, drawing
 from ..smt.encode import SHARED, EncodeOptions, declared_logic
 from ..smt.formula import Problem
 from ..solvers.base import Adapter, Answer, Job
@@ -127,16 +127,12 @@ class Result(NamedTuple):
         """The result on its scene as a matplotlib Figure (on `ax` when given; `plot.figure`)."""
         if self.scene is None:
             raise ValueError("this result carries no scene to draw it on")
-        from ..plot import figure
-
-        return figure(self.scene, self.to_dict(), ax)
+        return drawing().figure(self.scene, self.to_dict(), ax)
 
     def _repr_png_(self) -> bytes | None:
         if self.scene is None:
             return None
-        from ..plot import png
-
-        return png(self.scene, self.to_dict())
+        return drawing().png(self.scene, self.to_dict())
 
     def __repr__(self) -> str:
         return f"Result(status={self.status!r}, solver={self.solver!r}, segments={self.segments})"

@@ -18,7 +18,7 @@ import os
 import warnings
 from typing import Any, NamedTuple
 
-from ..errors import SceneError, SceneProblem
+from ..errors import SceneError, SceneProblem, UsageError
 from .cover import cover
 from .model import Box, Frame, Scene
 
@@ -162,9 +162,8 @@ def scen_of(path: str) -> str:
     folder, stem = os.path.split(os.path.splitext(path)[0])
     found = sorted(f for f in os.listdir(folder or ".") if f.startswith(stem) and f.endswith(".scen"))
     if not found:
-        raise _fail(
-            path, 0, "", f"no {stem}*.scen problem list beside it: give --scen FILE, or --start and --goal"
-        )
+        give = "give --scen FILE, or --start and --goal"
+        raise UsageError(f"{path}: no {stem}*.scen problem list beside it: {give}")
     return os.path.join(folder, found[0])
 
 

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any, Literal, NamedTuple
 
 from ..numbers import Num, decimal
@@ -44,6 +44,24 @@ class Frame(NamedTuple):
 
     def world(self, point: Sequence[Num]) -> tuple[Num, ...]:
         return tuple(o + s * v for o, s, v in zip(self.origin, self.step, point, strict=True))
+
+
+class Drawing(NamedTuple):
+    """How `Scene.plot` and `Result.plot` draw: `plot.figure` and `plot.png`."""
+
+    figure: Callable[[Any, dict[str, Any] | None, Any], Any]
+    png: Callable[[Any, dict[str, Any] | None], bytes]
+
+
+# Installed once, when the package is imported (`smtlib_planner/__init__.py`), from `plot`,
+# a later layer of the pipeline, so that the model imports nothing above it.
+DRAWING: list[Drawing] = []
+
+
+def drawing() -> Drawing:
+    if not DRAWING:  # pragma: no cover - the package's __init__ always runs first
+        raise RuntimeError("smtlib_planner installs its drawing when it is imported")
+    return DRAWING[0]
 
 
 _LAST_ZONES: tuple[tuple[Box, ...], Num, list[Zone]] | None = None
@@ -94,14 +112,10 @@ class Scene(NamedTuple):
 
     def plot(self, ax: Any = None) -> Any:
         """The scene as a matplotlib Figure (drawn on `ax` when given; `plot.figure`)."""
-        from ..plot import figure
-
-        return figure(self, None, ax)
+        return drawing().figure(self, None, ax)
 
     def _repr_png_(self) -> bytes:
-        from ..plot import png
-
-        return png(self)
+        return drawing().png(self, None)
 
     def to_yaml(self) -> str:
         """The scene as a scene file that `load_scene` reads back to an equal scene
