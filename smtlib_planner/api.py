@@ -244,16 +244,21 @@ def benchmark_info(
     timeout: float | None = 60,
     options: EncodeOptions = SHARED,
 ) -> BenchmarkInfo:
-    """The header of `scene`'s benchmark file; its status decided by solving unless given."""
+    """The header of `scene`'s benchmark file; its status decided by solving, and a status
+    given is checked the same way: a sat or unsat the solvers contradict is a `UsageError`
+    (one they cannot decide in `timeout` stays as given, and the file names no solver that
+    checked it; `unknown` may always be given)."""
     if category not in CATEGORIES:
         raise UsageError(f"category {category!r}: choose {', '.join(CATEGORIES)}")
-    if status is None:
-        status = benchmark_status(scene, timeout, options)[0]
-    elif status not in STATUSES:
+    if status is not None and status not in STATUSES:
         raise UsageError(f"status {status!r}: choose {', '.join(STATUSES)}")
+    decided, seconds = benchmark_status(scene, timeout, options)
+    if status in ("sat", "unsat") and decided != "unknown" and status != decided:
+        raise UsageError(f"status {status}: the solvers ({', '.join(seconds)}) say {decided}")
+    checked = tuple(seconds) if decided != "unknown" else ()
     from .smt.benchmark import source
 
-    return BenchmarkInfo(status, category, source(scene, options.encoding))
+    return BenchmarkInfo(status or decided, category, source(scene, options.encoding, checked, timeout))
 
 
 def benchmark_status(

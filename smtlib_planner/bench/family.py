@@ -214,7 +214,10 @@ def write_one(task: tuple[str, Instance, str, str, float]) -> tuple[str, dict[st
     else:
         options = EncodeOptions(instance.encoding)
         status, seconds = benchmark_status(scene, timeout, options)
-        info = BenchmarkInfo(status, instance.category, benchmark_source(scene, instance.encoding))
+        checked = tuple(seconds) if status != "unknown" else ()
+        info = BenchmarkInfo(
+            status, instance.category, benchmark_source(scene, instance.encoding, checked, timeout)
+        )
         buffer = io.StringIO()
         emit(scene, buffer, options, benchmark=info)
         text = buffer.getvalue()
@@ -250,7 +253,7 @@ def incremental_text(
     checked by running it through yices and z3, which must print exactly those answers:
     the text, its statuses joined, and each solver's seconds."""
     problem = Job(scene).problem
-    info = BenchmarkInfo("", category, benchmark_source(scene))
+    info = BenchmarkInfo("", category, benchmark_source(scene, checked=INCREMENTAL, time_limit=timeout))
     buffer = io.StringIO()
     write_problem(
         problem, describe(scene, SHARED), buffer.write, declared_logic(scene), ending=False, benchmark=info

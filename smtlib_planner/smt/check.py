@@ -180,6 +180,8 @@ def _body(commands: list[SExpr], logic: str) -> list[str]:
             unknown = [v for v in cmd[1] if not checker.var(v)]
             if unknown:
                 problems.append(f"get-value of undeclared {unknown[:3]}")
+        elif cmd[0] in ("push", "pop") and cmd[1:] == ["1"]:
+            pass  # a check's scope (incremental files)
         elif cmd[0] not in ("set-option", "set-logic", "set-info", "check-sat", "exit"):
             problems.append(f"command {i + 1}: unexpected {cmd[0]!r}")
     bad_sorts = sorted({s for s in sorts.values() if s not in (checker.num_sort, "Bool")})

@@ -340,8 +340,11 @@ def write_problem(
         logic = logic or logic_of(problem)
     elif logic is None:
         raise ValueError("a streamed formula needs its logic declared up front")
-    head = _benchmark_head(benchmark, logic) if benchmark is not None else _options(logic)
-    write("\n".join(_head(problem, header, logic, head)) + "\n")
+    if benchmark is not None:  # the library's header first, the comments after it
+        head = _head(problem, header, logic, [], _benchmark_head(benchmark, logic))
+    else:
+        head = _head(problem, header, logic, _options(logic))
+    write("\n".join(head) + "\n")
     printer = Printer()
     chunk = _assert_lines(assertions, printer, write, chunk_size, shapes)
     if ending:
@@ -382,9 +385,11 @@ def _benchmark_head(info: BenchmarkInfo, logic: str) -> list[str]:
     ]
 
 
-def _head(problem: Problem, header: Iterable[str], logic: str, commands: list[str]) -> list[str]:
-    """Comments, the first commands, the declarations."""
-    head = [f"; {_comment(line)}" for line in header]
+def _head(
+    problem: Problem, header: Iterable[str], logic: str, commands: list[str], first: Sequence[str] = ()
+) -> list[str]:
+    """`first` (a benchmark's header), comments, the first commands, the declarations."""
+    head = [*first, *(f"; {_comment(line)}" for line in header)]
     head.append(f"; logic {logic}: every atom is {ATOM_KIND[logic]}")
     head.extend(commands)
     head.extend(f"(declare-fun {v} () {problem.sort})" for v in problem.variables)
@@ -464,12 +469,20 @@ def incremental_checks(
     bools: Sequence[str], nodes: Sequence[Node], checks: Sequence[tuple[Sequence[str], str]]
 ) -> str:
     """An incremental benchmark's tail: declare `bools`, assert `nodes`, then each check
-    `(check-sat-assuming ...)` preceded by its `(set-info :status ...)`, and `(exit)`."""
+    in a scope of its own, as the library's incremental benchmarks have them and SMT-COMP's
+    scrambler reads them: `(push 1)`, its literals asserted, its `(set-info :status ...)`,
+    `(check-sat)`, `(pop 1)`; then `(exit)`."""
     printer = Printer()
     lines = [f"(declare-fun {b} () Bool)" for b in bools]
     lines += assert_lines(printer, nodes)
     for assume, status in checks:
-        lines += [f"(set-info :status {status})", check_sat(assume)]
+        lines += [
+            "(push 1)",
+            *(f"(assert {a})" for a in assume),
+            f"(set-info :status {status})",
+            "(check-sat)",
+        ]
+        lines.append("(pop 1)")
     lines.append("(exit)")
     return "\n".join(lines) + "\n"
 
