@@ -185,3 +185,33 @@ def test_bad_maps_on_the_command_line(tmp_path: Path) -> None:
         assert bad in done.stderr and not out.exists()
     solved = planc("--solve", "scenes/drone-building.yaml", "--encoding", "stair")
     assert solved.returncode == 2 and "planar" in solved.stderr and solved.stdout == ""
+
+
+def test_a_blocked_draw_is_drawn_again_and_named_so() -> None:
+    from smtlib_planner.bench.family import RESAMPLE, drawn
+    from smtlib_planner.planner.path import blocked_reason
+    from smtlib_planner.scene.generate import random_scene
+
+    first = random_scene((160, 160, 160), 128, 14, 0)
+    assert blocked_reason(first) is not None  # the first draw of this seed is blocked
+    again = drawn(160, 128, 14, 0)
+    assert again is not None and blocked_reason(again) is None
+    assert again.name is not None and again.name.startswith("160x160x160-M128-seed0r")
+    free = random_scene((40, 40, 40), 2, 6, 1)
+    assert blocked_reason(free) is None and drawn(40, 2, 6, 1) == free  # a free first draw is kept
+    assert RESAMPLE == 20
+
+
+def test_the_summary_says_in_words_what_was_written() -> None:
+    from smtlib_planner.cli.family import summary
+
+    rows = [
+        {"family": "phase", "logic": "QF_IDL", "status": "sat"},
+        {"family": "phase", "logic": "QF_IDL", "status": "unsat"},
+        {"family": "incremental", "logic": "QF_IDL", "status": "sat,sat,unsat"},
+        {"family": "incremental", "logic": "QF_IDL", "status": "sat,unsat"},
+    ]
+    assert summary(rows) == [
+        "incremental: 2 files of 2-3 checks each (QF_IDL)",
+        "phase: 1 sat, 1 unsat (QF_IDL)",
+    ]

@@ -125,13 +125,30 @@ def instances(rows: Sequence[Row], seeds: int, families: Sequence[str] = DEFAULT
     for row in rows:
         w, m, n = row
         for seed in range(seeds):
-            scene = random_scene((w, w, w), m, n, seed)
-            if blocked_reason(scene) is not None:
+            found = drawn(w, m, n, seed)
+            if found is None:
                 continue
             if "tablei" in families:
-                out.append(Instance("tablei", "random", _named(scene, "tablei"), row, seed))
-            out += _pairs(scene, row, seed, families)
+                out.append(Instance("tablei", "random", _named(found, "tablei"), row, seed))
+            out += _pairs(found, row, seed, families)
     return out
+
+
+RESAMPLE = 20  # draws of a random scene tried until its start and goal are free
+
+
+def drawn(w: int, m: int, n: int, seed: int) -> Scene | None:
+    """The `seed`-th Table I scene of the row, drawn again (at most RESAMPLE times) while
+    its start or goal lies in a zone, so a dense row still gives scenes; the name says
+    which draw it is (`...-seed3` the first, `...-seed3r2` the third).  None when every
+    draw is blocked."""
+    for draw in range(RESAMPLE):
+        scene = random_scene((w, w, w), m, n, seed + draw * 1_000_003)
+        if blocked_reason(scene) is None:
+            name = scene.name or ""
+            first = name.rsplit("-seed", 1)[0]
+            return scene._replace(name=f"{first}-seed{seed}" + (f"r{draw}" if draw else ""))
+    return None
 
 
 def _pairs(scene: Scene, row: Row, seed: int, families: Sequence[str]) -> list[Instance]:

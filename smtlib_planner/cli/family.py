@@ -68,12 +68,26 @@ def _run(args: argparse.Namespace) -> int:
         jobs=args.jobs, scheduler=args.scheduler, timeout=args.timeout, fresh=args.fresh,
         progress=not args.quiet,
     )  # fmt: skip
-    counts = collections.Counter((r["family"], r["logic"], _status(r["status"])) for r in manifest)
-    shown = ", ".join(f"{f}/{lg} {st} {n}" for (f, lg, st), n in sorted(counts.items()))
-    print(f"family: {len(manifest)} files in {args.out} ({shown}); manifest {args.out}/manifest.csv")
+    print(f"family: {len(manifest)} files in {args.out}; manifest {args.out}/manifest.csv")
+    for line in summary(manifest):
+        print(f"  {line}")
     return 0
 
 
-def _status(text: str) -> str:
-    """A file's status, or an incremental file's count of checks."""
-    return text if "," not in text else f"{text.count(',') + 1} checks"
+def summary(manifest: list[dict[str, str]]) -> list[str]:
+    """Per family, in words: how many files of each status (an incremental file: how many
+    checks), in which logics."""
+    by_family: dict[str, list[dict[str, str]]] = collections.defaultdict(list)
+    for row in manifest:
+        by_family[row["family"]].append(row)
+    out = []
+    for name, rows in sorted(by_family.items()):
+        logics = ", ".join(sorted({r["logic"] for r in rows}))
+        checks = [r["status"].count(",") + 1 for r in rows if "," in r["status"]]
+        if checks:
+            words = f"{len(rows)} files of {min(checks)}-{max(checks)} checks each"
+        else:
+            statuses = collections.Counter(r["status"] for r in rows)
+            words = ", ".join(f"{n} {s}" for s, n in sorted(statuses.items()))
+        out.append(f"{name}: {words} ({logics})")
+    return out
