@@ -88,6 +88,9 @@ def _box_faces(lo: Sequence[float], hi: Sequence[float]) -> list[list[tuple[floa
     return [[corners[i] for i in face] for face in faces]
 
 
+ZONES_SHOWN = 300  # obstacles up to which a plan draws the clearance zones' outlines too
+
+
 def _planar(
     ax: Any,
     scene: Scene,
@@ -95,31 +98,66 @@ def _planar(
     smooth: list[list[float]],
     colours: dict[int, tuple[str, str]],
 ) -> None:
+    """A planar scene in world units when it has a frame (a ROS map's y points up): the
+    obstacles as one collection (the blocking ones as another), the zones' outlines up to
+    ZONES_SHOWN obstacles, then the path, start and goal on top; the legend outside."""
+    from matplotlib.collections import PatchCollection
     from matplotlib.patches import Rectangle
 
+    world = _to_world(scene)
     d = _f(scene.clearance)
-    w, h = (_f(v) for v in scene.space)
-    ax.add_patch(Rectangle((0, 0), w, h, fill=False, edgecolor="black", linewidth=1))
-    for i, box in enumerate(scene.obstacles):
-        (x0, y0), (x1, y1) = ([_f(v) for v in box.lo], [_f(v) for v in box.hi])
-        face, edge = colours.get(i, OBSTACLE)
-        label = "blocking" if i == min(colours, default=-1) else None
-        ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, facecolor=face, edgecolor=edge, label=label))
-        ax.add_patch(
-            Rectangle((x0 - d, y0 - d), x1 - x0 + 2 * d, y1 - y0 + 2 * d, fill=False, linestyle="--",
-                      edgecolor="#d08c00", linewidth=0.8)
-        )  # fmt: skip
+
+    def rect(lo: Sequence[Num], hi: Sequence[Num], grow: float = 0.0) -> Rectangle:
+        a, b = world([_f(v) - grow for v in lo]), world([_f(v) + grow for v in hi])
+        x0, y0, x1, y1 = min(a[0], b[0]), min(a[1], b[1]), max(a[0], b[0]), max(a[1], b[1])
+        return Rectangle((x0, y0), x1 - x0, y1 - y0)
+
+    ax.add_patch(_outline(rect((0, 0), scene.space)))
+    plain = [rect(b.lo, b.hi) for i, b in enumerate(scene.obstacles) if i not in colours]
+    face, edge = OBSTACLE
+    many = len(scene.obstacles) > ZONES_SHOWN  # a map's thousands of rectangles: no edges either
+    ax.add_collection(
+        PatchCollection(plain, facecolor=face, edgecolor=edge, linewidth=0 if many else 0.5, zorder=1)
+    )
+    if colours:
+        blocking = [rect(scene.obstacles[i].lo, scene.obstacles[i].hi) for i in sorted(colours)]
+        face, edge = next(iter(colours.values()))
+        ax.add_collection(PatchCollection(blocking, facecolor=face, edgecolor=edge, zorder=2))
+        ax.plot([], [], marker="s", linestyle="", color=face, label="blocking")
+    if len(scene.obstacles) <= ZONES_SHOWN and d > 0:
+        zones = [rect(b.lo, b.hi, d) for b in scene.obstacles]
+        ax.add_collection(PatchCollection(zones, facecolor="none", edgecolor="#d08c00", linestyle="--",
+                                          linewidth=0.8, zorder=1.5))  # fmt: skip
+    points = [world(p) for p in points]
+    smooth = [world(p) for p in smooth]
     if points and smooth:
-        ax.plot(*zip(*points, strict=True), color="#1f5fbf", linewidth=1, linestyle=":", label="path")
-        ax.plot(*zip(*smooth, strict=True), color="#1f5fbf", linewidth=2, label="smoothed")
+        ax.plot(
+            *zip(*points, strict=True), color="#1f5fbf", linewidth=1, linestyle=":", label="path", zorder=3
+        )
+        ax.plot(*zip(*smooth, strict=True), color="#1f5fbf", linewidth=2, label="smoothed", zorder=3)
     elif points:
-        ax.plot([p[0] for p in points], [p[1] for p in points], color="#1f5fbf", linewidth=2, marker=".")
-    ax.plot(*[_f(v) for v in scene.start], marker="o", color="green", markersize=9, label="start")
-    ax.plot(*[_f(v) for v in scene.goal], marker="*", color="red", markersize=13, label="goal")
-    ax.set_xlim(-0.03 * w, 1.03 * w)
-    ax.set_ylim(-0.03 * h, 1.03 * h)
+        ax.plot(*zip(*points, strict=True), color="#1f5fbf", linewidth=2, marker=".", label="path", zorder=3)
+    ax.plot(
+        *world(scene.start), marker="o", color="green", markersize=9, linestyle="", label="start", zorder=4
+    )
+    ax.plot(*world(scene.goal), marker="*", color="red", markersize=13, linestyle="", label="goal", zorder=4)
+    corners = [world((0, 0)), world(scene.space)]
+    (x0, x1), (y0, y1) = (sorted(c[k] for c in corners) for k in range(2))
+    pad_x, pad_y = 0.02 * (x1 - x0), 0.02 * (y1 - y0)
+    ax.set_xlim(x0 - pad_x, x1 + pad_x)
+    ax.set_ylim(y0 - pad_y, y1 + pad_y)
     ax.set_aspect("equal")
-    ax.legend(loc="upper left", fontsize=8)
+    unit = " (world)" if scene.frame is not None else ""
+    ax.set_xlabel("x" + unit)
+    ax.set_ylabel("y" + unit)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=8, borderaxespad=0)
+
+
+def _outline(r: Any) -> Any:
+    r.set_fill(False)
+    r.set_edgecolor("black")
+    r.set_linewidth(1)
+    return r
 
 
 def _spatial(
@@ -188,7 +226,9 @@ def figure(scene: Scene, result: dict[str, Any] | None = None, ax: Any = None) -
     points = _path_points(result)
     smooth = _smooth_points(result, points)
     if ax is None:
-        fig = Figure(figsize=(7, 6))
+        w, h = (_f(v) for v in scene.space[:2])
+        tall = 6.0 if scene.dim == 3 else min(max(6.0 * h / w + 1.0, 3.0), 9.0)  # a wide map: a low figure
+        fig = Figure(figsize=(7.5, tall), layout="constrained")
         ax = fig.add_subplot(1, 1, 1, **({"projection": "3d"} if scene.dim == 3 else {}))
         fig.suptitle(_title(scene, result))
     else:
