@@ -66,39 +66,18 @@ def blocked_in(scene: object, points: np.ndarray) -> np.ndarray:
     return out
 
 
+def slab(extents: tuple[float, float, float], centre: tuple[float, float, float]) -> trimesh.Trimesh:
+    """A closed box of `extents` about `centre`."""
+    return trimesh.creation.box(extents=extents, transform=trimesh.transformations.translation_matrix(centre))
+
+
 def office() -> trimesh.Trimesh:
     """A 10 x 10 x 3 room of walls 0.2 thick, with a door 1.2 wide and 2 high in the wall x = 5."""
-    parts = [
-        trimesh.creation.box(
-            extents=(10, 0.2, 3), transform=trimesh.transformations.translation_matrix((5, 0, 1.5))
-        ),
-        trimesh.creation.box(
-            extents=(10, 0.2, 3), transform=trimesh.transformations.translation_matrix((5, 10, 1.5))
-        ),
-        trimesh.creation.box(
-            extents=(0.2, 10, 3), transform=trimesh.transformations.translation_matrix((0, 5, 1.5))
-        ),
-        trimesh.creation.box(
-            extents=(0.2, 10, 3), transform=trimesh.transformations.translation_matrix((10, 5, 1.5))
-        ),
-        # the middle wall x = 5 with a door at 4.4 <= y <= 5.6, z <= 2
-        trimesh.creation.box(
-            extents=(0.2, 4.4, 3), transform=trimesh.transformations.translation_matrix((5, 2.2, 1.5))
-        ),
-        trimesh.creation.box(
-            extents=(0.2, 4.4, 3), transform=trimesh.transformations.translation_matrix((5, 7.8, 1.5))
-        ),
-        trimesh.creation.box(
-            extents=(0.2, 1.2, 1), transform=trimesh.transformations.translation_matrix((5, 5, 2.5))
-        ),
-        trimesh.creation.box(
-            extents=(10, 10, 0.2), transform=trimesh.transformations.translation_matrix((5, 5, 0))
-        ),
-        trimesh.creation.box(
-            extents=(10, 10, 0.2), transform=trimesh.transformations.translation_matrix((5, 5, 3))
-        ),
-    ]
-    return trimesh.util.concatenate(parts)
+    door = [  # the middle wall x = 5 with a door at 4.4 <= y <= 5.6, z <= 2
+        slab((0.2, 4.4, 3), (5, 2.2, 1.5)), slab((0.2, 4.4, 3), (5, 7.8, 1.5)),
+        slab((0.2, 1.2, 1), (5, 5, 2.5)),
+    ]  # fmt: skip
+    return trimesh.util.concatenate(office_walls() + door)
 
 
 def world_of(m: trimesh.Trimesh, source: str = "<mesh>") -> mesh.World:
@@ -131,9 +110,7 @@ def test_every_colliding_robot_position_is_blocked(
 
 
 def test_the_cover_is_conservative_for_closed_solids_and_voxels() -> None:
-    solid = trimesh.creation.box(
-        extents=(2, 2, 2), transform=trimesh.transformations.translation_matrix((2, 2, 2))
-    )
+    solid = slab((2, 2, 2), (2, 2, 2))
     world = world_of(solid)
     assert world.closed.all()
     covered = mesh.cover_world(world, 0.25, (0.2, 0.2, 0.2), (3.8, 3.8, 3.8), np.zeros(3), np.zeros(3),
@@ -181,27 +158,19 @@ def test_a_closed_room_is_unsat_at_every_n_the_grid_planner_can_tell() -> None:
 
 def office_walls() -> list[trimesh.Trimesh]:
     """A closed room: four walls, a floor and a ceiling."""
-    t = trimesh.transformations.translation_matrix
     return [
-        trimesh.creation.box(extents=(10, 0.2, 3), transform=t((5, 0, 1.5))),
-        trimesh.creation.box(extents=(10, 0.2, 3), transform=t((5, 10, 1.5))),
-        trimesh.creation.box(extents=(0.2, 10, 3), transform=t((0, 5, 1.5))),
-        trimesh.creation.box(extents=(0.2, 10, 3), transform=t((10, 5, 1.5))),
-        trimesh.creation.box(extents=(10, 10, 0.2), transform=t((5, 5, 0))),
-        trimesh.creation.box(extents=(10, 10, 0.2), transform=t((5, 5, 3))),
-    ]
+        slab((10, 0.2, 3), (5, 0, 1.5)), slab((10, 0.2, 3), (5, 10, 1.5)), slab((0.2, 10, 3), (0, 5, 1.5)),
+        slab((0.2, 10, 3), (10, 5, 1.5)), slab((10, 10, 0.2), (5, 5, 0)), slab((10, 10, 0.2), (5, 5, 3)),
+    ]  # fmt: skip
 
 
 def slot_world(folder: Path) -> Path:
     """A wall x = 5 with a slot 0.6 wide (y) and 2.4 high (z): a robot 2 x 0.4 x 0.4 long
     along x passes it as it is; turned 90 degrees about z (0.4 x 2 x 0.4) it does not."""
-    t = trimesh.transformations.translation_matrix
     parts = [
-        trimesh.creation.box(extents=(0.2, 4.7, 6), transform=t((5, 2.35, 3))),
-        trimesh.creation.box(extents=(0.2, 4.7, 6), transform=t((5, 7.65, 3))),
-        trimesh.creation.box(extents=(0.2, 0.6, 1.8), transform=t((5, 5, 0.9))),
-        trimesh.creation.box(extents=(0.2, 0.6, 1.8), transform=t((5, 5, 5.1))),
-    ]
+        slab((0.2, 4.7, 6), (5, 2.35, 3)), slab((0.2, 4.7, 6), (5, 7.65, 3)),
+        slab((0.2, 0.6, 1.8), (5, 5, 0.9)), slab((0.2, 0.6, 1.8), (5, 5, 5.1)),
+    ]  # fmt: skip
     trimesh.util.concatenate(parts).export(str(folder / "slot.stl"))
     trimesh.creation.box(extents=(2, 0.4, 0.4)).export(str(folder / "robot.stl"))
     return folder / "slot.stl"
@@ -258,9 +227,7 @@ def test_an_ompl_problem_passes_the_slot_only_in_the_orientation_that_fits(tmp_p
 
 
 def test_a_z_up_collada_world_is_turned_y_up_as_assimp_does(tmp_path: Path) -> None:
-    box = trimesh.creation.box(
-        extents=(1, 2, 3), transform=trimesh.transformations.translation_matrix((5, 1, 2))
-    )
+    box = slab((1, 2, 3), (5, 1, 2))
     text = trimesh.exchange.dae.export_collada(box).decode()
     (tmp_path / "w.dae").write_text(text.replace("<up_axis>Y_UP</up_axis>", "<up_axis>Z_UP</up_axis>"))
     trimesh.creation.box(extents=(0.2, 0.2, 0.2)).export(str(tmp_path / "r.stl"))

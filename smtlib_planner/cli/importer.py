@@ -140,14 +140,7 @@ def run(args: argparse.Namespace) -> int:
         )
     if grid.note:
         notes.append(grid.note)
-    text = "".join(f"# {line}\n" for line in notes) + scene.to_yaml()
-    _readable(text, args.output or "<stdout>")
-    if args.output is None:
-        with stdout_guard():
-            sys.stdout.write(text)
-            sys.stdout.flush()
-    else:
-        _write(args.output, text)
+    _emit("".join(f"# {line}\n" for line in notes) + scene.to_yaml(), args.output)
     print(f"planc import: {notes[1].split(';')[0]}; {notes[2]}", file=sys.stderr)
     return 0
 
@@ -165,6 +158,17 @@ def _segments(scene: Scene, given: int | None) -> tuple[int, str]:
     if answer.segments is None:
         return DEFAULT_SEGMENTS, "no path at any N (planc's grid planner): the goal is walled off"
     return max(answer.segments, 1), "the fewest with which a path exists (planc's grid planner)"
+
+
+def _emit(text: str, output: str | None) -> None:
+    """The scene file, checked to read back, to `output` (whole or not at all) or stdout."""
+    _readable(text, output or "<stdout>")
+    if output is None:
+        with stdout_guard():
+            sys.stdout.write(text)
+            sys.stdout.flush()
+    else:
+        _write(output, text)
 
 
 def _readable(text: str, source: str) -> None:
@@ -267,14 +271,7 @@ def run_world(args: argparse.Namespace) -> int:
         "is blocked (cover: conservative)",
         f"segments {segments}: {how}",
     ]
-    text = "".join(f"# {line}\n" for line in notes) + scene.to_yaml()
-    _readable(text, args.output or "<stdout>")
-    if args.output is None:
-        with stdout_guard():
-            sys.stdout.write(text)
-            sys.stdout.flush()
-    else:
-        _write(args.output, text)
+    _emit("".join(f"# {line}\n" for line in notes) + scene.to_yaml(), args.output)
     print(
         f"planc import: {notes[1].split(';')[0]}; looseness {loose:.1%}; {seconds:.2f} s; {notes[3]}",
         file=sys.stderr,
