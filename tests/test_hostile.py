@@ -1,7 +1,7 @@
 """The adversarial table: what a hostile user, file or solver can do, and what planc does.
 
 Each case runs planc as a user does and checks the exit code, that stderr is one line
-(no traceback), and that no file is left behind or destroyed.  The README's Reliability
+(no traceback), and that no file is left behind or destroyed.  docs/reliability.md's
 section lists the same cases.  Numbers in the ids are the items of the issue that found
 them."""
 

@@ -5,7 +5,7 @@ answer, and every path they return passes the validator (the runner checks it).
 
 The budgets favour the cheap ways: a session or an in-process solver answers a scene in
 about a millisecond, a process per script costs its start.  Thousands more scenes of
-every kind go through `planc selftest` (README, Reliability; benchmarks/records)."""
+every kind go through `planc selftest` (docs/reliability.md; benchmarks/records)."""
 
 from __future__ import annotations
 

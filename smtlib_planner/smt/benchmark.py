@@ -33,4 +33,4 @@ def source(
         *((f"Time limit: {time_limit:g} s (each status check)",) if time_limit else ()),
         f"Scene: {scene.name or '(unnamed)'}, {size}, {len(scene.obstacles)} obstacles, "
         f"N = {scene.segments}, d = {scene.clearance}, {limit}",
-    ) + ((f"Encoding: {encoding} (README, The encodings)",) if encoding != "shared" else ())
+    ) + ((f"Encoding: {encoding} (planc docs/encodings-and-strategies.md)",) if encoding != "shared" else ())

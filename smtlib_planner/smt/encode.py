@@ -16,7 +16,7 @@ Three encodings give the same answers:
   N+1 empty; one that starts along y leaves slot 1 empty; the one extra assertion is
   "slot 1 or slot N+1 is empty".  Formula (5) for a slot along x is then ``y <= lo_y or
   y >= hi_y or both x's below lo_x or both above hi_x``: 6 atoms, not 8, and no
-  equalities.  2.7-4x faster to solve on large Moving AI maps (BENCHMARKS.md, Decisions).
+  equalities.  2.7-4x faster to solve on large Moving AI maps (docs/decisions.md).
 
 Every coordinate is a variable minus the origin ``o``, so bounds against constants are
 difference atoms ``(op (- x o) c)`` and the text stays in QF_IDL/QF_RDL.
@@ -101,7 +101,7 @@ class EncodeOptions(NamedTuple):
     along one axis.  Not implied by (1)-(6), but it keeps every answer: two such segments
     merge into one that is clear (its span lies within theirs) and no longer, and an
     empty segment pads the end.  It spares the solver the many equivalent ways of
-    splitting one move (see BENCHMARKS.md, Decisions)."""
+    splitting one move (see docs/decisions.md)."""
 
     encoding: str = "shared"  # "shared", "paper" or "stair" (see the module doc)
     turns: bool = True
@@ -186,7 +186,7 @@ def _length(segs: list[Segment], lengths: list[str], limit: Num, stair: bool = F
     rather than one per segment bounded by every axis' difference, is what makes "no
     shorter path" proofs fast: where the solver has not yet decided which axis a segment
     moves along, one variable per segment would let it count a diagonal move as its
-    longest coordinate change only (50-100x slower proofs; BENCHMARKS.md, Decisions).
+    longest coordinate change only (50-100x slower proofs; docs/decisions.md).
     """
     out = []
     names = iter(lengths)

@@ -46,7 +46,7 @@ class SolverSpec(NamedTuple):
 QUIET = "(set-option :print-success false)\n"
 # z3's strategy for QF_IDL and QF_LIA first tries rewriting bounded integers into Booleans
 # and the like, which costs more than it saves on planc's formulas: its SMT core alone takes
-# 0.70-0.92x the time, 1.0x on the largest (BENCHMARKS.md, Decisions); a global option: it
+# 0.70-0.92x the time, 1.0x on the largest (docs/decisions.md); a global option: it
 # outlives (reset).  Known to z3 >= 4.12 (checked on 4.12.6), the least we install.
 Z3_OPTIONS = "(set-option :tactic.default_tactic smt)\n"
 

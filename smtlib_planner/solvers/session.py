@@ -37,7 +37,7 @@ from .process import (
 )
 
 # assertions per write, each write flushed: the solver starts parsing while planc is
-# still printing (BENCHMARKS.md, Decisions: 16 beat 512 by 8-22% end to end, and a flush
+# still printing (docs/decisions.md: 16 beat 512 by 8-22% end to end, and a flush
 # per write beat one per 4 kB by 0-9%)
 FLUSH_EVERY = 16
 # sent first, before set-logic, by incremental forms asked for unsat cores
