@@ -109,7 +109,10 @@ def plot_sweep(sweep: Sweep, table: list[dict[str, str]], path: str) -> None:
         curves = [("total_time_full", "-", ": all"), ("reach_time_full", ":", ": reachable")]
         curves += [("unreach_time_full", "-.", ": unreachable"), ("total_time", "--", ": all, end to end")]
         panels += [("time (s)", curves)]
+    from matplotlib.ticker import MaxNLocator
+
     fig, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 3.6), squeeze=False)
+    palette = plt.get_cmap("tab10" if len(sweep.rows) <= 10 else "tab20")  # a colour per row
     for ax, (label, panel) in zip(axes[0], panels, strict=True):
         for colour, row in enumerate(sweep.rows):
             mine = [r for r in table if (int(r["W"]), int(r["M"])) == row[:2]]
@@ -117,10 +120,17 @@ def plot_sweep(sweep: Sweep, table: list[dict[str, str]], path: str) -> None:
             for column, style, suffix in panel:
                 ys = [float(r[column]) for r in mine]
                 name = f"{row[0]}^3, M={row[1]}{suffix}"
-                ax.plot(xs, ys, linestyle=style, color=f"C{colour}", marker="o", markersize=2, label=name)
+                ax.plot(xs, ys, linestyle=style, color=palette(colour % palette.N), marker="o", markersize=2,
+                        label=name)  # fmt: skip
         ax.set_xlabel(
             {"N": "path segments N", "d": "minimum separation d", "L": "path length L"}[sweep.param]
         )
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))  # N, d and L are whole numbers
+        if label == "reachable benchmarks":  # a count: whole, from 0, at least up to 1
+            ax.yaxis.set_major_locator(MaxNLocator(integer=True))
+            ax.set_ylim(0, max(1.0, ax.get_ylim()[1]))
+        else:
+            ax.set_ylim(bottom=0)
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=6)
