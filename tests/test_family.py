@@ -215,3 +215,32 @@ def test_the_summary_says_in_words_what_was_written() -> None:
         "incremental: 2 files of 2-3 checks each (QF_IDL)",
         "phase: 1 sat, 1 unsat (QF_IDL)",
     ]
+
+
+def test_near_copies_are_told_apart() -> None:
+    from smtlib_planner.bench.family import NEAR, near_copy
+    from smtlib_planner.scene.model import Box, Scene
+
+    wall = (Box((5, 0), (5, 8)),)
+    a = Scene((20, 20), (1, 1), (15, 3), wall, 3)
+    assert near_copy(a, 3, a._replace(start=(1 + NEAR, 1), goal=(15, 3 - NEAR)), 3)  # a planted pair
+    assert near_copy(a, 3, a._replace(start=(15, 3), goal=(1, 1)), 3)  # the same trip backwards
+    assert not near_copy(a, 3, a._replace(start=(2 + NEAR, 1)), 3)
+    assert not near_copy(a, 3, a, 4)  # another k is another question
+    empty = a._replace(obstacles=())
+    assert near_copy(empty, 2, empty._replace(start=(19, 19), goal=(0, 0)), 2)  # an empty map: one per k
+
+
+def test_map_problems_are_the_hardest_and_no_two_alike() -> None:
+    from smtlib_planner.bench.family import MAP_PROBLEMS, map_instances, near_copy
+
+    maze = str(ROOT / "scenes" / "maps" / "maze-32-32-4.map")
+    scenes = [i.scene for i in map_instances([maze]) if i.family == "maps"]
+    k_of: dict[str, int] = {}  # each problem comes at k (sat) and k - 1 (unsat)
+    for scene in scenes:
+        stem = (scene.name or "").rsplit("-N", 1)[0]
+        k_of[stem] = max(k_of.get(stem, 0), scene.segments)
+    assert len(k_of) == MAP_PROBLEMS and len(scenes) == 2 * MAP_PROBLEMS
+    at_k = [s for s in scenes if s.segments == k_of[(s.name or "").rsplit("-N", 1)[0]]]
+    for i, a in enumerate(at_k):
+        assert not any(near_copy(a, a.segments, b, b.segments) for b in at_k[i + 1 :])

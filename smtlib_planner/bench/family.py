@@ -44,7 +44,7 @@ from typing import Any, NamedTuple
 from ..api import benchmark_status, load_scene
 from ..errors import GridTooLarge, SolverError, SolverUnavailable, UsageError
 from ..files import output
-from ..numbers import exact
+from ..numbers import Num, exact
 from ..planner.decider import empty_segments
 from ..planner.path import blocked_reason
 from ..scene.generate import random_scene, small_boxes_scene
@@ -88,9 +88,15 @@ MAP_PROBLEMS = 4  # problems per map, spread over its .scen (whose buckets grow 
 MAP_SEGMENTS = 400  # the grid planner's bound when it finds a map problem's fewest segments
 
 
+CANDIDATES = 24  # problems of a map's .scen measured (evenly spread) before MAP_PROBLEMS are kept
+NEAR = 4  # cells within which two problems' starts and goals make them near-copies (at the same k)
+
+
 def map_instances(paths: Sequence[str]) -> list[Instance]:
-    """The maps families' instances: per map, MAP_PROBLEMS problems of its `.scen` (the
-    last one and others evenly before it) at k and k - 1, in both planar encodings."""
+    """The maps families' instances: per map, the MAP_PROBLEMS hardest of CANDIDATES
+    problems of its `.scen` by their fewest segments k (the grid planner's; a `.scen` is
+    not always sorted by difficulty: the MAPF `*-random-*.scen` are shuffled), no two of
+    them near-copies (`near_copy`), at k and k - 1, in both planar encodings."""
     from ..scene.maps import read_map, read_scen, scen_of, to_scene
 
     out = []
@@ -98,20 +104,42 @@ def map_instances(paths: Sequence[str]) -> list[Instance]:
         grid = read_map(path)
         problems = read_scen(scen_of(path))
         stem = os.path.splitext(os.path.basename(path))[0]
-        picks = sorted({(len(problems) * (i + 1)) // MAP_PROBLEMS - 1 for i in range(MAP_PROBLEMS)} - {-1})
-        for index in picks:
+        step = max(1, len(problems) // CANDIDATES)
+        measured = []
+        for index in range(len(problems) - 1, -1, -step):
             scene, _ = to_scene(grid, problems[index], MAP_SEGMENTS, name=f"{stem}-p{index}")
             try:
                 k = solve_grid(scene).segments
             except GridTooLarge:
                 continue
-            if k is None or k < 2:
-                continue
+            if k is not None and k >= 2:
+                measured.append((k, index, scene))
+        kept: list[tuple[int, Scene]] = []
+        for k, _, scene in sorted(measured, key=lambda t: (-t[0], -t[1])):
+            if len(kept) < MAP_PROBLEMS and not any(near_copy(scene, k, other, j) for j, other in kept):
+                kept.append((k, scene))
+        for k, scene in kept:
             for n in (k, k - 1):
                 for family, encoding in (("maps", "shared"), ("maps-stair", "stair")):
                     named = _named(scene._replace(segments=n), family)
                     out.append(Instance(family, "industrial", named, None, None, encoding=encoding))
     return out
+
+
+def near_copy(a: Scene, k: int, b: Scene, j: int) -> bool:
+    """Whether two problems of one map are near-copies: the same fewest segments, and
+    starts and goals within NEAR cells (or a map with no obstacles, where any two problems
+    of one k differ in two constants only)."""
+    if k != j:
+        return False
+    if not a.obstacles:
+        return True
+
+    def within(u: tuple[Num, ...], v: tuple[Num, ...]) -> bool:
+        return all(abs(Fraction(p) - Fraction(q)) <= NEAR for p, q in zip(u, v, strict=True))
+
+    same = within(a.start, b.start) and within(a.goal, b.goal)
+    return same or (within(a.start, b.goal) and within(a.goal, b.start))
 
 
 def instances(rows: Sequence[Row], seeds: int, families: Sequence[str] = DEFAULT) -> list[Instance]:
