@@ -235,6 +235,7 @@ def _for_encoding(
 
 
 STATUS_SOLVERS = ("yices", "z3")  # two SMT solvers must agree; the grid planner too where cheap
+STATUS_FALLBACK = "cvc5"  # asked too when one of them runs out of time
 
 
 def benchmark_info(
@@ -264,14 +265,18 @@ def benchmark_info(
 def benchmark_status(
     scene: Scene, timeout: float | None = 60, options: EncodeOptions = SHARED
 ) -> tuple[str, dict[str, float]]:
-    """sat or unsat when the SMT solvers of `STATUS_SOLVERS` agree (each on the full
-    formula, no presolve; a path is checked) and so does the grid planner where its grid
-    is small enough; unknown when one runs out of time.  A disagreement is a
-    `SolverError`.  Also each solver's seconds."""
+    """sat or unsat when two methods agree and none disagrees: the SMT solvers of
+    `STATUS_SOLVERS` (each on the full formula, no presolve; a path is checked), cvc5 as
+    well when one of them runs out of `timeout`, and the grid planner (exact) where its
+    grid is small enough; unknown when fewer than two answer in time.  A disagreement is
+    a `SolverError`.  Also the seconds of each SMT solver that answered."""
     answers: dict[str, str] = {}
     seconds: dict[str, float] = {}
     job = Job(scene, options)
-    for name in STATUS_SOLVERS:
+    timed_out: list[str] = []
+    for name in (*STATUS_SOLVERS, STATUS_FALLBACK):
+        if name == STATUS_FALLBACK and not timed_out:
+            break
         adapter = get_solver(name)
         if not adapter.available():
             continue
@@ -280,7 +285,8 @@ def benchmark_status(
         except SolverError as exc:
             if "timed out" not in exc.message:
                 raise
-            return "unknown", seconds
+            timed_out.append(name)
+            continue
         answers[name], seconds[name] = result.status, result.times["total"]
     from .solvers.grid import solve_grid
 
@@ -290,10 +296,11 @@ def benchmark_status(
         pass
     except SolverError:  # the grid planner's own time limit: not a verdict
         pass
-    smt = [v for k, v in answers.items() if k != "grid"]
     if len(set(answers.values())) > 1:
         shown = ", ".join(f"{k} {v}" for k, v in answers.items())
         raise SolverError(f"solvers disagree on {scene.name or scene.source}: {shown}")
-    if len(answers) < 2 or not smt:
-        raise SolverUnavailable("a benchmark's status needs two solvers that agree: install yices and z3")
-    return smt[0], seconds
+    if len(answers) >= 2:
+        return next(iter(answers.values())), seconds
+    if timed_out:
+        return "unknown", seconds
+    raise SolverUnavailable("a benchmark's status needs two solvers that agree: install yices and z3")

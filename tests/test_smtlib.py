@@ -3,6 +3,7 @@ from __future__ import annotations
 from fractions import Fraction
 
 import pytest
+from conftest import ROOT
 
 from smtlib_planner.errors import SExprError
 from smtlib_planner.smt.check import check_text
@@ -132,3 +133,24 @@ def test_sexpr_numbers() -> None:
     with pytest.raises(SExprError):
         parse_all("(a (b)")
     assert parse_all('; comment\n(a |quoted sym| "str")') == [["a", "|quoted sym|", '"str"']]
+
+
+def test_a_status_survives_one_solver_running_out_of_time(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A time-out is no verdict: the others (cvc5 then, and the grid planner) still decide."""
+    from smtlib_planner import api as planc_api
+    from smtlib_planner.errors import SolverError
+    from smtlib_planner.planner import runner
+
+    real = runner.run
+    asked: list[str] = []
+
+    def slow_yices(scene, adapter, job, timeout, presolve=True):  # type: ignore[no-untyped-def]
+        asked.append(adapter.name)
+        if adapter.name == "yices":
+            raise SolverError("solver yices timed out after 1 s")
+        return real(scene, adapter, job, timeout, presolve=presolve)
+
+    monkeypatch.setattr(planc_api, "run", slow_yices)
+    scene = planc_api.load_scene(ROOT / "scenes" / "sealed-room.yaml")
+    status, seconds = planc_api.benchmark_status(scene, timeout=30)
+    assert status == "unsat" and "yices" not in seconds and asked == ["yices", "z3", "cvc5"]
