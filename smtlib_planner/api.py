@@ -16,6 +16,7 @@ library is serialised, `process.YICES_LOCK`).
 from __future__ import annotations
 
 import io
+import math
 import os
 import time
 from collections.abc import Mapping, Sequence
@@ -256,7 +257,7 @@ def benchmark_info(
     decided, seconds = benchmark_status(scene, timeout, options)
     if status in ("sat", "unsat") and decided != "unknown" and status != decided:
         raise UsageError(f"status {status}: the solvers ({', '.join(seconds)}) say {decided}")
-    checked = tuple(seconds) if decided != "unknown" else ()
+    checked = tuple(k for k, v in seconds.items() if not math.isinf(v)) if decided != "unknown" else ()
     from .smt.benchmark import source
 
     return BenchmarkInfo(status or decided, category, source(scene, options.encoding, checked, timeout))
@@ -269,7 +270,7 @@ def benchmark_status(
     `STATUS_SOLVERS` (each on the full formula, no presolve; a path is checked), cvc5 as
     well when one of them runs out of `timeout`, and the grid planner (exact) where its
     grid is small enough; unknown when fewer than two answer in time.  A disagreement is
-    a `SolverError`.  Also the seconds of each SMT solver that answered."""
+    a `SolverError`.  Also each SMT solver's seconds (inf: it ran out of time)."""
     answers: dict[str, str] = {}
     seconds: dict[str, float] = {}
     job = Job(scene, options)
@@ -286,6 +287,7 @@ def benchmark_status(
             if "timed out" not in exc.message:
                 raise
             timed_out.append(name)
+            seconds[name] = math.inf  # ran out of time: the manifest says so
             continue
         answers[name], seconds[name] = result.status, result.times["total"]
     from .solvers.grid import solve_grid

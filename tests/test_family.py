@@ -156,6 +156,8 @@ def test_the_maps_families(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> N
         k = fewest_runs(free, problems[index].start, problems[index].goal)
         assert row["status"] == ("sat" if int(row["N"]) >= k else "unsat"), row
         assert int(row["N"]) in (k, k - 1)
+        assert (row["map"], row["problem"], row["k"]) == ("maze-32-32-4", str(index), str(k))
+        assert row["yices_s"] and row["z3_s"] and row["cvc5_s"] == ""  # cvc5 only after a time-out
         text = (tmp_path / row["path"]).read_text()
         assert check_benchmark(text) == [], row["path"]
         assert ("Encoding: stair" in text) == (row["encoding"] == "stair")

@@ -153,4 +153,4 @@ def test_a_status_survives_one_solver_running_out_of_time(monkeypatch: pytest.Mo
     monkeypatch.setattr(planc_api, "run", slow_yices)
     scene = planc_api.load_scene(ROOT / "scenes" / "sealed-room.yaml")
     status, seconds = planc_api.benchmark_status(scene, timeout=30)
-    assert status == "unsat" and "yices" not in seconds and asked == ["yices", "z3", "cvc5"]
+    assert status == "unsat" and seconds["yices"] == float("inf") and asked == ["yices", "z3", "cvc5"]

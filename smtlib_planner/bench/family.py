@@ -35,6 +35,7 @@ import datetime
 import hashlib
 import io
 import json
+import math
 import os
 import time
 from collections.abc import Sequence
@@ -64,7 +65,7 @@ from .tasks import run_tasks, write_csv
 MAX_BYTES = 50 << 20  # the library's limit per file
 COLUMNS = [
     "path", "logic", "status", "category", "family", "name", "W", "M", "N", "d", "L", "seed",
-    "obstacles", "bytes", "sha256", "yices_s", "z3_s", "encoding",
+    "obstacles", "bytes", "sha256", "yices_s", "z3_s", "encoding", "cvc5_s", "map", "problem", "k",
 ]  # fmt: skip
 FAMILIES = ("tablei", "phase", "length", "incremental", "large")
 DEFAULT = FAMILIES[:4]  # large on request only
@@ -80,8 +81,9 @@ class Instance(NamedTuple):
     scene: Scene
     row: Row | None
     seed: int | None
-    fewest: int | None = None  # the fewest segments (the incremental family's questions)
+    fewest: int | None = None  # the fewest segments (the incremental family's questions; a map problem's k)
     encoding: str = "shared"
+    origin: tuple[str, int] | None = None  # a map problem's map and index in its .scen
 
 
 MAP_PROBLEMS = 4  # problems per map, spread over its .scen (whose buckets grow harder)
@@ -122,7 +124,8 @@ def map_instances(paths: Sequence[str]) -> list[Instance]:
             for n in (k, k - 1):
                 for family, encoding in (("maps", "shared"), ("maps-stair", "stair")):
                     named = _named(scene._replace(segments=n), family)
-                    out.append(Instance(family, "industrial", named, None, None, encoding=encoding))
+                    origin = (stem, int((scene.name or "").rsplit("-p", 1)[1]))
+                    out.append(Instance(family, "industrial", named, None, None, k, encoding, origin))
     return out
 
 
@@ -259,7 +262,7 @@ def write_one(task: tuple[str, Instance, str, str, float]) -> tuple[str, dict[st
     else:
         options = EncodeOptions(instance.encoding)
         status, seconds = benchmark_status(scene, timeout, options)
-        checked = tuple(seconds) if status != "unknown" else ()
+        checked = tuple(k for k, v in seconds.items() if not math.isinf(v)) if status != "unknown" else ()
         info = BenchmarkInfo(
             status, instance.category, benchmark_source(scene, instance.encoding, checked, timeout)
         )
@@ -283,7 +286,10 @@ def write_one(task: tuple[str, Instance, str, str, float]) -> tuple[str, dict[st
         "obstacles": str(len(scene.obstacles)), "bytes": str(len(text)),
         "sha256": hashlib.sha256(body.encode()).hexdigest(),
         "yices_s": _seconds(seconds, "yices"), "z3_s": _seconds(seconds, "z3"),
-        "encoding": instance.encoding,
+        "encoding": instance.encoding, "cvc5_s": _seconds(seconds, "cvc5"),
+        "map": instance.origin[0] if instance.origin else "",
+        "problem": str(instance.origin[1]) if instance.origin else "",
+        "k": "" if instance.fewest is None else str(instance.fewest),
     }  # fmt: skip
     return key, row
 
@@ -327,7 +333,10 @@ def incremental_text(
 
 
 def _seconds(times: dict[str, float], name: str) -> str:
-    return f"{times[name]:.5f}" if name in times else ""
+    """A solver's seconds, `timeout` where it ran out of time, blank where it was not asked."""
+    if name not in times:
+        return ""
+    return "timeout" if math.isinf(times[name]) else f"{times[name]:.5f}"
 
 
 PROGRESS = "family-progress.jsonl"  # OUT's record of finished tasks until the manifest is written
