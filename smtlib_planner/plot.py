@@ -20,13 +20,13 @@ from .numbers import Num
 from .planner.smooth import arc_points
 from .scene.model import Scene
 
-FORMATS = (".png", ".svg")
+FORMATS = (".png", ".svg", ".html")  # .html: an interactive view (plotly, self-contained)
 
 
 def check_target(path: str) -> None:
     """Refuse an unsupported picture format before any work is done."""
     if os.path.splitext(path)[1].lower() not in FORMATS:
-        raise UsageError(f"--plot: {path!r} must end in .png or .svg")
+        raise UsageError(f"--plot: {path!r} must end in .png, .svg or .html")
 
 
 OBSTACLE = ("#8c8c8c", "#555555")  # face, edge
@@ -249,10 +249,134 @@ def png(scene: Scene, result: dict[str, Any] | None = None) -> bytes:
 
 
 def plot(scene: Scene, result: dict[str, Any], path: str) -> None:
-    """Draw `scene` with the path of `result` (a --format json result) into `path`."""
+    """Draw `scene` with the path of `result` (a --format json result) into `path` (a
+    picture, or with .html the interactive view, `view`)."""
     check_target(path)
-    fig = figure(scene, result)
     from .files import output
+
+    if path.lower().endswith(".html"):
+        text = view(scene, result)
+        with output(path, encoding="utf-8") as out:
+            out.write(text)
+        return
+    fig = figure(scene, result)
 
     with output(path, "wb") as out:
         fig.savefig(out, dpi=110, format=os.path.splitext(path)[1][1:].lower())
+
+
+def view(scene: Scene, result: dict[str, Any] | None = None) -> str:
+    """One self-contained HTML page (plotly.js inlined: no network when it is opened) where
+    a 3D scene turns and zooms and a 2D one pans: the obstacles, the blocking ones, the
+    path, start and goal, and the clearance zones on demand (click "zones" in the legend);
+    in world units when the scene has a frame."""
+    import plotly.graph_objects as go
+
+    result = result or {}
+    world = _to_world(scene)
+    colours = _colours(result)
+    points = [world(p) for p in _path_points(result)]
+    d = _f(scene.clearance)
+    fig = go.Figure()
+    groups = [("obstacles", [i for i in range(len(scene.obstacles)) if i not in colours], OBSTACLE, True)]
+    groups.append(("blocking", sorted(colours), BLOCKING, True))
+    if scene.dim == 2:
+        for name, indices, (face, edge), shown in groups:
+            if indices:
+                fig.add_trace(_rectangles(go, scene, world, indices, 0.0, name, face, edge, shown))
+        if d > 0:
+            every = list(range(len(scene.obstacles)))
+            fig.add_trace(
+                _rectangles(go, scene, world, every, d, "zones", "rgba(0,0,0,0)", "#d08c00", "legendonly")
+            )
+        if points:
+            xs, ys = zip(*points, strict=True)
+            fig.add_trace(
+                go.Scatter(
+                    x=xs, y=ys, mode="lines+markers", name="path", line={"color": "#1f5fbf", "width": 3}
+                )
+            )
+        for name, p, symbol, colour in (
+            ("start", scene.start, "circle", "green"),
+            ("goal", scene.goal, "star", "red"),
+        ):
+            x, y = world(p)
+            fig.add_trace(
+                go.Scatter(
+                    x=[x],
+                    y=[y],
+                    mode="markers",
+                    name=name,
+                    marker={"symbol": symbol, "size": 14, "color": colour},
+                )
+            )
+        fig.update_yaxes(scaleanchor="x", scaleratio=1)
+    else:
+        for name, indices, (face, _), _shown in groups:
+            if indices:
+                fig.add_trace(_boxes3d(go, scene, world, indices, name, face))
+        if points:
+            xs, ys, zs = zip(*points, strict=True)
+            fig.add_trace(
+                go.Scatter3d(
+                    x=xs, y=ys, z=zs, mode="lines+markers", name="path", line={"color": "#1f5fbf", "width": 6}
+                )
+            )
+        for name, p, colour in (("start", scene.start, "green"), ("goal", scene.goal, "red")):
+            x, y, z = world(p)
+            fig.add_trace(
+                go.Scatter3d(
+                    x=[x], y=[y], z=[z], mode="markers", name=name, marker={"size": 6, "color": colour}
+                )
+            )
+        fig.update_layout(scene={"aspectmode": "data"})
+    fig.update_layout(title=_title(scene, result).replace("\n", "<br>"), template="plotly_white")
+    return str(fig.to_html(include_plotlyjs=True, full_html=True))
+
+
+def _rectangles(
+    go: Any,
+    scene: Scene,
+    world: Any,
+    indices: list[int],
+    grow: float,
+    name: str,
+    face: str,
+    edge: str,
+    shown: Any,
+) -> Any:
+    """Rectangles as one filled trace (each a closed outline, None between): fast on thousands."""
+    xs: list[float | None] = []
+    ys: list[float | None] = []
+    for i in indices:
+        box = scene.obstacles[i]
+        (x0, y0), (x1, y1) = world([_f(v) - grow for v in box.lo]), world([_f(v) + grow for v in box.hi])
+        xs += [x0, x1, x1, x0, x0, None]
+        ys += [y0, y0, y1, y1, y0, None]
+    dash = "dash" if grow else "solid"
+    return go.Scatter(x=xs, y=ys, mode="lines", fill="toself", fillcolor=face, name=name, visible=shown,
+                      line={"color": edge, "width": 1, "dash": dash}, hoverinfo="name")  # fmt: skip
+
+
+def _boxes3d(go: Any, scene: Scene, world: Any, indices: list[int], name: str, face: str) -> Any:
+    """Boxes as one mesh: 8 corners and 12 triangles each."""
+    xs: list[float] = []
+    ys: list[float] = []
+    zs: list[float] = []
+    tri: list[tuple[int, int, int]] = []
+    faces = ((0, 1, 3), (0, 3, 2), (4, 6, 7), (4, 7, 5), (0, 4, 5), (0, 5, 1), (2, 3, 7), (2, 7, 6),
+             (0, 2, 6), (0, 6, 4), (1, 5, 7), (1, 7, 3))  # fmt: skip
+    for i in indices:
+        box = scene.obstacles[i]
+        lo, hi = world([_f(v) for v in box.lo]), world([_f(v) for v in box.hi])
+        base = len(xs)
+        for x in (lo[0], hi[0]):
+            for y in (lo[1], hi[1]):
+                for z in (lo[2], hi[2]):
+                    xs.append(x)
+                    ys.append(y)
+                    zs.append(z)
+        tri += [(base + a, base + b, base + c) for a, b, c in faces]
+    i_, j_, k_ = zip(*tri, strict=True)
+    return go.Mesh3d(x=xs, y=ys, z=zs, i=i_, j=j_, k=k_, color=face, opacity=0.35, name=name, showlegend=True,
+                     flatshading=True)  # fmt: skip

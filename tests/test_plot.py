@@ -52,7 +52,7 @@ def test_plot_saved_result_as_svg(tmp_path: Path) -> None:
 @pytest.mark.parametrize(
     ("args", "phrase"),
     [
-        (("--solve", "scenes/maze.yaml", "--plot", "out.jpg"), "must end in .png or .svg"),
+        (("--solve", "scenes/maze.yaml", "--plot", "out.jpg"), "must end in .png, .svg or .html"),
         (("scenes/maze.yaml", "--plot", "out.png"), "--plot needs --solve"),
         (("plot", "scenes/maze.yaml", "missing.json"), "missing.json: cannot read"),
         (("plot", "scenes/maze.yaml", "scenes/maze.yaml"), "not JSON"),

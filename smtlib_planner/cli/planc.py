@@ -71,7 +71,11 @@ def _solve_arguments(group: argparse._ArgumentGroup) -> list[argparse.Action]:
             help="limit on the solver's address space (a solver binary: set in its process only)",
         ),
         add("--format", choices=FORMATS, help="result format (default yaml)"),
-        add("--plot", metavar="FILE.png|FILE.svg", help="also draw the scene and the path"),
+        add(
+            "--plot",
+            metavar="FILE.png|.svg|.html",
+            help="also draw the scene and the path (.html: an interactive view)",
+        ),
         add(
             "--minimize",
             metavar="GOALS",

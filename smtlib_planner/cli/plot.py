@@ -17,7 +17,12 @@ DESCRIPTION = "Draw a scene and a saved result."
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("scene", metavar="SCENE", help="the scene file")
     p.add_argument("result", metavar="RESULT.json", help="the output of planc --solve --format json")
-    p.add_argument("-o", "--output", metavar="FILE.png|FILE.svg", help="picture (default: RESULT.png)")
+    p.add_argument(
+        "-o",
+        "--output",
+        metavar="FILE.png|.svg|.html",
+        help="picture or interactive view (default: RESULT.png)",
+    )
 
 
 def run(args: argparse.Namespace) -> int:

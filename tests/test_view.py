@@ -1,0 +1,68 @@
+"""The interactive view (`--plot FILE.html`): one self-contained page, drawn by a real
+headless browser (Debian's Chromium) with no error in its console.  `.ci/run` installs
+Chromium and sets PLANC_REQUIRE_BROWSER, so there the browser test cannot be skipped."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+from conftest import ROOT, planc
+
+FLAGS = [
+    "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+    "--disable-background-networking", "--disable-component-update", "--disable-sync",
+    "--virtual-time-budget=8000", "--enable-logging=stderr", "--v=0",
+]  # fmt: skip
+
+
+def browser() -> str:
+    found = shutil.which("chromium") or shutil.which("chromium-browser")
+    if found is None:
+        if os.environ.get("PLANC_REQUIRE_BROWSER"):
+            pytest.fail("PLANC_REQUIRE_BROWSER is set and no chromium is installed")
+        pytest.skip("no chromium here (.ci/run installs it)")
+    return found
+
+
+@pytest.mark.parametrize(
+    ("scene", "flags"), [("maze", []), ("drone-building", []), ("walled-in", ["--explain"])]
+)
+def test_the_html_view_is_drawn_by_a_browser(tmp_path: Path, scene: str, flags: list[str]) -> None:
+    page = tmp_path / f"{scene}.html"
+    done = planc("--solve", str(ROOT / "scenes" / f"{scene}.yaml"), *flags, "--plot", str(page))
+    assert done.returncode in (0, 1) and done.stderr == f"wrote {page}\n", done.stderr
+    text = page.read_text()
+    assert "Plotly.newPlot" in text  # plotly.js inlined: nothing fetched when the page opens
+    assert not any(tag in text for tag in ('<script src="http', "<script src='http", '<link href="http'))
+    chromium = browser()
+    profile = tmp_path / "profile"
+    dom = subprocess.run(
+        [chromium, *FLAGS, f"--user-data-dir={profile}", "--dump-dom", page.as_uri()],
+        capture_output=True, text=True, timeout=120,
+    )  # fmt: skip
+    assert dom.returncode == 0, dom.stderr[-2000:]
+    assert 'class="main-svg"' in dom.stdout  # plotly drew its plot into the page
+    assert "Uncaught" not in dom.stderr and ":ERROR:CONSOLE" not in dom.stderr, dom.stderr[-2000:]
+    shot = tmp_path / "shot.png"
+    window = ["--window-size=900,700", f"--screenshot={shot}"]
+    subprocess.run(
+        [chromium, *FLAGS, f"--user-data-dir={profile}", *window, page.as_uri()],
+        capture_output=True, text=True, timeout=120,
+    )  # fmt: skip
+    import matplotlib.image
+
+    image = matplotlib.image.imread(shot)
+    assert image.shape[0] >= 600 and image.std() > 0.05  # something is drawn, not a blank page
+
+
+def test_planc_plot_writes_the_view_too(tmp_path: Path) -> None:
+    result = tmp_path / "maze.json"
+    result.write_text(planc("--solve", str(ROOT / "scenes" / "maze.yaml"), "--format", "json").stdout)
+    page = tmp_path / "maze.html"
+    done = planc("plot", str(ROOT / "scenes" / "maze.yaml"), str(result), "-o", str(page))
+    assert done.returncode == 0 and page.read_text().lstrip().lower().startswith("<!doctype html>")
+    assert planc("--solve", "scenes/maze.yaml", "--plot", str(tmp_path / "x.gif")).returncode == 2
