@@ -5,26 +5,38 @@ from __future__ import annotations
 
 import re
 
+import pytest
 import yaml
 from conftest import ROOT, planc
 
+SAMPLES = [  # (page, the text before its sample, the command that prints it)
+    ("README.md", "`planc --solve` prints the result", ["--solve", "scenes/maze.yaml"]),
+    ("docs/command-line.md", "| ![warehouse aisles]", ["--solve", "scenes/maze.yaml"]),
+    (
+        "docs/encodings-and-strategies.md",
+        "## Explaining",
+        ["--solve", "--explain", "--solver", "yices", "scenes/walled-in.yaml"],
+    ),
+]
 
-def test_the_readme_result_is_what_planc_prints() -> None:
-    text = (ROOT / "README.md").read_text()
-    sample = re.search(r"`planc --solve` prints the result.*?```yaml\n(.*?)```", text, re.S)
-    assert sample is not None
+
+@pytest.mark.parametrize(("page", "before", "command"), SAMPLES)
+def test_a_sample_result_is_what_planc_prints(page: str, before: str, command: list[str]) -> None:
+    """Every line a sample shows is printed, in order ("..." elides lines; times aside)."""
+    text = (ROOT / page).read_text()
+    sample = re.search(re.escape(before) + r".*?```yaml\n(.*?)```", text, re.S)
+    assert sample is not None, page
     shown = [line for line in sample.group(1).splitlines() if line != "..."]
-    done = planc("--solve", "scenes/maze.yaml")
-    assert done.returncode == 0, done.stderr
+    done = planc(*command)
+    assert done.returncode in (0, 1), done.stderr
     printed = done.stdout.splitlines()
-    # the sample elides the middle of the path: every line it shows is printed, in order
     lines = iter(printed)
     for line in shown:
         if line.startswith("time:"):
             assert any(p.startswith("time: {compile: ") for p in printed)
             continue
-        assert line in lines, f"{line!r} is not what planc prints:\n{done.stdout}"
-    assert yaml.safe_load(done.stdout)["length"] == 178
+        assert line in lines, f"{page}: {line!r} is not what planc prints:\n{done.stdout}"
+    assert yaml.safe_load(done.stdout)["status"] in ("sat", "unsat")
 
 
 def test_the_pages_the_readme_names_exist() -> None:
