@@ -109,6 +109,34 @@ def test_every_colliding_robot_position_is_blocked(
     assert not (collide & ~blocked).any(), points[collide & ~blocked][:3]
 
 
+@given(
+    seed=st.integers(0, 10**6),
+    axis=st.integers(0, 2),
+    robot=st.sampled_from([0.0, 0.01, 0.05]),
+    resolution=st.sampled_from([0.13, 0.3]),
+)
+@examples(25)
+def test_flat_faces_and_thin_robots_make_valid_blocking_boxes(
+    seed: int, axis: int, robot: float, resolution: float
+) -> None:
+    """A face flat on an axis, off the lattice, with a robot thinner than a unit: each box
+    is a valid one (lo <= hi), and every robot position that meets the face is blocked."""
+    from smtlib_planner.scene.load import checked
+
+    rng = np.random.default_rng(seed)
+    tri = rng.random((2, 3, 3)) * 2
+    tri[:, :, axis] = rng.random((2, 1)) * 2  # each triangle in a plane of that axis
+    world = mesh.World(tri, np.zeros((0, 2, 3)), np.zeros(2, dtype=bool), "<flat>")
+    half = np.full(3, robot / 2)
+    covered = mesh.cover_world(world, resolution, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), half, half,
+                               ((-0.5, -0.5, -0.5), (2.5, 2.5, 2.5)), 4, "f")  # fmt: skip
+    checked(covered.scene)  # a scene planc reads back
+    origin = np.array([float(v) for v in covered.scene.frame.origin])  # type: ignore[union-attr]
+    weights = rng.dirichlet(np.ones(3), size=200)  # points on the faces, and robots there
+    on_faces = np.concatenate([weights @ t for t in tri])
+    assert blocked_in(covered.scene, on_faces - origin).all()
+
+
 def test_the_cover_is_conservative_for_closed_solids_and_voxels() -> None:
     solid = slab((2, 2, 2), (2, 2, 2))
     world = world_of(solid)

@@ -381,25 +381,21 @@ def cover_world(
     if not (np.isfinite(a).all() and np.isfinite(b).all() and (a >= 0).all() and (b >= 0).all()):
         raise fail(source, "--robot-size", "the robot's extents must be finite and >= 0")
     points = world.triangles.reshape(-1, 3) if len(world.triangles) else world.voxels.reshape(-1, 3)
-    if bounds is None:  # the world's box grown by the robot, out to multiples of R
-        lo_w = np.floor((points.min(axis=0) - b) / resolution) * resolution
-        hi_w = np.ceil((points.max(axis=0) + a) / resolution) * resolution
-        lo_w = np.array([float(round(v / resolution)) * resolution for v in lo_w])
+    if bounds is None:  # the world's box grown by the robot, out to multiples of R exactly
+        first = np.floor((points.min(axis=0) - b) / resolution).astype(np.int64)
+        last = np.ceil((points.max(axis=0) + a) / resolution).astype(np.int64)
+        origin = tuple(int(i) * frac(resolution) for i in first)
+        space = tuple(int(n) * frac(resolution) for n in last - first)
     else:
-        lo_w, hi_w = np.asarray(bounds[0], dtype=float), np.asarray(bounds[1], dtype=float)
-        if not (hi_w > lo_w).all():
+        lo_b, hi_b = np.asarray(bounds[0], dtype=float), np.asarray(bounds[1], dtype=float)
+        if not (hi_b > lo_b).all():
             raise fail(source, "--bounds", "every high corner must exceed the low one")
+        origin = tuple(frac(v) for v in lo_b)
+        space = tuple(frac(h) - o for h, o in zip(hi_b, origin, strict=True))
     unit = resolution / SUB
     exact_unit = frac(resolution) / SUB
-    if bounds is None:  # on the lattice of R exactly
-        origin = tuple(round(v / resolution) * frac(resolution) for v in lo_w)
-        space = tuple(
-            round((h - lo) / resolution) * frac(resolution) for h, lo in zip(hi_w, lo_w, strict=True)
-        )
-    else:
-        origin = tuple(frac(v) for v in lo_w)
-        space = tuple(frac(h) - o for h, o in zip(hi_w, origin, strict=True))
     lo_w = np.array([float(v) for v in origin])
+    hi_w = lo_w + np.array([float(w) for w in space])
     size = np.array([float(w) for w in space])
     if (size < unit).any():
         raise fail(source, "--resolution", f"{resolution:g} is coarser than the space ({_shown(size)})")
@@ -413,15 +409,17 @@ def cover_world(
         )  # fmt: skip
     lattice = Lattice(lo_w - pad * resolution, resolution, (int(shape3[0]), int(shape3[1]), int(shape3[2])))
     blocked = blocked_cells(world, lattice)
-    top = np.floor(size / unit + EPS).astype(np.int64)  # the last lattice unit within the space
     boxes = []
     for first, last in merge(blocked.cells):
         t_lo, t_hi = _tight(blocked, lattice, first, last)
         lo = np.ceil((t_lo - b - lo_w) / unit - EPS_S).astype(np.int64)  # zone (lo - 1, hi + 1) holds
         hi = np.floor((t_hi + a - lo_w) / unit + EPS_S).astype(np.int64)  # [t_lo - b, t_hi + a] (units)
+        # thinner than a unit between two lattice points (a flat face, a point robot): lo is
+        # hi + 1, and the flat box on hi holds it, its zone reaching a unit either side
+        lo = np.minimum(lo, hi)
         if (hi + 1 > 0).all() and ((lo - 1) * unit < size).all():  # its zone meets the space
-            lo, hi = np.clip(lo, 0, None), np.minimum(hi, top + 1)
-            box_lo = tuple(int(v) * exact_unit for v in lo)
+            # cut to the space (hi >= 0 here, so lo <= hi stays): the zone still holds its part
+            box_lo = tuple(min(max(int(v), 0) * exact_unit, w) for v, w in zip(lo, space, strict=True))
             box_hi = tuple(min(int(v) * exact_unit, w) for v, w in zip(hi, space, strict=True))
             boxes.append(Box(box_lo, box_hi))
     ends = {}
