@@ -4,7 +4,7 @@
     python benchmarks/auto.py measure SPLIT [FAMILY] [--done=TSV] > benchmarks/records/auto-SPLIT.tsv
     python benchmarks/auto.py table benchmarks/records/auto-validate.tsv > benchmarks/records/auto-validate.md
 
-`measure`: per scene, the cheap features `planner.options.features` computes and the
+`measure`: per scene, the cheap features `features` computes and the
 seconds of `api.plan` on the loaded scene (yices, no presolve, the encoding `auto`):
 `full`, `lazy`, `default` (`--strategy auto`, what `planc --solve` runs) and `shared`
 (`--strategy full --encoding shared`, the paper's formulas), each the median of ROUNDS runs
@@ -14,16 +14,51 @@ taken in turn (full, lazy, default, shared, full, ...), every status checked to 
 
 from __future__ import annotations
 
+import math
 import statistics
 import sys
 import time
 from collections import defaultdict
+from typing import NamedTuple
 
 from auto_corpus import corpus
 
 from smtlib_planner import api
-from smtlib_planner.planner.options import features
 from smtlib_planner.scene.model import Scene
+
+
+class Features(NamedTuple):
+    """What a rule for `auto` may look at: cheap to compute (one pass over the obstacles)."""
+
+    dim: int
+    obstacles: int
+    segments: int
+    near: int  # obstacles whose clearance zone meets the box that start and goal span
+    coverage: float  # the zones' volumes summed, over the space's (overlaps count twice)
+    grid: int  # points of the compressed grid: per axis, the distinct zone faces and ends
+
+
+def features(scene: Scene) -> Features:
+    d = scene.clearance
+    span = [sorted(pair) for pair in zip(scene.start, scene.goal, strict=True)]
+    faces: list[set[object]] = [{a, b} for a, b in span]
+    near, volume = 0, 0.0
+    for box in scene.obstacles:
+        lo, hi = box.lo, box.hi
+        meets = True
+        size = 1.0
+        for axis, (a, b) in enumerate(span):
+            faces[axis].add(lo[axis] - d)
+            faces[axis].add(hi[axis] + d)
+            meets = meets and lo[axis] - d < b and hi[axis] + d > a
+            size *= float(hi[axis] - lo[axis] + 2 * d)
+        near += meets
+        volume += size
+    space = math.prod(float(w) for w in scene.space) or 1.0
+    return Features(
+        scene.dim, len(scene.obstacles), scene.segments, near, volume / space, math.prod(map(len, faces))
+    )
+
 
 ROUNDS = 3
 RUNS = {

@@ -4,7 +4,7 @@ fitting never saw (both measured by `benchmarks/auto.py measure`).
     python benchmarks/auto_fit.py benchmarks/records/auto-fit.tsv benchmarks/records/auto-validate.tsv \
         > benchmarks/records/auto-fit.md
 
-A rule picks lazy or full from a scene's features (`planner.options.features`).  The
+A rule picks lazy or full from a scene's features (`auto.features`).  The
 candidates: lazy from T obstacles (one T, or one per dimension), optionally only where the
 zones' coverage is at most C.  A rule's score on a split is the worst, over the families
 and the whole split, of sum(seconds of the strategy it picks) / sum(seconds of the better

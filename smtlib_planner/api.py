@@ -212,8 +212,6 @@ def decode(scene: SceneLike, answer: str, *, encoding: str | None = None, source
         times=times,
         domain=chosen.domain,
         encoding=options.encoding,
-        frame=chosen.frame,
-        cover=chosen.cover,
         scene=chosen,
     )
 

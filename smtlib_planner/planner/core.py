@@ -50,7 +50,7 @@ def solve(
         from .smooth import smooth
 
         result = result._replace(smooth=smooth(scene, result.path).to_dict(json_number))
-    result = result._replace(domain=scene.domain, frame=scene.frame, cover=scene.cover, scene=scene)
+    result = result._replace(domain=scene.domain, scene=scene)
     return result.timed(total=timings.since())
 
 

@@ -103,48 +103,18 @@ class PlanOptions(_Options):
             return Resolved(encode, self.strategy, why_not)
         if adapter is None or why_not is not None:
             return Resolved(encode, "full", why_not, why_not)
-        strategy, chosen = choose_strategy(features(scene))
+        strategy, chosen = choose_strategy(scene)
         return Resolved(encode, strategy, None, chosen)
 
 
-class Features(NamedTuple):
-    """What `auto` may look at: cheap to compute (one pass over the obstacles)."""
-
-    dim: int
-    obstacles: int
-    segments: int
-    near: int  # obstacles whose clearance zone meets the box that start and goal span
-    coverage: float  # the zones' volumes summed, over the space's (overlaps count twice)
-    grid: int  # points of the compressed grid: per axis, the distinct zone faces and ends
-
-
-def features(scene: Scene) -> Features:
-    d = scene.clearance
-    span = [sorted(pair) for pair in zip(scene.start, scene.goal, strict=True)]
-    faces: list[set[object]] = [{a, b} for a, b in span]
-    near, volume = 0, 0.0
-    for box in scene.obstacles:
-        lo, hi = box.lo, box.hi
-        meets = True
-        size = 1.0
-        for axis, (a, b) in enumerate(span):
-            faces[axis].add(lo[axis] - d)
-            faces[axis].add(hi[axis] + d)
-            meets = meets and lo[axis] - d < b and hi[axis] + d > a
-            size *= float(hi[axis] - lo[axis] + 2 * d)
-        near += meets
-        volume += size
-    space = math.prod(float(w) for w in scene.space) or 1.0
-    return Features(
-        scene.dim, len(scene.obstacles), scene.segments, near, volume / space, math.prod(map(len, faces))
-    )
-
-
-def choose_strategy(f: Features) -> tuple[str, str]:
-    """`auto`'s strategy for a scene with features `f`, and why, in words (the rule and
-    its measurement: `benchmarks/auto.py`, BENCHMARKS.md "The default strategy")."""
-    why = f"{f.dim}D, {numbers.count(f.obstacles, 'obstacle')} (lazy from {LAZY_FROM})"
-    return ("lazy" if f.obstacles >= LAZY_FROM else "full"), why
+def choose_strategy(scene: Scene) -> tuple[str, str]:
+    """`auto`'s strategy for `scene`, and why, in words.  The rule looks at the obstacles'
+    count alone: fitted over the cheap features `benchmarks/auto.py` measures, nothing
+    else did better on the scenes the fitting never saw (BENCHMARKS.md "The default
+    strategy")."""
+    count = len(scene.obstacles)
+    why = f"{scene.dim}D, {numbers.count(count, 'obstacle')} (lazy from {LAZY_FROM})"
+    return ("lazy" if count >= LAZY_FROM else "full"), why
 
 
 class Resolved(NamedTuple):

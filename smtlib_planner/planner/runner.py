@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 
 from ..errors import GridTooLarge, SolverError
 from ..numbers import Num, json_number
-from ..scene.model import Frame, Point, Scene, drawing
+from ..scene.model import Point, Scene, drawing
 from ..smt.encode import SHARED, EncodeOptions, declared_logic
 from ..smt.formula import Problem
 from ..solvers.base import Adapter, Answer, Job
@@ -91,10 +91,13 @@ class Result(NamedTuple):
     blocking: list[dict[str, Any]] | None = None
     explain: dict[str, Any] | None = None
     smooth: dict[str, Any] | None = None
-    cover: str | None = None  # the scene's: "conservative" for a world's cover (a mesh import)
     support: frozenset[int] | None = None
-    frame: Frame | None = None  # the scene's world coordinates: the result also gives `path_world`
-    scene: Scene | None = None  # what was planned (not printed): `plot` draws the result on it
+    scene: Scene | None = None  # what was planned (not printed): `path_world`, `cover`, `plot`
+
+    @property
+    def cover(self) -> str | None:
+        """The scene's: "conservative" when its boxes cover a world (a mesh import)."""
+        return None if self.scene is None else self.scene.cover
 
     @property
     def exit_code(self) -> int:
@@ -146,8 +149,9 @@ class Result(NamedTuple):
             out["path"] = [[json_number(v) for v in p] for p in self.path]
             if exact:
                 out["path_exact"] = [[str(v) for v in p] for p in self.path]
-            if self.frame is not None:
-                out["path_world"] = [[json_number(v) for v in self.frame.world(p)] for p in self.path]
+            frame = None if self.scene is None else self.scene.frame
+            if frame is not None:  # world coordinates
+                out["path_world"] = [[json_number(v) for v in frame.world(p)] for p in self.path]
             out["segments"] = len(self.path) - 1
             out["length"] = json_number(length(self.path))
         if self.reason:
