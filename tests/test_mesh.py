@@ -328,3 +328,53 @@ def test_an_octomap_tree_comes_in_as_its_occupied_leaves(tmp_path: Path) -> None
     assert result.status == "sat" and max(p[2] for p in result.to_dict()["path_world"]) > 0.6
     origin = np.array([float(v) for v in low.scene.frame.origin])  # type: ignore[union-attr]
     assert blocked_in(low.scene, world.voxels.mean(axis=1) - origin).all()
+
+
+@pytest.mark.parametrize(
+    ("args", "phrase"),
+    [
+        (["--robot-size", "-1,0.4,0.4"], "--robot-size: every side must be >= 0"),
+        (["--robot-size", "0.4,0.4"], "--robot-size: expected 3 numbers"),
+        (["--robot-size", "0.4,0.4,0.4", "--bounds", "0,0,0,1"], "--bounds: expected 6 numbers"),
+        (["--robot-size", "0.4,0.4,0.4", "--bounds", "0,0,0,-1,5,5"], "every high corner must exceed"),
+        (["--robot-size", "0.4,0.4,0.4", "--robot", "x.stl"], "--robot MESH or --robot-size"),
+        (["--robot-size", "0.4,0.4,0.4", "--start", "nan,1,1"], "--start: expected 3 numbers"),
+        (["--robot-size", "0.4,0.4,0.4", "--scen", "x.scen"], "--scen and --clearance are for grid maps"),
+    ],
+)
+def test_bad_world_flags_are_one_line_and_no_file(tmp_path: Path, args: list[str], phrase: str) -> None:
+    office().export(str(tmp_path / "o.stl"))
+    out = tmp_path / "scene.yaml"
+    given = {"--resolution": "0.25", "--start": "2.5,5,1", "--goal": "7.5,5,1"}
+    given.update(dict(zip(args[::2], args[1::2], strict=True)))
+    flags = [f"{k}={v}" for k, v in given.items()]  # `=`: a value may start with "-"
+    done = planc("import", str(tmp_path / "o.stl"), *flags, "-o", str(out))
+    assert done.returncode == 2 and phrase in done.stderr and len(done.stderr.splitlines()) == 1, done.stderr
+    assert not out.exists()
+
+
+@pytest.mark.parametrize(
+    ("text", "flags", "phrase"),
+    [
+        ("[problem]\nrobot = r.stl\n", [], "world: missing (required)"),
+        ("[problem]\nworld = slot.stl\nrobot = robot.stl\nstart.x = one\n", [], "start.x: must be a number"),
+        ("not an ini file\n", [], "not an OMPL.app problem file"),
+        ("[other]\n", [], "has a [problem] section"),
+        (CFG.format(theta=0, goal_theta=0), ["--start", "1,1,1"], "--start: an OMPL.app problem gives it"),
+    ],
+)
+def test_a_bad_ompl_problem_is_one_line_and_no_file(
+    tmp_path: Path, text: str, flags: list[str], phrase: str
+) -> None:
+    slot_world(tmp_path)
+    cfg = tmp_path / "p.cfg"
+    cfg.write_text(text)
+    out = tmp_path / "scene.yaml"
+    done = planc("import", str(cfg), *flags, "-o", str(out))
+    assert done.returncode == 2 and phrase in done.stderr and len(done.stderr.splitlines()) == 1, done.stderr
+    assert not out.exists()
+
+
+def test_world_flags_on_a_grid_map_are_refused() -> None:
+    done = planc("import", str(ROOT / "scenes" / "maps" / "maze-32-32-4.map"), "--resolution", "1")
+    assert done.returncode == 2 and "--resolution is for a 3D world" in done.stderr

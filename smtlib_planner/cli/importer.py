@@ -261,14 +261,13 @@ def run_world(args: argparse.Namespace) -> int:
     scene = scene._replace(segments=segments)
     loose = mesh.looseness(world, scene, below, above)
     seconds = time.perf_counter() - t0
-    step = float(scene.frame.step[0]) if scene.frame else resolution
     notes = [
         f"planc import {args.map}: start {list(start)}, goal {list(goal)}, {robot_note}",
         f"{covered.cells[0]} x {covered.cells[1]} x {covered.cells[2]} cells of side {resolution:g}, "
         f"{covered.blocked:,} blocked, covered by {len(scene.obstacles):,} boxes; looseness {loose:.1%} "
         "(free robot positions the cover blocks, sampled)",
-        f"world = origin + {step:g} x coordinate (frame); every robot position whose box meets the world "
-        "is blocked (cover: conservative)",
+        "world = origin + coordinate (frame: the world shifted to the space's low corner); every robot "
+        "position whose box meets the world is blocked (cover: conservative)",
         f"segments {segments}: {how}",
     ]
     _emit("".join(f"# {line}\n" for line in notes) + scene.to_yaml(), args.output)
