@@ -87,3 +87,8 @@ def __getattr__(name: str) -> Any:
     value = getattr(importlib.import_module(f".{_EXPORTS[name]}", __name__), name)
     globals()[name] = value  # the next access is a plain lookup
     return value
+
+
+def __dir__() -> list[str]:
+    """The lazy names too, so completion offers `plan` and `Scene` before their first use."""
+    return sorted(set(globals()) | set(__all__))

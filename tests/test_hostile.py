@@ -12,6 +12,7 @@ import json
 import os
 import resource
 import shlex
+import shutil
 import signal
 import stat
 import struct
@@ -416,3 +417,179 @@ def test_9_yices_lib_stops_reading_at_its_timeout(tmp_path: Path) -> None:
     scene = big_scene(tmp_path, boxes=4000, segments=20)
     with pytest.raises(SolverError, match=r"timed out after 0.05 s \(reading the formula\)"):
         api.plan(str(scene), solver="yices-lib", strategy="full", presolve=False, timeout=0.05)
+
+
+# Nothing of the user's lost: --fresh, folder outputs ----------------------------------
+
+CRAFTED = ("family", "--scenes", MAZE, "--quiet")  # one crafted file: a family made in a second
+
+
+def make_family(out: Path, *flags: str) -> subprocess.CompletedProcess[str]:
+    return planc(CRAFTED[0], str(out), *CRAFTED[1:], *flags)
+
+
+def tree(folder: Path) -> dict[str, bytes]:
+    return {str(p.relative_to(folder)): p.read_bytes() for p in folder.rglob("*") if p.is_file()}
+
+
+def test_fresh_never_removes_what_a_changed_manifest_names(tmp_path: Path) -> None:
+    out, victim, outside = tmp_path / "out", tmp_path / "victim.txt", tmp_path / "abs.txt"
+    victim.write_text("the user's\n")
+    outside.write_text("the user's too\n")
+    assert make_family(out).returncode == 0
+    manifest = (out / "manifest.csv").read_text().splitlines()
+    row = manifest[1].split(",", 1)[1]
+    manifest += [f"../victim.txt,{row}", f"{outside},{row}"]
+    (out / "manifest.csv").write_text("\n".join(manifest) + "\n")
+    before = tree(out)
+    one_line(make_family(out, "--fresh"), 2, "planc did not write it")
+    assert victim.read_text() == "the user's\n" and outside.read_text() == "the user's too\n"
+    assert tree(out) == before
+
+
+def test_fresh_in_a_folder_planc_never_wrote_removes_nothing(tmp_path: Path) -> None:
+    out, victim = tmp_path / "out", tmp_path / "victim.smt2"
+    out.mkdir()
+    victim.write_text("(check-sat)\n")
+    (out / "manifest.csv").write_text(f"path,logic\n{victim},QF_IDL\n../victim.smt2,QF_IDL\n")
+    one_line(make_family(out, "--fresh"), 2, "planc did not write it")
+    assert victim.read_text() == "(check-sat)\n"
+    assert sorted(tree(out)) == ["manifest.csv"]
+
+
+def test_a_manifest_without_a_path_column_is_a_located_usage_error(tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    assert make_family(out).returncode == 0
+    (out / ".planc-files.jsonl").unlink()  # as if planc's record were lost: the manifest is the user's
+    (out / "manifest.csv").write_text("logic,status\nQF_IDL,sat\n")
+    for flags in ((), ("--fresh",)):
+        one_line(make_family(out, *flags), 2, "manifest.csv exists and planc did not write it")
+
+
+def test_a_foreign_benchmark_file_stops_the_family_before_any_file_is_written(tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    foreign = out / "non-incremental" / "QF_IDL" / "mine.smt2"
+    foreign.parent.mkdir(parents=True)
+    foreign.write_text("(check-sat)\n")
+    for flags in ((), ("--fresh",)):
+        one_line(make_family(out, *flags), 2, "mine.smt2, which planc did not write")
+        assert tree(out) == {"non-incremental/QF_IDL/mine.smt2": b"(check-sat)\n"}
+
+
+def test_fresh_removes_only_planc_files_and_a_changed_one_is_refused(tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    assert make_family(out).returncode == 0
+    (out / "notes.txt").write_text("mine\n")
+    made = make_family(out, "--fresh")
+    assert made.returncode == 0, made.stderr
+    assert (out / "notes.txt").read_text() == "mine\n"
+    written = next(out.rglob("*.smt2"))
+    written.write_text(written.read_text() + "; my edit\n")  # now the user's
+    one_line(make_family(out, "--fresh"), 2, "which planc did not write (or it changed since)")
+    assert written.read_text().endswith("; my edit\n")
+
+
+def test_a_users_table_in_the_bench_folder_is_not_overwritten(tmp_path: Path) -> None:
+    (tmp_path / "table1.csv").write_text("my,own,table\n")
+    done = planc("bench", "table1", "--rows", "20:4:8", "--seeds", "1", "--out", str(tmp_path), "--quiet")
+    one_line(done, 2, "table1.csv exists and planc did not write it")
+    assert (tmp_path / "table1.csv").read_text() == "my,own,table\n"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["table1.csv"]
+
+
+# The input destroyed: an output that is an input ---------------------------------------
+
+
+def same_file_cases(tmp_path: Path) -> list[tuple[list[str], Path, str | None]]:
+    """(argv, the input that must survive, stdin's file) for each way to name it twice."""
+    scene = tmp_path / "s.yaml"
+    scene.write_text(Path(MAZE).read_text())
+    link = tmp_path / "link.yaml"
+    link.symlink_to(scene)
+    hard = tmp_path / "hard.yaml"
+    os.link(scene, hard)
+    grid = tmp_path / "m.map"
+    grid.write_text((ROOT / "scenes" / "maps" / "maze-32-32-4.map").read_text())
+    svg = tmp_path / "s.svg"
+    svg.write_text(Path(MAZE).read_text())
+    result = tmp_path / "r.json"
+    result.write_text(planc("--solve", MAZE, "--format", "json").stdout)
+    named = tmp_path / "r.svg"  # a result file named like a picture
+    named.write_text(result.read_text())
+    return [
+        ([str(scene), "-o", str(scene)], scene, None),
+        ([str(scene), "-o", str(link)], scene, None),
+        ([str(link), "-o", str(hard)], scene, None),
+        (["-", "-o", str(scene)], scene, str(scene)),
+        (["import", str(grid), *CELL, "-o", str(grid)], grid, None),
+        (["--solve", str(svg), "--plot", str(svg)], svg, None),
+        (["plot", str(svg), str(result), "-o", str(svg)], svg, None),
+        (["plot", str(scene), str(named), "-o", str(named)], named, None),
+    ]
+
+
+def test_an_output_that_is_an_input_is_refused_and_nothing_written(tmp_path: Path) -> None:
+    for argv, kept, stdin in same_file_cases(tmp_path):
+        before = kept.read_bytes()
+        with open(stdin or os.devnull) as source:
+            done = subprocess.run(
+                [sys.executable, "-m", "smtlib_planner", *argv], stdin=source, capture_output=True,
+                text=True, cwd=ROOT, timeout=60,
+            )  # fmt: skip
+        one_line(done, 2, "it is the input")
+        assert kept.read_bytes() == before, argv
+        assert done.stdout == "", argv
+        assert leftovers(tmp_path) == [], argv
+
+
+def test_a_read_only_output_is_refused_as_cp_refuses_it(tmp_path: Path) -> None:
+    target = tmp_path / "ro.smt2"
+    target.write_text("keep\n")
+    target.chmod(0o444)
+    as_user: list[str] = []
+    if os.geteuid() == 0:  # root may write anything (as cp does): root without that power is a user
+        setpriv = shutil.which("setpriv")
+        if setpriv is None:
+            pytest.skip("setpriv (util-linux) drops root's power to write read-only files")
+        as_user = [setpriv, "--bounding-set=-dac_override,-dac_read_search"]
+    done = subprocess.run(
+        [*as_user, sys.executable, "-m", "smtlib_planner", MAZE, "-o", str(target)],
+        capture_output=True, text=True, cwd=ROOT, timeout=60,
+    )  # fmt: skip
+    one_line(done, 2, "it is read-only")
+    assert target.read_text() == "keep\n"
+
+
+# A file name that rewrites the scene ------------------------------------------------------
+
+
+def test_a_newline_in_a_map_name_stays_in_its_comment(tmp_path: Path) -> None:
+    named = tmp_path / "mz\nmax_length: 2\n#\x1b[31m\x07.map"
+    named.write_text((ROOT / "scenes" / "maps" / "maze-32-32-4.map").read_text())
+    out = tmp_path / "s.yaml"
+    done = planc("import", str(named), "--start", "1,1", "--goal", "9,1", "-o", str(out))
+    assert done.returncode == 0, done.stderr
+    assert "\x1b" not in done.stderr and "\x07" not in done.stderr
+    text = out.read_text()
+    assert "\nmax_length" not in text and "\x1b" not in text
+    assert api.load_scene(str(out)).max_length is None
+    solved = planc("--solve", str(out))
+    assert solved.returncode == 0, solved.stderr
+
+
+def test_a_benchmark_file_of_a_strange_name_is_ascii_and_read_by_yices(tmp_path: Path) -> None:
+    from conftest import solver_binary
+
+    scene = tmp_path / "s.yaml"
+    maze = Path(MAZE).read_text().replace("name: switchback-maze\n", "")
+    scene.write_text('name: "caf\\u00e9 \\x1b[31m|x\\\\y\\nmax_length: 2"\n' + maze)
+    out = tmp_path / "s.smt2"
+    done = planc(str(scene), "--benchmark", "-o", str(out))
+    assert done.returncode == 0, done.stderr
+    data = out.read_bytes()
+    assert data.isascii() and b"\x1b" not in data
+    yices = solver_binary("yices-smt2")
+    if yices is None:
+        pytest.skip("yices-smt2 is not installed")
+    answer = subprocess.run([yices, str(out)], capture_output=True, text=True, timeout=60)
+    assert answer.stdout.split() == ["sat"], answer.stdout + answer.stderr

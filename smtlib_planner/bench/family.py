@@ -49,7 +49,7 @@ from typing import Any, NamedTuple
 
 from ..api import benchmark_status, load_scene
 from ..errors import GridTooLarge, SolverError, SolverUnavailable, UsageError
-from ..files import output
+from ..files import Ledger, folder_output, output
 from ..numbers import exact
 from ..planner.decider import empty_segments
 from ..planner.path import blocked_reason
@@ -300,7 +300,11 @@ def target(instance: Instance, day: str, set_name: str | None = None) -> str:
         folder = os.path.join(kind, logic, set_name.replace("<day>", day), instance.family)
     else:
         folder = os.path.join(kind, logic, f"{day}-planc-{instance.family}")
-    return os.path.join(folder, f"{instance.scene.name}.smt2")
+    import re
+
+    # a plain ASCII file name, whatever a scene file was called (a newline, an accent)
+    name = re.sub(r"[^A-Za-z0-9._-]", "_", instance.scene.name or "scene")
+    return os.path.join(folder, f"{name}.smt2")
 
 
 def _distinct(todo: Sequence[Instance], sources: Sequence[str], day: str, set_name: str | None) -> None:
@@ -514,7 +518,9 @@ def family(
     day, done = (None, {}) if fresh else _resume(record, options, out_dir)
     day = day or f"{datetime.date.today():%Y%m%d}"
     _distinct(todo, sources, day, set_name)
-    _finished(out_dir, options, fresh, record)
+    ledger = Ledger(out_dir)
+    _finished(out_dir, options, fresh, record, ledger)
+    _foreign(out_dir, ledger)  # before any file is written
     os.makedirs(out_dir, exist_ok=True)
     keys = [f"{i}:{instance.family}:{instance.scene.name}" for i, instance in enumerate(todo)]
     results = {key: done[key] for key in keys if key in done}
@@ -532,23 +538,26 @@ def family(
         for key, found in run_tasks(
             tasks, write_one, jobs=jobs, scheduler=scheduler, progress=progress, chunksize=1
         ):
+            if found:
+                ledger.record(found[0]["path"])
             log.write(json.dumps({"task": key, "rows": found}) + "\n")
             log.flush()
             results[key] = found
     notes = report if report is not None else []
-    kept = _kept(out_dir, todo, keys, results, curated, notes)
+    kept = _kept(ledger, todo, keys, results, curated, notes)
     manifest = [row for key in keys if key in kept for row in results[key] or ()]
     manifest.sort(key=lambda r: (r["path"], int(r["check"] or 0)))
     _check_on_disk(out_dir, manifest)
-    write_csv(os.path.join(out_dir, "manifest.csv"), manifest, COLUMNS)
-    with output(os.path.join(out_dir, OPTIONS), encoding="utf-8") as f:
+    write_csv(os.path.join(out_dir, "manifest.csv"), manifest, COLUMNS, ledger)
+    with folder_output(ledger, OPTIONS, encoding="utf-8") as f:
         f.write(json.dumps({"day": day, "options": options}, indent=1) + "\n")
     os.remove(record)
+    ledger.compact()
     return manifest
 
 
 def _kept(
-    out_dir: str,
+    ledger: Ledger,
     todo: Sequence[Instance],
     keys: Sequence[str],
     results: dict[str, list[dict[str, str]] | None],
@@ -578,7 +587,7 @@ def _kept(
         if group_of[key] in dropped:
             continue
         row = results[key][0]  # type: ignore[index]
-        with open(os.path.join(out_dir, row["path"]), encoding="ascii") as f:
+        with open(os.path.join(ledger.folder, row["path"]), encoding="ascii") as f:
             profiles.append((key, row["logic"], nearcopy.profile(f.read())))
     copies = 0
     for group in nearcopy.groups(profiles):
@@ -607,11 +616,7 @@ def _kept(
         keep = {key for key in keep if group_of[key] in chosen}
     for key in written:
         if key not in keep:
-            path = os.path.join(out_dir, results[key][0]["path"])  # type: ignore[index]
-            with contextlib.suppress(OSError):
-                os.remove(path)
-            with contextlib.suppress(OSError):  # its folders, when nothing else is left in them
-                os.removedirs(os.path.dirname(path))
+            ledger.remove(results[key][0]["path"])  # type: ignore[index]  # and its folders left empty
     return keep
 
 
@@ -624,10 +629,23 @@ def _fastest(row: dict[str, str]) -> float:
 OPTIONS = "family-options.json"  # what a finished family in OUT was made with
 
 
-def _finished(out_dir: str, options: dict[str, object], fresh: bool, progress: str) -> None:
+def _finished(out_dir: str, options: dict[str, object], fresh: bool, progress: str, ledger: Ledger) -> None:
     """A finished family in `out_dir` (a manifest, no progress record) is made again only
-    with the same options, or with `fresh`, which first removes the files it lists."""
+    with the same options, or with `fresh`, which first removes the files planc wrote
+    there (`ledger`): only those, and only as planc wrote them.  Anything else in the way
+    is a `UsageError` before a file is removed or written."""
     manifest = os.path.join(out_dir, "manifest.csv")
+    for name in ("manifest.csv", OPTIONS):
+        ledger.claim(name)  # a user's own manifest.csv is not planc's to replace
+    if fresh:
+        _foreign(out_dir, ledger)
+        if os.path.lexists(progress) and _resume_header(progress) is None:
+            raise UsageError(f"{progress}: not a family's progress record; remove it: nothing written")
+        for rel in sorted(ledger.files):
+            ledger.remove(rel)
+        with contextlib.suppress(FileNotFoundError):
+            os.remove(progress)
+        return
     if os.path.exists(progress) or not os.path.exists(manifest):
         return
     try:
@@ -640,9 +658,23 @@ def _finished(out_dir: str, options: dict[str, object], fresh: bool, progress: s
             f"{out_dir} holds a finished family made with other options; pass --fresh to replace it "
             "(its files go first), or choose another folder"
         )
-    for row in read_manifest(out_dir):  # fresh, or the same options: its files are made again
-        with contextlib.suppress(OSError):
-            os.remove(os.path.join(out_dir, row["path"]))
+    for row in read_manifest(out_dir):  # the same options: its files are made again
+        ledger.claim(row["path"])
+        ledger.remove(row["path"])
+
+
+def _foreign(out_dir: str, ledger: Ledger) -> None:
+    """A benchmark file in the family's folders that planc did not write (or that was
+    changed since): a `UsageError` naming it, before any work."""
+    for kind in ("non-incremental", "incremental"):
+        for folder, _, files in os.walk(os.path.join(out_dir, kind)):
+            for name in sorted(files):
+                rel = os.path.relpath(os.path.join(folder, name), out_dir)
+                if name.endswith(".smt2") and not ledger.owned(rel):
+                    raise UsageError(
+                        f"{out_dir} holds {rel}, which planc did not write (or it changed since); "
+                        "remove it or choose another folder: nothing written"
+                    )
 
 
 def _check_on_disk(out_dir: str, manifest: list[dict[str, str]]) -> None:
@@ -675,8 +707,8 @@ def _resume(
             lines = f.read().splitlines()
     except FileNotFoundError:
         return None, {}
-    header = _json(lines[0]) if lines else None
-    if header is None or "day" not in header:
+    header = _resume_header(progress)
+    if header is None:
         raise UsageError(f"{progress}: not a family's progress record; remove it, or pass --fresh")
     if header.get("options") != json.loads(json.dumps(options)):
         raise UsageError(
@@ -692,6 +724,16 @@ def _resume(
         if rows is None or _intact(os.path.join(out_dir, rows[0]["path"]), int(rows[0]["bytes"])):
             done[entry["task"]] = rows
     return str(header["day"]), done
+
+
+def _resume_header(progress: str) -> dict[str, Any] | None:
+    """The first line of a family's progress record, or None when it is not one."""
+    try:
+        with open(progress, encoding="utf-8") as f:
+            header = _json(f.readline(1 << 20))
+    except (OSError, UnicodeDecodeError):
+        return None
+    return header if header is not None and "day" in header else None
 
 
 def _json(line: str) -> dict[str, Any] | None:
@@ -710,5 +752,13 @@ def _intact(path: str, size: int) -> bool:
 
 
 def read_manifest(out_dir: str) -> list[dict[str, str]]:
-    with open(os.path.join(out_dir, "manifest.csv"), newline="") as f:
-        return list(csv.DictReader(f))
+    """A manifest's rows; one without a `path` column is a `UsageError`."""
+    path = os.path.join(out_dir, "manifest.csv")
+    try:
+        with open(path, newline="", encoding="utf-8") as f:
+            rows = list(csv.DictReader(f))
+    except (OSError, UnicodeDecodeError, csv.Error) as exc:
+        raise UsageError(f"{path}: not a manifest planc can read ({exc})") from None
+    if any(not isinstance(row.get("path"), str) for row in rows):
+        raise UsageError(f"{path}: not a family's manifest (a row without a path)")
+    return rows

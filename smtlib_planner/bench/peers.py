@@ -14,12 +14,12 @@ from __future__ import annotations
 import csv
 import itertools
 import math
-import os
 import statistics
 import time
 from typing import Any, NamedTuple
 
 from ..errors import GridTooLarge
+from ..files import Ledger, folder_output
 from ..planner.path import length as path_length
 from ..planner.runner import run
 from ..scene.generate import random_scene
@@ -138,6 +138,9 @@ def peers(
 ) -> list[dict[str, str]]:
     """planc, the grid planner and RRTConnect on the same scenes: DIR/peers.csv and .md,
     and with `ompl_log` every run of the three in OMPL's benchmark log format."""
+    ledger = Ledger(out_dir)
+    for written in ("peers.csv", "peers.md"):
+        ledger.claim(written)  # before any work: a user's own peers.csv is not planc's to replace
     with_ompl = ompl_peer.available()
     tasks = [PeerTask(r, seed, budget, with_ompl) for r in rows for seed in range(seeds)]
     outs: dict[Row, list[dict[str, Any]]] = {r: [] for r in rows}
@@ -158,12 +161,11 @@ def peers(
             total_time=time.perf_counter() - t0,
         )
     results = [summarise(r, outs[r], budget, with_ompl) for r in rows]
-    os.makedirs(out_dir, exist_ok=True)
-    with open(os.path.join(out_dir, "peers.csv"), "w", newline="") as f:
+    with folder_output(ledger, "peers.csv", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=COLUMNS, restval="")
         writer.writeheader()
         writer.writerows(results)
-    with open(os.path.join(out_dir, "peers.md"), "w") as f:
+    with folder_output(ledger, "peers.md") as f:
         f.write(markdown(results, with_ompl))
     return results
 

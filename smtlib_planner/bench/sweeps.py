@@ -12,6 +12,7 @@ import os
 import time
 from typing import NamedTuple
 
+from ..files import Ledger
 from .ompl_log import write_log
 from .tasks import Outcome, Solved, Spec, Task, cells, measure, ompl_runs, statistics_of, write_csv
 
@@ -61,6 +62,9 @@ def run_sweep(
 ) -> str:
     """Run the sweep; returns the CSV path (the PNG lies beside it).  With `ompl_log`,
     every instance also in OMPL's benchmark log format."""
+    ledger = Ledger(out_dir)
+    for written in (f"{sweep.name}.csv", f"{sweep.name}.png"):
+        ledger.claim(written)  # before any work: a user's own file there is not planc's to replace
     keys = [(row, value) for row in sweep.rows for value in sweep.values]
     tasks = [
         Task((row, value), _spec(sweep, row, value), seed, solver, timeout)
@@ -83,8 +87,9 @@ def run_sweep(
         table.append(cells(COLUMNS, values))
     os.makedirs(out_dir, exist_ok=True)
     csv_path = os.path.join(out_dir, f"{sweep.name}.csv")
-    write_csv(csv_path, table, COLUMNS)
+    write_csv(csv_path, table, COLUMNS, ledger)
     plot_sweep(sweep, table, os.path.join(out_dir, f"{sweep.name}.png"))
+    ledger.record(f"{sweep.name}.png")
     return csv_path
 
 

@@ -22,6 +22,7 @@ import os
 import time
 
 from ..errors import UsageError
+from ..files import Ledger, folder_output
 from ..solvers.registry import default_solver
 from .ompl_log import write_log
 from .tasks import Outcome, Solved, Spec, Task, cells, measure, ompl_runs, statistics_of, write_csv
@@ -128,6 +129,9 @@ def table1(
     each pass's wall seconds into `clock`, see `tasks.measure`); with `ompl_log`, also
     this run's instances in OMPL's benchmark log format."""
     name = solver or default_solver().name
+    ledger = Ledger(out_dir)
+    for written in ("table1.csv", "table1.md"):
+        ledger.claim(written)  # a user's own table1.csv is not planc's to replace
     os.makedirs(out_dir, exist_ok=True)
     csv_path = os.path.join(out_dir, "table1.csv")
     done = _done_rows(csv_path, name, seeds)
@@ -138,9 +142,9 @@ def table1(
     for key, outcomes in measure(tasks, jobs, scheduler, clock, runs, progress):
         row: Row = key  # type: ignore[assignment]
         done[row] = summarise(row, outcomes, name, seeds)
-        write_csv(csv_path, [done[r] for r in rows if r in done], COLUMNS)  # resumable after each row
+        write_csv(csv_path, [done[r] for r in rows if r in done], COLUMNS, ledger)  # resumable per row
     results = [done[r] for r in rows]
-    with open(os.path.join(out_dir, "table1.md"), "w") as f:
+    with folder_output(ledger, "table1.md") as f:
         f.write(markdown(results))
     if ompl_log is not None:
         shown = ",".join(f"{w}:{m}:{n}" for w, m, n in todo)

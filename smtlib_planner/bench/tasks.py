@@ -21,6 +21,7 @@ from collections.abc import Callable, Generator, Iterator, Sequence
 from typing import Any, NamedTuple
 
 from ..errors import SolverError, UsageError
+from ..files import Ledger
 from ..planner.runner import run
 from ..scene.generate import random_scene
 from ..scene.model import Scene
@@ -394,11 +395,15 @@ def _on_cluster(tasks: Sequence[Any], work: Callable[[Any], Any], scheduler: str
                 raise SolverError(f"workers died running task {i} ({tasks[i]!r})") from None
 
 
-def write_csv(path: str, rows: list[dict[str, str]], columns: list[str]) -> None:
-    """Write through a temporary file, so an interrupted run leaves the last good table."""
-    from ..files import output
+def write_csv(
+    path: str, rows: list[dict[str, str]], columns: list[str], ledger: Ledger | None = None
+) -> None:
+    """Write through a temporary file, so an interrupted run leaves the last good table;
+    with `ledger`, a file planc writes into an output folder (never over a user's own)."""
+    from ..files import folder_output, output
 
-    with output(path, newline="") as f:
+    stream = folder_output(ledger, os.path.basename(path), newline="") if ledger else output(path, newline="")
+    with stream as f:
         writer = csv.DictWriter(f, fieldnames=columns)
         writer.writeheader()
         writer.writerows(rows)

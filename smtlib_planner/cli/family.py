@@ -78,7 +78,10 @@ def _run(args: argparse.Namespace) -> int:
             f"--set {args.set_name!r}: a set is named <YYYYMMDD>-<application>-<submitter> (letters, digits, "
             "'-', '_', '.'), its date as 8 digits or <day>"
         )
-    chosen = [f.strip() for f in (args.families or "tablei,phase,length,incremental").split(",") if f.strip()]
+    # --scenes or --maps alone: those files only (the generated families when asked for too)
+    only_given = not (args.families or args.rows or args.seeds is not None)
+    default = "" if only_given else "tablei,phase,length,incremental"
+    chosen = [f.strip() for f in (args.families or default).split(",") if f.strip()]
     unknown = [f for f in chosen if f not in FAMILIES]
     if unknown:
         raise UsageError(f"--families: {unknown[0]!r} is not one of {', '.join(FAMILIES)}")

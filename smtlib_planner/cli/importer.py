@@ -11,6 +11,7 @@ import sys
 from typing import TYPE_CHECKING
 
 from ..errors import GridTooLarge, InternalError, SceneError, SceneProblem, SolverError, UsageError
+from ..text import printable
 from .common import stdout_guard
 
 if TYPE_CHECKING:
@@ -140,8 +141,8 @@ def run(args: argparse.Namespace) -> int:
         )
     if grid.note:
         notes.append(grid.note)
-    _emit("".join(f"# {line}\n" for line in notes) + scene.to_yaml(), args.output)
-    print(f"planc import: {notes[1].split(';')[0]}; {notes[2]}", file=sys.stderr)
+    _emit("".join(f"# {printable(line)}\n" for line in notes) + scene.to_yaml(), args.output)
+    print(printable(f"planc import: {notes[1].split(';')[0]}; {notes[2]}"), file=sys.stderr)
     return 0
 
 
@@ -270,9 +271,11 @@ def run_world(args: argparse.Namespace) -> int:
         "position whose box meets the world is blocked (cover: conservative)",
         f"segments {segments}: {how}",
     ]
-    _emit("".join(f"# {line}\n" for line in notes) + scene.to_yaml(), args.output)
+    _emit("".join(f"# {printable(line)}\n" for line in notes) + scene.to_yaml(), args.output)
     print(
-        f"planc import: {notes[1].split(';')[0]}; looseness {loose:.1%}; {seconds:.2f} s; {notes[3]}",
+        printable(
+            f"planc import: {notes[1].split(';')[0]}; looseness {loose:.1%}; {seconds:.2f} s; {notes[3]}"
+        ),
         file=sys.stderr,
     )
     return 0

@@ -129,8 +129,10 @@ def report(error: PlancError) -> None:
         lines[0] = f"planc: {lines[0]}"
     else:
         lines = [f"planc: {error}"]
-    for line in lines:
-        print(line, file=sys.stderr)
+    from ..text import shown
+
+    for line in lines:  # a name's ESC or newline escaped, a megabyte of bad value cut
+        print(shown(line, 1000), file=sys.stderr)
 
 
 def _end_solvers() -> None:

@@ -7,6 +7,7 @@ import os
 from typing import TYPE_CHECKING, Any
 
 from ..errors import UsageError
+from ..text import shown
 
 if TYPE_CHECKING:
     from ..scene.model import Scene
@@ -34,13 +35,17 @@ def run(args: argparse.Namespace) -> int:
     target = args.output or os.path.splitext(args.result)[0] + ".png"
     check_target(target)
     scene = read_scene(args.scene)
+    from ..files import read_input
+
+    data = read_input(args.result, "result")  # at most CAPS["result"], noted as an input
     try:
-        with open(args.result) as f:
-            result = json.load(f)
-    except OSError as exc:
-        raise UsageError(f"{args.result}: cannot read: {exc.strerror}") from None
+        result = json.loads(data.decode("utf-8"))
+    except UnicodeDecodeError as exc:
+        raise UsageError(f"{args.result}: not UTF-8 text (byte {exc.start})") from None
     except ValueError as exc:
-        raise UsageError(f"{args.result}: not JSON: {exc}") from None
+        raise UsageError(f"{args.result}: not JSON: {shown(str(exc))}") from None
+    except RecursionError:
+        raise UsageError(f"{args.result}: not a planc result (nested deeper than Python reads)") from None
     if not isinstance(result, dict) or "status" not in result:
         raise UsageError(f"{args.result}: not a planc result (no 'status')")
     mismatch = _mismatch(scene, result)

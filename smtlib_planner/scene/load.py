@@ -3,7 +3,6 @@
 
 from __future__ import annotations
 
-import sys
 from collections.abc import Mapping
 from typing import Any, NamedTuple
 
@@ -255,15 +254,15 @@ def _number(
 
 def read_scene(path: str, overrides: Mapping[str, str] | None = None) -> Scene:
     """Load a scene file; '-' reads standard input."""
-    if path == "-":
-        data, source = sys.stdin.buffer.read(), "<stdin>"
-    else:
-        source = path
-        try:
-            with open(path, "rb") as f:
-                data = f.read()
-        except OSError as exc:
-            raise SceneError([SceneProblem(path, 0, 0, "", f"cannot read: {exc.strerror or exc}")]) from None
+    from ..errors import UsageError
+    from ..files import read_input
+
+    source = "<stdin>" if path == "-" else path
+    try:
+        data = read_input(path, "scene", source)
+    except UsageError as exc:
+        message = str(exc).removeprefix(f"{source}: ")
+        raise SceneError([SceneProblem(source, 0, 0, "", message)]) from None
     try:
         text = data.decode("utf-8")
     except UnicodeDecodeError as exc:

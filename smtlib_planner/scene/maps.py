@@ -19,6 +19,7 @@ import warnings
 from typing import Any, NamedTuple
 
 from ..errors import SceneError, SceneProblem, UsageError
+from ..files import note_input, read_input
 from .cover import cover
 from .model import Box, Frame, Scene
 
@@ -71,6 +72,7 @@ def read_map(path: str) -> GridMap:
     """A Moving AI `.map`, or a ROS map_server `.yaml` (by its first line: `type octile`)."""
     try:
         with open(path, "rb") as f:
+            note_input(path, os.fstat(f.fileno()))
             head = f.read(1 << 12).decode("utf-8", errors="replace")
             if head.lstrip().startswith("type "):
                 height, width = _movingai_size(head, path)  # refused here when too large
@@ -174,10 +176,9 @@ def read_scen(path: str) -> list[Problem]:
     """A Moving AI `.scen`: `version 1`, then per line bucket, map, width, height, start x,
     start y, goal x, goal y, optimal length (tab-separated)."""
     try:
-        with open(path, encoding="utf-8", errors="replace") as f:
-            lines = f.read().splitlines()
-    except OSError as exc:
-        raise _fail(path, 0, "", f"cannot read: {exc.strerror}") from None
+        lines = read_input(path, "scen").decode("utf-8", errors="replace").splitlines()
+    except UsageError as exc:
+        raise _fail(path, 0, "", str(exc).removeprefix(f"{path}: ")) from None
     if not lines or not lines[0].lower().startswith("version"):
         raise _fail(path, 1, "version", "a .scen file starts with 'version 1'")
     out = []

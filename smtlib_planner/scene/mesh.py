@@ -76,16 +76,23 @@ def read_world(path: str) -> World:
         import trimesh
     except ImportError:  # pragma: no cover - a dependency
         raise fail(path, "", "reading meshes needs trimesh (pip install trimesh)") from None
-    if not os.path.isfile(path):
+    from ..files import note_input
+
+    if not os.path.exists(path):
         raise fail(path, "", "cannot read: no such file")
+    if not os.path.isfile(path):
+        raise fail(path, "", "cannot read: not a regular file (a mesh is read from a file)")
+    note_input(path)
     if path.lower().endswith(".bt"):
         return read_octomap(path)
     try:
         as_written: dict[str, Any] = {} if path.lower().endswith(".binvox") else {"process": False}  # NaN too
         loaded: Any = trimesh.load(path, **as_written)
+    except ImportError:  # trimesh guesses a text encoding with an optional module: not ours to name
+        raise fail(path, "", "not a mesh or voxel file trimesh can read (neither binary nor text)") from None
     except Exception as exc:  # trimesh raises many kinds for a file it cannot parse
         raise fail(
-            path, "", f"not a mesh or voxel file trimesh can read ({type(exc).__name__}: {exc})"
+            path, "", f"not a mesh or voxel file trimesh can read ({type(exc).__name__}: {str(exc)[:200]})"
         ) from None
     empty = np.zeros((0, 3, 3))
     if isinstance(loaded, trimesh.voxel.VoxelGrid):

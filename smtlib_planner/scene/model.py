@@ -121,8 +121,11 @@ class Scene(NamedTuple):
 
     def to_yaml(self) -> str:
         """The scene as a scene file that `load_scene` reads back to an equal scene
-        (ValueError for a fraction with no finite decimal form)."""
-        scene = self
+        (ValueError for a fraction with no finite decimal form).  Obstacles may be in a
+        file's short forms (`[lo, hi]`, `{"lo": ..., "hi": ..., "name": ...}`); a scene
+        built without `segments` (0) is written without it, to be given when it is read
+        (`--segments N`, `segments=N`)."""
+        scene = self._replace(obstacles=tuple(_as_box(b) for b in self.obstacles))
 
         def vec(p: Sequence[Num]) -> str:
             return "[" + ", ".join(decimal(v) for v in p) + "]"
@@ -139,7 +142,8 @@ class Scene(NamedTuple):
         else:
             lines.append("obstacles: []")
         lines.append(f"clearance: {decimal(scene.clearance)}")
-        lines.append(f"segments: {scene.segments}")
+        if scene.segments:
+            lines.append(f"segments: {scene.segments}")
         if scene.max_length is not None:
             lines.append(f"max_length: {decimal(scene.max_length)}")
         lines.append(f"domain: {scene.domain}")
@@ -151,5 +155,17 @@ class Scene(NamedTuple):
         return "\n".join(lines) + "\n"
 
 
+def _as_box(box: Any) -> Box:
+    """A `Box` from a scene file's forms of an obstacle (a `Box`, [lo, hi] or a mapping)."""
+    if isinstance(box, Box):
+        return box
+    if isinstance(box, dict):
+        return Box(tuple(box["lo"]), tuple(box["hi"]), box.get("name"))
+    lo, hi = box
+    return Box(tuple(lo), tuple(hi))
+
+
 def _quote(text: str) -> str:
-    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    from ..text import yaml_quoted
+
+    return yaml_quoted(text)

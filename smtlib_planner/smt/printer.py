@@ -374,7 +374,11 @@ def _options(logic: str) -> list[str]:
 
 def _benchmark_head(info: BenchmarkInfo, logic: str) -> list[str]:
     """A benchmark file's first commands, in the order the library requires."""
-    source = "\n".join(line.replace("|", "/").replace("\\", "/") for line in info.source)
+    from ..text import printable
+
+    # one ASCII line each (a name's newline or ESC escaped), no | or \ (a quoted symbol's ends)
+    lines = (printable(line, ascii_only=True).replace("|", "/").replace("\\", "/") for line in info.source)
+    source = "\n".join(lines)
     return [
         "(set-info :smt-lib-version 2.6)",
         f"(set-logic {logic})",
@@ -507,8 +511,9 @@ def conjunction(problem: Problem, per: int | None = None) -> list[str]:
 
 def _comment(line: str) -> str:
     """One ASCII comment line, whatever a scene name contains."""
-    flat = " ".join(line.splitlines())
-    return flat.encode("ascii", "backslashreplace").decode("ascii")
+    from ..text import printable
+
+    return printable(line, ascii_only=True)
 
 
 ATOM_KIND = {
