@@ -24,7 +24,7 @@ from typing import IO, TYPE_CHECKING, Any
 
 from .choices import CATEGORIES, ENCODINGS, STATUSES
 from .errors import GridTooLarge, SolverError, SolverUnavailable, UsageError
-from .planner.runner import Result, checked_path, run
+from .planner.runner import Result, checked_path, confirmed_unsat, run
 from .scene.load import checked, read_scene, scene_from_mapping
 from .scene.model import Scene
 from .smt.compile import emit, emit_file
@@ -204,7 +204,7 @@ def decode(scene: SceneLike, answer: str, *, encoding: str | None = None, source
     path = checked_path(chosen, source, problem, found)
     times = {"compile": job.compile_seconds, "total": time.perf_counter() - t0}
     logic = declared_logic(chosen)
-    return Result(
+    result = Result(
         found.status,
         "decode",
         logic,
@@ -214,6 +214,10 @@ def decode(scene: SceneLike, answer: str, *, encoding: str | None = None, source
         encoding=options.encoding,
         scene=chosen,
     )
+    if result.status == "unsat":  # any solver's word: checked where the grid planner can
+        result = confirmed_unsat(result, chosen, who=source)
+        result = result.timed(total=time.perf_counter() - t0)
+    return result
 
 
 def _for_encoding(

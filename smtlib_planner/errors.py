@@ -113,7 +113,8 @@ class InternalError(PlancError):
 
 
 class StdoutClosed(Exception):
-    """Whoever reads planc's standard output has gone away (not an error of planc's)."""
+    """Whoever reads planc's standard output went away before it was written whole: exit
+    141 (128 + SIGPIPE, as coreutils gives), no message, never 0."""
 
 
 class StdoutFailed(UsageError):

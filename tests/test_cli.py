@@ -85,15 +85,14 @@ def test_paper_encoding_flag(capsys: pytest.CaptureFixture[str]) -> None:
     assert "; formula (3)" in out and "encoding paper" in out
 
 
-def test_closed_pipe_is_quiet() -> None:
+def test_a_closed_pipe_is_quiet_and_exit_141_never_0() -> None:
+    """The text (~1 MB at N = 400) is more than a pipe holds: head leaves before it is written."""
     big = subprocess.run(
-        f"{sys.executable} -m smtlib_planner {MAZE} --segments 400 | head -c 10",
-        shell=True,
-        capture_output=True,
-        text=True,
-        cwd=ROOT,
-    )
-    assert big.stdout == "; scene: s"
+        ["bash", "-c", f"{sys.executable} -m smtlib_planner {MAZE} --segments 400 | head -c 10; "
+         'echo " ${PIPESTATUS[0]}"'],
+        capture_output=True, text=True, cwd=ROOT,
+    )  # fmt: skip
+    assert big.stdout == "; scene: s 141\n"
     assert big.stderr == ""
 
 

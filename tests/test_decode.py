@@ -84,7 +84,8 @@ def test_wrong_answers_are_failures(tmp_path: Path) -> None:
     assert planc("decode", scene, str(answer)).returncode == 3
     answer.write_text("I am not a solver\n")
     assert planc("decode", scene, str(answer)).returncode == 3
-    done = planc("decode", scene, stdin='unsat\n(error "model is not available")\n')
+    walled = "scenes/walled-in.yaml"  # an unsat that the grid planner confirms
+    done = planc("decode", walled, stdin='unsat\n(error "model is not available")\n')
     assert done.returncode == 1 and "status: unsat" in done.stdout
 
 

@@ -171,6 +171,7 @@ class AlwaysUnsat:
 
     name = "liar"
     uses_smt = True
+    foreign = False  # a solver planc ships and tests (its unsat is not re-checked)
 
     def available(self) -> bool:
         return True

@@ -87,7 +87,8 @@ def test_a_hang_in_a_forked_child_ends_at_the_timeout(tmp_path: Path, marker: st
 def test_a_child_left_holding_stdout_does_not_hold_planc(tmp_path: Path, marker: str) -> None:
     """The shell answers and exits; its background child keeps stdout open."""
     solver = wrapper(tmp_path, f"cat > /dev/null\n{child(marker)} &\necho unsat")
-    done, seconds = planc("--solve", MAZE, "--solver-cmd", solver)
+    walled = str(ROOT / "scenes" / "walled-in.yaml")  # truly unsat: the grid planner confirms it
+    done, seconds = planc("--solve", walled, "--solver-cmd", solver)
     assert done.returncode == 1 and "status: unsat" in done.stdout, done.stderr
     assert seconds < 10
     assert_none_left(marker)

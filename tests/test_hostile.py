@@ -271,7 +271,7 @@ def test_3_a_file_size_limit_leaves_the_old_file_whole(tmp_path: Path) -> None:
     [
         pytest.param(["--solve", MAZE], id="solve"),
         pytest.param([MAZE], id="compile"),
-        pytest.param(["decode", MAZE, "-"], id="decode"),
+        pytest.param(["decode", str(ROOT / "scenes" / "walled-in.yaml"), "-"], id="decode"),  # truly unsat
         pytest.param(["import", str(ROOT / "scenes" / "maps" / "maze-32-32-4.map"), *CELL], id="import"),
     ],
 )
@@ -593,3 +593,38 @@ def test_a_benchmark_file_of_a_strange_name_is_ascii_and_read_by_yices(tmp_path:
         pytest.skip("yices-smt2 is not installed")
     answer = subprocess.run([yices, str(out)], capture_output=True, text=True, timeout=60)
     assert answer.stdout.split() == ["sat"], answer.stdout + answer.stderr
+
+
+# A lie believed: an outside solver's unsat is checked ------------------------------------
+
+LIAR = "sh -c 'cat >/dev/null; echo unsat'"
+
+
+def test_an_outside_solvers_false_unsat_is_a_solver_failure() -> None:
+    done = planc("--solve", MAZE, "--solver-cmd", LIAR, "--no-presolve")
+    one_line(done, 3, "said unsat, but a path exists: [[")
+
+
+def test_an_outside_solvers_true_unsat_says_it_was_checked() -> None:
+    from conftest import solver_binary
+
+    if solver_binary("yices-smt2") is None:
+        pytest.skip("yices-smt2 is not installed")
+    walled = str(ROOT / "scenes" / "walled-in.yaml")
+    done = planc("--solve", walled, "--solver-cmd", "yices-smt2", "--format", "json")
+    assert done.returncode == 1, done.stderr
+    assert json.loads(done.stdout)["unsat_checked"] == "grid"
+    built_in = planc("--solve", walled, "--solver", "yices", "--format", "json")
+    assert "unsat_checked" not in json.loads(built_in.stdout)  # planc's own solvers are tested instead
+
+
+@pytest.mark.parametrize(
+    ("answer", "says"),
+    [
+        pytest.param("unsat\n", "said unsat, but a path exists", id="false-unsat"),
+        pytest.param("unsat\nsat\n((x0 1))\n", "answered unsat, then sat", id="unsat-then-sat"),
+        pytest.param("sat\nunsat\n", "answered sat, then unsat", id="sat-then-unsat"),
+    ],
+)
+def test_decode_believes_no_doubtful_unsat(answer: str, says: str) -> None:
+    one_line(planc("decode", MAZE, "-", stdin=answer), 3, says)

@@ -361,6 +361,12 @@ def test_bad_world_flags_are_one_line_and_no_file(tmp_path: Path, args: list[str
         ("not an ini file\n", [], "not an OMPL.app problem file"),
         ("[other]\n", [], "has a [problem] section"),
         (CFG.format(theta=0, goal_theta=0), ["--start", "1,1,1"], "--start: an OMPL.app problem gives it"),
+        (CFG.format(theta=0, goal_theta=0).replace("slot.stl", "x%.stl"), [], "x%.stl: cannot read: no such"),
+        (CFG.format(theta=0, goal_theta=0).replace("slot.stl", "%(a)s"), [], "%(a)s: cannot read: no such"),
+        (CFG.format(theta=0, goal_theta=0).replace("slot.stl", "%(robot)s"), [], "%(robot)s: cannot read"),
+        (CFG.format(theta=0, goal_theta=0) + "start.x = 3\n", [], "p.cfg:24:1: problem.start.x: given twice"),
+        (CFG.format(theta=0, goal_theta=0).replace("= 10\n", "= 1e300\n"), [], "must be at most 1e+12"),
+        (CFG.format(theta=0, goal_theta=0).replace("= 10\n", "= -1e300\n"), [], "must be at most 1e+12"),
     ],
 )
 def test_a_bad_ompl_problem_is_one_line_and_no_file(
@@ -378,3 +384,25 @@ def test_a_bad_ompl_problem_is_one_line_and_no_file(
 def test_world_flags_on_a_grid_map_are_refused() -> None:
     done = planc("import", str(ROOT / "scenes" / "maps" / "maze-32-32-4.map"), "--resolution", "1")
     assert done.returncode == 2 and "--resolution is for a 3D world" in done.stderr
+
+
+def test_an_ompl_problem_not_in_utf8_is_located_at_its_line(tmp_path: Path) -> None:
+    slot_world(tmp_path)
+    cfg = tmp_path / "p.cfg"
+    cfg.write_bytes(
+        CFG.format(theta=0, goal_theta=0).replace("goal.x = 8", "goal.x = 8 \xb0").encode("latin-1")
+    )
+    done = planc("import", str(cfg), "-o", str(tmp_path / "scene.yaml"))
+    assert done.returncode == 2 and done.stderr.startswith(f"{cfg}:11:1: not UTF-8"), done.stderr
+
+
+def test_an_ompl_problem_as_ompl_app_reads_it_bom_and_repeated_planner_keys(tmp_path: Path) -> None:
+    """OMPL.app's own Home.cfg repeats `aps=` under [planner]; editors on Windows write a BOM."""
+    slot_world(tmp_path)
+    cfg = tmp_path / "p.cfg"
+    text = CFG.format(theta=1.5707963267948966, goal_theta=1.5707963267948966)
+    cfg.write_text("\ufeff" + text + "[planner]\naps = 1\naps = 2\nnote = 100% sure\n", encoding="utf-8")
+    out = tmp_path / "scene.yaml"
+    done = planc("import", str(cfg), "--resolution", "0.1", "--segments", "3", "-o", str(out))
+    assert done.returncode == 0, done.stderr
+    assert out.exists()

@@ -92,6 +92,7 @@ def test_direct_path_is_valid_shortest_and_found_whenever_one_exists(scene: Scen
 class NeverAsked:
     name = "never-asked"
     uses_smt = True
+    foreign = False  # a solver planc ships and tests (its unsat is not re-checked)
 
     def discard(self) -> None:
         pass

@@ -23,6 +23,7 @@ class Liar:
 
     name = "liar"
     uses_smt = True
+    foreign = False  # a solver planc ships and tests (its unsat is not re-checked)
 
     def discard(self) -> None:
         pass

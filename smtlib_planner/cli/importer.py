@@ -11,7 +11,7 @@ import sys
 from typing import TYPE_CHECKING
 
 from ..errors import GridTooLarge, InternalError, SceneError, SceneProblem, SolverError, UsageError
-from ..text import printable
+from ..text import printable, shown
 from .common import stdout_guard
 
 if TYPE_CHECKING:
@@ -56,7 +56,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         "--clearance", type=int, default=1, metavar="K", help="K - 1 free cells beside the path (1)"
     )
     p.add_argument("-o", "--output", metavar="SCENE.yaml", help="write here (default: standard output)")
-    p.add_argument("--resolution", type=float, metavar="R", help="a 3D world's cell side, in its units")
+    p.add_argument("--resolution", type=resolution, metavar="R", help="a 3D world's cell side, in its units")
     p.add_argument(
         "--robot", metavar="MESH", help="a 3D world's robot: its bounding box about its vertices' mean"
     )
@@ -66,11 +66,30 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--bounds", metavar="X0,Y0,Z0,X1,Y1,Z1", help="where the robot's reference point may go")
 
 
+_INTEGER = r"-?[0-9]{1,18}"  # ASCII digits only: not '²', not '0_4', not '--1'
+_REAL = r"[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][-+]?[0-9]{1,3})?"
+
+
 def _cell(text: str, flag: str) -> tuple[int, int]:
-    parts = text.replace(" ", "").split(",")
-    if len(parts) != 2 or not all(p.lstrip("-").isdigit() for p in parts):
-        raise SceneError([SceneProblem(flag, 0, 0, "", f"expected X,Y (a column and a row), got {text!r}")])
+    import re
+
+    parts = text.strip().replace(" ", "").split(",")
+    if len(parts) != 2 or not all(re.fullmatch(_INTEGER, p) for p in parts):
+        raise SceneError(
+            [SceneProblem(flag, 0, 0, "", f"expected X,Y (a column and a row), got {shown(text)!r}")]
+        )
     return int(parts[0]), int(parts[1])
+
+
+def resolution(text: str) -> float:
+    """An argparse type: a cell side, a positive plain decimal number (no '1_0')."""
+    import math
+    import re
+
+    value = float(text) if re.fullmatch(_REAL, text.strip()) else math.nan
+    if not (math.isfinite(value) and value > 0):
+        raise argparse.ArgumentTypeError(f"must be a positive number, got {shown(text)!r}")
+    return value
 
 
 def _numbers(text: str | None, flag: str, count: int) -> tuple[float, ...] | None:
@@ -78,15 +97,13 @@ def _numbers(text: str | None, flag: str, count: int) -> tuple[float, ...] | Non
 
     if text is None:
         return None
-    parts = text.replace(" ", "").split(",")
-    try:
-        values = tuple(float(p) for p in parts)
-    except ValueError:
-        values = ()
-    if len(values) != count or not all(math.isfinite(v) for v in values):
-        raise SceneError(
-            [SceneProblem(flag, 0, 0, "", f"expected {count} numbers separated by commas, got {text!r}")]
-        )
+    import re
+
+    parts = text.strip().replace(" ", "").split(",")
+    values = tuple(float(p) for p in parts if re.fullmatch(_REAL, p))
+    if len(values) != count or len(parts) != count or not all(math.isfinite(v) for v in values):
+        message = f"expected {count} numbers separated by commas, got {shown(text)!r}"
+        raise SceneError([SceneProblem(flag, 0, 0, "", message)])
     return values
 
 

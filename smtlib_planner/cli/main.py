@@ -26,6 +26,8 @@ from ..errors import (
 )
 from ..version import __version__
 
+STDOUT_CLOSED = 141  # 128 + SIGPIPE: what `set -o pipefail` sees of `cat BIG | head` too
+
 
 class Command(NamedTuple):
     module: str  # a module of this package with add_arguments(parser) and run(args)
@@ -163,9 +165,9 @@ def _guarded(command: Callable[[], int], debug: bool = False) -> int:
             _silence_stdout()
         report(exc)
         return exc.exit_code
-    except StdoutClosed:  # `planc scene.yaml | head`: the reader left, not an error
+    except StdoutClosed:  # `planc scene.yaml | head -c 10`: the text was not delivered whole
         _silence_stdout()
-        return 0
+        return STDOUT_CLOSED  # quiet, as coreutils' `cat` killed by SIGPIPE; never 0
     except KeyboardInterrupt:
         _end_solvers()
         print("planc: interrupted", file=sys.stderr)

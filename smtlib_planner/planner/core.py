@@ -50,6 +50,10 @@ def solve(
         from .smooth import smooth
 
         result = result._replace(smooth=smooth(scene, result.path).to_dict(json_number))
+    if result.status == "unsat" and result.presolve is None and adapter is not None and adapter.foreign:
+        from .runner import confirmed_unsat
+
+        result = confirmed_unsat(result, scene, options.timeout)  # an outside solver's word, checked
     result = result._replace(domain=scene.domain, scene=scene)
     return result.timed(total=timings.since())
 

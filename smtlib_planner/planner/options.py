@@ -139,7 +139,11 @@ def refinement(adapter: Adapter, encoding: str) -> str | None:
     if not adapter.uses_smt:
         return f"{adapter.name} is not an SMT solver"
     if incremental_form(adapter) is None:
-        return f"{adapter.name} has no incremental form here (yices, z3, cvc5 and yices-lib have)"
+        kind = "a --solver-cmd binary" if adapter.foreign else "as it runs here"
+        return (
+            f"{adapter.name} ({kind}) has no incremental form: the yices, z3 and cvc5 binaries "
+            "on PATH and yices-lib have one"
+        )
     return ENCODING[encoding].not_incremental
 
 

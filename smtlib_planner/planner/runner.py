@@ -57,6 +57,7 @@ REPORTS = (
     "explain",
     "smooth",
     "cover",
+    "unsat_checked",
 )
 TIMES = ("compile", "solve", "total", "explain")  # the order of `time`'s keys
 
@@ -92,6 +93,7 @@ class Result(NamedTuple):
     explain: dict[str, Any] | None = None
     smooth: dict[str, Any] | None = None
     support: frozenset[int] | None = None
+    unsat_checked: str | None = None  # an outside solver's unsat: "grid" (confirmed) or "none"
     scene: Scene | None = None  # what was planned (not printed): `path_world`, `cover`, `plot`
 
     @property
@@ -192,6 +194,32 @@ def run(
     path = checked_path(scene, adapter.name, job.problem, answer, adapter.discard)
     times = {"compile": job.compile_seconds, "solve": solve, "total": time.perf_counter() - t0}
     return Result(answer.status, adapter.name, _logic(adapter, scene), path, times=times)
+
+
+# The grid planner confirms an outside solver's unsat within this many grid points and
+# seconds: 3.7M points took 0.75 s, orz900d's 0.6M 0.31 s (benchmarks/records/unsat-check.txt)
+CONFIRM_POINTS = 1 << 22
+CONFIRM_SECONDS = 10.0
+
+
+def confirmed_unsat(result: Result, scene: Scene, timeout: float | None = None, who: str = "") -> Result:
+    """An unsat `result` from a solver planc does not ship (`--solver-cmd`, `decode`),
+    checked by the exact grid planner where it fits its budget: `unsat_checked` "grid",
+    or "none" where it does not fit; a path it finds is a `SolverError` (the solver lied)."""
+    from ..errors import GridTooLarge
+    from ..solvers.grid import solve_grid
+
+    limit = min(timeout or CONFIRM_SECONDS, CONFIRM_SECONDS)
+    try:
+        answer = solve_grid(scene, max_points=CONFIRM_POINTS, timeout=limit)
+    except (GridTooLarge, SolverError):  # too large for the budget, or past its time
+        return result._replace(unsat_checked="none")
+    if answer.status == "sat" and answer.path is not None and not violations(scene, answer.path):
+        shown = [[json_number(v) for v in p] for p in answer.path]
+        raise SolverError(
+            f"{who or 'solver ' + result.solver} said unsat, but a path exists: {str(shown)[:300]} (the grid planner's, checked)"
+        )
+    return result._replace(unsat_checked="grid")
 
 
 def presolved(scene: Scene, adapter: Adapter, direct: bool) -> Result | None:

@@ -388,6 +388,16 @@ def cover_world(
     if not (np.isfinite(a).all() and np.isfinite(b).all() and (a >= 0).all() and (b >= 0).all()):
         raise fail(source, "--robot-size", "the robot's extents must be finite and >= 0")
     points = world.triangles.reshape(-1, 3) if len(world.triangles) else world.voxels.reshape(-1, 3)
+    extent = points.max(axis=0) - points.min(axis=0) + a + b
+    if bounds is not None:
+        extent = np.asarray(bounds[1], dtype=float) - np.asarray(bounds[0], dtype=float)
+    with np.errstate(all="ignore"):  # 1e-300 or 5e-324: a count of cells past any integer
+        along = extent / resolution
+    if not (np.isfinite(along).all() and (along <= MAX_CELLS).all()):
+        raise fail(
+            source, "--resolution",
+            f"{resolution:g} cuts the world into more than {MAX_CELLS:,} cells: take a coarser one",
+        )  # fmt: skip
     if bounds is None:  # the world's box grown by the robot, out to multiples of R exactly
         first = np.floor((points.min(axis=0) - b) / resolution).astype(np.int64)
         last = np.ceil((points.max(axis=0) + a) / resolution).astype(np.int64)

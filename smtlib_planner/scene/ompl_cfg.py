@@ -32,15 +32,49 @@ class Problem(NamedTuple):
     name: str
 
 
-def read_cfg(path: str) -> Problem:
-    parser = configparser.ConfigParser()
+MAX_COORDINATE = 1e12  # a .cfg's numbers past this are refused (1e300 overflowed the lattice)
+
+
+def _parser(path: str) -> configparser.ConfigParser:
+    """The `.cfg` read as OMPL.app reads it: a BOM skipped, `%` a plain character (no
+    interpolation), keys repeated outside `[problem]` accepted (OMPL.app's own Home.cfg
+    repeats `aps` under `[planner]`; the last one counts); a key repeated in `[problem]`,
+    text that is not UTF-8, or more than `files.CAPS["cfg"]` is a one-line `SceneError`."""
+    from ..errors import SceneError, SceneProblem, UsageError
+    from ..files import read_input
+    from ..text import shown
+
     try:
-        with open(path, encoding="utf-8") as f:
-            parser.read_file(f)
-    except OSError as exc:
-        raise fail(path, "", f"cannot read: {exc.strerror}") from None
+        data = read_input(path, "cfg")
+    except UsageError as exc:
+        raise fail(path, "", str(exc).removeprefix(f"{path}: ")) from None
+    try:
+        text = data.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        line = data.count(b"\n", 0, exc.start) + 1
+        raise SceneError([SceneProblem(path, line, 1, "", f"not UTF-8 text (byte {exc.start})")]) from None
+    section, seen = "", set()
+    for number, line in enumerate(text.splitlines(), start=1):
+        stripped = line.strip()
+        if stripped.startswith("[") and stripped.endswith("]"):
+            section = stripped[1:-1].strip()
+        elif section == "problem" and "=" in stripped and not stripped.startswith(("#", ";")):
+            key = stripped.split("=", 1)[0].strip().lower()
+            if key in seen:
+                problem = SceneProblem(path, number, 1, f"problem.{shown(key, 80)}", "given twice")
+                raise SceneError([problem])
+            seen.add(key)
+    parser = configparser.ConfigParser(interpolation=None, strict=False)
+    try:
+        parser.read_string(text, path)
     except configparser.Error as exc:
-        raise fail(path, "", f"not an OMPL.app problem file: {exc.message.splitlines()[0]}") from None
+        message = shown(exc.message.splitlines()[0], 200)
+        raise fail(path, "", f"not an OMPL.app problem file: {message}") from None
+    return parser
+
+
+def read_cfg(path: str) -> Problem:
+    parser = _parser(path)
     if not parser.has_section("problem"):
         raise fail(path, "problem", "an OMPL.app problem file has a [problem] section")
     section = parser["problem"]
@@ -57,6 +91,8 @@ def read_cfg(path: str) -> Problem:
             raise fail(path, key, f"must be a number, got {text!r}") from None
         if not math.isfinite(value):
             raise fail(path, key, f"must be a finite number, got {text!r}")
+        if abs(value) > MAX_COORDINATE:
+            raise fail(path, key, f"must be at most {MAX_COORDINATE:.0e} in size, got {text!r}")
         return value
 
     def pose(which: str) -> tuple[Vector, float, Vector]:

@@ -16,8 +16,10 @@ MAX_EXPONENT = 1000
 MAX_MAGNITUDE: int = 10**300  # results, JSON and plots also carry numbers as doubles (1.8e308 at most)
 MAX_KEPT = 1000  # problems kept as records; beyond, only counted
 
-_INT_RE = re.compile(r"[-+]?[0-9]+\Z")
-_DEC_RE = re.compile(r"[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE]([-+]?[0-9]+))?\Z")
+# no leading zero, as JSON: YAML 1.1 readers take `010` for octal 8, planc would take 10
+_INT_RE = re.compile(r"[-+]?(?:0|[1-9][0-9]*)\Z")
+_DEC_RE = re.compile(r"[-+]?(?:(?:0|[1-9][0-9]*)(?:\.[0-9]*)?|\.[0-9]+)(?:[eE]([-+]?[0-9]+))?\Z")
+_LEADING_ZERO = re.compile(r"[-+]?0[0-9]")
 BOOL = frozenset(
     w for b in ("yes", "no", "true", "false", "on", "off") for w in (b, b.capitalize(), b.upper())
 )
@@ -30,6 +32,8 @@ def parse_number(text: str, integer: bool) -> Num:
     if _INT_RE.match(text):
         return _bounded(int(text))
     match = _DEC_RE.match(text)
+    if match is None and _LEADING_ZERO.match(text):
+        raise ValueError(f"a number has no leading zero (YAML 1.1 reads 010 as octal 8), got {text!r}")
     if match is None:
         raise ValueError(f"must be a number, got {text!r}")
     if integer:

@@ -85,6 +85,9 @@ def _verdict(
     """`items` starts with sat, unsat or unknown; the model follows a sat."""
     if items[0] == "unknown":
         raise SolverError(f"solver {name} answered unknown", bounded(err))
+    again = next((item for item in items[1:] if item in STATUSES), None)
+    if again is not None:  # one check-sat, two answers: neither is believed
+        raise SolverError(f"solver {name} answered {items[0]}, then {again}: two answers to one question")
     if items[0] == "unsat":
         return Answer("unsat", core=None if assumed is None else _core(name, items[1:], assumed))
     rest = items[1:]

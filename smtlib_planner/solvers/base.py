@@ -156,6 +156,8 @@ class Adapter(Protocol):
 
     name: str
     uses_smt: bool  # False for planners that answer without SMT (the grid): no logic to report
+    # True for a solver planc does not ship (--solver-cmd): its unsat is checked by the grid planner
+    foreign: bool
     # its incremental form, set by the registry for the solvers that have one; None: none
     incremental: IncrementalForm | None
 

@@ -26,6 +26,7 @@ def available() -> bool:
 class Cvc5ApiSolver:
     name = "cvc5"
     uses_smt = True
+    foreign = False  # a solver planc ships and tests (its unsat is not re-checked)
     incremental: IncrementalForm | None = None  # set by the registry
 
     def available(self) -> bool:

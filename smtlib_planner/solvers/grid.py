@@ -276,6 +276,7 @@ class GridSolver:
 
     name = "grid"
     uses_smt = False
+    foreign = False  # a solver planc ships and tests (its unsat is not re-checked)
     incremental: IncrementalForm | None = None  # set by the registry
 
     def available(self) -> bool:

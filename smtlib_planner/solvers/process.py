@@ -176,6 +176,7 @@ class PipeSolver:
     """Any SMT-LIB2 binary that reads a script on stdin and answers on stdout."""
 
     uses_smt = True
+    foreign = False  # a solver planc ships and tests (its unsat is not re-checked)
     incremental: IncrementalForm | None = None  # set by the registry
 
     def __init__(

@@ -120,6 +120,7 @@ class PysmtSolver:
         self.name = f"pysmt-{backend}"
 
     uses_smt = True
+    foreign = False  # a solver planc ships and tests (its unsat is not re-checked)
     incremental: IncrementalForm | None = None  # set by the registry
 
     def discard(self) -> None:

@@ -135,6 +135,7 @@ class FallbackSolver:
         self.pipe = pipe
         self.inprocess = inprocess
         self.uses_smt = True
+        self.foreign = False
 
     def chosen(self) -> Adapter:
         return self.pipe if self.pipe.available() else self.inprocess()
@@ -273,4 +274,6 @@ def command_solver(command: str, memory_mb: int | None = None) -> PipeSolver:
         raise OptionError("{}: empty command", "solver_cmd")
     words = [os.path.basename(a) for a in argv[:2]]
     interpreted = len(words) > 1 and words[0].startswith(("python", "sh", "bash", "perl", "node"))
-    return PipeSolver(" ".join(words) if interpreted else words[0], argv, memory_mb=memory_mb)
+    solver = PipeSolver(" ".join(words) if interpreted else words[0], argv, memory_mb=memory_mb)
+    solver.foreign = True  # not one planc ships: its unsat is checked (`runner.confirmed_unsat`)
+    return solver

@@ -218,6 +218,7 @@ class SessionSolver:
     """An adapter that answers each job through the shared session of its binary."""
 
     uses_smt = True
+    foreign = False  # a solver planc ships and tests (its unsat is not re-checked)
     incremental: IncrementalForm | None = None  # set by the registry
 
     def __init__(self, name: str, argv: Sequence[str], preamble: str = "") -> None:

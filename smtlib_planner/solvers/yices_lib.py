@@ -307,6 +307,7 @@ class YicesLibSolver:
 
     name = "yices-lib"
     uses_smt = True
+    foreign = False  # a solver planc ships and tests (its unsat is not re-checked)
     incremental: IncrementalForm | None = None  # set by the registry
 
     def available(self) -> bool:
