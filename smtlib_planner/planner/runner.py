@@ -216,9 +216,9 @@ def confirmed_unsat(result: Result, scene: Scene, timeout: float | None = None, 
         return result._replace(unsat_checked="none")
     if answer.status == "sat" and answer.path is not None and not violations(scene, answer.path):
         shown = [[json_number(v) for v in p] for p in answer.path]
-        raise SolverError(
-            f"{who or 'solver ' + result.solver} said unsat, but a path exists: {str(shown)[:300]} (the grid planner's, checked)"
-        )
+        said = who or f"solver {result.solver}"
+        found = f"{str(shown)[:300]} (the grid planner's, checked)"
+        raise SolverError(f"{said} said unsat, but a path exists: {found}")
     return result._replace(unsat_checked="grid")
 
 

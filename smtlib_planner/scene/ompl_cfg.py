@@ -51,8 +51,8 @@ def _parser(path: str) -> configparser.ConfigParser:
     try:
         text = data.decode("utf-8-sig")
     except UnicodeDecodeError as exc:
-        line = data.count(b"\n", 0, exc.start) + 1
-        raise SceneError([SceneProblem(path, line, 1, "", f"not UTF-8 text (byte {exc.start})")]) from None
+        at = data.count(b"\n", 0, exc.start) + 1
+        raise SceneError([SceneProblem(path, at, 1, "", f"not UTF-8 text (byte {exc.start})")]) from None
     section, seen = "", set()
     for number, line in enumerate(text.splitlines(), start=1):
         stripped = line.strip()
