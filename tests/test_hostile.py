@@ -628,3 +628,84 @@ def test_an_outside_solvers_true_unsat_says_it_was_checked() -> None:
 )
 def test_decode_believes_no_doubtful_unsat(answer: str, says: str) -> None:
     one_line(planc("decode", MAZE, "-", stdin=answer), 3, says)
+
+
+# Unbounded reads: every input has a cap, enforced while reading ---------------------------
+
+
+@pytest.mark.parametrize(
+    ("argv", "says"),
+    [
+        pytest.param(["--solve", "/dev/zero"], "larger than 256 MB, the most planc reads of a scene file", id="scene"),
+        pytest.param(["plot", MAZE, "/dev/zero", "-o", "{tmp}/x.png"], "of a result file", id="result"),
+        pytest.param(
+            ["import", str(ROOT / "scenes" / "maps" / "maze-32-32-4.map"), "--scen", "/dev/zero"],
+            "larger than 64 MB, the most planc reads of a scen file", id="scen",
+        ),
+    ],
+)  # fmt: skip
+def test_an_endless_input_is_refused_at_its_cap(tmp_path: Path, argv: list[str], says: str) -> None:
+    done = planc(*(a.replace("{tmp}", str(tmp_path)) for a in argv))
+    one_line(done, 2, says)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_an_endless_stdin_scene_is_refused_at_its_cap() -> None:
+    endless = subprocess.Popen(["yes", "# c"], stdout=subprocess.PIPE)
+    try:
+        done = subprocess.run(
+            [sys.executable, "-m", "smtlib_planner", "--solve", "-"], stdin=endless.stdout,
+            capture_output=True, text=True, cwd=ROOT, timeout=120,
+        )  # fmt: skip
+    finally:
+        endless.kill()
+        endless.wait()
+    one_line(done, 2, "<stdin>: larger than 256 MB")
+
+
+def test_a_result_nested_deeper_than_python_reads_is_a_usage_error(tmp_path: Path) -> None:
+    deep = tmp_path / "r.json"
+    deep.write_text("[" * 100_000 + "]" * 100_000)
+    one_line(planc("plot", MAZE, str(deep), "-o", str(tmp_path / "x.png")), 2, "nested deeper")
+    assert not (tmp_path / "x.png").exists()
+
+
+def test_a_megabyte_of_bad_value_is_not_echoed_whole() -> None:
+    scene = "space: [4, 4]\nstart: [0, 0]\ngoal: [1, 1]\nsegments: 2\ndomain: " + "x" * 1_000_000 + "\n"
+    done = planc("--solve", "-", stdin=scene)
+    one_line(done, 2, "<stdin>:5:9: domain: must be 'int' or 'real'")
+    assert "more characters" in done.stderr and len(done.stderr) < 2000
+
+
+@pytest.mark.parametrize("value", ["010", "-07", "00.5"])
+def test_a_leading_zero_is_refused_as_json_refuses_it(value: str) -> None:
+    scene = f"space: [{value}, 40]\nstart: [0, 0]\ngoal: [0, 1]\nsegments: 2\ndomain: real\n"
+    one_line(planc("--solve", "-", stdin=scene), 2, "<stdin>:1:9: space[0]: a number has no leading zero")
+
+
+@pytest.mark.parametrize("flag", ["--start=²,1", "--start=--1,1", "--start=1_0,1"])
+def test_a_cell_is_ascii_digits(flag: str) -> None:
+    done = planc("import", str(ROOT / "scenes" / "maps" / "maze-32-32-4.map"), flag, "--goal", "1,1")
+    one_line(done, 2, "--start: expected X,Y")
+
+
+@pytest.mark.parametrize("value", ["1e-300", "5e-324", "0_4", "-1", "nan"])
+def test_a_resolution_is_a_sane_positive_number(tmp_path: Path, value: str) -> None:
+    chair = str(ROOT / "scenes" / "meshes" / "chair.binvox")
+    out = tmp_path / "c.yaml"
+    robot = ["--start", "0,0,0", "--goal", "1,1,1", "--robot-size", "0.1,0.1,0.1\n"]
+    done = planc("import", chair, f"--resolution={value}", *robot, "-o", str(out))
+    assert done.returncode == 2, done.stderr
+    one_line(done, 2, "resolution")
+    assert "Warning" not in done.stderr and not out.exists()
+
+
+def test_a_fifo_or_garbage_mesh_is_named_for_what_it_is(tmp_path: Path) -> None:
+    fifo, junk = tmp_path / "w.stl", tmp_path / "g.stl"
+    os.mkfifo(fifo)
+    junk.write_bytes(bytes(range(256)) * 12)
+    robot = ["--resolution", "1", "--start", "0,0,0", "--goal", "1,1,1", "--robot-size", "1,1,1"]
+    one_line(planc("import", str(fifo), *robot), 2, "not a regular file")
+    done = planc("import", str(junk), *robot)
+    one_line(done, 2, "not a mesh or voxel file trimesh can read")
+    assert "charset_normalizer" not in done.stderr

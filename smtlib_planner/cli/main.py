@@ -13,7 +13,7 @@ import os
 import sys
 from collections.abc import Callable, Sequence
 from types import ModuleType
-from typing import NamedTuple
+from typing import NamedTuple, NoReturn
 
 from ..errors import (
     InternalError,
@@ -69,13 +69,23 @@ class Formatter(argparse.HelpFormatter):
         super().__init__(prog, width=Formatter.width)
 
 
+class Parser(argparse.ArgumentParser):
+    """argparse's parser whose usage error is one line naming the command, and `--help`
+    for the rest (not a screen of usage before it)."""
+
+    def error(self, message: str) -> NoReturn:
+        from ..text import shown
+
+        self.exit(2, f"{self.prog}: {shown(message, 300)} (see {self.prog} --help)\n")
+
+
 def _module(name: str) -> ModuleType:
     return importlib.import_module(f"{__package__}.{name}")
 
 
 def build_parser() -> argparse.ArgumentParser:
     """The default command's parser: `planc SCENE [-o OUT]`, `planc --solve SCENE ...`."""
-    p = argparse.ArgumentParser(
+    p = Parser(
         prog="planc",
         description="Compile a box-obstacle motion-planning scene to SMT-LIB2, or solve it.",
         epilog=EPILOG,
@@ -89,8 +99,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 def commands_parser() -> argparse.ArgumentParser:
     """`planc COMMAND ...`: one subparser per named command."""
-    p = argparse.ArgumentParser(prog="planc", epilog=EPILOG, formatter_class=Formatter)
-    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    p = Parser(prog="planc", epilog=EPILOG, formatter_class=Formatter)
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=Parser)
     for name, command in COMMANDS.items():
         module = _module(command.module)
         description = getattr(module, "DESCRIPTION", command.help)
@@ -103,10 +113,27 @@ def commands_parser() -> argparse.ArgumentParser:
 
 
 def parse(argv: list[str]) -> argparse.Namespace:
-    """Which command, and its arguments (argparse exits on --help or a usage error)."""
+    """Which command, and its arguments (argparse exits on --help or a usage error; an
+    argument the command does not take is that command's error, not the top level's)."""
     if argv and argv[0] in COMMANDS and not os.path.isfile(argv[0]):
-        return commands_parser().parse_args(argv)
+        parser = commands_parser()
+        args, extra = parser.parse_known_args(argv)
+        if extra:
+            command = Parser(prog=f"planc {argv[0]}")
+            command.error(f"unrecognized arguments: {' '.join(extra)}")
+        return args
+    if len(argv) > 1 and not os.path.exists(argv[0]) and argv[0] in MISTAKEN:
+        Parser(prog="planc").error(f"{argv[0]!r} is neither a command nor a scene file: {MISTAKEN[argv[0]]}")
     return build_parser().parse_args(argv)
+
+
+# first words a newcomer types for a command that is a flag
+MISTAKEN = {
+    "solve": "solving is planc --solve SCENE",
+    "compile": "compiling is planc SCENE [-o OUT.smt2]",
+    "explain": "planc --solve --explain SCENE",
+    "minimize": "planc --solve --minimize segments SCENE",
+}
 
 
 def main(argv: Sequence[str] | None = None) -> int:
