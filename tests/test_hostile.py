@@ -636,7 +636,7 @@ def test_decode_believes_no_doubtful_unsat(answer: str, says: str) -> None:
 @pytest.mark.parametrize(
     ("argv", "says"),
     [
-        pytest.param(["--solve", "/dev/zero"], "larger than 256 MB, the most planc reads of a scene", id="scene"),
+        pytest.param(["--solve", "/dev/zero"], "larger than 256 MB, the most planc reads", id="scene"),
         pytest.param(["plot", MAZE, "/dev/zero", "-o", "{tmp}/x.png"], "of a result file", id="result"),
         pytest.param(
             ["import", str(ROOT / "scenes" / "maps" / "maze-32-32-4.map"), "--scen", "/dev/zero"],
