@@ -128,16 +128,32 @@ def _planar(
         corners = [(x0, y0), (x1, y0), (x1, y1), (x0, y1)]
         return np.stack([np.stack(c, axis=1) for c in corners], axis=1)
 
-    ax.add_patch(_outline(rect((0, 0), scene.space)))
+    # A grid map's box covers its cells: drawn as the cells (half a cell beyond its points),
+    # so a single blocked cell or a wall one cell thick shows as the map shows it.
+    cells = 0.5 if scene.frame is not None else 0.0
+    ax.add_patch(_outline(rect((0, 0), scene.space, cells)))
     plain = [i for i in range(len(scene.obstacles)) if i not in colours]
     face, edge = OBSTACLE
     many = len(scene.obstacles) > ZONES_SHOWN  # a map's thousands of rectangles: no edges either
-    ax.add_collection(
-        PolyCollection(quads(plain), facecolor=face, edgecolor=edge, linewidth=0 if many else 0.5, zorder=1)
-    )
+
+    def boxes(indices: Sequence[int], face: str, edge: str, zorder: float) -> None:
+        """The obstacles at `indices`, a flat one (a line or a point) drawn by its edge."""
+        flat = [any(lo == hi for lo, hi in zip(b.lo, b.hi, strict=True)) and not cells
+                for b in (scene.obstacles[i] for i in indices)]  # fmt: skip
+        widths = [1.2 if f else (0 if many else 0.5) for f in flat]
+        edges = [(face if many else edge) if f else edge for f in flat]
+        ax.add_collection(PolyCollection(quads(indices, cells), facecolor=face, edgecolors=edges or edge,
+                                         linewidths=widths or 0, zorder=zorder))  # fmt: skip
+        points = [world(b.lo) for b in (scene.obstacles[i] for i in indices) if b.lo == b.hi and not cells]
+        if points:  # a box that is a point has no edge to draw: a mark
+            ax.plot(
+                *zip(*points, strict=True), marker="s", markersize=3, linestyle="", color=face, zorder=zorder
+            )
+
+    boxes(plain, face, edge, 1)
     if colours:
         face, edge = next(iter(colours.values()))
-        ax.add_collection(PolyCollection(quads(sorted(colours)), facecolor=face, edgecolor=edge, zorder=2))
+        boxes(sorted(colours), face, edge, 2)
         ax.plot([], [], marker="s", linestyle="", color=face, label="blocking")
     if len(scene.obstacles) <= ZONES_SHOWN and d > 0:
         zones = quads(range(len(scene.obstacles)), d)
@@ -241,8 +257,7 @@ def figure(scene: Scene, result: dict[str, Any] | None = None, ax: Any = None) -
     """The picture of `scene` (and of `result`'s path, a --format json result) as a
     matplotlib `Figure`, made without pyplot (no window, no global state); with `ax`, drawn
     on it (a 3D scene needs 3D axes) and its figure returned."""
-    from matplotlib.figure import Figure
-
+    Figure = _picture_class()
     result = result or {}
     points = _path_points(result)
     smooth = _smooth_points(result, points)
@@ -258,6 +273,28 @@ def figure(scene: Scene, result: dict[str, Any] | None = None, ax: Any = None) -
     draw = _planar if scene.dim == 2 else _spatial
     draw(ax, scene, points, smooth, _colours(result))
     return fig
+
+
+_PICTURE: list[Any] = []
+
+
+def _picture_class() -> Any:
+    """matplotlib's `Figure` that a notebook shows as its picture on its own (`fig` in a
+    cell), with or without `%matplotlib inline`: a Figure made without pyplot is shown by
+    no backend, so it says what PNG it is (`_repr_png_`)."""
+    if not _PICTURE:
+        import io
+
+        from matplotlib.figure import Figure
+
+        class Picture(Figure):
+            def _repr_png_(self) -> bytes:
+                out = io.BytesIO()
+                self.savefig(out, dpi=80, format="png")
+                return out.getvalue()
+
+        _PICTURE.append(Picture)
+    return _PICTURE[0]
 
 
 def png(scene: Scene, result: dict[str, Any] | None = None) -> bytes:

@@ -129,3 +129,46 @@ def test_a_moving_ai_map_is_drawn_row_0_on_top_and_a_ros_map_in_its_frame(tmp_pa
     (tmp_path / "again.yaml").write_text(maze.to_yaml())
     again = api.load_scene(str(tmp_path / "again.yaml"))
     assert again.frame == maze.frame  # y_axis: down is written and read back
+
+
+def test_every_obstacle_of_a_map_is_drawn_as_its_cells(tmp_path: Path) -> None:
+    """random-64-64-20's single cells and one-cell walls are flat boxes: each is drawn."""
+    import numpy as np
+
+    import smtlib_planner as api
+
+    out = tmp_path / "r.yaml"
+    made = planc(
+        "import", str(ROOT / "scenes" / "maps" / "random-64-64-20.map"), "--index", "3", "-o", str(out)
+    )
+    assert made.returncode == 0, made.stderr
+    scene = api.load_scene(str(out))
+    flat = sum(any(a == b for a, b in zip(box.lo, box.hi, strict=True)) for box in scene.obstacles)
+    assert flat > len(scene.obstacles) / 2  # the case that was drawn empty
+    obstacles = scene.plot().axes[0].collections[0]
+    areas = [np.ptp(p.vertices[:, 0]) * np.ptp(p.vertices[:, 1]) for p in obstacles.get_paths()]
+    assert len(areas) == len(scene.obstacles) and min(areas) >= 1.0  # every cell a unit square
+
+
+def test_a_flat_box_is_a_line_and_a_point_box_a_mark() -> None:
+    import smtlib_planner as api
+
+    boxes = [[[5, 0], [5, 15]], [[12, 3], [18, 3]], [[10, 10], [10, 10]], [[2, 2], [4, 4]]]
+    many = boxes + [[[i, 19], [i, 19]] for i in range(0, 20, 2)] * 40  # past the count that drops edges
+    for obstacles, points in ((boxes, 1), (many, 401)):
+        scene = api.load_scene({"space": [20, 20], "start": [0, 0], "goal": [20, 20], "segments": 4,
+                                "obstacles": obstacles})  # fmt: skip
+        ax = scene.plot().axes[0]
+        widths = ax.collections[0].get_linewidths()
+        assert min(widths[:2]) > 0  # the two lines have an edge to be seen by
+        marks = [
+            line for line in ax.get_lines() if line.get_marker() == "s" and line.get_label().startswith("_")
+        ]
+        assert sum(len(line.get_xdata()) for line in marks) == points
+
+
+def test_a_figure_shows_itself_in_a_notebook_without_inline_matplotlib() -> None:
+    import smtlib_planner as api
+
+    fig = api.plan(str(ROOT / "scenes" / "maze.yaml")).plot()
+    assert fig._repr_png_().startswith(b"\x89PNG")
