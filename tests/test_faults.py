@@ -84,6 +84,20 @@ def test_a_hang_in_a_forked_child_ends_at_the_timeout(tmp_path: Path, marker: st
     assert_none_left(marker)
 
 
+@pytest.mark.parametrize(
+    "body", ["setsid {child}", "setsid {child} &\nwait", "(setsid {child} &)\nsleep 120"]
+)
+def test_a_grandchild_that_left_the_group_ends_with_the_solver(
+    tmp_path: Path, marker: str, body: str
+) -> None:
+    """`setsid` puts the grandchild beyond the solver's process group: planc adopts it as
+    its subreaper when its parent dies, and ends it (no marked process outlives planc)."""
+    solver = wrapper(tmp_path, body.format(child=child(marker)))
+    done, _ = planc("--solve", MAZE, "--solver-cmd", solver, "--timeout", "2")
+    assert done.returncode == 3 and "timed out after 2 s" in done.stderr, done.stderr
+    assert_none_left(marker)
+
+
 def test_a_child_left_holding_stdout_does_not_hold_planc(tmp_path: Path, marker: str) -> None:
     """The shell answers and exits; its background child keeps stdout open."""
     solver = wrapper(tmp_path, f"cat > /dev/null\n{child(marker)} &\necho unsat")

@@ -709,3 +709,13 @@ def test_a_fifo_or_garbage_mesh_is_named_for_what_it_is(tmp_path: Path) -> None:
     done = planc("import", str(junk), *robot)
     one_line(done, 2, "not a mesh or voxel file trimesh can read")
     assert "charset_normalizer" not in done.stderr
+
+
+def test_a_latin1_byte_is_reported_at_its_line() -> None:
+    scene = Path(MAZE).read_bytes().replace(b"segments: 8", b"segments: 8 # caf\xe9")
+    done = subprocess.run(
+        [sys.executable, "-m", "smtlib_planner", "--solve", "-"], input=scene, capture_output=True, cwd=ROOT
+    )
+    line = scene[: scene.index(b"\xe9")].count(b"\n") + 1
+    assert done.returncode == 2 and done.stderr.decode().startswith(f"<stdin>:{line}:"), done.stderr
+    assert line > 1

@@ -266,5 +266,9 @@ def read_scene(path: str, overrides: Mapping[str, str] | None = None) -> Scene:
     try:
         text = data.decode("utf-8")
     except UnicodeDecodeError as exc:
-        raise SceneError([SceneProblem(source, 1, 1, "", f"not UTF-8 text (byte {exc.start})")]) from None
+        line = data.count(b"\n", 0, exc.start) + 1
+        col = exc.start - (data.rfind(b"\n", 0, exc.start) + 1) + 1
+        raise SceneError(
+            [SceneProblem(source, line, col, "", f"not UTF-8 text (byte {exc.start})")]
+        ) from None
     return load_scene(text, source, overrides)

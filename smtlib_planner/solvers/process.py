@@ -63,6 +63,7 @@ def start_solver(
     `memory_mb` limits its address space (set in the child only, inherited by whatever
     it starts).  `SolverUnavailable` when it is not installed or cannot start."""
     exe = check_command(name, argv)
+    _adopt_orphans()
     limit = None
     if memory_mb is not None:
         import resource  # only where a limit is asked for; the child calls setrlimit alone
@@ -87,6 +88,67 @@ def start_solver(
     return proc
 
 
+_SUBREAPER: list[bool] = []  # whether planc adopts the orphans of what it starts (Linux)
+
+
+def _adopt_orphans() -> bool:
+    """Make planc the subreaper of everything it starts (Linux's PR_SET_CHILD_SUBREAPER):
+    a solver's grandchild that left its session (`setsid`) and outlived its parent becomes
+    planc's child, not init's, so `sweep` can end it.  Once per process."""
+    if not _SUBREAPER:
+        ok = False
+        try:
+            import ctypes
+
+            libc = ctypes.CDLL(None, use_errno=True)
+            ok = libc.prctl(36, 1, 0, 0, 0) == 0  # PR_SET_CHILD_SUBREAPER
+        except (OSError, AttributeError):
+            pass
+        _SUBREAPER.append(ok)
+    return _SUBREAPER[0]
+
+
+def sweep() -> None:
+    """SIGKILL and reap every adopted orphan: a process whose parent is planc and whose
+    session is neither planc's nor a running solver's (each solver runs in a session of
+    its own, so planc's own workers, in planc's session, are left alone).  Until none is
+    left: an orphan's children are adopted when it dies."""
+    if not (_SUBREAPER and _SUBREAPER[0]):
+        return
+    me, mine = os.getpid(), os.getsid(0)
+    for _ in range(100):
+        with _LIVE_LOCK:
+            running = set(_LIVE)
+        found = [pid for pid, sid in _children(me) if sid != mine and sid not in running]
+        if not found:
+            return
+        for pid in found:
+            with contextlib.suppress(ProcessLookupError, PermissionError):
+                os.kill(pid, signal.SIGKILL)
+            with contextlib.suppress(ChildProcessError, OSError):
+                os.waitpid(pid, 0)
+
+
+def _children(parent: int) -> list[tuple[int, int]]:
+    """(pid, session) of each process whose parent is `parent`, from /proc."""
+    found = []
+    try:
+        entries = os.listdir("/proc")
+    except OSError:
+        return []
+    for entry in entries:
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/stat", "rb") as f:
+                fields = f.read().rsplit(b")", 1)[1].split()
+        except (OSError, IndexError):
+            continue
+        if len(fields) > 3 and int(fields[1]) == parent:
+            found.append((int(entry), int(fields[3])))
+    return found
+
+
 def kill_group(proc: subprocess.Popen[str]) -> None:
     """SIGKILL to the solver's process group (no wait: safe from a timer thread)."""
     with contextlib.suppress(ProcessLookupError, PermissionError):
@@ -105,6 +167,7 @@ def end_group(proc: subprocess.Popen[str]) -> None:
             proc.stdin.close()
     with _LIVE_LOCK:
         _LIVE.pop(proc.pid, None)
+    sweep()  # what left the group (setsid) and outlived the solver
 
 
 def kill_all() -> None:
