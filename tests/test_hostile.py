@@ -719,3 +719,12 @@ def test_a_latin1_byte_is_reported_at_its_line() -> None:
     line = scene[: scene.index(b"\xe9")].count(b"\n") + 1
     assert done.returncode == 2 and done.stderr.decode().startswith(f"<stdin>:{line}:"), done.stderr
     assert line > 1
+
+
+def test_a_leading_zero_in_a_long_obstacle_list_is_refused_too() -> None:
+    """Lists of 200 lines or more are read by patterns, not by YAML: the same rule holds."""
+    lines = ["space: [1000, 1000]", "start: [0, 0]", "goal: [1000, 1000]", "segments: 4", "obstacles:"]
+    lines += [f"  - {{lo: [{i + 5}, 5], hi: [{i + 5}, 6]}}" for i in range(300)]
+    lines[100] = "  - {lo: [010, 5], hi: [11, 6]}"
+    done = planc("--solve", "-", stdin="\n".join(lines) + "\n")
+    one_line(done, 2, "<stdin>:101:11: obstacles[95].lo[0]: a number has no leading zero")

@@ -98,6 +98,12 @@ class _Composer:
 _NUM = r"[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][-+]?[0-9]+)?"
 _ITEM = re.compile(rf"( +)- (\{{)(lo): (\[{_NUM}(?:, {_NUM})*\]), (hi): (\[{_NUM}(?:, {_NUM})*\])\}}[ \t]*")
 _NUMBER = re.compile(_NUM)
+# The same line with integers in planc's own form (no sign but '-', no leading zero, no
+# '-0'): read in one match, its nodes' positions known from the numbers alone.
+_WHOLE = r"(?:0|-?[1-9][0-9]{0,29})"
+_INT_ITEM = re.compile(
+    rf"( +)- \{{lo: \[({_WHOLE}(?:, {_WHOLE})*)\], hi: \[({_WHOLE}(?:, {_WHOLE})*)\]\}}[ \t]*"
+)
 _BLOCK = re.compile(r"^obstacles:[ \t]*\n", re.MULTILINE)
 FAST_FROM = 200  # obstacle lines from which the patterns read them (the YAML parser: ~5 us per number)
 
@@ -121,11 +127,12 @@ def _fast_obstacles(text: str) -> tuple[str, int, YNode] | None:
                 return None  # a blank line inside the block: YAML's reading is not ours
             end = k
             break
-        match = _ITEM.fullmatch(line)
+        whole = _INT_ITEM.fullmatch(line)
+        match = whole or _ITEM.fullmatch(line)
         if match is None or (indent is not None and match.group(1) != indent):
             return None
         indent = match.group(1)
-        items.append(BoxLine(match, first + k))
+        items.append(IntLine(whole, first + k) if whole is not None else BoxLine(match, first + k))
     else:
         end = len(lines)
     if len(items) < FAST_FROM:
@@ -163,7 +170,36 @@ class BoxLine(YNode):
         return pairs
 
 
-_INT = re.compile(r"[-+]?[0-9]{1,30}")
+_INT = re.compile(r"[-+]?(?:0|[1-9][0-9]{0,29})")  # no leading zero: YAML 1.1 reads 010 as octal
+
+
+class IntLine(YNode):
+    """An obstacle line of integers in planc's own form (`_INT_ITEM`): only its (lo, hi)
+    is kept (no match object, no text: 10^6 boxes are read in a third of the memory); the
+    nodes YAML would compose are rebuilt from the numbers when something asks for them."""
+
+    __slots__ = ("ints",)
+
+    def __init__(self, match: re.Match[str], line: int) -> None:  # line: 0-based
+        indent = len(match.group(1))
+        self.kind, self.tag, self.plain, self.line, self.col = "map", None, True, line + 1, indent + 3
+        lo, hi = match.group(2).split(", "), match.group(3).split(", ")
+        self.ints = (tuple(map(int, lo)), tuple(map(int, hi)))
+
+    @property
+    def value(self) -> list[tuple[YNode, YNode]]:
+        lo, hi = self.ints
+        row, at = self.line, self.col + 1  # `{`, then `lo: [`
+        pairs = []
+        for key, vector in (("lo", lo), ("hi", hi)):
+            start = at + len(key) + 2  # the `[`
+            numbers, col = [], start + 1
+            for v in vector:
+                numbers.append(_node("scalar", str(v), row, col))
+                col += len(str(v)) + 2
+            pairs.append((_node("scalar", key, row, at), _node("seq", numbers, row, start)))
+            at = col + 1  # past `], `
+        return pairs
 
 
 class IntBox(YNode):
