@@ -324,10 +324,16 @@ def plot(scene: Scene, result: dict[str, Any], path: str) -> None:
 
 
 def view(scene: Scene, result: dict[str, Any] | None = None) -> str:
-    """One self-contained HTML page (plotly.js inlined: no network when it is opened) where
-    a 3D scene turns and zooms and a 2D one pans: the obstacles, the blocking ones, the
-    path, start and goal, and the clearance zones on demand (click "zones" in the legend);
-    in world units when the scene has a frame."""
+    """One self-contained HTML page (plotly.js inlined: no network when it is opened) of
+    `view_figure`."""
+    return str(view_figure(scene, result).to_html(include_plotlyjs=True, full_html=True))
+
+
+def view_figure(scene: Scene, result: dict[str, Any] | None = None) -> Any:
+    """The plotly figure of the HTML view, where a 3D scene turns and zooms and a 2D one
+    pans: the space's outline and axis titles (2D), the obstacles, the blocking ones, the
+    path, start and goal, and the clearance zones on demand (click "zones" in the legend,
+    in 2D and 3D); in world units when the scene has a frame."""
     import plotly.graph_objects as go
 
     result = result or {}
@@ -339,9 +345,13 @@ def view(scene: Scene, result: dict[str, Any] | None = None) -> str:
     groups = [("obstacles", [i for i in range(len(scene.obstacles)) if i not in colours], OBSTACLE, True)]
     groups.append(("blocking", sorted(colours), BLOCKING, True))
     if scene.dim == 2:
+        cells = 0.5 if scene.frame is not None else 0.0  # a grid map's boxes as their cells, as in a PNG
+        (x0, y0), (x1, y1) = world([-cells, -cells]), world([_f(v) + cells for v in scene.space])
+        fig.add_trace(go.Scatter(x=[x0, x1, x1, x0, x0], y=[y0, y0, y1, y1, y0], mode="lines", name="space",
+                                 line={"color": "black", "width": 1}, hoverinfo="name"))  # fmt: skip
         for name, indices, (face, edge), shown in groups:
             if indices:
-                fig.add_trace(_rectangles(go, scene, world, indices, 0.0, name, face, edge, shown))
+                fig.add_trace(_rectangles(go, scene, world, indices, cells, name, face, edge, shown))
         if d > 0:
             every = list(range(len(scene.obstacles)))
             fig.add_trace(
@@ -370,10 +380,16 @@ def view(scene: Scene, result: dict[str, Any] | None = None) -> str:
             )
         down = scene.frame is not None and scene.frame.y_axis == "down"
         fig.update_yaxes(scaleanchor="x", scaleratio=1, autorange="reversed" if down else True)
+        unit = " (world)" if scene.frame is not None and not down else ""
+        fig.update_xaxes(title_text="x (column)" if down else "x" + unit)
+        fig.update_yaxes(title_text="y (row)" if down else "y" + unit)
     else:
         for name, indices, (face, _), _shown in groups:
             if indices:
                 fig.add_trace(_boxes3d(go, scene, world, indices, name, face))
+        if d > 0 and scene.obstacles:  # the zones on demand, as in 2D
+            every = list(range(len(scene.obstacles)))
+            fig.add_trace(_boxes3d(go, scene, world, every, "zones", "#d08c00", d, "legendonly", 0.12))
         if points:
             xs, ys, zs = zip(*points, strict=True)
             fig.add_trace(
@@ -390,7 +406,7 @@ def view(scene: Scene, result: dict[str, Any] | None = None) -> str:
             )
         fig.update_layout(scene={"aspectmode": "data"})
     fig.update_layout(title=_title(scene, result).replace("\n", "<br>"), template="plotly_white")
-    return str(fig.to_html(include_plotlyjs=True, full_html=True))
+    return fig
 
 
 def _rectangles(
@@ -412,13 +428,23 @@ def _rectangles(
         (x0, y0), (x1, y1) = world([_f(v) - grow for v in box.lo]), world([_f(v) + grow for v in box.hi])
         xs += [x0, x1, x1, x0, x0, None]
         ys += [y0, y0, y1, y1, y0, None]
-    dash = "dash" if grow else "solid"
+    dash = "dash" if name == "zones" else "solid"
     return go.Scatter(x=xs, y=ys, mode="lines", fill="toself", fillcolor=face, name=name, visible=shown,
                       line={"color": edge, "width": 1, "dash": dash}, hoverinfo="name")  # fmt: skip
 
 
-def _boxes3d(go: Any, scene: Scene, world: Any, indices: list[int], name: str, face: str) -> Any:
-    """Boxes as one mesh: 8 corners and 12 triangles each."""
+def _boxes3d(
+    go: Any,
+    scene: Scene,
+    world: Any,
+    indices: list[int],
+    name: str,
+    face: str,
+    grow: float = 0.0,
+    visible: Any = True,
+    opacity: float = 0.35,
+) -> Any:
+    """Boxes (grown by `grow` on every side) as one mesh: 8 corners and 12 triangles each."""
     xs: list[float] = []
     ys: list[float] = []
     zs: list[float] = []
@@ -427,7 +453,7 @@ def _boxes3d(go: Any, scene: Scene, world: Any, indices: list[int], name: str, f
              (0, 2, 6), (0, 6, 4), (1, 5, 7), (1, 7, 3))  # fmt: skip
     for i in indices:
         box = scene.obstacles[i]
-        lo, hi = world([_f(v) for v in box.lo]), world([_f(v) for v in box.hi])
+        lo, hi = world([_f(v) - grow for v in box.lo]), world([_f(v) + grow for v in box.hi])
         base = len(xs)
         for x in (lo[0], hi[0]):
             for y in (lo[1], hi[1]):
@@ -437,5 +463,5 @@ def _boxes3d(go: Any, scene: Scene, world: Any, indices: list[int], name: str, f
                     zs.append(z)
         tri += [(base + a, base + b, base + c) for a, b, c in faces]
     i_, j_, k_ = zip(*tri, strict=True)
-    return go.Mesh3d(x=xs, y=ys, z=zs, i=i_, j=j_, k=k_, color=face, opacity=0.35, name=name, showlegend=True,
-                     flatshading=True)  # fmt: skip
+    return go.Mesh3d(x=xs, y=ys, z=zs, i=i_, j=j_, k=k_, color=face, opacity=opacity, name=name,
+                     showlegend=True, flatshading=True, visible=visible)  # fmt: skip

@@ -66,3 +66,19 @@ def test_planc_plot_writes_the_view_too(tmp_path: Path) -> None:
     done = planc("plot", str(ROOT / "scenes" / "maze.yaml"), str(result), "-o", str(page))
     assert done.returncode == 0 and page.read_text().lstrip().lower().startswith("<!doctype html>")
     assert planc("--solve", "scenes/maze.yaml", "--plot", str(tmp_path / "x.gif")).returncode == 2
+
+
+@pytest.mark.parametrize("scene", ["maze", "drone-building"])
+def test_the_view_has_what_the_docs_say(scene: str) -> None:
+    """docs/command-line.md: zones on demand (click "zones" in the legend), in 2D and 3D;
+    a 2D view has its axis titles and the outline of the space."""
+    import smtlib_planner as api
+    from smtlib_planner.plot import view_figure
+
+    loaded = api.load_scene(str(ROOT / "scenes" / f"{scene}.yaml"))
+    fig = view_figure(loaded, api.plan(loaded).to_dict())
+    traces = {trace.name: trace for trace in fig.data}
+    assert traces["zones"].visible == "legendonly" and {"obstacles", "path", "start", "goal"} <= set(traces)
+    if loaded.dim == 2:
+        assert "space" in traces
+        assert fig.layout.xaxis.title.text == "x" and fig.layout.yaxis.title.text == "y"
