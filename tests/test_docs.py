@@ -103,6 +103,28 @@ def test_the_readme_api_prints_what_its_comments_say(capsys: pytest.CaptureFixtu
         assert line in printed, f"README.md shows {line!r}; the example printed {printed}"
 
 
+def test_the_python_api_page_runs_and_prints_what_its_comments_say(capsys: pytest.CaptureFixture[str]) -> None:
+    """Every python block of docs/python-api.md, in order, in one namespace (a later block
+    uses an earlier one's names); each `print(...)  # shown` prints what it shows."""
+    import os
+
+    blocks = re.findall(r"```python\n(.*?)```", (ROOT / "docs" / "python-api.md").read_text(), re.S)
+    assert len(blocks) >= 2
+    shown = [line.split("#", 1)[1].strip() for block in blocks for line in block.splitlines()
+             if line.lstrip().startswith("print(") and "#" in line]  # fmt: skip
+    namespace: dict[str, object] = {}
+    cwd = os.getcwd()
+    os.chdir(ROOT)
+    try:
+        for block in blocks:
+            exec(compile(block, "docs/python-api.md", "exec"), namespace)
+    finally:
+        os.chdir(cwd)
+    printed = capsys.readouterr().out.splitlines()
+    for line in shown:
+        assert line in printed, f"docs/python-api.md shows {line!r}; it printed {printed}"
+
+
 def test_the_pages_the_readme_names_exist() -> None:
     text = (ROOT / "README.md").read_text()
     named = set(re.findall(r"`((?:docs/)?[\w-]+\.md)`", text))
