@@ -103,7 +103,9 @@ def test_the_readme_api_prints_what_its_comments_say(capsys: pytest.CaptureFixtu
         assert line in printed, f"README.md shows {line!r}; the example printed {printed}"
 
 
-def test_the_python_api_page_runs_and_prints_what_its_comments_say(capsys: pytest.CaptureFixture[str]) -> None:
+def test_the_python_api_page_runs_and_prints_what_its_comments_say(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
     """Every python block of docs/python-api.md, in order, in one namespace (a later block
     uses an earlier one's names); each `print(...)  # shown` prints what it shows."""
     import os

@@ -728,3 +728,16 @@ def test_a_leading_zero_in_a_long_obstacle_list_is_refused_too() -> None:
     lines[100] = "  - {lo: [010, 5], hi: [11, 6]}"
     done = planc("--solve", "-", stdin="\n".join(lines) + "\n")
     one_line(done, 2, "<stdin>:101:11: obstacles[95].lo[0]: a number has no leading zero")
+
+
+def test_a_scene_file_of_any_name_makes_an_ascii_benchmark_file_name(tmp_path: Path) -> None:
+    scene = tmp_path / "café\n.yaml"
+    scene.write_text(Path(MAZE).read_text())
+    out = tmp_path / "out"
+    done = planc("family", str(out), "--scenes", str(scene), "--quiet")
+    assert done.returncode == 0, done.stderr
+    names = sorted(str(p.relative_to(out)) for p in out.rglob("*") if p.is_file())
+    assert all(name.isascii() and "\n" not in name for name in names), names
+    assert (
+        not (out / "family-progress.jsonl").exists() and len([n for n in names if n.endswith(".smt2")]) == 1
+    )

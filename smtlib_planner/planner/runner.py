@@ -197,7 +197,7 @@ def run(
 
 
 # The grid planner confirms an outside solver's unsat within this many grid points and
-# seconds: 3.7M points took 0.75 s, orz900d's 0.6M 0.31 s (benchmarks/records/unsat-check.txt)
+# seconds: 3.7M points (3D) took 0.27 s, orz900d's 0.6M 0.24 s (benchmarks/records/unsat-check.txt)
 CONFIRM_POINTS = 1 << 22
 CONFIRM_SECONDS = 10.0
 
