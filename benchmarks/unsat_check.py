@@ -36,9 +36,8 @@ def measure(name: str, scene: planc.Scene) -> None:
     answer = solve_grid(scene._replace(segments=max(scene.segments - 1, 1)), timeout=60)
     seconds = time.perf_counter() - t0
     within = "yes" if points <= CONFIRM_POINTS else "no"
-    print(
-        f"{name:34s} {len(scene.obstacles):6d} {scene.dim}D {points:10,d} {within:>6s} {answer.status:5s} {seconds:7.3f}"
-    )
+    boxes = len(scene.obstacles)
+    print(f"{name:34s} {boxes:6d} {scene.dim}D {points:10,d} {within:>6s} {answer.status:5s} {seconds:7.3f}")
 
 
 def main() -> None:

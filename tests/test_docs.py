@@ -103,7 +103,7 @@ def test_the_readme_api_prints_what_its_comments_say(capsys: pytest.CaptureFixtu
         assert line in printed, f"README.md shows {line!r}; the example printed {printed}"
 
 
-def test_the_python_api_page_runs_and_prints_what_its_comments_say(
+def test_the_python_api_page_prints_what_its_comments_say(
     capsys: pytest.CaptureFixture[str],
 ) -> None:
     """Every python block of docs/python-api.md, in order, in one namespace (a later block
