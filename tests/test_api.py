@@ -11,6 +11,9 @@ from pathlib import Path
 
 import pytest
 from conftest import planc as planc_cli
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from strategies import small_scenes
 
 import smtlib_planner as planc
 from smtlib_planner.planner.path import violations
@@ -122,6 +125,38 @@ def test_to_yaml_round_trips() -> None:
     from smtlib_planner.scene.load import load_scene as from_text
 
     assert from_text(WALL.to_yaml()) == WALL._replace(obstacles=(planc.Box((2, -1), (8, 8), "wall", 5),))
+
+
+NAMES = st.one_of(st.none(), st.text(min_size=1, max_size=12))  # newlines, controls, quotes, accents
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.one_of(small_scenes("int"), small_scenes("real")), NAMES, NAMES,
+       st.sampled_from(["box", "pair", "mapping"]), st.booleans())  # fmt: skip
+def test_to_yaml_loads_back_to_an_equal_scene(
+    scene: planc.Scene, name: str | None, box_name: str | None, form: str, given_n: bool
+) -> None:
+    """A Scene built in code, in any of a file's obstacle forms, with any names, and with
+    or without `segments`: `to_yaml` writes what `load_scene` reads back to the same scene."""
+    from smtlib_planner.scene.load import load_scene as from_text
+
+    boxes = [b._replace(name=box_name) for b in scene.obstacles]
+    shapes = {
+        "box": boxes,
+        "pair": [[list(b.lo), list(b.hi)] for b in boxes],
+        "mapping": [{"lo": b.lo, "hi": b.hi, **({"name": b.name} if b.name else {})} for b in boxes],
+    }
+    built = scene._replace(
+        obstacles=tuple(shapes[form]), name=name, segments=scene.segments if given_n else 0
+    )
+    expected = planc.load_scene(built._replace(segments=scene.segments))  # validated as a file would be
+    overrides = {} if given_n else {"segments": str(scene.segments)}
+    again = from_text(built.to_yaml(), "again.yaml", overrides)
+
+    def plain(s: planc.Scene) -> planc.Scene:
+        return s._replace(source="", obstacles=tuple(planc.Box(b.lo, b.hi, b.name) for b in s.obstacles))
+
+    assert plain(again) == plain(expected)
 
 
 def test_calls_from_several_threads_agree() -> None:
