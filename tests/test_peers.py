@@ -79,3 +79,15 @@ def test_bench_peers_writes_its_table(tmp_path: Path) -> None:
     if available():
         assert int(row["ompl_found_reach"]) <= int(row["planc_reach"])
     assert "| 20 | 4 | 8 |" in (tmp_path / "peers.md").read_text()
+
+
+def test_bench_peers_runs_the_solver_and_timeout_it_is_given(tmp_path: Path) -> None:
+    """`--solver` and `--timeout` reach planc's solves (they were silently dropped)."""
+    from conftest import planc
+
+    log = tmp_path / "peers.log"
+    done = planc("bench", "peers", "--rows", "20:4:8", "--seeds", "2", "--budget", "0.1", "--solver", "z3",
+                 "--timeout", "30", "--quiet", "--out", str(tmp_path), "--ompl-log", str(log))  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    text = log.read_text()
+    assert "planc_z3" in text and "planc_yices" not in text

@@ -18,7 +18,7 @@ import statistics
 import time
 from typing import Any, NamedTuple
 
-from ..errors import GridTooLarge
+from ..errors import GridTooLarge, SolverError
 from ..files import Ledger, folder_output
 from ..planner.path import length as path_length
 from ..planner.runner import run
@@ -42,25 +42,36 @@ class PeerTask(NamedTuple):
     seed: int
     budget: float  # OMPL's seconds per scene
     with_ompl: bool
+    solver: str = "yices"  # planc's solver (`--solver`)
+    timeout: float | None = None  # on each of planc's solves (`--timeout`): past it, unknown
 
 
 def peer_instance(task: PeerTask) -> dict[str, Any]:
-    (w, m, n), seed, budget, with_ompl = task
+    (w, m, n), seed, budget, with_ompl, solver, timeout = task
     scene = random_scene((w, w, w), m, n, seed, clearance=1)
     t0 = time.perf_counter()
-    result = run(scene, batch_solver("yices"))
-    status = result.status
+    try:
+        result = run(scene, batch_solver(solver), timeout=timeout)
+        status, path = (
+            result.status,
+            (result.segments, None if result.length is None else float(result.length)),
+        )
+    except SolverError as exc:
+        if "timed out" not in exc.message:
+            raise
+        status, path = "unknown", (None, None)
     out: dict[str, Any] = {
         "row": (w, m, n),
         "seed": seed,
         "status": status,
         "planc": time.perf_counter() - t0,
+        "solver": solver,
     }
-    out["planc_path"] = (result.segments, None if result.length is None else float(result.length))
+    out["planc_path"] = path
     t0 = time.perf_counter()
     try:
         answer = solve_grid(scene)
-        if answer.status != status:
+        if status != "unknown" and answer.status != status:
             raise AssertionError(f"grid and planc disagree on {scene.name}")
         out["grid"] = time.perf_counter() - t0
         out["grid_path"] = (
@@ -80,7 +91,8 @@ def peer_instance(task: PeerTask) -> dict[str, Any]:
 
 def log_runs(outs: list[dict[str, Any]], with_ompl: bool) -> dict[str, list[Run]]:
     """Each instance's outcome per planner, as OMPL's benchmark log has runs."""
-    planners: dict[str, list[Run]] = {"planc_yices": [], "grid": []}
+    name = f"planc_{outs[0]['solver']}" if outs else "planc_yices"
+    planners: dict[str, list[Run]] = {name: [], "grid": []}
     if with_ompl:
         planners["geometric_RRTConnect"] = []
     for o in outs:
@@ -88,7 +100,7 @@ def log_runs(outs: list[dict[str, Any]], with_ompl: bool) -> dict[str, list[Run]
         instance = (w, m, n, 1, None, seed)
         status = status_of(o["status"])
         segments, length = o["planc_path"]
-        planners["planc_yices"].append(Run(o["planc"], status, segments, length, instance))
+        planners[name].append(Run(o["planc"], status, segments, length, instance))
         grid = status if not math.isnan(o["grid"]) else ABORT
         segments, length = o.get("grid_path", (None, None))
         planners["grid"].append(Run(o["grid"], grid, segments, length, instance))
@@ -135,14 +147,17 @@ def peers(
     scheduler: str | None = None,
     progress: bool = True,
     ompl_log: str | None = None,
+    solver: str = "yices",
+    timeout: float | None = None,
 ) -> list[dict[str, str]]:
-    """planc, the grid planner and RRTConnect on the same scenes: DIR/peers.csv and .md,
-    and with `ompl_log` every run of the three in OMPL's benchmark log format."""
+    """planc (with `solver`, each solve bounded by `timeout`: past it, unknown), the grid
+    planner and RRTConnect on the same scenes: DIR/peers.csv and .md, and with `ompl_log`
+    every run of the three in OMPL's benchmark log format."""
     ledger = Ledger(out_dir)
     for written in ("peers.csv", "peers.md"):
         ledger.claim(written)  # before any work: a user's own peers.csv is not planc's to replace
     with_ompl = ompl_peer.available()
-    tasks = [PeerTask(r, seed, budget, with_ompl) for r in rows for seed in range(seeds)]
+    tasks = [PeerTask(r, seed, budget, with_ompl, solver, timeout) for r in rows for seed in range(seeds)]
     outs: dict[Row, list[dict[str, Any]]] = {r: [] for r in rows}
     t0 = time.perf_counter()
     for out in run_tasks(tasks, peer_instance, jobs=jobs, scheduler=scheduler, progress=progress):

@@ -73,8 +73,7 @@ def _run(args: argparse.Namespace) -> int:
         budget = args.budget or 1.0
         peers(
             rows, args.out, seeds=args.seeds, budget=budget, jobs=args.jobs, scheduler=args.scheduler,
-            progress=not args.quiet,
-            ompl_log=args.ompl_log,
+            progress=not args.quiet, ompl_log=args.ompl_log, solver=solver, timeout=args.timeout,
         )  # fmt: skip
         print(f"wrote {os.path.join(args.out, 'peers.csv')} and {os.path.join(args.out, 'peers.md')}")
         return 0
