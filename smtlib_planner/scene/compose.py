@@ -105,6 +105,8 @@ _INT_ITEM = re.compile(
     rf"( +)- \{{lo: \[({_WHOLE}(?:, {_WHOLE})*)\], hi: \[({_WHOLE}(?:, {_WHOLE})*)\]\}}[ \t]*"
 )
 _BLOCK = re.compile(r"^obstacles:[ \t]*\n", re.MULTILINE)
+_BLOCK_END = re.compile(r"\n(?! )")  # the end of the last line that starts with a space
+_BLANK_INSIDE = re.compile(r"[ \t]*\n ")
 FAST_FROM = 200  # obstacle lines from which the patterns read them (the YAML parser: ~5 us per number)
 
 
@@ -118,28 +120,27 @@ def _fast_obstacles(text: str) -> tuple[str, int, YNode] | None:
         return None
     first = text.count("\n", 0, found.start()) + 1  # 0-based line of the first item
     start = found.end()
-    lines = text[start:].split("\n")
     items: list[YNode] = []
     indent = None
+    # only the block is split, not what follows it (200 MB of comments)
+    if not text.startswith(" ", start):
+        return None
+    after = _BLOCK_END.search(text, start)
+    at = len(text) if after is None else after.start() + 1
+    lines = text[start:at].split("\n")
+    if lines[-1] == "":
+        lines.pop()
     for k, line in enumerate(lines):
-        if not line.startswith(" "):
-            if line.strip() == "" and k < len(lines) - 1 and lines[k + 1].startswith(" "):
-                return None  # a blank line inside the block: YAML's reading is not ours
-            end = k
-            break
         whole = _INT_ITEM.fullmatch(line)
         match = whole or _ITEM.fullmatch(line)
         if match is None or (indent is not None and match.group(1) != indent):
             return None
         indent = match.group(1)
         items.append(IntLine(whole, first + k) if whole is not None else BoxLine(match, first + k))
-    else:
-        end = len(lines)
-    if len(items) < FAST_FROM:
-        return None
-    rest = "\n" * end + "\n".join(lines[end:])
+    if len(items) < FAST_FROM or _BLANK_INSIDE.match(text, at):
+        return None  # a blank line inside the block: YAML's reading is not ours
     block = _node("seq", items, first + 1, len(indent or "") + 1)
-    return text[:start] + rest, first - 1, block
+    return text[:start] + "\n" * len(lines) + text[at:], first - 1, block
 
 
 class BoxLine(YNode):

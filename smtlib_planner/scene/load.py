@@ -271,4 +271,5 @@ def read_scene(path: str, overrides: Mapping[str, str] | None = None) -> Scene:
         raise SceneError(
             [SceneProblem(source, line, col, "", f"not UTF-8 text (byte {exc.start})")]
         ) from None
+    del data  # the text alone from here: a large file is not held twice
     return load_scene(text, source, overrides)
