@@ -16,7 +16,7 @@ ROOT = "smtlib_planner"
 # The layers in the order data flows; a module may import only from its own layer or
 # earlier ones (the package's own __init__ and __main__ stand apart).
 LAYERS = [
-    ["errors", "numbers", "version"],
+    ["errors", "numbers", "version", "text", "files", "choices"],
     ["scene"],
     ["smt"],
     ["solvers"],
@@ -119,11 +119,15 @@ def _layer(name: str) -> int | None:
     return next((i for i, layer in enumerate(LAYERS) if top in layer), None)
 
 
+APART = {ROOT, f"{ROOT}.__main__"}  # the package's __init__ and __main__ stand apart
+
+
 @pytest.mark.parametrize("module", sorted(graph()))
 def test_imports_point_down_the_pipeline(module: str) -> None:
     mine = _layer(module)
-    if mine is None:  # smtlib_planner/__init__.py, __main__.py
+    if module in APART:
         return
+    assert mine is not None, f"{module} is in no layer: add it to LAYERS"
     upward = [m for m in graph()[module] if (_layer(m) or 0) > mine]
     assert not upward, f"{module} imports {upward} from a later layer"
 
