@@ -137,3 +137,20 @@ def test_adapters_import_only_the_solver_base(adapter: str) -> None:
     module = f"{ROOT}.solvers.{adapter}"
     own = {m.rsplit(".", 1)[1] for m in graph()[module] if m.startswith(f"{ROOT}.solvers.")}
     assert own <= ADAPTER_IMPORTS, f"{module} imports {sorted(own - ADAPTER_IMPORTS)}"
+
+
+def test_the_package_map_names_every_module() -> None:
+    """docs/development.md's table of the package names each module (a newcomer's map)."""
+    text = (PACKAGE.parent / "docs" / "development.md").read_text()
+    table = text.split("### The package, in the order data flows", 1)[1].split("One `planc --solve`", 1)[0]
+    missing = [
+        name for name in sorted(graph())
+        if name != ROOT and not any(f"`{part}" in table for part in _names(name))
+    ]  # fmt: skip
+    assert not missing, f"docs/development.md does not name {missing}"
+
+
+def _names(module: str) -> tuple[str, ...]:
+    """How the table may name a module: `text.py`, `scene/`'s `cover`, `__main__.py`."""
+    last = module.rsplit(".", 1)[1]
+    return (f"{last}.py`", f"{last}`", f"{last}/`")
