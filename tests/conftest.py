@@ -30,6 +30,17 @@ def examples(n: int) -> settings:
 
 
 ROOT = Path(__file__).resolve().parent.parent
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    """planc's bytecode compiled once, as `pip install` compiles it: each `python -m
+    smtlib_planner` a test runs from the checkout then reads it instead of compiling the
+    package again (these machines set PYTHONDONTWRITEBYTECODE: 0.30 s a run against 0.14 s)."""
+    import compileall
+
+    compileall.compile_dir(str(ROOT / "smtlib_planner"), quiet=1)
+
+
 BIN_PATH = os.path.dirname(sys.executable) + os.pathsep + os.environ.get("PATH", "")
 
 

@@ -10,8 +10,9 @@ from fractions import Fraction
 from pathlib import Path
 
 import pytest
+from conftest import examples
 from conftest import planc as planc_cli
-from hypothesis import given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 from strategies import small_scenes
 
@@ -130,7 +131,7 @@ def test_to_yaml_round_trips() -> None:
 NAMES = st.one_of(st.none(), st.text(min_size=1, max_size=12))  # newlines, controls, quotes, accents
 
 
-@settings(max_examples=150, deadline=None)
+@examples(150)
 @given(st.one_of(small_scenes("int"), small_scenes("real")), NAMES, NAMES,
        st.sampled_from(["box", "pair", "mapping"]), st.booleans())  # fmt: skip
 def test_to_yaml_loads_back_to_an_equal_scene(
