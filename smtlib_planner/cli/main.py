@@ -137,6 +137,9 @@ MISTAKEN = {
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    from .. import program
+
+    program.COMMAND_LINE[0] = True  # this process is planc's own: it may end what its solvers left
     argv = list(sys.argv[1:] if argv is None else argv)
     debug = "--debug" in argv  # any command: an internal error's traceback
     argv = [a for a in argv if a != "--debug"]

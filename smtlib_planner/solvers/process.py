@@ -21,6 +21,7 @@ from collections.abc import Callable, Sequence
 from typing import IO, Any
 
 from ..errors import SolverError, SolverUnavailable
+from ..program import COMMAND_LINE
 from .answer import bounded, parse_answer
 from .base import Answer, IncrementalForm, Job, Write
 
@@ -63,38 +64,41 @@ def start_solver(
     `memory_mb` limits its address space (set in the child only, inherited by whatever
     it starts).  `SolverUnavailable` when it is not installed or cannot start."""
     exe = check_command(name, argv)
-    _adopt_orphans()
+    if COMMAND_LINE[0]:
+        adopt_orphans()
     limit = None
     if memory_mb is not None:
         import resource  # only where a limit is asked for; the child calls setrlimit alone
 
         size = memory_mb << 20
         limit = functools.partial(resource.setrlimit, resource.RLIMIT_AS, (size, size))
-    try:
-        proc = subprocess.Popen(
-            [exe, *argv[1:]],
-            stdin=subprocess.PIPE,
-            stdout=subprocess.PIPE,
-            stderr=subprocess.PIPE,
-            text=True,
-            bufsize=bufsize,
-            start_new_session=True,
-            preexec_fn=limit,  # one setrlimit call in the child, nothing else
-        )
-    except OSError as exc:
-        raise SolverUnavailable(f"solver {name}: cannot start {exe}: {exc.strerror}") from None
-    with _LIVE_LOCK:
+    with _LIVE_LOCK:  # started and known at once: `sweep` never sees it in between
+        try:
+            proc = subprocess.Popen(
+                [exe, *argv[1:]],
+                stdin=subprocess.PIPE,
+                stdout=subprocess.PIPE,
+                stderr=subprocess.PIPE,
+                text=True,
+                bufsize=bufsize,
+                start_new_session=True,
+                preexec_fn=limit,  # one setrlimit call in the child, nothing else
+            )
+        except OSError as exc:
+            raise SolverUnavailable(f"solver {name}: cannot start {exe}: {exc.strerror}") from None
         _LIVE[proc.pid] = proc
     return proc
 
 
-_SUBREAPER: list[bool] = []  # whether planc adopts the orphans of what it starts (Linux)
+_SUBREAPER: list[bool] = []  # whether this process adopts the orphans of what it starts
 
 
-def _adopt_orphans() -> bool:
-    """Make planc the subreaper of everything it starts (Linux's PR_SET_CHILD_SUBREAPER):
-    a solver's grandchild that left its session (`setsid`) and outlived its parent becomes
-    planc's child, not init's, so `sweep` can end it.  Once per process."""
+def adopt_orphans() -> bool:
+    """Make the planc command the subreaper of everything it starts (Linux's
+    PR_SET_CHILD_SUBREAPER): a solver's grandchild that left its session (`setsid`) and
+    outlived its parent becomes planc's child, not init's, so `sweep` can end it.  The
+    command line only (`cli.main`): in a program that imports planc, children of its own
+    in sessions of their own are not planc's to end.  Once per process."""
     if not _SUBREAPER:
         ok = False
         try:
@@ -112,19 +116,20 @@ def sweep() -> None:
     """SIGKILL and reap every adopted orphan: a process whose parent is planc and whose
     session is neither planc's nor a running solver's (each solver runs in a session of
     its own, so planc's own workers, in planc's session, are left alone).  Until none is
-    left: an orphan's children are adopted when it dies."""
+    left: an orphan's children are adopted when it dies.  Under the lock that solvers
+    start under, so a solver just started is never taken for an orphan."""
     if not (_SUBREAPER and _SUBREAPER[0]):
         return
     me, mine = os.getpid(), os.getsid(0)
     for _ in range(100):
         with _LIVE_LOCK:
-            running = set(_LIVE)
-        found = [pid for pid, sid in _children(me) if sid != mine and sid not in running]
+            found = [pid for pid, sid in _children(me) if sid != mine and sid not in _LIVE]
+            for pid in found:
+                with contextlib.suppress(ProcessLookupError, PermissionError):
+                    os.kill(pid, signal.SIGKILL)
         if not found:
             return
         for pid in found:
-            with contextlib.suppress(ProcessLookupError, PermissionError):
-                os.kill(pid, signal.SIGKILL)
             with contextlib.suppress(ChildProcessError, OSError):
                 os.waitpid(pid, 0)
 
