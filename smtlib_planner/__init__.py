@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Any
 from .version import __version__
 
 if TYPE_CHECKING:
-    from .api import compile_scene, decode, load_scene, plan, solver_for
+    from .api import Fewest, compile_scene, decode, fewest_segments, load_scene, plan, solver_for
     from .errors import PlancError, SceneError, SceneProblem, SolverError, SolverUnavailable, UsageError
     from .planner.runner import Result
     from .scene.model import Box, Scene
@@ -25,6 +25,8 @@ _EXPORTS = {
     "plan": "api",
     "compile_scene": "api",
     "decode": "api",
+    "fewest_segments": "api",
+    "Fewest": "api",
     "solver_for": "api",
     "Result": "planner.runner",
     "Scene": "scene.model",
@@ -38,6 +40,7 @@ _EXPORTS = {
 }
 __all__ = [
     "Box",
+    "Fewest",
     "PlancError",
     "Result",
     "Scene",
@@ -49,6 +52,7 @@ __all__ = [
     "__version__",
     "compile_scene",
     "decode",
+    "fewest_segments",
     "load_scene",
     "plan",
     "solver_for",

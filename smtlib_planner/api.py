@@ -20,7 +20,7 @@ import math
 import os
 import time
 from collections.abc import Mapping, Sequence
-from typing import IO, TYPE_CHECKING, Any
+from typing import IO, TYPE_CHECKING, Any, NamedTuple
 
 from .choices import CATEGORIES, ENCODINGS, STATUSES
 from .errors import GridTooLarge, SolverError, SolverUnavailable, UsageError
@@ -218,6 +218,34 @@ def decode(scene: SceneLike, answer: str, *, encoding: str | None = None, source
         result = confirmed_unsat(result, chosen, who=source)
         result = result.timed(total=time.perf_counter() - t0)
     return result
+
+
+class Fewest(NamedTuple):
+    """The fewest segments a path needs (`fewest_segments`): `segments` None where the
+    grid planner cannot tell, and `why` in words either way."""
+
+    segments: int | None
+    why: str
+
+
+def fewest_segments(scene: SceneLike, timeout: float = 30.0) -> Fewest:
+    """The fewest segments with which `scene` has a path (its own N aside), by the exact
+    grid planner searched to its fixpoint; None with the reason when the scene is too large
+    for it, it runs past `timeout` seconds, or no path exists at any N.  What `planc import`
+    sets N to."""
+    from .scene.load import MAX_SEGMENTS
+    from .solvers.grid import solve_grid
+
+    chosen = load_scene(scene) if not isinstance(scene, Scene) else scene
+    try:
+        answer = solve_grid(chosen._replace(segments=MAX_SEGMENTS), timeout=timeout)
+    except GridTooLarge:
+        return Fewest(None, "too large for the grid planner to find the fewest")
+    except SolverError:
+        return Fewest(None, f"the grid planner found no fewest within {timeout:g} s")
+    if answer.segments is None:
+        return Fewest(None, "no path at any N (planc's grid planner): the goal is walled off")
+    return Fewest(max(answer.segments, 1), "the fewest with which a path exists (planc's grid planner)")
 
 
 def _for_encoding(

@@ -182,3 +182,12 @@ def test_nothing_is_printed(capsys: pytest.CaptureFixture[str]) -> None:
         planc.plan(MAZE, solver_cmd="false")
     captured = capsys.readouterr()
     assert captured.out == captured.err == ""
+
+
+def test_fewest_segments_is_the_grid_planners_fixpoint() -> None:
+    assert planc.fewest_segments(MAZE) == planc.Fewest(
+        8, "the fewest with which a path exists (planc's grid planner)"
+    )
+    walled = planc.fewest_segments(ROOT / "scenes" / "walled-in.yaml")
+    assert walled.segments is None and "no path at any N" in walled.why
+    assert planc.plan(MAZE, segments=7).status == "unsat"  # the fewest is the least N with a path

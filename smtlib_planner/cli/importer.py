@@ -10,7 +10,7 @@ import os
 import sys
 from typing import TYPE_CHECKING
 
-from ..errors import GridTooLarge, InternalError, SceneError, SceneProblem, SolverError, UsageError
+from ..errors import InternalError, SceneError, SceneProblem, UsageError
 from ..text import printable, shown
 from .common import stdout_guard
 
@@ -144,7 +144,7 @@ def run(args: argparse.Namespace) -> int:
         grid, problem, args.segments or 1, name=f"{name}-{args.index if args.scen else 'cells'}"
     )
     scene = scene._replace(clearance=args.clearance)
-    segments, how = _segments(scene, args.segments)
+    segments, how = _segments(scene, args.segments, "map")
     scene = scene._replace(segments=segments)
     notes = [
         f"planc import {args.map}: {origin}",
@@ -163,19 +163,17 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-def _segments(scene: Scene, given: int | None) -> tuple[int, str]:
-    """N as given, or the fewest segments a path needs (planc's grid planner)."""
-    from ..solvers.grid import solve_grid
+def _segments(scene: Scene, given: int | None, what: str) -> tuple[int, str]:
+    """N as given, or the fewest segments a path needs (`api.fewest_segments`), else
+    DEFAULT_SEGMENTS with the reason."""
+    from ..api import fewest_segments
 
     if given is not None:
         return given, "as given"
-    try:
-        answer = solve_grid(scene._replace(segments=4 * int(scene.space[0] + scene.space[1]) + 4))
-    except GridTooLarge:
-        return DEFAULT_SEGMENTS, "the map is too large for the grid planner to find the fewest"
-    if answer.segments is None:
-        return DEFAULT_SEGMENTS, "no path at any N (planc's grid planner): the goal is walled off"
-    return max(answer.segments, 1), "the fewest with which a path exists (planc's grid planner)"
+    found = fewest_segments(scene)
+    if found.segments is None:
+        return DEFAULT_SEGMENTS, found.why.replace("too large", f"the {what} is too large", 1)
+    return found.segments, found.why
 
 
 def _emit(text: str, output: str | None) -> None:
@@ -275,7 +273,7 @@ def run_world(args: argparse.Namespace) -> int:
     t0 = time.perf_counter()
     covered = mesh.cover_world(world, resolution, start, goal, below, above, bounds, args.segments or 1, name)
     scene = covered.scene
-    segments, how = (args.segments, "as given") if args.segments else _world_segments(scene)
+    segments, how = _segments(scene, args.segments or None, "world")
     scene = scene._replace(segments=segments)
     loose = mesh.looseness(world, scene, below, above)
     seconds = time.perf_counter() - t0
@@ -296,19 +294,3 @@ def run_world(args: argparse.Namespace) -> int:
         file=sys.stderr,
     )
     return 0
-
-
-def _world_segments(scene: Scene) -> tuple[int, str]:
-    """The fewest segments a path needs, by planc's grid planner, where it can tell."""
-    from ..scene.load import MAX_SEGMENTS
-    from ..solvers.grid import solve_grid
-
-    try:
-        answer = solve_grid(scene._replace(segments=MAX_SEGMENTS), timeout=30)  # to the fixpoint
-    except GridTooLarge:
-        return DEFAULT_SEGMENTS, "the world is too large for the grid planner to find the fewest"
-    except SolverError:
-        return DEFAULT_SEGMENTS, "the grid planner found no fewest within 30 s"
-    if answer.segments is None:
-        return DEFAULT_SEGMENTS, "no path at any N (planc's grid planner): the world walls the goal off"
-    return max(answer.segments, 1), "the fewest with which a path exists (planc's grid planner)"
