@@ -10,8 +10,8 @@ from fractions import Fraction
 from pathlib import Path
 
 import pytest
-from conftest import examples
-from conftest import planc as planc_cli
+from helpers import examples
+from helpers import planc as planc_cli
 from hypothesis import given
 from hypothesis import strategies as st
 from strategies import small_scenes

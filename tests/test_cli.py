@@ -6,7 +6,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from conftest import planc
+from helpers import planc
 
 from smtlib_planner.cli import main
 from smtlib_planner.smt.check import check_text

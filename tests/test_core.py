@@ -9,7 +9,7 @@ import json
 from typing import Any
 
 import pytest
-from conftest import ROOT, planc
+from helpers import ROOT, planc
 
 from smtlib_planner import api
 from smtlib_planner.errors import OptionError, SceneError, UsageError

@@ -10,7 +10,7 @@ from fractions import Fraction
 from pathlib import Path
 
 import pytest
-from conftest import planc, solver_binary
+from helpers import planc, solver_binary
 
 import smtlib_planner as api
 from smtlib_planner.smt.check import check_benchmark, check_text

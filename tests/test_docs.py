@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 import yaml
-from conftest import ROOT, planc
+from helpers import ROOT, planc
 
 SAMPLES = [  # (page, the text before its sample, the command that prints it)
     ("README.md", "`planc --solve` prints the result", ["--solve", "scenes/maze.yaml"]),

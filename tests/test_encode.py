@@ -5,7 +5,7 @@ from fractions import Fraction
 
 import pytest
 from bruteforce import feasible
-from conftest import SOLVER_CMDS, examples, first_word, run_solver
+from helpers import SOLVER_CMDS, examples, first_word, run_solver
 from hypothesis import given
 from hypothesis import strategies as st
 from strategies import tiny_int_scenes

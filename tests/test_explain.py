@@ -10,7 +10,7 @@ import random
 
 import pytest
 from bruteforce import feasible
-from conftest import ROOT, planc
+from helpers import ROOT, planc
 
 from smtlib_planner import api
 from smtlib_planner.errors import SolverError, UsageError

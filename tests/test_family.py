@@ -8,7 +8,7 @@ import subprocess
 from pathlib import Path
 
 import pytest
-from conftest import planc, solver_binary
+from helpers import planc, solver_binary
 
 from smtlib_planner.bench.family import family
 from smtlib_planner.errors import UsageError

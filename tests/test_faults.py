@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from conftest import ROOT
+from helpers import ROOT
 
 from smtlib_planner.errors import SolverError
 from smtlib_planner.scene.load import read_scene

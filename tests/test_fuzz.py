@@ -9,7 +9,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from conftest import examples
+from helpers import examples
 from hypothesis import given
 from hypothesis import strategies as st
 

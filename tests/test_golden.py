@@ -7,7 +7,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from conftest import SOLVER_CMDS, first_word, run_solver
+from helpers import SOLVER_CMDS, first_word, run_solver
 
 from smtlib_planner.smt.check import check_text
 

@@ -4,7 +4,7 @@ from fractions import Fraction
 
 import pytest
 from bruteforce import shortest_within
-from conftest import examples
+from helpers import examples
 from hypothesis import given
 from strategies import tiny_int_scenes
 

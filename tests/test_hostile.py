@@ -23,8 +23,8 @@ import zlib
 from pathlib import Path
 
 import pytest
-from conftest import ROOT, planc
 from fakes import fake
+from helpers import ROOT, planc
 
 import smtlib_planner as api
 from smtlib_planner.errors import SceneError, SolverError, UsageError
@@ -575,7 +575,7 @@ def test_a_newline_in_a_map_name_stays_in_its_comment(tmp_path: Path) -> None:
 
 
 def test_a_benchmark_file_of_a_strange_name_is_ascii_and_read_by_yices(tmp_path: Path) -> None:
-    from conftest import solver_binary
+    from helpers import solver_binary
 
     scene = tmp_path / "s.yaml"
     maze = Path(MAZE).read_text().replace("name: switchback-maze\n", "")
@@ -603,7 +603,7 @@ def test_an_outside_solvers_false_unsat_is_a_solver_failure() -> None:
 
 
 def test_an_outside_solvers_true_unsat_says_it_was_checked() -> None:
-    from conftest import solver_binary
+    from helpers import solver_binary
 
     if solver_binary("yices-smt2") is None:
         pytest.skip("yices-smt2 is not installed")

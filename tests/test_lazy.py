@@ -8,7 +8,7 @@ import json
 import random
 
 import pytest
-from conftest import planc
+from helpers import planc
 
 from smtlib_planner import api
 from smtlib_planner.bench.selftest import random_case

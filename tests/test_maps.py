@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import examples, planc
+from helpers import examples, planc
 from hypothesis import given
 from hypothesis import strategies as st
 

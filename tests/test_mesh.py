@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import trimesh
-from conftest import ROOT, examples, planc
+from helpers import ROOT, examples, planc
 from hypothesis import given
 from hypothesis import strategies as st
 

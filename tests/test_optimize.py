@@ -5,7 +5,7 @@ from __future__ import annotations
 from fractions import Fraction
 
 import pytest
-from conftest import examples
+from helpers import examples
 from hypothesis import given
 from hypothesis import strategies as st
 from strategies import small_scenes

@@ -83,7 +83,7 @@ def test_bench_peers_writes_its_table(tmp_path: Path) -> None:
 
 def test_bench_peers_runs_the_solver_and_timeout_it_is_given(tmp_path: Path) -> None:
     """`--solver` and `--timeout` reach planc's solves (they were silently dropped)."""
-    from conftest import planc
+    from helpers import planc
 
     log = tmp_path / "peers.log"
     done = planc("bench", "peers", "--rows", "20:4:8", "--seeds", "2", "--budget", "0.1", "--solver", "z3",

@@ -5,7 +5,7 @@ from fractions import Fraction
 from pathlib import Path
 
 import pytest
-from conftest import planc
+from helpers import planc
 
 ROOT = Path(__file__).resolve().parent.parent
 

@@ -4,7 +4,7 @@ import itertools
 import json
 from pathlib import Path
 
-from conftest import examples, planc
+from helpers import examples, planc
 from hypothesis import given
 from strategies import small_scenes
 

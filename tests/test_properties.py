@@ -12,7 +12,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 import pytest
-from conftest import examples
+from helpers import examples
 from hypothesis import given
 from hypothesis import strategies as st
 from strategies import small_scenes

@@ -9,7 +9,7 @@ import math
 from fractions import Fraction
 from pathlib import Path
 
-from conftest import examples, planc
+from helpers import examples, planc
 from hypothesis import given
 from hypothesis import strategies as st
 from strategies import small_scenes

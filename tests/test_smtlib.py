@@ -3,7 +3,7 @@ from __future__ import annotations
 from fractions import Fraction
 
 import pytest
-from conftest import ROOT
+from helpers import ROOT
 
 from smtlib_planner.errors import SExprError
 from smtlib_planner.smt.check import check_text

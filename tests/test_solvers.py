@@ -11,8 +11,8 @@ from fractions import Fraction
 from pathlib import Path
 
 import pytest
-from conftest import planc, solver_binary
 from fakes import fake
+from helpers import planc, solver_binary
 
 from smtlib_planner.errors import SolverError, SolverUnavailable
 from smtlib_planner.solvers.answer import parse_answer
