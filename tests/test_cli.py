@@ -237,3 +237,28 @@ def test_every_solve_flag_needs_solve(capsys: pytest.CaptureFixture[str]) -> Non
     for flag in flags:
         assert main([MAZE, flag, *values.get(flag, ["x"])]) == 2, flag
         assert f"{flag} needs --solve" in capsys.readouterr().err, flag
+
+
+@pytest.mark.parametrize(
+    ("argv", "first"),
+    [
+        pytest.param(["import", "scenes/maps/maze-32-32-4.map", "--bogus"],
+                     "planc import: unrecognized arguments: --bogus (see planc import --help)", id="import"),
+        pytest.param(["solve", "scenes/maze.yaml"],
+                     "planc: 'solve' is neither a command nor a scene file: solving is planc --solve SCENE",
+                     id="solve-as-a-word"),
+        pytest.param(["--bogus", "scenes/maze.yaml"], "planc: unrecognized arguments: --bogus", id="top"),
+    ],
+)  # fmt: skip
+def test_a_usage_error_is_one_line_naming_its_command(argv: list[str], first: str) -> None:
+    done = planc(*argv)
+    assert done.returncode == 2 and done.stderr.splitlines() == [done.stderr.strip()], done.stderr
+    assert done.stderr.startswith(first), done.stderr
+
+
+def test_the_chosen_line_never_says_a_solver_lacks_what_it_has() -> None:
+    """An outside binary named z3 has no incremental form through --solver-cmd: said so,
+    not 'z3 has no incremental form here (yices, z3 ... have)'."""
+    done = planc("--solve", "scenes/maze.yaml", "--solver-cmd", "z3 -in", "--no-presolve")
+    chosen = next(line for line in done.stdout.splitlines() if line.startswith("chosen:"))
+    assert "a --solver-cmd binary" in chosen and "(yices, z3" not in chosen
