@@ -321,6 +321,25 @@ FAST_CASES = {
     "3 axes in 2D": HEAD + "obstacles:\n" + _lines(250) + "\n  - {lo: [1, 2, 3], hi: [3, 4, 5]}\n",
     "last of the file": HEAD + "obstacles:\n" + _lines(300),
     "a name": HEAD + "obstacles:\n" + _lines(250) + "\n  - {lo: [1, 2], hi: [3, 4], name: crate}\n",
+    "quoted names": HEAD
+    + "obstacles:\n"
+    + "\n".join(
+        f'  - {{lo: [{i}, 2], hi: [{i + 1}, 4], name: "{n}"}}'
+        for i, n in enumerate(["crate 1", "yes", "null", "", "café", "a#b", "x: y", "1e3"] * 40)
+    )
+    + "\n",
+    "an escaped name": HEAD
+    + "obstacles:\n"
+    + _lines(250)
+    + '\n  - {lo: [1, 2], hi: [3, 4], name: "a\\tb"}\n',
+    "a separator in a name": HEAD
+    + "obstacles:\n"
+    + _lines(250)
+    + '\n  - {lo: [1, 2], hi: [3, 4], name: "a\u2028b"}\n',
+    "a 3D box named in 2D": HEAD
+    + "obstacles:\n"
+    + _lines(250)
+    + '\n  - {lo: [1, 2, 3], hi: [3, 4, 5], name: "x"}\n',
     "a comment": HEAD + "obstacles:\n" + _lines(250) + "\n  # more\n" + _lines(10) + "\n",
     "a blank line": HEAD + "obstacles:\n" + _lines(250) + "\n\n" + _lines(10) + "\n",
     "a column-0 comment": HEAD + "obstacles:\n" + _lines(250) + "\n# more\n" + _lines(10) + "\n",
@@ -353,7 +372,9 @@ def test_a_long_flow_style_obstacle_list_reads_as_yaml_reads_it(
     monkeypatch.undo()
     tried = compose._fast_obstacles(text) is not None  # (a comment at column 0 ends the block:
     # the items after it give `obstacles` a value, and the whole file is read by YAML)
-    assert tried == (case not in ("a name", "a comment", "a blank line", "two indentations", "tabs"))
+    declined = ("a name", "a comment", "a blank line", "two indentations", "tabs", "an escaped name",
+                "a separator in a name")  # fmt: skip
+    assert tried == (case not in declined)
 
 
 def test_a_frame_reads_back_and_gives_the_path_in_world_units() -> None:

@@ -18,7 +18,7 @@ def scene_text(boxes: int, named: bool) -> str:
     ]
     for i in range(boxes):
         x, y = rng.randrange(5, 99990), rng.randrange(5, 99990)
-        name = f", name: box-{i}" if named else ""
+        name = f', name: "box-{i}"' if named else ""  # as Scene.to_yaml writes a name
         lines.append(f"  - {{lo: [{x}, {y}], hi: [{x + 2}, {y + 2}]{name}}}")
     return "\n".join(lines) + "\n"
 

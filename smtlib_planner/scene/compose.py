@@ -99,10 +99,12 @@ _NUM = r"[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][-+]?[0-9]+)?"
 _ITEM = re.compile(rf"( +)- (\{{)(lo): (\[{_NUM}(?:, {_NUM})*\]), (hi): (\[{_NUM}(?:, {_NUM})*\])\}}[ \t]*")
 _NUMBER = re.compile(_NUM)
 # The same line with integers in planc's own form (no sign but '-', no leading zero, no
-# '-0'): read in one match, its nodes' positions known from the numbers alone.
+# '-0'), and a name as `Scene.to_yaml` writes one (double-quoted, without an escape: its
+# text is its value): read in one match, its nodes' positions known from the numbers alone.
 _WHOLE = r"(?:0|-?[1-9][0-9]{0,29})"
 _INT_ITEM = re.compile(
-    rf"( +)- \{{lo: \[({_WHOLE}(?:, {_WHOLE})*)\], hi: \[({_WHOLE}(?:, {_WHOLE})*)\]\}}[ \t]*"
+    rf"( +)- \{{lo: \[({_WHOLE}(?:, {_WHOLE})*)\], hi: \[({_WHOLE}(?:, {_WHOLE})*)\]"
+    r'(?:, name: "([^"\\]*)")?\}[ \t]*'
 )
 _BLOCK = re.compile(r"^obstacles:[ \t]*\n", re.MULTILINE)
 _BLOCK_END = re.compile(r"\n(?! )")  # the end of the last line that starts with a space
@@ -132,6 +134,8 @@ def _fast_obstacles(text: str) -> tuple[str, int, YNode] | None:
         lines.pop()
     for k, line in enumerate(lines):
         whole = _INT_ITEM.fullmatch(line)
+        if whole is not None and whole.group(4) is not None and not whole.group(4).isprintable():
+            return None  # a control or line separator in a name: YAML's reading is not ours
         match = whole or _ITEM.fullmatch(line)
         if match is None or (indent is not None and match.group(1) != indent):
             return None
@@ -179,13 +183,14 @@ class IntLine(YNode):
     is kept (no match object, no text: 10^6 boxes are read in a third of the memory); the
     nodes YAML would compose are rebuilt from the numbers when something asks for them."""
 
-    __slots__ = ("ints",)
+    __slots__ = ("ints", "name")
 
     def __init__(self, match: re.Match[str], line: int) -> None:  # line: 0-based
         indent = len(match.group(1))
         self.kind, self.tag, self.plain, self.line, self.col = "map", None, True, line + 1, indent + 3
         lo, hi = match.group(2).split(", "), match.group(3).split(", ")
         self.ints = (tuple(map(int, lo)), tuple(map(int, hi)))
+        self.name: str | None = match.group(4)
 
     @property
     def value(self) -> list[tuple[YNode, YNode]]:
@@ -200,6 +205,10 @@ class IntLine(YNode):
                 col += len(str(v)) + 2
             pairs.append((_node("scalar", key, row, at), _node("seq", numbers, row, start)))
             at = col + 1  # past `], `
+        if self.name is not None:
+            quoted = _node("scalar", self.name, row, at + len("name") + 2)
+            quoted.plain = False  # a quoted scalar: never null, a number or a bool
+            pairs.append((_node("scalar", "name", row, at), quoted))
         return pairs
 
 

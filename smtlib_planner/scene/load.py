@@ -192,9 +192,10 @@ def _obstacle(r: Reader, node: YNode, field: str, integer: bool, dim: int) -> Bo
     if not r.check_tag(node, field):
         return None
     name = None
-    ints = getattr(node, "ints", None)  # an obstacle line read without YAML (`compose.BoxLine`)
+    ints = getattr(node, "ints", None)  # an obstacle line read without YAML (`compose.IntLine`)
     if ints is not None and len(ints[0]) == len(ints[1]) == dim:
         lo, hi = ints
+        name = getattr(node, "name", None)
     elif node.kind == "map":
         fields = r.mapping(node, field, OBSTACLE_KEYS)
         for key in ("lo", "hi"):
