@@ -9,29 +9,18 @@ checkout, both run side by side, interleaved, best of 2.
 from __future__ import annotations
 
 import os
-import random
 import subprocess
 import sys
 import tempfile
 import time
 
 from _common import ROOT, planc_env
+from suite.bench_read import scene_text
 
 
 def boxes(path: str, count: int = 10**6) -> None:
-    rng = random.Random(1)
-    lines = [
-        "space: [100000, 100000]",
-        "start: [0, 0]",
-        "goal: [100000, 100000]",
-        "segments: 12",
-        "obstacles:",
-    ]
-    for _ in range(count):
-        x, y = rng.randrange(5, 99990), rng.randrange(5, 99990)
-        lines.append(f"  - {{lo: [{x}, {y}], hi: [{x + 2}, {y + 2}]}}")
     with open(path, "w") as f:
-        f.write("\n".join(lines) + "\n")
+        f.write(scene_text(count, named=False, seed=1))
 
 
 def comments(path: str, size: int = 200 * 10**6) -> None:

@@ -13,6 +13,7 @@ import sys
 import tempfile
 
 from _common import ROOT, planc_env
+from suite.bench_read import scene_text
 
 READ = (
     "import sys, time\nfrom smtlib_planner.scene.load import read_scene\n"
@@ -22,19 +23,8 @@ READ = (
 
 
 def write(path: str, quoted: bool, count: int = 20_000) -> None:
-    lines = [
-        "space: [100000, 100000]",
-        "start: [0, 0]",
-        "goal: [100000, 100000]",
-        "segments: 12",
-        "obstacles:",
-    ]
-    for i in range(count):
-        x, y = 5 + (i * 7919) % 99980, 5 + (i * 104729) % 99980
-        name = f'"box-{i}"' if quoted else f"box-{i}"
-        lines.append(f"  - {{lo: [{x}, {y}], hi: [{x + 2}, {y + 2}], name: {name}}}")
     with open(path, "w") as f:
-        f.write("\n".join(lines) + "\n")
+        f.write(scene_text(count, named=True, quoted=quoted))
 
 
 def main() -> None:

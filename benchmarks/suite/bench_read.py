@@ -7,8 +7,11 @@ import random
 import tempfile
 
 
-def scene_text(boxes: int, named: bool) -> str:
-    rng = random.Random(boxes)
+def scene_text(boxes: int, named: bool, quoted: bool = True, seed: int | None = None) -> str:
+    """A scene of `boxes` 2 x 2 boxes at random in 100,000^2, each named `box-I` when
+    `named`: double-quoted as `Scene.to_yaml` writes a name, or plain (`quoted` False).
+    Also the scene of `benchmarks/read_memory.py` and `read_named.py`."""
+    rng = random.Random(boxes if seed is None else seed)
     lines = [
         "space: [100000, 100000]",
         "start: [0, 0]",
@@ -18,7 +21,7 @@ def scene_text(boxes: int, named: bool) -> str:
     ]
     for i in range(boxes):
         x, y = rng.randrange(5, 99990), rng.randrange(5, 99990)
-        name = f', name: "box-{i}"' if named else ""  # as Scene.to_yaml writes a name
+        name = (f', name: "box-{i}"' if quoted else f", name: box-{i}") if named else ""
         lines.append(f"  - {{lo: [{x}, {y}], hi: [{x + 2}, {y + 2}]{name}}}")
     return "\n".join(lines) + "\n"
 
