@@ -76,21 +76,13 @@ def read_input(path: str, kind: str, what: str | None = None) -> bytes:
     return data
 
 
-def same_as_input(path: str) -> str | None:
-    """The input that `path` is the same file as, or None."""
+def refuse_input(path: str) -> None:
+    """A `UsageError` when output `path` is the same file as an input of this run."""
     try:
         info = os.stat(path)
     except OSError:
-        return None
-    return _INPUTS.get((info.st_dev, info.st_ino))
-
-
-def refuse_input(path: str, *inputs: str) -> None:
-    """A `UsageError` when output `path` is an input of this run or one of `inputs`."""
-    for other in inputs:
-        if other and other != "-":
-            note_input(other)
-    seen = same_as_input(path)
+        return
+    seen = _INPUTS.get((info.st_dev, info.st_ino))
     if seen is not None:
         raise UsageError(f"cannot write {path}: it is the input {seen}; nothing written")
 
