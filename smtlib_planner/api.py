@@ -24,6 +24,7 @@ from typing import IO, TYPE_CHECKING, Any, NamedTuple
 
 from .choices import CATEGORIES, ENCODINGS, STATUSES
 from .errors import GridTooLarge, SolverError, SolverUnavailable, UsageError
+from .files import one_run
 from .planner.runner import Result, checked_path, confirmed_unsat, run
 from .scene.load import checked, read_scene, scene_from_mapping
 from .scene.model import Scene
@@ -162,11 +163,12 @@ def compile_scene(
     written whole or not at all, or a stream) the text goes there as it is printed, and
     the logic is returned instead.  `validated`: `scene` is a `Scene` that planc's loader
     returned (`load_scene`, `read_scene`), used as it is, not checked again."""
-    chosen = scene if validated and isinstance(scene, Scene) else load_scene(scene)
-    options = EncodeOptions(resolve_encoding(chosen, encoding))
-    info = benchmark_info(chosen, status, category, timeout, options) if benchmark else None
-    if isinstance(output, str):
-        return emit_file(chosen, output, options, info)
+    with one_run():  # the scene file read here is not the output written here
+        chosen = scene if validated and isinstance(scene, Scene) else load_scene(scene)
+        options = EncodeOptions(resolve_encoding(chosen, encoding))
+        info = benchmark_info(chosen, status, category, timeout, options) if benchmark else None
+        if isinstance(output, str):
+            return emit_file(chosen, output, options, info)
     if output is not None:
         return emit(chosen, output, options, info)
     out = io.StringIO()

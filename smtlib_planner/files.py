@@ -11,7 +11,9 @@
   respected as `cp` respects it: refused unless the process may write it (root may).
 - An output that is the same file as an input of this run (`read_input`, `note_input`:
   the same device and inode, so through a symlink or a hard link too) is refused before
-  anything is written: `planc s.yaml -o s.yaml` must not destroy the scene.
+  anything is written: `planc s.yaml -o s.yaml` must not destroy the scene.  A run is
+  `one_run()`'s block: a planc command, or one `api.compile_scene` call (so a program that
+  imports planc keeps no record of its inputs from one call to the next).
 
 Inputs are read through `read_input`, which stops at a documented size cap (`CAPS`)
 while reading, so `/dev/zero` or an endless pipe is one line and exit 2, not all memory.
@@ -24,6 +26,7 @@ import os
 import stat
 from collections.abc import Iterator
 from contextlib import contextmanager
+from contextvars import ContextVar
 from typing import IO, Any
 
 from .errors import UsageError
@@ -34,19 +37,35 @@ CAPS = {  # the most planc reads of each kind of input (docs/reliability.md)
     "scen": 64 * MiB,  # Moving AI's largest problem lists are ~1 MB
     "cfg": 1 * MiB,  # an OMPL.app problem is a few hundred bytes
     "result": 256 * MiB,  # a result JSON (its path, its blocking set)
-    "mesh": 1024 * MiB,
 }
-_INPUTS: dict[tuple[int, int], str] = {}  # (device, inode) -> the name an input was read by
+# the running `one_run`'s inputs: (device, inode) -> the name an input was read by
+_INPUTS: ContextVar[dict[tuple[int, int], str] | None] = ContextVar("planc_inputs", default=None)
+
+
+@contextmanager
+def one_run() -> Iterator[None]:
+    """A run whose outputs may not replace its inputs; inside another run, that run."""
+    if _INPUTS.get() is not None:
+        yield
+        return
+    token = _INPUTS.set({})
+    try:
+        yield
+    finally:
+        _INPUTS.reset(token)
 
 
 def note_input(path: str, info: os.stat_result | None = None) -> None:
-    """Remember `path` as an input of this run, so no output replaces it."""
+    """Remember `path` as an input of the running `one_run`, so no output replaces it."""
+    inputs = _INPUTS.get()
+    if inputs is None:
+        return
     try:
         info = info or os.stat(path)
     except OSError:
         return
     if stat.S_ISREG(info.st_mode):
-        _INPUTS.setdefault((info.st_dev, info.st_ino), path)
+        inputs.setdefault((info.st_dev, info.st_ino), path)
 
 
 def read_input(path: str, kind: str, what: str | None = None) -> bytes:
@@ -78,11 +97,14 @@ def read_input(path: str, kind: str, what: str | None = None) -> bytes:
 
 def refuse_input(path: str) -> None:
     """A `UsageError` when output `path` is the same file as an input of this run."""
+    inputs = _INPUTS.get()
+    if not inputs:
+        return
     try:
         info = os.stat(path)
     except OSError:
         return
-    seen = _INPUTS.get((info.st_dev, info.st_ino))
+    seen = inputs.get((info.st_dev, info.st_ino))
     if seen is not None:
         raise UsageError(f"cannot write {path}: it is the input {seen}; nothing written")
 

@@ -191,3 +191,16 @@ def test_fewest_segments_is_the_grid_planners_fixpoint() -> None:
     walled = planc.fewest_segments(ROOT / "scenes" / "walled-in.yaml")
     assert walled.segments is None and "no path at any N" in walled.why
     assert planc.plan(MAZE, segments=7).status == "unsat"  # the fewest is the least N with a path
+
+
+def test_an_output_is_refused_only_over_an_input_of_the_same_call(tmp_path: Path) -> None:
+    """One compile_scene call does not replace its own scene file; a later call may write
+    where an earlier one read (the API keeps no record of inputs between calls)."""
+    scene = tmp_path / "s.yaml"
+    scene.write_text(MAZE.read_text())
+    with pytest.raises(planc.UsageError, match="it is the input"):
+        planc.compile_scene(str(scene), output=str(scene))
+    assert scene.read_text() == MAZE.read_text()
+    planc.load_scene(str(scene))  # read in one call ...
+    planc.compile_scene(MAZE, output=str(scene))  # ... written in another
+    assert scene.read_text().startswith(";")

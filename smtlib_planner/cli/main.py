@@ -185,10 +185,11 @@ def _guarded(command: Callable[[], int], debug: bool = False) -> int:
     """Run a command; every planc error becomes its line(s) on stderr and its exit code.
     SIGINT, SIGTERM and SIGHUP (see `common.unwinding_signals`) end planc with 130, 143
     and 129, and every solver it started with it; anything unforeseen is exit 4."""
+    from ..files import one_run
     from .common import unwinding_signals
 
     try:
-        with unwinding_signals():
+        with unwinding_signals(), one_run():  # no output of the command replaces its inputs
             return command()
     except PlancError as exc:
         if isinstance(exc, StdoutFailed):
