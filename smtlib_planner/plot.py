@@ -91,6 +91,49 @@ def _box_faces(lo: Sequence[float], hi: Sequence[float]) -> list[list[tuple[floa
 ZONES_SHOWN = 300  # obstacles up to which a plan draws the clearance zones' outlines too
 
 
+def _quads(scene: Scene, indices: Sequence[int], grow: float = 0.0) -> Any:
+    """The obstacles' rectangles as an (n, 4, 2) array of corners in world units, made at
+    once (a patch per obstacle costs half a second on a map's thousands)."""
+    import numpy as np
+
+    boxes = [scene.obstacles[i] for i in indices]
+    lo = np.array([[_f(v) for v in b.lo] for b in boxes], dtype=float).reshape(-1, 2) - grow
+    hi = np.array([[_f(v) for v in b.hi] for b in boxes], dtype=float).reshape(-1, 2) + grow
+    if scene.frame is not None:
+        origin = np.array([_f(v) for v in scene.frame.origin])
+        step = np.array([_f(v) for v in scene.frame.step])
+        lo, hi = origin + step * lo, origin + step * hi
+    (x0, y0), (x1, y1) = np.minimum(lo, hi).T, np.maximum(lo, hi).T
+    corners = [(x0, y0), (x1, y0), (x1, y1), (x0, y1)]
+    return np.stack([np.stack(c, axis=1) for c in corners], axis=1)
+
+
+def _boxes(
+    ax: Any,
+    scene: Scene,
+    indices: Sequence[int],
+    colour: tuple[str, str],
+    zorder: float,
+    cells: float,
+    many: bool,
+) -> None:
+    """The obstacles at `indices`, grown by `cells` (a grid map's cells); elsewhere a flat
+    one (a line) drawn by its edge and a point by a mark; `many`: no edges on the others."""
+    from matplotlib.collections import PolyCollection
+
+    face, edge = colour
+    world = _to_world(scene)
+    chosen = [scene.obstacles[i] for i in indices]
+    flat = [any(lo == hi for lo, hi in zip(b.lo, b.hi, strict=True)) and not cells for b in chosen]
+    widths = [1.2 if f else (0 if many else 0.5) for f in flat]
+    edges = [(face if many else edge) if f else edge for f in flat]
+    ax.add_collection(PolyCollection(_quads(scene, indices, cells), facecolor=face, edgecolors=edges or edge,
+                                     linewidths=widths or 0, zorder=zorder))  # fmt: skip
+    points = [world(b.lo) for b in chosen if b.lo == b.hi and not cells]
+    if points:  # a box that is a point has no edge to draw: a mark
+        ax.plot(*zip(*points, strict=True), marker="s", markersize=3, linestyle="", color=face, zorder=zorder)
+
+
 def _planar(
     ax: Any,
     scene: Scene,
@@ -112,51 +155,20 @@ def _planar(
         x0, y0, x1, y1 = min(a[0], b[0]), min(a[1], b[1]), max(a[0], b[0]), max(a[1], b[1])
         return Rectangle((x0, y0), x1 - x0, y1 - y0)
 
-    def quads(indices: Sequence[int], grow: float = 0.0) -> Any:
-        """The obstacles' rectangles as an (n, 4, 2) array of corners in world units, made
-        at once (a patch per obstacle costs half a second on a map's thousands)."""
-        import numpy as np
-
-        boxes = [scene.obstacles[i] for i in indices]
-        lo = np.array([[_f(v) for v in b.lo] for b in boxes], dtype=float).reshape(-1, 2) - grow
-        hi = np.array([[_f(v) for v in b.hi] for b in boxes], dtype=float).reshape(-1, 2) + grow
-        if scene.frame is not None:
-            origin = np.array([_f(v) for v in scene.frame.origin])
-            step = np.array([_f(v) for v in scene.frame.step])
-            lo, hi = origin + step * lo, origin + step * hi
-        (x0, y0), (x1, y1) = np.minimum(lo, hi).T, np.maximum(lo, hi).T
-        corners = [(x0, y0), (x1, y0), (x1, y1), (x0, y1)]
-        return np.stack([np.stack(c, axis=1) for c in corners], axis=1)
-
     # A grid map's box covers its cells: drawn as the cells (half a cell beyond its points),
     # so a single blocked cell or a wall one cell thick shows as the map shows it.
     cells = 0.5 if scene.frame is not None else 0.0
     ax.add_patch(_outline(rect((0, 0), scene.space, cells)))
     plain = [i for i in range(len(scene.obstacles)) if i not in colours]
-    face, edge = OBSTACLE
     many = len(scene.obstacles) > ZONES_SHOWN  # a map's thousands of rectangles: no edges either
 
-    def boxes(indices: Sequence[int], face: str, edge: str, zorder: float) -> None:
-        """The obstacles at `indices`, a flat one (a line or a point) drawn by its edge."""
-        flat = [any(lo == hi for lo, hi in zip(b.lo, b.hi, strict=True)) and not cells
-                for b in (scene.obstacles[i] for i in indices)]  # fmt: skip
-        widths = [1.2 if f else (0 if many else 0.5) for f in flat]
-        edges = [(face if many else edge) if f else edge for f in flat]
-        ax.add_collection(PolyCollection(quads(indices, cells), facecolor=face, edgecolors=edges or edge,
-                                         linewidths=widths or 0, zorder=zorder))  # fmt: skip
-        points = [world(b.lo) for b in (scene.obstacles[i] for i in indices) if b.lo == b.hi and not cells]
-        if points:  # a box that is a point has no edge to draw: a mark
-            ax.plot(
-                *zip(*points, strict=True), marker="s", markersize=3, linestyle="", color=face, zorder=zorder
-            )
-
-    boxes(plain, face, edge, 1)
+    _boxes(ax, scene, plain, OBSTACLE, 1, cells, many)
     if colours:
         face, edge = next(iter(colours.values()))
-        boxes(sorted(colours), face, edge, 2)
+        _boxes(ax, scene, sorted(colours), (face, edge), 2, cells, many)
         ax.plot([], [], marker="s", linestyle="", color=face, label="blocking")
     if len(scene.obstacles) <= ZONES_SHOWN and d > 0:
-        zones = quads(range(len(scene.obstacles)), d)
+        zones = _quads(scene, range(len(scene.obstacles)), d)
         ax.add_collection(PolyCollection(zones, facecolor="none", edgecolor="#d08c00", linestyle="--",
                                          linewidth=0.8, zorder=1.5))  # fmt: skip
     points = [world(p) for p in points]
