@@ -356,69 +356,77 @@ def view_figure(scene: Scene, result: dict[str, Any] | None = None) -> Any:
     fig = go.Figure()
     groups = [("obstacles", [i for i in range(len(scene.obstacles)) if i not in colours], OBSTACLE, True)]
     groups.append(("blocking", sorted(colours), BLOCKING, True))
-    if scene.dim == 2:
-        cells = 0.5 if scene.frame is not None else 0.0  # a grid map's boxes as their cells, as in a PNG
-        (x0, y0), (x1, y1) = world([-cells, -cells]), world([_f(v) + cells for v in scene.space])
-        fig.add_trace(go.Scatter(x=[x0, x1, x1, x0, x0], y=[y0, y0, y1, y1, y0], mode="lines", name="space",
-                                 line={"color": "black", "width": 1}, hoverinfo="name"))  # fmt: skip
-        for name, indices, (face, edge), shown in groups:
-            if indices:
-                fig.add_trace(_rectangles(go, scene, world, indices, cells, name, face, edge, shown))
-        if d > 0:
-            every = list(range(len(scene.obstacles)))
-            fig.add_trace(
-                _rectangles(go, scene, world, every, d, "zones", "rgba(0,0,0,0)", "#d08c00", "legendonly")
-            )
-        if points:
-            xs, ys = zip(*points, strict=True)
-            fig.add_trace(
-                go.Scatter(
-                    x=xs, y=ys, mode="lines+markers", name="path", line={"color": "#1f5fbf", "width": 3}
-                )
-            )
-        for name, p, symbol, colour in (
-            ("start", scene.start, "circle", "green"),
-            ("goal", scene.goal, "star", "red"),
-        ):
-            x, y = world(p)
-            fig.add_trace(
-                go.Scatter(
-                    x=[x],
-                    y=[y],
-                    mode="markers",
-                    name=name,
-                    marker={"symbol": symbol, "size": 14, "color": colour},
-                )
-            )
-        down = scene.frame is not None and scene.frame.y_axis == "down"
-        fig.update_yaxes(scaleanchor="x", scaleratio=1, autorange="reversed" if down else True)
-        unit = " (world)" if scene.frame is not None and not down else ""
-        fig.update_xaxes(title_text="x (column)" if down else "x" + unit)
-        fig.update_yaxes(title_text="y (row)" if down else "y" + unit)
-    else:
-        for name, indices, (face, _), _shown in groups:
-            if indices:
-                fig.add_trace(_boxes3d(go, scene, world, indices, name, face))
-        if d > 0 and scene.obstacles:  # the zones on demand, as in 2D
-            every = list(range(len(scene.obstacles)))
-            fig.add_trace(_boxes3d(go, scene, world, every, "zones", "#d08c00", d, "legendonly", 0.12))
-        if points:
-            xs, ys, zs = zip(*points, strict=True)
-            fig.add_trace(
-                go.Scatter3d(
-                    x=xs, y=ys, z=zs, mode="lines+markers", name="path", line={"color": "#1f5fbf", "width": 6}
-                )
-            )
-        for name, p, colour in (("start", scene.start, "green"), ("goal", scene.goal, "red")):
-            x, y, z = world(p)
-            fig.add_trace(
-                go.Scatter3d(
-                    x=[x], y=[y], z=[z], mode="markers", name=name, marker={"size": 6, "color": colour}
-                )
-            )
-        fig.update_layout(scene={"aspectmode": "data"})
+    draw = _view_planar if scene.dim == 2 else _view_spatial
+    draw(go, fig, scene, groups, points, d)
     fig.update_layout(title=_title(scene, result).replace("\n", "<br>"), template="plotly_white")
     return fig
+
+
+def _view_planar(go: Any, fig: Any, scene: Scene, groups: list[Any], points: list[Any], d: float) -> None:
+    """A 2D scene's traces: the space's outline, the obstacle groups, the zones on demand,
+    the path, start and goal; y reversed for image rows; axis titles."""
+    world = _to_world(scene)
+    cells = 0.5 if scene.frame is not None else 0.0  # a grid map's boxes as their cells, as in a PNG
+    (x0, y0), (x1, y1) = world([-cells, -cells]), world([_f(v) + cells for v in scene.space])
+    fig.add_trace(go.Scatter(x=[x0, x1, x1, x0, x0], y=[y0, y0, y1, y1, y0], mode="lines", name="space",
+                             line={"color": "black", "width": 1}, hoverinfo="name"))  # fmt: skip
+    for name, indices, (face, edge), shown in groups:
+        if indices:
+            fig.add_trace(_rectangles(go, scene, world, indices, cells, name, face, edge, shown))
+    if d > 0:
+        every = list(range(len(scene.obstacles)))
+        fig.add_trace(
+            _rectangles(go, scene, world, every, d, "zones", "rgba(0,0,0,0)", "#d08c00", "legendonly")
+        )
+    if points:
+        xs, ys = zip(*points, strict=True)
+        fig.add_trace(
+            go.Scatter(x=xs, y=ys, mode="lines+markers", name="path", line={"color": "#1f5fbf", "width": 3})
+        )
+    for name, p, symbol, colour in (
+        ("start", scene.start, "circle", "green"),
+        ("goal", scene.goal, "star", "red"),
+    ):
+        x, y = world(p)
+        fig.add_trace(
+            go.Scatter(
+                x=[x],
+                y=[y],
+                mode="markers",
+                name=name,
+                marker={"symbol": symbol, "size": 14, "color": colour},
+            )
+        )
+    down = scene.frame is not None and scene.frame.y_axis == "down"
+    fig.update_yaxes(scaleanchor="x", scaleratio=1, autorange="reversed" if down else True)
+    unit = " (world)" if scene.frame is not None and not down else ""
+    fig.update_xaxes(title_text="x (column)" if down else "x" + unit)
+    fig.update_yaxes(title_text="y (row)" if down else "y" + unit)
+
+
+def _view_spatial(go: Any, fig: Any, scene: Scene, groups: list[Any], points: list[Any], d: float) -> None:
+    """A 3D scene's traces: the obstacle groups as meshes, the zones on demand, the path,
+    start and goal."""
+    world = _to_world(scene)
+    for name, indices, (face, _), _shown in groups:
+        if indices:
+            fig.add_trace(_boxes3d(go, scene, world, indices, name, face))
+    if d > 0 and scene.obstacles:  # the zones on demand, as in 2D
+        every = list(range(len(scene.obstacles)))
+        fig.add_trace(_boxes3d(go, scene, world, every, "zones", "#d08c00", d, "legendonly", 0.12))
+    if points:
+        xs, ys, zs = zip(*points, strict=True)
+        fig.add_trace(
+            go.Scatter3d(
+                x=xs, y=ys, z=zs, mode="lines+markers", name="path", line={"color": "#1f5fbf", "width": 6}
+            )
+        )
+    for name, p, colour in (("start", scene.start, "green"), ("goal", scene.goal, "red")):
+        x, y, z = world(p)
+        fig.add_trace(
+            go.Scatter3d(x=[x], y=[y], z=[z], mode="markers", name=name, marker={"size": 6, "color": colour})
+        )
+    fig.update_layout(scene={"aspectmode": "data"})
 
 
 def _rectangles(
