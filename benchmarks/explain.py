@@ -16,6 +16,7 @@ from _common import ROOT  # noqa: F401 - puts this checkout first on the path
 
 from smtlib_planner import api
 from smtlib_planner.planner.explain import SHRINKS, explain
+from smtlib_planner.planner.options import incremental_for
 from smtlib_planner.scene.generate import random_scene, small_boxes_scene
 from smtlib_planner.solvers.registry import get_solver
 
@@ -33,7 +34,8 @@ def timed(scene, **kwargs):
 
 def explained(scene, shrink, start=None):
     t0 = time.perf_counter()
-    found = explain(scene, get_solver(SOLVER), shrink=shrink, start=start)
+    adapter = get_solver(SOLVER)
+    found = explain(scene, adapter, form=incremental_for(adapter), shrink=shrink, start=start)
     assert found is not None
     return found, time.perf_counter() - t0
 
@@ -58,9 +60,10 @@ def row(label, scenes, from_lazy=False):
             else:
                 found, seconds = explained(scene, way)
             times[way].append(seconds)
-            checks[way].append(found["explain"]["checks"])
-            candidates[way].append(found["explain"]["candidates"])
-            sizes[way].append(len(found["blocking"]))
+            blocking, report = found
+            checks[way].append(report.checks)
+            candidates[way].append(report.candidates)
+            sizes[way].append(len(blocking))
     mean = statistics.mean
     for way in ways:
         print(

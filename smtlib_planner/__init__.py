@@ -59,13 +59,13 @@ __all__ = [
 ]
 
 
-def _figure(scene: Any, result: dict[str, Any] | None, ax: Any) -> Any:
+def _figure(scene: Any, result: Any, ax: Any) -> Any:
     from .plot import figure
 
     return figure(scene, result, ax)
 
 
-def _png(scene: Any, result: dict[str, Any] | None) -> bytes:
+def _png(scene: Any, result: Any) -> bytes:
     from .plot import png
 
     return png(scene, result)

@@ -9,16 +9,21 @@ status, the segments and the length (or the size of the blocking set).
 
 from __future__ import annotations
 
+import math
 import os
 from collections.abc import Sequence
 from fractions import Fraction
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from . import numbers
 from .errors import UsageError
 from .numbers import Num
+from .planner.path import length
 from .planner.smooth import arc_points
 from .scene.model import Scene
+
+if TYPE_CHECKING:
+    from .planner.runner import Result
 
 FORMATS = (".png", ".svg", ".html")  # .html: an interactive view (plotly, self-contained)
 
@@ -33,50 +38,49 @@ OBSTACLE = ("#8c8c8c", "#555555")  # face, edge
 BLOCKING = ("#d9412b", "#8a1c0c")
 
 
-def _colours(result: dict[str, Any]) -> dict[int, tuple[str, str]]:
+def _colours(result: Result | None) -> dict[int, tuple[str, str]]:
     """The blocking obstacles' colours, by index (the others are `OBSTACLE`)."""
-    return {b["index"]: BLOCKING for b in result.get("blocking") or []}
+    return {b.index: BLOCKING for b in (result.blocking if result else None) or ()}
 
 
 def _f(v: Num | str) -> float:
     return float(Fraction(v))
 
 
-def _title(scene: Scene, result: dict[str, Any]) -> str:
+def _title(scene: Scene, result: Result | None) -> str:
     name = scene.name or os.path.basename(scene.source)
-    if not result:  # the scene alone
+    if result is None:  # the scene alone
         return f"{name}: {numbers.count(len(scene.obstacles), 'obstacle')}, N = {scene.segments}"
-    text = f"{name}: {result.get('status', '?')}"
-    if "segments" in result:
-        text += f", {result['segments']} segments, length {result['length']}"
-    if "blocking" in result:
-        count = len(result["blocking"])
+    text = f"{name}: {result.status}"
+    if result.path is not None:
+        text += f", {result.segments} segments, length {numbers.json_number(length(result.path))}"
+    if result.blocking is not None:
+        count = len(result.blocking)
         text += f", blocked by {count} obstacle{'s' * (count != 1)}"
-    smooth = result.get("smooth") or {}
-    if smooth.get("clearance") is not None:
-        text += f"\nsmoothed: length {smooth['length']:.4g}, clearance >= {smooth['clearance']:.4g}"
+    smooth = result.smooth
+    if smooth is not None and smooth.clearance != math.inf:
+        text += f"\nsmoothed: length {smooth.length:.4g}, clearance >= {smooth.clearance:.4g}"
     return text
 
 
-def _path_points(result: dict[str, Any]) -> list[list[float]]:
-    raw = result.get("path_exact") or result.get("path") or []
-    return [[_f(v) for v in p] for p in raw]
+def _path_points(result: Result | None) -> list[list[float]]:
+    return [[_f(v) for v in p] for p in (result.path if result else None) or ()]
 
 
-def _smooth_points(result: dict[str, Any], points: list[list[float]]) -> list[list[float]]:
+def _smooth_points(result: Result | None, points: list[list[float]]) -> list[list[float]]:
     """The smoothed path as a polyline: straight pieces and each arc sampled."""
-    arcs = list((result.get("smooth") or {}).get("arcs") or [])
+    arcs = list(result.smooth.arcs) if result is not None and result.smooth is not None else []
     if not arcs or not points:
         return []
     out = [points[0]]
     k = 0
     for p in points[1:-1]:
         arc = arcs[k] if k < len(arcs) else None
-        if arc is None or [float(v) for v in arc["corner"]] != p:
+        if arc is None or [float(v) for v in arc.corner] != p:
             out.append(p)
             continue
         k += 1
-        out.extend(arc_points(arc["center"], arc["start"], arc["end"], 32).tolist())
+        out.extend(arc_points(arc.center, arc.start, arc.end, 32).tolist())
     out.append(points[-1])
     return out
 
@@ -265,12 +269,11 @@ def _to_world(scene: Scene) -> Any:
     return lambda p: [_f(v) for v in frame.world(p)]
 
 
-def figure(scene: Scene, result: dict[str, Any] | None = None, ax: Any = None) -> Any:
-    """The picture of `scene` (and of `result`'s path, a --format json result) as a
+def figure(scene: Scene, result: Result | None = None, ax: Any = None) -> Any:
+    """The picture of `scene` (and of `result`'s path and reports) as a
     matplotlib `Figure`, made without pyplot (no window, no global state); with `ax`, drawn
     on it (a 3D scene needs 3D axes) and its figure returned."""
     Figure = _picture_class()
-    result = result or {}
     points = _path_points(result)
     smooth = _smooth_points(result, points)
     if ax is None:
@@ -309,7 +312,7 @@ def _picture_class() -> Any:
     return _PICTURE[0]
 
 
-def png(scene: Scene, result: dict[str, Any] | None = None) -> bytes:
+def png(scene: Scene, result: Result | None = None) -> bytes:
     """The picture as PNG bytes (what a notebook shows: `Scene._repr_png_`, `Result._repr_png_`)."""
     import io
 
@@ -318,8 +321,8 @@ def png(scene: Scene, result: dict[str, Any] | None = None) -> bytes:
     return out.getvalue()
 
 
-def plot(scene: Scene, result: dict[str, Any], path: str) -> None:
-    """Draw `scene` with the path of `result` (a --format json result) into `path` (a
+def plot(scene: Scene, result: Result | None, path: str) -> None:
+    """Draw `scene` with the path of `result` (None: the scene alone) into `path` (a
     picture, or with .html the interactive view, `view`)."""
     check_target(path)
     from .files import output
@@ -335,20 +338,19 @@ def plot(scene: Scene, result: dict[str, Any], path: str) -> None:
         fig.savefig(out, dpi=110, format=os.path.splitext(path)[1][1:].lower())
 
 
-def view(scene: Scene, result: dict[str, Any] | None = None) -> str:
+def view(scene: Scene, result: Result | None = None) -> str:
     """One self-contained HTML page (plotly.js inlined: no network when it is opened) of
     `view_figure`."""
     return str(view_figure(scene, result).to_html(include_plotlyjs=True, full_html=True))
 
 
-def view_figure(scene: Scene, result: dict[str, Any] | None = None) -> Any:
+def view_figure(scene: Scene, result: Result | None = None) -> Any:
     """The plotly figure of the HTML view, where a 3D scene turns and zooms and a 2D one
     pans: the space's outline and axis titles (2D), the obstacles, the blocking ones, the
     path, start and goal, and the clearance zones on demand (click "zones" in the legend,
     in 2D and 3D); in world units when the scene has a frame."""
     import plotly.graph_objects as go
 
-    result = result or {}
     world = _to_world(scene)
     colours = _colours(result)
     points = [world(p) for p in _path_points(result)]

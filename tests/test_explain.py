@@ -15,6 +15,7 @@ from helpers import ROOT, planc
 from smtlib_planner import api
 from smtlib_planner.errors import SolverError, UsageError
 from smtlib_planner.planner.explain import SHRINKS, explain, only
+from smtlib_planner.planner.options import incremental_for
 from smtlib_planner.scene.generate import small_boxes_scene
 from smtlib_planner.scene.model import Box, Scene
 from smtlib_planner.solvers.answer import parse_answer
@@ -87,10 +88,13 @@ def test_the_blocking_set_is_irreducible_on_random_unsat_scenes(solver: str, cou
 @pytest.mark.parametrize("shrink", SHRINKS)
 def test_each_shrink_finds_an_irreducible_set(shrink: str) -> None:
     for scene in unsat_scenes(77, 40):
-        found = explain(scene, get_solver("yices"), shrink=shrink)
+        yices = get_solver("yices")
+        found = explain(scene, yices, form=incremental_for(yices), shrink=shrink)
         assert found is not None
-        assert_irreducible(scene, found["blocking"])
-        assert found["explain"]["method"].endswith(shrink)
+        blocking, explained = found
+        assert found is not None
+        assert_irreducible(scene, blocking)
+        assert explained.method.endswith(shrink)
 
 
 def test_the_sealed_room_is_blocked_by_its_four_walls() -> None:
@@ -141,7 +145,7 @@ def test_no_obstacle_is_to_blame_when_n_alone_is_too_small() -> None:
     scene = api.load_scene({"space": [10, 10], "start": [1, 1], "goal": [9, 9], "segments": 1,
                             "obstacles": [{"lo": [4, 4], "hi": [5, 5]}]})  # fmt: skip
     result = api.plan(scene, solver="yices", explain=True)
-    assert result.status == "unsat" and result.blocking == []
+    assert result.status == "unsat" and result.blocking == ()
     assert result.extra["explain"]["fewest_segments"] == 2
 
 
@@ -157,9 +161,10 @@ def test_a_lazy_solves_active_set_can_be_the_start() -> None:
     result = api.plan(scene, solver="yices", strategy="lazy", presolve=False)
     assert result.status == "unsat" and result.extra["strategy"] == "lazy"
     assert result.support is not None and len(result.support) < 512
-    found = explain(scene, get_solver("yices"), start=result.support)
-    assert found is not None and found["explain"]["candidates"] <= len(result.support)
-    blocking = [b["index"] for b in found["blocking"]]
+    yices = get_solver("yices")
+    found = explain(scene, yices, form=incremental_for(yices), start=result.support)
+    assert found is not None and found[1].candidates <= len(result.support)
+    blocking = [b.index for b in found[0]]
     assert set(blocking) <= result.support
     assert api.plan(only(scene, blocking), solver="grid").status == "unsat"
     for i in blocking:
@@ -214,4 +219,4 @@ def test_unsat_assumptions_are_read_and_held_to_what_was_assumed() -> None:
 def test_an_explanation_past_its_timeout_is_a_solver_failure() -> None:
     scene = api.load_scene(SEALED)
     with pytest.raises(SolverError, match="timed out"):
-        explain(scene, get_solver("yices"), timeout=1e-9)
+        explain(scene, get_solver("yices"), form=incremental_for(get_solver("yices")), timeout=1e-9)

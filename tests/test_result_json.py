@@ -95,6 +95,25 @@ def test_json_result_is_byte_compatible(case: tuple[str, str, dict[str, Any]]) -
         assert masked(got) == masked(record["cases"][name])
 
 
+@pytest.mark.parametrize("case", cases(), ids=lambda c: c[0])
+def test_a_printed_result_reads_back_to_the_same_text(case: tuple[str, str, dict[str, Any]]) -> None:
+    from smtlib_planner.planner.runner import Result
+
+    text = _record()["cases"][case[0]]
+    if not text.startswith("{"):
+        return
+    scene = _scene(case[1])
+    again = Result.from_dict(json.loads(text), scene).to_dict()
+    again["time"] = {key: 0 for key in again["time"]}
+    assert json.dumps(again) == text
+
+
+def _scene(stem: str) -> Any:
+    from smtlib_planner import api
+
+    return api.load_scene(ROOT / "scenes" / f"{stem}.yaml")
+
+
 def test_record_covers_every_report() -> None:
     seen = {key for text in _record()["cases"].values() if text.startswith("{") for key in json.loads(text)}
     wanted = {"minimize", "agreement", "strategy", "chosen", "lazy", "encoding", "blocking", "explain"}

@@ -76,7 +76,7 @@ def test_the_view_has_what_the_docs_say(scene: str) -> None:
     from smtlib_planner.plot import view_figure
 
     loaded = api.load_scene(str(ROOT / "scenes" / f"{scene}.yaml"))
-    fig = view_figure(loaded, api.plan(loaded).to_dict())
+    fig = view_figure(loaded, api.plan(loaded))
     traces = {trace.name: trace for trace in fig.data}
     assert traces["zones"].visible == "legendonly" and {"obstacles", "path", "start", "goal"} <= set(traces)
     if loaded.dim == 2:

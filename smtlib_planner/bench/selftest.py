@@ -24,11 +24,12 @@ from ..choices import ENCODINGS as ENCODING_NAMES
 from ..errors import PlancError
 from ..numbers import Num, exact
 from ..planner.lazy import solve_lazy
+from ..planner.options import incremental_for
 from ..planner.presolve import presolve
 from ..planner.runner import run
 from ..scene.model import Box, Scene
 from ..smt.encode import ENCODING, EncodeOptions
-from ..solvers.base import Job, incremental_form
+from ..solvers.base import Job
 from ..solvers.grid import solve_grid
 from ..solvers.registry import default_names, get_solver
 from .tasks import run_tasks
@@ -99,11 +100,12 @@ def disagreements(scene: Scene, solver_names: Sequence[str], timeout: float) -> 
             if status != expected:
                 found.append(f"{name}/{options.encoding}: {status}, grid: {expected}")
     for name in solver_names:  # the lazy strategy, on each solver's incremental form
-        adapter = get_solver(name)
-        if incremental_form(adapter) is None:
+        chosen = chosen_options(scene, AUTO)
+        form = incremental_for(get_solver(name), chosen.encoding)
+        if form is None:
             continue
         try:
-            status = solve_lazy(scene, adapter, timeout, options=chosen_options(scene, AUTO)).status
+            status = solve_lazy(scene, form, timeout, options=chosen).status
         except PlancError as exc:
             status = f"error ({exc})"
         if status != expected:

@@ -196,11 +196,10 @@ def solve(args: argparse.Namespace) -> int:
     except SolverError as exc:
         print_failure(exc, args.format)
         raise
-    out = result.to_dict()
     if args.plot:
         from ..plot import plot
 
-        plot(scene, out, args.plot)
+        plot(scene, result, args.plot)
         print(f"wrote {args.plot}", file=sys.stderr)  # stdout holds the result
-    print_result(out, args.format)
+    print_result(result.to_dict(), args.format)
     return result.exit_code

@@ -51,10 +51,13 @@ def run(args: argparse.Namespace) -> int:
     mismatch = _mismatch(scene, result)
     if mismatch:
         raise UsageError(f"{args.result}: not a result of {args.scene}: {mismatch}")
+    from ..planner.runner import Result
+
     try:
-        plot(scene, result, target)
-    except (TypeError, ValueError, ZeroDivisionError) as exc:
-        raise UsageError(f"{args.result}: unreadable path: {exc}") from None
+        read = Result.from_dict(result, scene)  # the one reading of a printed result
+    except (TypeError, ValueError, KeyError, AttributeError, ZeroDivisionError) as exc:
+        raise UsageError(f"{args.result}: unreadable result: {shown(str(exc))}") from None
+    plot(scene, read, target)
     print(f"wrote {target}")
     return 0
 

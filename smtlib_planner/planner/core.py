@@ -13,11 +13,11 @@
 
 from __future__ import annotations
 
-from ..errors import SolverError, UsageError
-from ..numbers import json_number
+from dataclasses import replace
+
+from ..errors import SolverError
 from ..scene.model import Scene
-from ..solvers.base import Adapter, Job, incremental_form
-from ..solvers.registry import installed
+from ..solvers.base import Adapter, Job
 from .options import PlanOptions, Resolved
 from .runner import Result, presolved, run, run_all
 from .timings import Timings
@@ -30,26 +30,23 @@ def solve(
     check it, and report how it was found (see the module doc)."""
     timings = Timings(started)
     plan = options.resolve(scene, adapter)
-    encoding = plan.encode.encoding
     if adapter is None:
         # every solver is asked: the presolve only answers a blocked start or goal
-        result = run_all(scene, installed(), options.timeout, plan.encode, options.presolve)
-        if result.presolve is None:
-            result = result._replace(encoding=encoding)
-    elif options.minimize:
-        result = _minimized(scene, options, adapter, plan)._replace(encoding=encoding)
+        result = run_all(scene, list(plan.solvers), options.timeout, plan.encode, plan.presolve)
+    elif plan.minimize_mode is not None:
+        result = _minimized(scene, options, adapter, plan)
     else:
         result = _decided(scene, options, adapter, plan)
+    if result.presolve is None and (plan.strategy is not None or adapter is None):
+        result = result._replace(encoding=plan.encoding)  # what the solvers were given
     if plan.chosen is not None and result.strategy is not None:
         result = result._replace(chosen=plan.chosen)
-    if options.explain and result.status == "unsat":
-        if adapter is None:
-            raise UsageError("explain works with one solver, not all")
+    if options.explain and result.status == "unsat" and adapter is not None:
         result = _explained(result, scene, adapter, options, plan)
     if options.smooth and result.path is not None:
         from .smooth import smooth
 
-        result = result._replace(smooth=smooth(scene, result.path).to_dict(json_number))
+        result = result._replace(smooth=smooth(scene, result.path))
     if result.status == "unsat" and result.presolve is None and adapter is not None and adapter.foreign:
         from .runner import confirmed_unsat
 
@@ -60,19 +57,16 @@ def solve(
 
 def _decided(scene: Scene, options: PlanOptions, adapter: Adapter, plan: Resolved) -> Result:
     """One answer at the scene's N: the presolve's, else the strategy's."""
-    answered = presolved(scene, adapter, direct=True) if options.presolve else None
+    answered = presolved(scene, adapter, direct=True) if plan.presolve else None
     if answered is not None:
         return answered
     if plan.strategy == "lazy":
         from .lazy import solve_lazy
 
-        result = solve_lazy(scene, adapter, options.timeout, options=plan.encode)
-    else:
-        result = run(scene, adapter, Job(scene, plan.encode), options.timeout, presolve=False)
-        if not adapter.uses_smt:
-            return result
-        result = result._replace(strategy="full")
-    return result._replace(encoding=plan.encode.encoding)
+        assert plan.form is not None  # resolve refuses lazy without one
+        return solve_lazy(scene, plan.form, options.timeout, options=plan.encode)
+    result = run(scene, adapter, Job(scene, plan.encode), options.timeout, presolve=False)
+    return result._replace(strategy=plan.strategy)
 
 
 def _minimized(scene: Scene, options: PlanOptions, adapter: Adapter, plan: Resolved) -> Result:
@@ -91,25 +85,20 @@ def _minimized(scene: Scene, options: PlanOptions, adapter: Adapter, plan: Resol
     def fresh(variant: Scene) -> Result:
         return counted(run(variant, adapter, Job(variant, plan.encode), options.timeout))
 
-    decider = None
-    lazy = plan.strategy == "lazy"
-    form = incremental_form(adapter) if plan.incremental and options.minimize_mode != "fresh" else None
-    if form is not None:
-        decider = Decider(scene, options.minimize, form, options.timeout, lazy, plan.encode)
-        spent.add({"compile": decider.job.compile_seconds})  # the base formula, built once
-    try:
-        decide = (lambda variant: counted(decider(variant))) if decider is not None else fresh
-        result = minimize_goals(scene, list(options.minimize), decide)
-    finally:
-        if decider is not None:
-            decider.close()
+    if plan.minimize_mode == "fresh":
+        result = minimize_goals(scene, list(options.minimize), fresh)
+        loaded = None
+    else:
+        assert plan.form is not None  # resolve says "incremental" only with one
+        lazy = plan.strategy == "lazy"
+        with Decider(scene, options.minimize, plan.form, options.timeout, lazy, plan.encode) as decider:
+            spent.add({"compile": decider.job.compile_seconds})  # the base formula, built once
+            result = minimize_goals(scene, list(options.minimize), lambda variant: counted(decider(variant)))
+        loaded = decider.loader.report(decider.rounds) if decider.loader else None
     report = result.minimize
     if report is not None:
-        mode = "incremental" if decider is not None else "fresh"
-        report = {**report, "seconds": round(spent.since(), 6), "mode": mode}
-    loaded = decider.loader.report(decider.rounds) if decider is not None and decider.loader else None
-    strategy = "lazy" if lazy and decider is not None else "full"
-    return result.timed(**spent.seconds)._replace(minimize=report, strategy=strategy, lazy=loaded)
+        report = replace(report, seconds=round(spent.since(), 6), mode=plan.minimize_mode)
+    return result.timed(**spent.seconds)._replace(minimize=report, strategy=plan.strategy, lazy=loaded)
 
 
 def _explained(
@@ -122,12 +111,10 @@ def _explained(
     # not from a lazy solve's active set (`result.support`): grown afresh by hits alone, the
     # sets came 1.5-2.0x sooner, and smaller on two scenes of three (benchmarks/records/explain.md)
     with timings.lap("explain"):
-        found = explain(
-            scene, adapter, incremental=plan.incremental, timeout=options.timeout, options=plan.encode
-        )
+        found = explain(scene, adapter, form=plan.form, timeout=options.timeout, options=plan.encode)
     if found is None:
         raise SolverError(
             f"{result.solver} found no path, but a search for why found one that clears every obstacle"
         )
-    explained = result._replace(blocking=found["blocking"], explain=found["explain"])
-    return explained.timed(**timings.seconds)
+    blocking, explained = found
+    return result._replace(blocking=blocking, explain=explained).timed(**timings.seconds)

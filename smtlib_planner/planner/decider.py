@@ -30,8 +30,6 @@ from ..scene.model import Scene
 from ..smt.encode import SHARED, EncodeOptions, empty_slots, scale_of
 from ..smt.formula import Node, Problem, boolean, implies, lin
 from ..solvers.base import Answer, IncrementalForm, Job
-from .path import answer_path
-from .refine import refine
 from .runner import Result, checked_path
 
 
@@ -119,6 +117,7 @@ class Decider:
         compiled = self.job.compile_seconds + self._loading()
         t1 = time.perf_counter()
         loader = self.loader
+        decoded = None
         if loader is None:
             answer, rounds = self.solver.ask(bools, nodes, assume, self.timeout), 1
         else:  # until its path is clear
@@ -127,13 +126,11 @@ class Decider:
             def ask(added: list[Node]) -> Answer:
                 return self.solver.ask(first.pop() if first else [], added, assume, self.timeout)
 
-            answer, rounds = refine(
-                ask, lambda a: loader.more(answer_path(self.job.problem, a), self.name), nodes
-            )
+            answer, rounds, decoded = loader.refined(ask, self.job.problem, self.name, nodes)
         self.rounds += rounds
         compile_seconds = self.job.compile_seconds + self._loading() - compiled  # the base script, once
         solve = time.perf_counter() - t1 - compile_seconds
         self.solves += 1
-        path = checked_path(variant, self.solver.name, self.job.problem, answer)
+        path = checked_path(variant, self.solver.name, self.job.problem, answer, path=decoded)
         times = {"compile": compile_seconds, "solve": solve, "total": time.perf_counter() - t0}
         return Result(answer.status, self.name, self.job.logic, path, times=times)

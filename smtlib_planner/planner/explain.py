@@ -35,6 +35,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Collection, Iterable
+from types import MappingProxyType
 from typing import Any, NamedTuple, Protocol
 
 from ..errors import GridTooLarge, SolverError, SolverUnavailable
@@ -42,10 +43,11 @@ from ..numbers import count, json_number
 from ..scene.model import Point, Scene
 from ..smt.encode import SHARED, EncodeOptions, scale_of, zone_assertions
 from ..smt.formula import boolean, conj, implies
-from ..solvers.base import Adapter, IncrementalForm, Job, incremental_form
+from ..solvers.base import Adapter, IncrementalForm, Job
 from .lazy import Zones
 from .path import answer_path, violations
 from .refine import refine
+from .reports import Blocking, Explained
 
 SHRINKS = ("deletion", "quickxplain")
 SHRINK = "deletion"  # by measurement: benchmarks/explain.py
@@ -244,23 +246,21 @@ def explain(
     scene: Scene,
     adapter: Adapter,
     *,
-    incremental: bool = True,
+    form: IncrementalForm | None = None,
     timeout: float | None = None,
     options: EncodeOptions = SHARED,
     start: Collection[int] | None = None,
     shrink: str = SHRINK,
-) -> dict[str, Any] | None:
-    """The result's `blocking` and `explain` fields for an unsat scene (None when a path
-    clears every obstacle: the scene was not unsat).  `start`: obstacles known to block
-    (a lazy solve's active set); `timeout` bounds the whole explanation."""
-    from .options import refinement
-
+) -> tuple[tuple[Blocking, ...], Explained] | None:
+    """The result's `blocking` and `explain` reports for an unsat scene (None when a path
+    clears every obstacle: the scene was not unsat).  `form`: `adapter`'s incremental
+    form, when it can refine (the plan's, `options.incremental_for`), else one-shot
+    solves; `start`: obstacles known to block (a lazy solve's active set); `timeout`
+    bounds the whole explanation."""
     if shrink not in SHRINKS:
         raise ValueError(f"shrink {shrink!r}: choose {' or '.join(SHRINKS)}")
     clock = Clock(timeout)
     oracle: Oracle
-    able = incremental and refinement(adapter, options.encoding) is None
-    form = incremental_form(adapter) if able else None
     if form is not None:
         oracle = IncrementalOracle(scene, form, timeout, options)
     else:
@@ -289,24 +289,14 @@ def explain(
         oracle.close()
     checks = oracle.checks
     checked = verify(scene, blocking, witnesses, adapter.name, clock)
-    info: dict[str, Any] = {
-        "method": ("unsat cores, then " if oracle.cores else "") + shrink,
-        "checked": checked,
-        "checks": checks,
-        "candidates": len(grown),
-    }
-    info.update(limits(scene))
-    return {"blocking": [entry(scene, i) for i in sorted(blocking)], "explain": info}
+    method = ("unsat cores, then " if oracle.cores else "") + shrink
+    info = Explained(method, checked, checks, len(grown), MappingProxyType(limits(scene)))
+    return tuple(entry(scene, i) for i in sorted(blocking)), info
 
 
-def entry(scene: Scene, i: int) -> dict[str, Any]:
+def entry(scene: Scene, i: int) -> Blocking:
     box = scene.obstacles[i]
-    out: dict[str, Any] = {"index": i}
-    if box.name:
-        out["name"] = box.name
-    out["lo"] = [json_number(v) for v in box.lo]
-    out["hi"] = [json_number(v) for v in box.hi]
-    return out
+    return Blocking(i, box.lo, box.hi, box.name or None)
 
 
 def verify(

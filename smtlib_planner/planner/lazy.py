@@ -22,23 +22,22 @@ from __future__ import annotations
 import itertools
 import math
 import time
+from collections.abc import Callable
 from fractions import Fraction
-from typing import TYPE_CHECKING, Any
+from typing import Any, cast
 
 from ..errors import SolverError
 from ..numbers import Num
 from ..scene.model import Point, Scene
 from ..smt.encode import SHARED, EncodeOptions, scale_of, zone_assertions
-from ..smt.formula import Node
-from ..solvers.base import Adapter, Answer, Job, incremental_form
+from ..smt.formula import Node, Problem
+from ..solvers.base import Adapter, Answer, IncrementalForm, Job, incremental_form
 from ..solvers.registry import get_solver
 from .path import answer_path
 from .refine import refine
+from .reports import Lazy
 from .runner import Result, checked_path
 from .timings import Timings
-
-if TYPE_CHECKING:
-    from .runner import LazyReport
 
 POLICIES = ("auto", "hit", "near")
 POLICY = "auto"  # by measurement: benchmarks/lazy_policy.py
@@ -210,25 +209,35 @@ class Loader:
         self.compile_seconds += time.perf_counter() - t0
         return nodes
 
-    def report(self, rounds: int) -> LazyReport:
-        of = len(self.scene.obstacles)
-        return {"rounds": rounds, "obstacles": len(self.active), "of": of, "policy": self.policy}
+    def refined(
+        self, ask: Callable[[list[Node]], Answer], problem: Problem, name: str, first: list[Node]
+    ) -> tuple[Answer, int, list[Point] | None]:
+        """`refine(ask, ...)` with this loader: the last answer, the questions asked, and
+        the last answer's path when it is sat (decoded once, for `more` and the check)."""
+        last: list[list[Point]] = []
+
+        def more(answer: Answer) -> list[Node] | None:
+            last[:] = [answer_path(problem, answer)]
+            return self.more(last[0], name)
+
+        answer, rounds = refine(ask, more, first)
+        return answer, rounds, (last[0] if answer.status == "sat" and last else None)
+
+    def report(self, rounds: int) -> Lazy:
+        return Lazy(rounds, len(self.active), len(self.scene.obstacles), self.policy)
 
 
 def solve_lazy(
     scene: Scene,
-    solver: Adapter | str,
+    solver: IncrementalForm | Adapter | str,
     timeout: float | None = None,
     policy: str = POLICY,
     options: EncodeOptions = SHARED,
 ) -> Result:
-    """The scene solved lazily on `solver`'s incremental form (an adapter, or a registry
-    name; see the module doc)."""
+    """The scene solved lazily on an incremental form (the plan's; or an adapter's or a
+    registry name's, asked here; see the module doc)."""
     timings = Timings()
-    adapter = get_solver(solver) if isinstance(solver, str) else solver
-    form = incremental_form(adapter)
-    if form is None:
-        raise SolverError(f"solver {adapter.name} has no incremental form: the lazy strategy needs one")
+    form = _form(solver, options.encoding)
     name = form.name
     deadline = None if timeout is None else timings.started + timeout
     options = options._replace(scale=scale_of(scene))
@@ -242,10 +251,10 @@ def solve_lazy(
             return incremental.ask([], nodes, [], left)
 
     try:
-        answer, rounds = refine(ask, lambda a: loader.more(answer_path(job.problem, a), name), loader.first())
+        answer, rounds, path = loader.refined(ask, job.problem, name, loader.first())
     finally:
         incremental.close()
-    found = checked_path(scene, name, job.problem, answer)
+    found = checked_path(scene, name, job.problem, answer, path=path)
     timings.add({"compile": loader.compile_seconds + job.compile_seconds, "solve": 0.0})
     times = {**timings.seconds, "total": timings.since()}
     support = frozenset(loader.active) if answer.status == "unsat" else None
@@ -253,3 +262,20 @@ def solve_lazy(
     return Result(
         answer.status, name, job.logic, found, times=times, strategy="lazy", lazy=report, support=support
     )
+
+
+def _form(solver: IncrementalForm | Adapter | str, encoding: str) -> IncrementalForm:
+    if isinstance(solver, str):
+        adapter: Adapter = get_solver(solver)
+    elif hasattr(solver, "check"):  # an adapter
+        adapter = cast(Adapter, solver)
+    else:
+        return solver
+    from .options import refinement
+
+    why_not = refinement(adapter, encoding)
+    if why_not is not None:
+        raise SolverError(f"solver {adapter.name} cannot run the lazy strategy: {why_not}")
+    form = incremental_form(adapter)
+    assert form is not None  # refinement says why when there is none
+    return form

@@ -17,17 +17,14 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from fractions import Fraction
-from typing import TYPE_CHECKING
 
 from ..errors import GridTooLarge, SolverError
 from ..numbers import count, exact
 from ..scene.model import Scene
 from ..solvers.grid import solve_grid
 from .path import length
+from .reports import Goal, Minimized
 from .runner import Result
-
-if TYPE_CHECKING:
-    from .runner import GoalReport, MinimizeReport
 
 Decide = Callable[[Scene], Result]
 
@@ -37,11 +34,11 @@ def _segments(result: Result) -> int:
     return len(result.path) - 1
 
 
-def fewest_segments(scene: Scene, best: Result, decide: Decide) -> tuple[Result, GoalReport]:
+def fewest_segments(scene: Scene, best: Result, decide: Decide) -> tuple[Result, Goal]:
     """The fewest segments, given a sat `best`; binary search below its count."""
     lo, hi = 0, _segments(best)  # unsat known for lo (0 segments unless start == goal)
     if hi == 0:
-        return best, {"value": 0, "solves": 0}
+        return best, Goal(0, 0)
     solves = 0
     while hi - lo > 1:
         mid = (lo + hi) // 2
@@ -51,11 +48,8 @@ def fewest_segments(scene: Scene, best: Result, decide: Decide) -> tuple[Result,
             best, hi = result, min(_segments(result), mid)
         else:
             lo = mid
-    info: GoalReport = {"value": hi, "solves": solves}
-    info["proof"] = (
-        f"unsat with at most {count(hi - 1, 'segment')}" if hi > 1 else "a single segment is needed"
-    )
-    return best, info
+    proof = f"unsat with at most {count(hi - 1, 'segment')}" if hi > 1 else "a single segment is needed"
+    return best, Goal(hi, solves, proof)
 
 
 def _grid_hint(scene: Scene) -> Fraction | None:
@@ -72,7 +66,7 @@ def _grid_hint(scene: Scene) -> Fraction | None:
 
 def shortest_length(
     scene: Scene, best: Result, decide: Decide, hint: Fraction | None = None
-) -> tuple[Result, GoalReport]:
+) -> tuple[Result, Goal]:
     """The shortest L1 length within the scene's N, given a sat `best`; `hint`, a
     likely optimum, is asked about first, then one step below it."""
     assert best.path is not None
@@ -100,16 +94,12 @@ def shortest_length(
     if Fraction(length(best.path or [])) > value:  # a solver path off the grid: ask for the optimum
         solves += 1
         best = decide(scene._replace(max_length=exact(value)))
-    info: GoalReport = {
-        "value": value.numerator if value.denominator == 1 else str(value),  # JSON: exact text
-        "solves": solves,
-    }
     assert best.status == "sat"
     if hi > lower * scale:
-        info["proof"] = f"unsat with length at most {Fraction(hi - 1, scale)}"
+        proof = f"unsat with length at most {Fraction(hi - 1, scale)}"
     else:
-        info["proof"] = "equals the L1 distance from start to goal"
-    return best, info
+        proof = "equals the L1 distance from start to goal"
+    return best, Goal(exact(value), solves, proof)
 
 
 def minimize(scene: Scene, goals: list[str], decide: Decide, hints: bool = True) -> Result:
@@ -118,12 +108,14 @@ def minimize(scene: Scene, goals: list[str], decide: Decide, hints: bool = True)
     best = decide(scene)
     if best.status != "sat":
         return best
-    report: MinimizeReport = {}
+    found: list[tuple[str, Goal]] = []
     for goal in goals:
         if goal == "segments":
-            best, report["segments"] = fewest_segments(scene, best, decide)
-            scene = scene._replace(segments=max(int(report["segments"]["value"]), 1))
+            best, fewest = fewest_segments(scene, best, decide)
+            scene = scene._replace(segments=max(int(fewest.value), 1))
+            found.append((goal, fewest))
         else:
             hint = _grid_hint(scene) if hints else None
-            best, report["length"] = shortest_length(scene, best, decide, hint)
-    return best._replace(minimize=report)
+            best, shortest = shortest_length(scene, best, decide, hint)
+            found.append((goal, shortest))
+    return best._replace(minimize=Minimized(tuple(found)))

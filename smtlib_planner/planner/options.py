@@ -18,7 +18,7 @@ from ..choices import ALL, ENCODING_CHOICES, GOALS, LAZY_FROM, MINIMIZE_MODES, S
 from ..errors import OptionError
 from ..scene.model import Scene
 from ..smt.encode import ENCODING, EncodeOptions, resolve_encoding
-from ..solvers.base import Adapter, incremental_form
+from ..solvers.base import Adapter, IncrementalForm, incremental_form
 
 
 def goals_of(minimize: str | Sequence[str] | None) -> tuple[str, ...]:
@@ -93,18 +93,32 @@ class PlanOptions(_Options):
         return isinstance(self.solver, str) and self.solver.lower() == ALL
 
     def resolve(self, scene: Scene, adapter: Adapter | None) -> Resolved:
-        """The `auto` choices made for `scene` and `adapter` (None: every solver), once."""
+        """Every choice of the plan for `scene` and `adapter` (None: every installed solver),
+        made once: the solvers, the encoding, the strategy, the incremental form (or why
+        there is none), the minimising mode and the presolve.  What runs the plan takes
+        these and never asks again."""
         name = resolve_encoding(scene, self.encoding)
         encode = EncodeOptions(name)
-        why_not = None if adapter is None else refinement(adapter, name)
+        if adapter is None:
+            from ..solvers.registry import installed
+
+            return Resolved(encode, "full", None, solvers=tuple(installed()), presolve=self.presolve)
+        why_not = refinement(adapter, name)
         if self.strategy == "lazy" and why_not is not None:
             raise OptionError(f"{{}} lazy needs a solver with an incremental form: {why_not}", "strategy")
-        if self.strategy != "auto":
-            return Resolved(encode, self.strategy, why_not)
-        if adapter is None or why_not is not None:
-            return Resolved(encode, "full", why_not, why_not)
-        strategy, chosen = choose_strategy(scene)
-        return Resolved(encode, strategy, None, chosen)
+        form = incremental_form(adapter) if why_not is None else None
+        mode = None
+        if self.minimize:
+            mode = "incremental" if form is not None and self.minimize_mode != "fresh" else "fresh"
+        strategy: str | None = self.strategy
+        chosen = None
+        if strategy == "auto":
+            strategy, chosen = ("full", why_not) if why_not is not None else choose_strategy(scene)
+        if not adapter.uses_smt and not self.minimize:
+            strategy = None  # a planner without SMT has no strategy (nor encoding) to report
+        if mode == "fresh":
+            strategy = "full"  # fresh solves load every obstacle
+        return Resolved(encode, strategy, why_not, chosen, form, (adapter,), self.presolve, mode)
 
 
 def choose_strategy(scene: Scene) -> tuple[str, str]:
@@ -118,13 +132,20 @@ def choose_strategy(scene: Scene) -> tuple[str, str]:
 
 
 class Resolved(NamedTuple):
-    """`PlanOptions` made concrete for one scene: the encoding, the strategy ("full" or
-    "lazy"), and why the solver cannot refine (None when it can)."""
+    """`PlanOptions` made concrete for one scene and solver (`PlanOptions.resolve`)."""
 
     encode: EncodeOptions
-    strategy: str
-    cannot_refine: str | None
+    strategy: str | None  # "full" or "lazy"; None: the planner is not an SMT solver
+    cannot_refine: str | None  # why the solver cannot answer incremental questions (None: it can)
     chosen: str | None = None  # why `auto` chose the strategy, in words (None: it was given)
+    form: IncrementalForm | None = None  # the solver's incremental form, when it can refine
+    solvers: tuple[Adapter, ...] = ()  # who answers: the one solver, or every installed one
+    presolve: bool = True
+    minimize_mode: str | None = None  # "incremental" or "fresh", when minimising
+
+    @property
+    def encoding(self) -> str:
+        return self.encode.encoding
 
     @property
     def incremental(self) -> bool:
@@ -145,6 +166,11 @@ def refinement(adapter: Adapter, encoding: str) -> str | None:
             "on PATH and yices-lib have one"
         )
     return ENCODING[encoding].not_incremental
+
+
+def incremental_for(adapter: Adapter, encoding: str = "shared") -> IncrementalForm | None:
+    """`adapter`'s incremental form on `encoding`, when it can refine (`refinement`)."""
+    return incremental_form(adapter) if refinement(adapter, encoding) is None else None
 
 
 def _choice(value: object, choices: tuple[str, ...], option: str) -> None:

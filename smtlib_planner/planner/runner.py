@@ -4,44 +4,22 @@ from __future__ import annotations
 
 import time
 from collections.abc import Mapping
+from fractions import Fraction
 from types import MappingProxyType
-from typing import TYPE_CHECKING, Any, NamedTuple
+from typing import Any, NamedTuple
 
 from ..errors import GridTooLarge, SolverError
-from ..numbers import Num, json_number
+from ..numbers import Num, exact, json_number
 from ..scene.model import Point, Scene, drawing
 from ..smt.encode import SHARED, EncodeOptions, declared_logic
 from ..smt.formula import Problem
 from ..solvers.base import Adapter, Answer, Job
 from .path import answer_path, length, tidy, violations
 from .presolve import presolve as presolve_scene
+from .reports import Blocking, Explained, Lazy, Minimized, Times
+from .smooth import Smoothed
 
 PRESOLVE = "presolve"  # the result's `solver` when the presolve answered and no solver ran
-
-
-if TYPE_CHECKING:  # the reports' shapes, for the type checker (dicts at run time)
-    from typing import TypedDict
-
-    class LazyReport(TypedDict):
-        """How the lazy strategy went: questions asked, obstacles loaded of all, its policy."""
-
-        rounds: int
-        obstacles: int
-        of: int
-        policy: str
-
-    class GoalReport(TypedDict, total=False):
-        """One minimised goal: its optimum, the solves it took, what proves it optimal."""
-
-        value: int | str
-        solves: int
-        proof: str
-
-    class MinimizeReport(TypedDict, total=False):
-        segments: GoalReport
-        length: GoalReport
-        seconds: float
-        mode: str  # "incremental" or "fresh"
 
 
 # the result's reports, in the order the JSON result has always given them
@@ -59,42 +37,51 @@ REPORTS = (
     "cover",
     "unsat_checked",
 )
-TIMES = ("compile", "solve", "total", "explain")  # the order of `time`'s keys
 
 
-class Result(NamedTuple):
-    """What `planc --solve` reports (the contract's JSON result is `to_dict()`); immutable,
-    a new one is made for every change (`_replace`, `timed`).
-
-    `status` is "sat" (with `path`), "unsat" (no path within the limits) or "unknown";
-    `path` the checked vertices from start to goal; `solver` what answered ("presolve"
-    when no solver ran); `times` seconds: compile, solve and the whole run (`total`).
-    The typed reports: `strategy` and `encoding` (how an SMT solver was asked; `chosen`:
-    why, when `auto` chose), `lazy`,
-    `minimize`, `agreement` and `skipped` (`--solver all`), `blocking` and `explain`,
-    `smooth`; `support` (not printed): on unsat, obstacles known to have no path alone."""
-
+class _Fields(NamedTuple):
     status: str
     solver: str
     logic: str | None
     path: list[tuple[Num, ...]] | None = None
     reason: str | None = None
-    times: Mapping[str, float] = MappingProxyType({})
+    times: Times = Times()
     presolve: str | None = None  # "blocked", "direct" or "detour" when no solver was asked
     domain: str = "int"  # the scene's: a real scene's result also has exact coordinates
     strategy: str | None = None
     chosen: str | None = None  # why `auto` chose the strategy, when it did
     encoding: str | None = None
-    lazy: LazyReport | None = None
-    minimize: MinimizeReport | None = None
-    agreement: dict[str, str] | None = None
-    skipped: dict[str, str] | None = None
-    blocking: list[dict[str, Any]] | None = None
-    explain: dict[str, Any] | None = None
-    smooth: dict[str, Any] | None = None
+    lazy: Lazy | None = None
+    minimize: Minimized | None = None
+    agreement: Mapping[str, str] | None = None
+    skipped: Mapping[str, str] | None = None
+    blocking: tuple[Blocking, ...] | None = None
+    explain: Explained | None = None
+    smooth: Smoothed | None = None
     support: frozenset[int] | None = None
     unsat_checked: str | None = None  # an outside solver's unsat: "grid" (confirmed) or "none"
     scene: Scene | None = None  # what was planned (not printed): `path_world`, `cover`, `plot`
+
+
+class Result(_Fields):
+    """What `planc --solve` reports (the contract's JSON result is `to_dict()`, read back by
+    `from_dict`); immutable, a new one is made for every change (`_replace`, `timed`).
+
+    `status` is "sat" (with `path`), "unsat" (no path within the limits) or "unknown";
+    `path` the checked vertices from start to goal; `solver` what answered ("presolve"
+    when no solver ran); `times` seconds: compile, solve and the whole run (`total`).
+    The reports (`planner.reports`, frozen): `strategy` and `encoding` (how an SMT solver
+    was asked; `chosen`: why, when `auto` chose), `lazy`, `minimize`, `agreement` and
+    `skipped` (`--solver all`), `blocking` and `explain`, `smooth`; `support` (not
+    printed): on unsat, obstacles known to have no path alone."""
+
+    __slots__ = ()
+
+    def __new__(cls, *args: Any, **given: Any) -> Result:
+        self = super().__new__(cls, *args, **given)
+        if not isinstance(self.times, Times):
+            self = self._replace(times=Times(self.times))
+        return self
 
     @property
     def cover(self) -> str | None:
@@ -126,18 +113,18 @@ class Result(NamedTuple):
 
     def timed(self, **times: float) -> Result:
         """This result with `times` added (or replaced)."""
-        return self._replace(times={**self.times, **times})
+        return self._replace(times=self.times.added(**times))
 
     def plot(self, ax: Any = None) -> Any:
         """The result on its scene as a matplotlib Figure (on `ax` when given; `plot.figure`)."""
         if self.scene is None:
             raise ValueError("this result carries no scene to draw it on")
-        return drawing().figure(self.scene, self.to_dict(), ax)
+        return drawing().figure(self.scene, self, ax)
 
     def _repr_png_(self) -> bytes | None:
         if self.scene is None:
             return None
-        return drawing().png(self.scene, self.to_dict())
+        return drawing().png(self.scene, self)
 
     def __repr__(self) -> str:
         return f"Result(status={self.status!r}, solver={self.solver!r}, segments={self.segments})"
@@ -160,10 +147,52 @@ class Result(NamedTuple):
             out["reason"] = self.reason
         if self.presolve:
             out["presolve"] = self.presolve
-        out.update(self.extra)
-        known = [k for k in TIMES if k in self.times] + [k for k in self.times if k not in TIMES]
-        out["time"] = {k: round(self.times[k], 6) for k in known}
+        out.update((key, _json(value)) for key, value in self.extra.items())
+        out["time"] = self.times.to_dict()
         return out
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any], scene: Scene | None = None) -> Result:
+        """The result that `to_dict` printed as `data` (a `--format json` result read back,
+        exact where `path_exact` is given); `scene`: the scene it is a result of.  Fields
+        of the wrong kind are a `TypeError` or `ValueError`."""
+        if not isinstance(data, Mapping) or not isinstance(data.get("status"), str):
+            raise ValueError("not a planc result (no 'status')")
+        raw = data.get("path_exact") or data.get("path")
+        path = None if raw is None else [tuple(exact(Fraction(str(v))) for v in p) for p in raw]
+        reports: dict[str, Any] = {}
+        for key, read in _READ.items():
+            if data.get(key) is not None:
+                reports[key] = read(data[key])
+        times = {str(k): float(v) for k, v in (data.get("time") or {}).items()}
+        domain = "real" if "path_exact" in data else "int" if scene is None else scene.domain
+        return cls(
+            data["status"], str(data.get("solver", "")), data.get("logic"), path, data.get("reason"),
+            Times(times), data.get("presolve"), domain, scene=scene, **reports,
+        )  # fmt: skip
+
+
+def _json(value: Any) -> Any:
+    """A report's JSON form."""
+    if hasattr(value, "to_dict"):
+        return value.to_dict()
+    if isinstance(value, tuple):
+        return [item.to_dict() for item in value]
+    if isinstance(value, Mapping):
+        return dict(value)
+    return value
+
+
+def _mapping(value: Any) -> Mapping[str, str]:
+    return MappingProxyType({str(k): str(v) for k, v in value.items()})
+
+
+_READ: dict[str, Any] = {  # each report read back from its JSON form
+    "strategy": str, "chosen": str, "encoding": str, "unsat_checked": str,
+    "lazy": Lazy.from_dict, "minimize": Minimized.from_dict, "explain": Explained.from_dict,
+    "agreement": _mapping, "skipped": _mapping, "smooth": Smoothed.from_dict,
+    "blocking": lambda items: tuple(Blocking.from_dict(b) for b in items),
+}  # fmt: skip
 
 
 def run(
@@ -238,14 +267,19 @@ def presolved(scene: Scene, adapter: Adapter, direct: bool) -> Result | None:
 
 
 def checked_path(
-    scene: Scene, name: str, problem: Problem, answer: Answer, discard: Any = None
+    scene: Scene,
+    name: str,
+    problem: Problem,
+    answer: Answer,
+    discard: Any = None,
+    path: list[Point] | None = None,
 ) -> list[Point] | None:
     """The path of a sat answer, validated against `scene`, detours shortcut, validated
     again; a path that fails is a `SolverError` from solver `name` (and `discard()` is
     called: a long-lived solver that lied once is not asked again)."""
     if answer.status != "sat":
         return None
-    path = answer_path(problem, answer)
+    path = answer_path(problem, answer) if path is None else path  # `path`: decoded already
     problems = violations(scene, path)
     if problems:
         if discard is not None:
@@ -289,4 +323,6 @@ def run_all(
         shown = ", ".join(f"{n} {s}" for n, s in statuses.items())
         raise SolverError(f"solvers disagree: {shown}")
     first = next(iter(results.values()))
-    return first._replace(agreement=statuses, skipped=skipped or None)
+    return first._replace(
+        agreement=MappingProxyType(statuses), skipped=MappingProxyType(skipped) if skipped else None
+    )

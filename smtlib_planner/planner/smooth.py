@@ -18,11 +18,13 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any, NamedTuple
 
-from ..numbers import Num, exact
+from ..numbers import Num, exact, json_number
 from ..scene.model import Scene
+from .reports import Keyed
 
 Point = tuple[Num, ...]
 SAMPLES = 512  # per arc: the bound is the sampled least distance minus (pi / 4) r / SAMPLES
@@ -36,12 +38,15 @@ class Arc(NamedTuple):
     end: Point
 
 
-class Smoothed(NamedTuple):
-    arcs: list[Arc]
+@dataclass(frozen=True)
+class Smoothed(Keyed):
+    """The smoothing report: an arc at each turn, what the smoothed path keeps and its length."""
+
+    arcs: tuple[Arc, ...]
     clearance: float  # lower bound on the distance to the nearest obstacle (inf if none)
     length: float  # Euclidean length of the smoothed path
 
-    def to_dict(self, number: Any) -> dict[str, Any]:
+    def to_dict(self, number: Any = json_number) -> dict[str, Any]:
         return {
             "arcs": [
                 {
@@ -56,6 +61,21 @@ class Smoothed(NamedTuple):
             "clearance": None if math.isinf(self.clearance) else round(self.clearance, 9),
             "length": round(self.length, 9),
         }
+
+    @classmethod
+    def from_dict(cls, data: Any) -> Smoothed:
+        """The report that `to_dict` printed as `data` (exact where the text is)."""
+
+        def point(values: Any) -> Point:
+            return tuple(exact(Fraction(str(v))) for v in values)
+
+        arcs = tuple(
+            Arc(point(a["corner"]), point(a["center"]), exact(Fraction(str(a["radius"]))), point(a["start"]),
+                point(a["end"]))
+            for a in data.get("arcs") or ()
+        )  # fmt: skip
+        clearance = data.get("clearance")
+        return cls(arcs, math.inf if clearance is None else float(clearance), float(data.get("length", 0)))
 
 
 def _direction(a: Point, b: Point) -> tuple[int, int]:
@@ -180,4 +200,4 @@ def smooth(scene: Scene, path: Sequence[Point], samples: int = SAMPLES) -> Smoot
             length += math.pi / 2 * float(piece.radius)
             if len(lo):
                 clearance = min(clearance, _arc_distance(piece, samples, lo, hi))
-    return Smoothed(list(at.values()), clearance, length)
+    return Smoothed(tuple(at.values()), clearance, length)

@@ -51,8 +51,8 @@ class Frame(NamedTuple):
 class Drawing(NamedTuple):
     """How `Scene.plot` and `Result.plot` draw: `plot.figure` and `plot.png`."""
 
-    figure: Callable[[Any, dict[str, Any] | None, Any], Any]
-    png: Callable[[Any, dict[str, Any] | None], bytes]
+    figure: Callable[[Any, Any, Any], Any]  # (scene, result or None, axes or None)
+    png: Callable[[Any, Any], bytes]
 
 
 # Installed once, when the package is imported (`smtlib_planner/__init__.py`), from `plot`,

@@ -1,0 +1,197 @@
+"""The result's reports, as frozen values: each knows its JSON form (`to_dict`) and is read
+back from it (`from_dict`), so JSON exists only at the edge (`Result.to_dict`,
+`Result.from_dict`), and nothing downstream turns text back into numbers.
+
+`Lazy` (how the lazy strategy went), `Goal` and `Minimized` (`--minimize`), `Blocking` and
+`Explained` (`--explain`), `Times` (seconds per phase).  The smoothing report is
+`smooth.Smoothed`.  Each reads like the dict it prints as well (`report["rounds"]`), as
+the Python API has always offered.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass, field, fields
+from fractions import Fraction
+from types import MappingProxyType
+from typing import Any
+
+from ..numbers import Num, exact, json_number
+
+
+class Keyed:
+    """A report read by key as well as by attribute (`report["mode"]`): the fields that
+    its JSON form has."""
+
+    def to_dict(self) -> dict[str, Any]:  # pragma: no cover - every report has its own
+        raise NotImplementedError
+
+    def __getitem__(self, key: str) -> Any:
+        if key not in self.to_dict():
+            raise KeyError(key)
+        return getattr(self, key)
+
+    def get(self, key: str, default: Any = None) -> Any:
+        try:
+            return self[key]
+        except KeyError:
+            return default
+
+
+@dataclass(frozen=True)
+class Lazy(Keyed):
+    """How the lazy strategy went: questions asked, obstacles loaded of all, its policy."""
+
+    rounds: int
+    obstacles: int
+    of: int
+    policy: str
+
+    def to_dict(self) -> dict[str, Any]:
+        return {f.name: getattr(self, f.name) for f in fields(self)}
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> Lazy:
+        return cls(int(data["rounds"]), int(data["obstacles"]), int(data["of"]), str(data["policy"]))
+
+
+@dataclass(frozen=True)
+class Goal(Keyed):
+    """One minimised goal: its optimum (exact), the solves it took, what proves it optimal."""
+
+    value: Num
+    solves: int
+    proof: str | None = None
+
+    def to_dict(self) -> dict[str, Any]:
+        value = self.value
+        shown = value if isinstance(value, int) else str(value)  # JSON: exact text
+        out: dict[str, Any] = {"value": shown, "solves": self.solves}
+        if self.proof is not None:
+            out["proof"] = self.proof
+        return out
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> Goal:
+        return cls(exact(Fraction(str(data["value"]))), int(data["solves"]), data.get("proof"))
+
+
+@dataclass(frozen=True)
+class Minimized(Keyed):
+    """`--minimize`: each goal in the order it was optimised, the seconds of every solve
+    and whether one incremental solver answered them ("incremental") or fresh ones."""
+
+    goals: tuple[tuple[str, Goal], ...]
+    seconds: float | None = None
+    mode: str | None = None
+
+    @property
+    def segments(self) -> Goal | None:
+        return dict(self.goals).get("segments")
+
+    @property
+    def length(self) -> Goal | None:
+        return dict(self.goals).get("length")
+
+    def to_dict(self) -> dict[str, Any]:
+        out: dict[str, Any] = {name: goal.to_dict() for name, goal in self.goals}
+        if self.seconds is not None:
+            out["seconds"] = self.seconds
+        if self.mode is not None:
+            out["mode"] = self.mode
+        return out
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> Minimized:
+        goals = tuple((k, Goal.from_dict(data[k])) for k in data if k in ("segments", "length"))
+        return cls(goals, data.get("seconds"), data.get("mode"))
+
+
+@dataclass(frozen=True)
+class Blocking(Keyed):
+    """One obstacle of an irreducible blocking set: its index in the scene, name and box."""
+
+    index: int
+    lo: tuple[Num, ...]
+    hi: tuple[Num, ...]
+    name: str | None = None
+
+    def to_dict(self) -> dict[str, Any]:
+        out: dict[str, Any] = {"index": self.index}
+        if self.name:
+            out["name"] = self.name
+        out["lo"] = [json_number(v) for v in self.lo]
+        out["hi"] = [json_number(v) for v in self.hi]
+        return out
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> Blocking:
+        def point(key: str) -> tuple[Num, ...]:
+            return tuple(exact(Fraction(str(v))) for v in data[key])
+
+        index = data["index"]
+        if not isinstance(index, int) or isinstance(index, bool):
+            raise TypeError(f"obstacle index {index!r} is not a whole number")
+        return cls(index, point("lo"), point("hi"), data.get("name"))
+
+
+@dataclass(frozen=True)
+class Explained(Keyed):
+    """How a blocking set was found and checked, and what the grid planner says of the
+    limits (`fewest_segments`, `shortest_length`, `note`; empty when it cannot say)."""
+
+    method: str
+    checked: str
+    checks: int
+    candidates: int
+    limits: Mapping[str, Any] = field(default_factory=lambda: MappingProxyType({}))
+
+    def to_dict(self) -> dict[str, Any]:
+        out = {"method": self.method, "checked": self.checked, "checks": self.checks}
+        return {**out, "candidates": self.candidates, **self.limits}
+
+    def __getitem__(self, key: str) -> Any:
+        if key in self.limits:
+            return self.limits[key]
+        return super().__getitem__(key)
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> Explained:
+        own = ("method", "checked", "checks", "candidates")
+        limits = MappingProxyType({k: v for k, v in data.items() if k not in own})
+        return cls(
+            str(data["method"]), str(data["checked"]), int(data["checks"]), int(data["candidates"]), limits
+        )
+
+
+TIMES = ("compile", "solve", "total", "explain")  # the order of `time`'s keys
+
+
+class Times(Mapping[str, float]):
+    """Seconds per phase, frozen: compile and solve (summed over a plan's solves), `total`
+    the whole call, `explain`; printed in that order, then any other phase."""
+
+    __slots__ = ("_seconds",)
+
+    def __init__(self, seconds: Mapping[str, float] | None = None) -> None:
+        self._seconds = dict(seconds or {})
+
+    def __getitem__(self, phase: str) -> float:
+        return self._seconds[phase]
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._seconds)
+
+    def __len__(self) -> int:
+        return len(self._seconds)
+
+    def __repr__(self) -> str:
+        return f"Times({self._seconds!r})"
+
+    def added(self, **seconds: float) -> Times:
+        """These times with `seconds` added (or replaced)."""
+        return Times({**self._seconds, **seconds})
+
+    def to_dict(self) -> dict[str, float]:
+        known = [k for k in TIMES if k in self._seconds] + [k for k in self._seconds if k not in TIMES]
+        return {k: round(self._seconds[k], 6) for k in known}
