@@ -35,6 +35,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Collection, Iterable
+from contextlib import closing
 from types import MappingProxyType
 from typing import Any, NamedTuple, Protocol
 
@@ -266,32 +267,41 @@ def explain(
     else:
         oracle = OneShotOracle(scene, adapter, options)
     zones = Zones(scene, scale_of(scene))
-    search = Search(oracle, zones, clock)
-    try:
-        first = set(start) if start is not None else zones.on_routes(scene)
-        grown = search.grow(first)
-        if grown is None:
-            return None
-        blocking = search.deletion(grown) if shrink == "deletion" else search.quickxplain(grown)
-        witnesses = {}
-        for i in sorted(blocking):
-            path = search.witness(i, blocking)
-            if path is None:  # quickxplain, or a core that left no path behind: ask
-                probe = search.ask(blocking - {i})
-                if probe.status == "unsat":
-                    raise SolverError(
-                        f"solver {oracle.name}: the blocking set is not irreducible (obstacle {i})"
-                    )
-                assert probe.path is not None
-                path = probe.path
-            witnesses[i] = path
-    finally:
-        oracle.close()
+    with closing(oracle):
+        found = _blocking_set(Search(oracle, zones, clock), scene, start, shrink)
+    if found is None:
+        return None
+    grown, blocking, witnesses = found
     checks = oracle.checks
     checked = verify(scene, blocking, witnesses, adapter.name, clock)
     method = ("unsat cores, then " if oracle.cores else "") + shrink
     info = Explained(method, checked, checks, len(grown), MappingProxyType(limits(scene)))
     return tuple(entry(scene, i) for i in sorted(blocking)), info
+
+
+def _blocking_set(
+    search: Search, scene: Scene, start: Collection[int] | None, shrink: str
+) -> tuple[frozenset[int], frozenset[int], dict[int, list[Point]]] | None:
+    """The candidates grown until no path is left, the irreducible set shrunk from them,
+    and a witness path without each of its obstacles (None: a path clears them all)."""
+    first = set(start) if start is not None else search.zones.on_routes(scene)
+    grown = search.grow(first)
+    if grown is None:
+        return None
+    blocking = search.deletion(grown) if shrink == "deletion" else search.quickxplain(grown)
+    witnesses = {}
+    for i in sorted(blocking):
+        path = search.witness(i, blocking)
+        if path is None:  # quickxplain, or a core that left no path behind: ask
+            probe = search.ask(blocking - {i})
+            if probe.status == "unsat":
+                raise SolverError(
+                    f"solver {search.oracle.name}: the blocking set is not irreducible (obstacle {i})"
+                )
+            assert probe.path is not None
+            path = probe.path
+        witnesses[i] = path
+    return grown, blocking, witnesses
 
 
 def entry(scene: Scene, i: int) -> Blocking:

@@ -23,6 +23,7 @@ import itertools
 import math
 import time
 from collections.abc import Callable
+from contextlib import closing
 from fractions import Fraction
 from typing import Any, cast
 
@@ -243,17 +244,14 @@ def solve_lazy(
     options = options._replace(scale=scale_of(scene))
     loader = Loader(scene, options, policy)
     job = Job(scene._replace(obstacles=()), options)
-    incremental = form(job, timeout)
+    with closing(form(job, timeout)) as incremental:
 
-    def ask(nodes: list[Node]) -> Answer:
-        left = None if deadline is None else max(deadline - time.perf_counter(), 0.001)
-        with timings.lap("solve"):
-            return incremental.ask([], nodes, [], left)
+        def ask(nodes: list[Node]) -> Answer:
+            left = None if deadline is None else max(deadline - time.perf_counter(), 0.001)
+            with timings.lap("solve"):
+                return incremental.ask([], nodes, [], left)
 
-    try:
         answer, rounds, path = loader.refined(ask, job.problem, name, loader.first())
-    finally:
-        incremental.close()
     found = checked_path(scene, name, job.problem, answer, path=path)
     timings.add({"compile": loader.compile_seconds + job.compile_seconds, "solve": 0.0})
     times = {**timings.seconds, "total": timings.since()}
