@@ -12,7 +12,7 @@ import time
 
 from _common import ROOT  # noqa: F401 - puts this checkout first on sys.path
 
-from smtlib_planner.bench.selftest import selftest
+from smtlib_planner.experiments.selftest import selftest
 
 
 def main() -> None:

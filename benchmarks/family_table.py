@@ -31,8 +31,8 @@ from collections.abc import Callable
 
 from _common import PLANC, planc_env
 
-from smtlib_planner.bench.family import read_manifest
-from smtlib_planner.bench.measure import measure
+from smtlib_planner.family.build import read_manifest
+from smtlib_planner.family.measure import measure
 from smtlib_planner.solvers.process import find_command
 
 TIMEOUT = 60
@@ -53,7 +53,7 @@ def binary(argv: list[str], text: str) -> tuple[str, float]:
 
 
 def measured(name: str) -> Callable[[str], tuple[str, float]]:
-    """One of planc's three solvers on the text as it is (`bench.measure`: CPU seconds)."""
+    """One of planc's three solvers on the text as it is (`family.measure`: CPU seconds)."""
 
     def solve(text: str) -> tuple[str, float]:
         run = measure(name, text, TIMEOUT)
@@ -86,8 +86,8 @@ def table(head: list[str]) -> None:
 
 
 def curated_report(out: str) -> None:
-    from smtlib_planner.bench import nearcopy
-    from smtlib_planner.bench.curated import BUCKETS, bucket
+    from smtlib_planner.family import nearcopy
+    from smtlib_planner.family.curated import BUCKETS, bucket
 
     rows = read_manifest(out)
     files = [r for r in rows if not r["check"] or r["check"] == "1"]

@@ -9,7 +9,7 @@ blocks, 4,000 sampled, the exact test `mesh.collides`), the import's seconds, an
 (`api.plan`, default options: presolve, auto) with its status and seconds.  Goals at
 R = side / 64: import under 10 s, at most 2,000 boxes per 10^4 blocked cells, looseness
 under 10%, the plan under 10 s.  Then, at R = side / 64, OMPL's RRTConnect
-(`bench.ompl_peer`, RRT_BUDGET seconds, seed 1) on the same boxes beside planc (`--solver
+(`experiments.ompl_peer`, RRT_BUDGET seconds, seed 1) on the same boxes beside planc (`--solver
 grid` too, the exact planner): RRTConnect ignores N and proves nothing when it finds
 nothing.
 """
@@ -110,7 +110,7 @@ def main() -> None:
                 flush=True,
             )
 
-    from smtlib_planner.bench import ompl_peer
+    from smtlib_planner.experiments import ompl_peer
 
     print()
     print("| world (R = side / 64) | boxes | planc | planc s | grid s | RRTConnect |")

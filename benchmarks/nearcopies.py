@@ -10,8 +10,8 @@ from __future__ import annotations
 import os
 import sys
 
-from smtlib_planner.bench import nearcopy
-from smtlib_planner.bench.family import read_manifest
+from smtlib_planner.family import nearcopy
+from smtlib_planner.family.build import read_manifest
 
 
 def main() -> None:

@@ -17,7 +17,7 @@ import time
 
 from _common import ROOT  # noqa: F401 - puts this checkout on the path
 
-from smtlib_planner.bench.table1 import PAPER
+from smtlib_planner.experiments.table1 import PAPER
 from smtlib_planner.planner.runner import run
 from smtlib_planner.scene.generate import random_scene
 from smtlib_planner.solvers.registry import batch_solver

@@ -9,7 +9,7 @@ grid planner), at k (sat) and k - 1 (unsat).  Seconds are `api.plan` on the load
 with the shared encoding (the paper's formulas, the issue's baseline), full with the
 encoding `plan` picks (stair where planar), and the default (`--strategy auto`, the
 encoding `auto`: what `planc --solve` runs).  OMPL's
-RRTConnect (`bench.ompl_peer`, when installed) gets the map's scene once, with a budget of
+RRTConnect (`experiments.ompl_peer`, when installed) gets the map's scene once, with a budget of
 RRT_BUDGET seconds: it ignores N (any number of segments, in any direction), so it has no
 unsat row, and when it finds nothing it proves nothing.
 """
@@ -76,7 +76,7 @@ RRT_BUDGET = 30.0
 
 def rrt(scene: Scene) -> str:
     """RRTConnect's seconds to a path (checked exactly), or what it did instead."""
-    from smtlib_planner.bench import ompl_peer
+    from smtlib_planner.experiments import ompl_peer
 
     if not ompl_peer.available():
         return "not installed"

@@ -5,10 +5,11 @@ from pathlib import Path
 
 import pytest
 
-from smtlib_planner.bench import table1 as bench
-from smtlib_planner.bench import tasks
-from smtlib_planner.bench.tasks import Solved, Spec, Task
 from smtlib_planner.errors import SolverError, UsageError
+from smtlib_planner.experiments import instances as tasks
+from smtlib_planner.experiments import table1 as bench
+from smtlib_planner.experiments.instances import Solved, Spec, Task
+from smtlib_planner.scene import paper
 
 CONTRACT_COLUMNS = [
     "W",
@@ -26,15 +27,15 @@ CONTRACT_COLUMNS = [
 
 
 def test_paper_table_is_complete() -> None:
-    assert len(bench.PAPER) == 42
-    assert all(r[3] + r[5] == r[7] == 100 for r in bench.PAPER)  # reach + unreach = 100 seeds
+    assert len(paper.PAPER) == 42
+    assert all(r[3] + r[5] == r[7] == 100 for r in paper.PAPER)  # reach + unreach = 100 seeds
 
 
 def test_parse_rows() -> None:
-    assert bench.parse_rows("10:2:6,640:512:18") == [(10, 2, 6), (640, 512, 18)]
-    assert len(bench.parse_rows(None)) == 42
+    assert paper.parse_rows("10:2:6,640:512:18") == [(10, 2, 6), (640, 512, 18)]
+    assert len(paper.parse_rows(None)) == 42
     with pytest.raises(UsageError, match="is not W:M:N"):
-        bench.parse_rows("10:2")
+        paper.parse_rows("10:2")
 
 
 def test_table1_writes_csv_and_markdown_and_resumes(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:

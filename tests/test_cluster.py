@@ -9,8 +9,9 @@ from pathlib import Path
 
 import pytest
 
-from smtlib_planner.bench.table1 import parse_rows, table1
 from smtlib_planner.errors import UsageError
+from smtlib_planner.experiments.table1 import table1
+from smtlib_planner.scene.paper import parse_rows
 
 distributed = pytest.importorskip("distributed")
 
@@ -42,7 +43,7 @@ def test_table1_on_a_local_cluster_matches_a_local_run(tmp_path: Path) -> None:
 
 
 def test_an_unreachable_scheduler_is_a_usage_error(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setattr("smtlib_planner.bench.tasks.CONNECT_SECONDS", 2)
+    monkeypatch.setattr("smtlib_planner.tasks.CONNECT_SECONDS", 2)
     with pytest.raises(UsageError, match=re.escape("--scheduler tcp://127.0.0.1:9: cannot connect")):
         table1(
             parse_rows("20:4:8"),
@@ -56,8 +57,8 @@ def test_an_unreachable_scheduler_is_a_usage_error(tmp_path: Path, monkeypatch: 
 
 def test_selftest_and_family_on_a_local_cluster_match_local_runs(tmp_path: Path) -> None:
     """The one task runner: the same scenes give the same counts and files either way."""
-    from smtlib_planner.bench.family import family
-    from smtlib_planner.bench.selftest import selftest
+    from smtlib_planner.experiments.selftest import selftest
+    from smtlib_planner.family.build import family
 
     def files(manifest: list[dict[str, str]]) -> list[tuple[str, str, str]]:
         return [(r["path"], r["status"], r["sha256"]) for r in manifest]

@@ -119,7 +119,7 @@ def test_a_whole_zone_table_prints_as_its_zones_one_by_one(
     nodes print one at a time: ints, faces at 0, negative bounds, numbers past 2^62."""
     import random
 
-    from smtlib_planner.bench.selftest import random_case
+    from smtlib_planner.experiments.selftest import random_case
     from smtlib_planner.smt import printer as printing
     from smtlib_planner.smt.formula import clears_of, pinned_clears_of
 

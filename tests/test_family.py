@@ -10,8 +10,8 @@ from pathlib import Path
 import pytest
 from helpers import planc, solver_binary
 
-from smtlib_planner.bench.family import family
 from smtlib_planner.errors import UsageError
+from smtlib_planner.family.build import family
 from smtlib_planner.scene.load import read_scene
 from smtlib_planner.smt.check import check_benchmark
 from smtlib_planner.solvers.grid import solve_grid
@@ -101,7 +101,7 @@ def test_an_interrupted_family_resumes_where_it_stopped(
 ) -> None:
     import json
 
-    from smtlib_planner.bench import family as module
+    from smtlib_planner.family import build as module
 
     rows, families = [(20, 4, 8)], ["tablei", "phase"]
     whole = family(str(tmp_path / "whole"), rows, seeds=3, families=families)
@@ -144,7 +144,7 @@ def test_the_maps_families(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> N
     rules and answered as its status says."""
     from test_maps import MAPS, fewest_runs, free_cells, map_lines
 
-    from smtlib_planner.bench import family as families
+    from smtlib_planner.family import build as families
     from smtlib_planner.scene.maps import read_scen
 
     monkeypatch.setattr(families, "MAP_PROBLEMS", 3)
@@ -195,7 +195,7 @@ def test_bad_maps_on_the_command_line(tmp_path: Path) -> None:
 
 
 def test_a_blocked_draw_is_drawn_again_and_named_so() -> None:
-    from smtlib_planner.bench.family import RESAMPLE, drawn
+    from smtlib_planner.family.build import RESAMPLE, drawn
     from smtlib_planner.planner.path import blocked_reason
     from smtlib_planner.scene.generate import random_scene
 
@@ -225,7 +225,7 @@ def test_the_summary_says_in_words_what_was_written() -> None:
 
 
 def test_map_problems_are_the_hardest_and_no_two_alike() -> None:
-    from smtlib_planner.bench.family import MAP_PROBLEMS, map_instances
+    from smtlib_planner.family.build import MAP_PROBLEMS, map_instances
 
     maze = str(ROOT / "scenes" / "maps" / "maze-32-32-4.map")
     scenes = [i.scene for i in map_instances([maze]) if i.family == "maps"]
@@ -239,7 +239,7 @@ def test_map_problems_are_the_hardest_and_no_two_alike() -> None:
     # the largest k among the candidates, by an independent fewest-turns search over the cells
     from test_maps import MAPS, fewest_runs, free_cells, map_lines
 
-    from smtlib_planner.bench.family import CANDIDATES
+    from smtlib_planner.family.build import CANDIDATES
     from smtlib_planner.scene.maps import read_scen
 
     problems = read_scen(str(MAPS / "maze-32-32-4-random-1.scen"))
@@ -259,7 +259,7 @@ def test_near_copies_are_found_by_their_formulas() -> None:
     """Two problems of one map at one N differ in the lines fixing start and goal: a
     near-copy (the issue's planted pair, `p249-N6` and `p499-N6`); another N, or another
     scene of random boxes, is not."""
-    from smtlib_planner.bench import nearcopy
+    from smtlib_planner.family import nearcopy
     from smtlib_planner.scene.generate import random_scene
     from smtlib_planner.scene.load import read_scene
 
@@ -275,7 +275,7 @@ def test_near_copies_are_found_by_their_formulas() -> None:
 
 
 def test_the_curated_selection_keeps_every_hard_pair_and_each_logic() -> None:
-    from smtlib_planner.bench.curated import BUCKETS, EASY_PER_HARD, bucket, ladder, select
+    from smtlib_planner.family.curated import BUCKETS, EASY_PER_HARD, bucket, ladder, select
 
     assert [bucket(t) for t in (0.2, 1.0, 9.9, 10.0, 59.0, 60.0, 601.0)] == [0, 1, 1, 2, 2, 3, 3]
     assert len(BUCKETS) == 4
@@ -297,8 +297,8 @@ def test_the_curated_selection_keeps_every_hard_pair_and_each_logic() -> None:
 
 
 def test_a_status_needs_two_methods_and_no_dissent() -> None:
-    from smtlib_planner.bench.measure import verdict
     from smtlib_planner.errors import SolverError
+    from smtlib_planner.family.measure import verdict
 
     assert verdict({"yices": "sat", "z3": "timeout", "cvc5": "sat"}) == ("sat", "")
     status, why = verdict({"yices": "unsat", "z3": "timeout", "cvc5": "error"})
@@ -327,7 +327,7 @@ def test_the_curated_family_small(tmp_path: Path, monkeypatch: pytest.MonkeyPatc
     file measured and its status agreed, each logic there, no near-copies, no empty folder."""
     import json
 
-    from smtlib_planner.bench import curated, nearcopy
+    from smtlib_planner.family import curated, nearcopy
 
     monkeypatch.setattr(curated, "MAPS", (("maze", 64, 3, 30), ("rooms", 96, 0, 30)))
     monkeypatch.setattr(curated, "BUNDLED", ("maze-32-32-4",))
@@ -379,8 +379,8 @@ def test_the_command_line_picks_the_curated_family(
 ) -> None:
     import argparse
 
-    from smtlib_planner.bench import family as module
     from smtlib_planner.cli import family as cli
+    from smtlib_planner.family import build as module
 
     seen: dict[str, object] = {}
 

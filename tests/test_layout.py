@@ -21,9 +21,12 @@ LAYERS = [
     ["smt"],
     ["solvers"],
     ["planner"],
-    ["bench", "plot", "api"],
+    ["plot", "api"],
+    ["tasks"],
+    ["family", "experiments"],  # the product for solver people, and the lab: neither imports the other
     ["cli"],
 ]
+APART_LAYERS = ("family", "experiments")
 # what an adapter may import from its own folder: the base, never the registry above it
 ADAPTERS = ["yices_lib", "cvc5_api", "pysmt_bridge", "grid", "process", "session", "answer", "base"]
 ADAPTER_IMPORTS = {"base", "answer", "process"}
@@ -130,6 +133,18 @@ def test_imports_point_down_the_pipeline(module: str) -> None:
     assert mine is not None, f"{module} is in no layer: add it to LAYERS"
     upward = [m for m in graph()[module] if (_layer(m) or 0) > mine]
     assert not upward, f"{module} imports {upward} from a later layer"
+
+
+@pytest.mark.parametrize("module", sorted(graph()))
+def test_the_product_and_the_lab_stand_apart(module: str) -> None:
+    """`family/` (planc family) never imports `experiments/` (the paper's results, the
+    peers, the selftest), nor the other way round."""
+    top = module.split(".")[1] if "." in module else ""
+    if top not in APART_LAYERS:
+        return
+    other = next(t for t in APART_LAYERS if t != top)
+    crossing = [m for m in graph()[module] if m.split(".")[1:2] == [other]]
+    assert not crossing, f"{module} imports {crossing}"
 
 
 @pytest.mark.parametrize("adapter", ADAPTERS)

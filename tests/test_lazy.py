@@ -11,8 +11,8 @@ import pytest
 from helpers import planc
 
 from smtlib_planner import api
-from smtlib_planner.bench.selftest import random_case
 from smtlib_planner.errors import UsageError
+from smtlib_planner.experiments.selftest import random_case
 from smtlib_planner.planner.lazy import POLICIES, Zones, routes, solve_lazy
 from smtlib_planner.planner.path import hits, violations
 from smtlib_planner.scene.generate import random_scene, small_boxes_scene

@@ -7,11 +7,12 @@ from pathlib import Path
 
 import pytest
 
-from smtlib_planner.bench import ompl_peer
-from smtlib_planner.bench.ompl_log import STATUS, Run, write_log
-from smtlib_planner.bench.peers import peers
-from smtlib_planner.bench.sweeps import Sweep, run_sweep
-from smtlib_planner.bench.table1 import parse_rows, table1
+from smtlib_planner.experiments import ompl_peer
+from smtlib_planner.experiments.ompl_log import STATUS, Run, write_log
+from smtlib_planner.experiments.peers import peers
+from smtlib_planner.experiments.sweeps import Sweep, run_sweep
+from smtlib_planner.experiments.table1 import table1
+from smtlib_planner.scene.paper import parse_rows
 
 stats = pytest.importorskip("ompl._benchmark_statistics")
 

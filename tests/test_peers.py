@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from smtlib_planner.bench.ompl_peer import available, path_is_clear, plan, segment_hits_zone
+from smtlib_planner.experiments.ompl_peer import available, path_is_clear, plan, segment_hits_zone
 from smtlib_planner.scene.generate import random_scene
 from smtlib_planner.scene.model import Box, Scene
 from smtlib_planner.smt.zones import zones

@@ -4,7 +4,7 @@ from pathlib import Path
 
 import pytest
 
-from smtlib_planner.bench.selftest import case, selftest
+from smtlib_planner.experiments.selftest import case, selftest
 from smtlib_planner.planner.presolve import Presolved
 from smtlib_planner.scene.load import read_scene
 from smtlib_planner.solvers import registry
@@ -54,8 +54,8 @@ def test_disagreement_is_shrunk_and_written(tmp_path: Path, monkeypatch: pytest.
 
 
 def test_a_wrong_presolve_answer_is_a_disagreement(monkeypatch: pytest.MonkeyPatch) -> None:
-    from smtlib_planner.bench import selftest as module
-    from smtlib_planner.bench.selftest import disagreements
+    from smtlib_planner.experiments import selftest as module
+    from smtlib_planner.experiments.selftest import disagreements
 
     scene = next(s for s in (case(3, i) for i in range(50)) if solve_grid(s).status == "sat")
     assert disagreements(scene, [], 60) == []

@@ -9,8 +9,8 @@ from pathlib import Path
 import pytest
 from fakes import fake
 
-from smtlib_planner.bench.selftest import case
 from smtlib_planner.errors import SolverError
+from smtlib_planner.experiments.selftest import case
 from smtlib_planner.planner.runner import run
 from smtlib_planner.scene.generate import random_scene
 from smtlib_planner.solvers.grid import solve_grid

@@ -130,7 +130,7 @@ def test_smooth_needs_solve() -> None:
 
 def test_many_random_scenes_get_arcs_and_keep_clearance() -> None:
     """Not vacuous: the selftest's random scenes give paths with arcs."""
-    from smtlib_planner.bench.selftest import case
+    from smtlib_planner.experiments.selftest import case
 
     smoothed = 0
     for i in range(400):

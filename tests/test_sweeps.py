@@ -3,7 +3,7 @@ from __future__ import annotations
 import csv
 from pathlib import Path
 
-from smtlib_planner.bench.sweeps import SWEEPS, Sweep, run_sweep
+from smtlib_planner.experiments.sweeps import SWEEPS, Sweep, run_sweep
 
 
 def test_sweeps_follow_the_paper() -> None:

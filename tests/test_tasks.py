@@ -9,8 +9,8 @@ from pathlib import Path
 
 import pytest
 
-from smtlib_planner.bench.tasks import run_tasks
 from smtlib_planner.errors import SolverError
+from smtlib_planner.tasks import run_tasks
 
 
 def square(task: tuple[int, str]) -> int:
@@ -56,7 +56,7 @@ def test_an_error_in_a_task_reaches_the_caller() -> None:
 def test_progress_off_a_terminal_is_a_line_every_interval() -> None:
     import io
 
-    from smtlib_planner.bench.tasks import Progress
+    from smtlib_planner.tasks import Progress
 
     now = [0.0]
     out = io.StringIO()  # not a terminal

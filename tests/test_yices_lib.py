@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import pytest
 
-from smtlib_planner.bench.selftest import case
 from smtlib_planner.errors import SolverError
+from smtlib_planner.experiments.selftest import case
 from smtlib_planner.planner.runner import run
 from smtlib_planner.solvers.base import Job
 from smtlib_planner.solvers.grid import solve_grid

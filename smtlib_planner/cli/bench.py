@@ -54,7 +54,7 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _run(args: argparse.Namespace) -> int:
-    from ..bench.table1 import parse_rows
+    from ..scene.paper import parse_rows
     from ..solvers.registry import default_solver, get_solver
 
     if args.seeds < 1 or args.jobs < 1:
@@ -67,7 +67,7 @@ def _run(args: argparse.Namespace) -> int:
     if args.what == "table1":
         return _table1(args, parse_rows(args.rows), solver)
     if args.what == "peers":
-        from ..bench.peers import peers
+        from ..experiments.peers import peers
 
         rows = parse_rows(args.rows or PEER_ROWS)
         budget = args.budget or 1.0
@@ -77,7 +77,7 @@ def _run(args: argparse.Namespace) -> int:
         )  # fmt: skip
         print(f"wrote {os.path.join(args.out, 'peers.csv')} and {os.path.join(args.out, 'peers.md')}")
         return 0
-    from ..bench.sweeps import SWEEPS, run_sweep
+    from ..experiments.sweeps import SWEEPS, run_sweep
 
     sweep = SWEEPS[args.what]
     csv_path = run_sweep(
@@ -96,7 +96,7 @@ def _run(args: argparse.Namespace) -> int:
 
 
 def _table1(args: argparse.Namespace, rows: list[tuple[int, int, int]], solver: str) -> int:
-    from ..bench.table1 import summary, table1
+    from ..experiments.table1 import summary, table1
 
     t0, clock = time.perf_counter(), dict[str, float]()
     results = table1(

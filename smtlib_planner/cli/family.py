@@ -66,8 +66,8 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _run(args: argparse.Namespace) -> int:
-    from ..bench.family import FAMILIES, family
-    from ..bench.table1 import parse_rows
+    from ..family.build import FAMILIES, family
+    from ..scene.paper import parse_rows
 
     curated = not (args.rows or args.seeds is not None or args.families or args.scenes or args.maps)
     seeds = 3 if args.seeds is None else args.seeds

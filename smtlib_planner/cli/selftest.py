@@ -38,7 +38,7 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _run(args: argparse.Namespace) -> int:
-    from ..bench.selftest import selftest
+    from ..experiments.selftest import selftest
     from ..solvers.registry import spec_of
 
     names = [n.strip() for n in args.solver.split(",")] if args.solver else None

@@ -55,6 +55,7 @@ from ..planner.decider import empty_segments
 from ..planner.path import blocked_reason
 from ..scene.generate import random_scene, small_boxes_scene
 from ..scene.model import Scene
+from ..scene.paper import Row
 from ..smt.benchmark import PEOPLE
 from ..smt.benchmark import source as benchmark_source
 from ..smt.compile import emit
@@ -65,8 +66,7 @@ from ..solvers.base import Job
 from ..solvers.grid import solve_grid
 from ..solvers.process import run_script
 from ..solvers.registry import incremental_binary
-from .table1 import Row
-from .tasks import run_tasks, write_csv
+from ..tasks import run_tasks, write_csv
 
 MAX_BYTES = 50 << 20  # the library's limit per file
 COLUMNS = [

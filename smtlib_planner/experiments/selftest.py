@@ -32,7 +32,7 @@ from ..smt.encode import ENCODING, EncodeOptions
 from ..solvers.base import Job
 from ..solvers.grid import solve_grid
 from ..solvers.registry import default_names, get_solver
-from .tasks import run_tasks
+from ..tasks import run_tasks
 
 AUTO = EncodeOptions("auto")
 ENCODINGS = tuple(EncodeOptions(name) for name in ENCODING_NAMES)

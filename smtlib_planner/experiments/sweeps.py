@@ -13,8 +13,9 @@ import time
 from typing import NamedTuple
 
 from ..files import Ledger
+from ..tasks import write_csv
+from .instances import Outcome, Solved, Spec, Task, cells, measure, ompl_runs, statistics_of
 from .ompl_log import write_log
-from .tasks import Outcome, Solved, Spec, Task, cells, measure, ompl_runs, statistics_of, write_csv
 
 
 class Sweep(NamedTuple):

@@ -23,12 +23,12 @@ from ..files import Ledger, folder_output
 from ..planner.path import length as path_length
 from ..planner.runner import run
 from ..scene.generate import random_scene
+from ..scene.paper import Row
 from ..solvers.grid import solve_grid
 from ..solvers.registry import batch_solver
+from ..tasks import run_tasks
 from . import ompl_peer
 from .ompl_log import ABORT, APPROXIMATE, EXACT, Run, status_of, write_log
-from .table1 import Row
-from .tasks import run_tasks
 
 COLUMNS = [
     "W", "M", "N", "seeds", "planc_reach", "planc_time", "grid_time",

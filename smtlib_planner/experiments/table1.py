@@ -21,79 +21,18 @@ import csv
 import os
 import time
 
-from ..errors import UsageError
 from ..files import Ledger, folder_output
+from ..scene.paper import PAPER, Row
 from ..solvers.registry import default_solver
+from ..tasks import write_csv
+from .instances import Outcome, Solved, Spec, Task, cells, measure, ompl_runs, statistics_of
 from .ompl_log import write_log
-from .tasks import Outcome, Solved, Spec, Task, cells, measure, ompl_runs, statistics_of, write_csv
 
-# W, M, N, reachable count, time, unreachable count, time, total count, time (Table I)
-PAPER = [
-    (10, 2, 6, 70, 0.008, 30, 0.000, 100, 0.005),
-    (10, 4, 8, 59, 0.017, 41, 0.000, 100, 0.010),
-    (10, 8, 10, 34, 0.023, 66, 0.006, 100, 0.012),
-    (20, 2, 6, 75, 0.004, 25, 0.000, 100, 0.003),
-    (20, 4, 8, 66, 0.012, 34, 0.000, 100, 0.008),
-    (20, 8, 10, 44, 0.020, 56, 0.008, 100, 0.013),
-    (20, 16, 10, 30, 0.030, 70, 0.016, 100, 0.020),
-    (40, 2, 6, 80, 0.005, 20, 0.000, 100, 0.004),
-    (40, 4, 8, 68, 0.014, 32, 0.000, 100, 0.009),
-    (40, 8, 10, 52, 0.021, 48, 0.009, 100, 0.015),
-    (40, 16, 10, 33, 0.035, 67, 0.019, 100, 0.024),
-    (40, 32, 12, 13, 0.065, 87, 0.028, 100, 0.033),
-    (80, 2, 6, 90, 0.005, 10, 0.000, 100, 0.005),
-    (80, 4, 8, 68, 0.012, 32, 0.000, 100, 0.008),
-    (80, 8, 10, 48, 0.021, 52, 0.008, 100, 0.014),
-    (80, 16, 10, 30, 0.038, 70, 0.019, 100, 0.025),
-    (80, 32, 12, 17, 0.079, 83, 0.036, 100, 0.043),
-    (80, 64, 14, 7, 0.157, 93, 0.064, 100, 0.070),
-    (160, 2, 6, 86, 0.004, 14, 0.000, 100, 0.004),
-    (160, 4, 8, 77, 0.013, 23, 0.000, 100, 0.010),
-    (160, 8, 10, 60, 0.022, 40, 0.010, 100, 0.017),
-    (160, 16, 10, 39, 0.038, 61, 0.020, 100, 0.027),
-    (160, 32, 12, 16, 0.084, 84, 0.039, 100, 0.046),
-    (160, 64, 14, 8, 0.175, 92, 0.076, 100, 0.084),
-    (160, 128, 14, 3, 0.313, 97, 0.128, 100, 0.134),
-    (320, 2, 6, 85, 0.005, 15, 0.000, 100, 0.004),
-    (320, 4, 8, 69, 0.013, 31, 0.000, 100, 0.009),
-    (320, 8, 10, 60, 0.023, 40, 0.010, 100, 0.018),
-    (320, 16, 10, 35, 0.040, 65, 0.020, 100, 0.027),
-    (320, 32, 12, 18, 0.084, 82, 0.039, 100, 0.047),
-    (320, 64, 14, 9, 0.193, 91, 0.081, 100, 0.091),
-    (320, 128, 14, 3, 0.347, 97, 0.147, 100, 0.153),
-    (320, 256, 16, 3, 0.743, 97, 0.315, 100, 0.328),
-    (640, 2, 6, 87, 0.005, 13, 0.000, 100, 0.004),
-    (640, 4, 8, 70, 0.013, 30, 0.000, 100, 0.009),
-    (640, 8, 10, 56, 0.022, 44, 0.011, 100, 0.017),
-    (640, 16, 10, 37, 0.039, 63, 0.019, 100, 0.027),
-    (640, 32, 12, 21, 0.085, 79, 0.039, 100, 0.049),
-    (640, 64, 14, 13, 0.193, 87, 0.084, 100, 0.098),
-    (640, 128, 14, 5, 0.388, 95, 0.161, 100, 0.173),
-    (640, 256, 16, 1, 0.870, 99, 0.357, 100, 0.363),
-    (640, 512, 18, 0, 0.000, 100, 0.743, 100, 0.743),
-]
 COLUMNS = [
     "W", "L", "H", "M", "N", "reach_count", "reach_time", "unreach_count", "unreach_time",
     "total_count", "total_time", "presolved", "unreach_time_full", "reach_time_full",
     "total_time_full", "solver", "seeds",
 ]  # fmt: skip
-Row = tuple[int, int, int]
-
-
-def parse_rows(text: str | None) -> list[Row]:
-    """`W:M:N,...` (W = L = H) or every row of Table I."""
-    if not text:
-        return [(w, m, n) for w, m, n, *_ in PAPER]
-    rows = []
-    for item in text.split(","):
-        try:
-            w, m, n = (int(v) for v in item.split(":"))
-        except ValueError:
-            raise UsageError(f"--rows: {item!r} is not W:M:N") from None
-        if w < 1 or m < 0 or n < 1:
-            raise UsageError(f"--rows: {item!r} needs W >= 1, M >= 0, N >= 1")
-        rows.append((w, m, n))
-    return rows
 
 
 def summarise(row: Row, outcomes: list[Outcome], solver: str, seeds: int) -> dict[str, str]:
