@@ -4,11 +4,15 @@ module, imported by name (`from helpers import planc`); `conftest.py` holds the 
 
 from __future__ import annotations
 
+import contextlib
+import inspect
 import os
+import re
 import shutil
 import subprocess
 import sys
 from pathlib import Path
+from typing import Any
 
 import pytest
 from hypothesis import HealthCheck, settings
@@ -65,3 +69,22 @@ SOLVER_CMDS = {"z3": ["z3", "-in"], "yices": ["yices-smt2"]}
 
 def first_word(output: str) -> str:
     return output.split(None, 1)[0] if output.strip() else ""
+
+
+# A test that names a solver skips, saying which, when that solver is not installed here.
+# It names one by `@pytest.mark.solvers("z3", ...)`, by a parameter `solver` (or `name`)
+# that is a registry name, or in its own source as `get_solver("z3")`, `solver="z3"`,
+# `"--solver", "z3"` or `batch_solver("z3")`.
+NAMED = re.compile(r"""(?:get_solver\(|batch_solver\(|solver=|"--solver",\s*)"([a-z0-9-]+)\"""")
+
+
+def solvers_named(item: Any, known: set[str]) -> set[str]:
+    """The registry solvers `item` needs (see above)."""
+    wanted = {n for mark in item.iter_markers("solvers") for n in mark.args}
+    params = getattr(getattr(item, "callspec", None), "params", {})
+    wanted |= {v for k, v in params.items() if k in ("solver", "name") and isinstance(v, str)}
+    function = getattr(item, "function", None)
+    if function is not None:
+        with contextlib.suppress(OSError, TypeError):  # no source to read
+            wanted |= set(NAMED.findall(inspect.getsource(function)))
+    return {n for n in wanted if n in known}
