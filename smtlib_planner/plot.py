@@ -175,8 +175,13 @@ def _planar(
         zones = _quads(scene, range(len(scene.obstacles)), d)
         ax.add_collection(PolyCollection(zones, facecolor="none", edgecolor="#d08c00", linestyle="--",
                                          linewidth=0.8, zorder=1.5))  # fmt: skip
-    points = [world(p) for p in points]
-    smooth = [world(p) for p in smooth]
+    _planar_path(ax, scene, [world(p) for p in points], [world(p) for p in smooth])
+    _planar_axes(ax, scene)
+
+
+def _planar_path(ax: Any, scene: Scene, points: list[list[float]], smooth: list[list[float]]) -> None:
+    """The path (dotted under the smoothed one, when there is one), start and goal, in world units."""
+    world = _to_world(scene)
     if points and smooth:
         ax.plot(
             *zip(*points, strict=True), color="#1f5fbf", linewidth=1, linestyle=":", label="path", zorder=3
@@ -188,6 +193,12 @@ def _planar(
         *world(scene.start), marker="o", color="green", markersize=9, linestyle="", label="start", zorder=4
     )
     ax.plot(*world(scene.goal), marker="*", color="red", markersize=13, linestyle="", label="goal", zorder=4)
+
+
+def _planar_axes(ax: Any, scene: Scene) -> None:
+    """The space's extent with a margin, rows downward for an image map, equal aspect,
+    the axes' titles and the legend outside."""
+    world = _to_world(scene)
     corners = [world((0, 0)), world(scene.space)]
     (x0, x1), (y0, y1) = (sorted(c[k] for c in corners) for k in range(2))
     pad_x, pad_y = 0.02 * (x1 - x0), 0.02 * (y1 - y0)

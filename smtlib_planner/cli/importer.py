@@ -8,7 +8,7 @@ from __future__ import annotations
 import argparse
 import os
 import sys
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 from ..errors import InternalError, SceneError, SceneProblem, UsageError
 from ..text import printable, shown
@@ -205,69 +205,31 @@ def _write(path: str, text: str) -> None:
         out.write(text)
 
 
+class WorldProblem(NamedTuple):
+    """What `planc import` of a 3D world covers: the world, the robot's ends and extents
+    about its reference point, the bounds, the name, and the robot in words."""
+
+    world: Any
+    start: tuple[float, ...]
+    goal: tuple[float, ...]
+    bounds: tuple[tuple[float, ...], tuple[float, ...]] | None
+    name: str
+    below: Any
+    above: Any
+    robot_note: str
+
+
 def run_world(args: argparse.Namespace) -> int:
     """`planc import MESH ...` or `planc import PROBLEM.cfg`."""
-    import numpy as np
-
     from ..scene import mesh
 
     if args.scen is not None or args.clearance != 1:
         raise UsageError("--scen and --clearance are for grid maps; a 3D world takes --robot or --robot-size")
     if args.segments is not None and args.segments < 1:
         raise UsageError("--segments must be >= 1")
-    if args.map.lower().endswith(".cfg"):
-        from ..scene.ompl_cfg import read_cfg
-
-        for flag in ("start", "goal", "robot", "robot_size", "bounds"):
-            if getattr(args, flag) is not None:
-                raise UsageError(f"--{flag.replace('_', '-')}: an OMPL.app problem gives it in its .cfg")
-        problem = read_cfg(args.map)
-        start: tuple[float, ...]
-        goal: tuple[float, ...]
-        bounds: tuple[tuple[float, ...], tuple[float, ...]] | None
-        world, start, goal, bounds, name = (
-            problem.world,
-            problem.start,
-            problem.goal,
-            problem.bounds,
-            problem.name,
-        )
-        below, above = -problem.robot.min(axis=0), problem.robot.max(axis=0)
-        robot_note = f"the robot of {args.map}, about its vertices' mean, at the start orientation"
-        resolution = args.resolution
-    else:
-        if args.resolution is None or args.start is None or args.goal is None:
-            raise UsageError("a 3D world needs --resolution R, --start X,Y,Z and --goal X,Y,Z")
-        if (args.robot is None) == (args.robot_size is None):
-            raise UsageError("give the robot: --robot MESH or --robot-size SX,SY,SZ (one of them)")
-        world = mesh.read_world(args.map)
-        given_start, given_goal = _numbers(args.start, "--start", 3), _numbers(args.goal, "--goal", 3)
-        assert given_start is not None and given_goal is not None
-        start, goal = given_start, given_goal
-        corners = _numbers(args.bounds, "--bounds", 6)
-        bounds = None if corners is None else (corners[:3], corners[3:])
-        if args.robot is not None:
-            robot = mesh.read_world(args.robot).triangles.reshape(-1, 3)
-            robot = robot - robot.mean(axis=0)
-            below, above = -robot.min(axis=0), robot.max(axis=0)
-            robot_note = f"the robot {args.robot}, about its vertices' mean"
-        else:
-            size = _numbers(args.robot_size, "--robot-size", 3)
-            assert size is not None
-            if min(size) < 0:
-                raise UsageError("--robot-size: every side must be >= 0")
-            below = above = np.asarray(size) / 2
-            robot_note = f"a robot box of {args.robot_size}, centred"
-        resolution = args.resolution
-        name = os.path.splitext(os.path.basename(args.map))[0]
-    if resolution is None:  # an OMPL.app problem without --resolution: 64 cells along the longest side
-        points = world.triangles.reshape(-1, 3) if len(world.triangles) else world.voxels.reshape(-1, 3)
-        lo, hi = (
-            (np.asarray(bounds[0]), np.asarray(bounds[1]))
-            if bounds
-            else (points.min(axis=0), points.max(axis=0))
-        )
-        resolution = float((hi - lo).max()) / 64
+    problem = _cfg_problem(args) if args.map.lower().endswith(".cfg") else _mesh_problem(args)
+    world, start, goal, bounds, name, below, above, robot_note = problem
+    resolution = args.resolution if args.resolution is not None else _default_resolution(world, bounds)
     import time
 
     t0 = time.perf_counter()
@@ -294,3 +256,60 @@ def run_world(args: argparse.Namespace) -> int:
         file=sys.stderr,
     )
     return 0
+
+
+def _cfg_problem(args: argparse.Namespace) -> WorldProblem:
+    """An OMPL.app problem: everything from its .cfg (the flags that would give it refused)."""
+    from ..scene.ompl_cfg import read_cfg
+
+    for flag in ("start", "goal", "robot", "robot_size", "bounds"):
+        if getattr(args, flag) is not None:
+            raise UsageError(f"--{flag.replace('_', '-')}: an OMPL.app problem gives it in its .cfg")
+    problem = read_cfg(args.map)
+    below, above = -problem.robot.min(axis=0), problem.robot.max(axis=0)
+    note = f"the robot of {args.map}, about its vertices' mean, at the start orientation"
+    return WorldProblem(
+        problem.world, problem.start, problem.goal, problem.bounds, problem.name, below, above, note
+    )
+
+
+def _mesh_problem(args: argparse.Namespace) -> WorldProblem:
+    """A mesh or voxel world: the ends, the bounds and the robot (a mesh or a box) from flags."""
+    import numpy as np
+
+    from ..scene import mesh
+
+    if args.resolution is None or args.start is None or args.goal is None:
+        raise UsageError("a 3D world needs --resolution R, --start X,Y,Z and --goal X,Y,Z")
+    if (args.robot is None) == (args.robot_size is None):
+        raise UsageError("give the robot: --robot MESH or --robot-size SX,SY,SZ (one of them)")
+    world = mesh.read_world(args.map)
+    start, goal = _numbers(args.start, "--start", 3), _numbers(args.goal, "--goal", 3)
+    assert start is not None and goal is not None
+    corners = _numbers(args.bounds, "--bounds", 6)
+    bounds = None if corners is None else (corners[:3], corners[3:])
+    if args.robot is not None:
+        robot = mesh.read_world(args.robot).triangles.reshape(-1, 3)
+        robot = robot - robot.mean(axis=0)
+        below, above = -robot.min(axis=0), robot.max(axis=0)
+        note = f"the robot {args.robot}, about its vertices' mean"
+    else:
+        size = _numbers(args.robot_size, "--robot-size", 3)
+        assert size is not None
+        if min(size) < 0:
+            raise UsageError("--robot-size: every side must be >= 0")
+        below = above = np.asarray(size) / 2
+        note = f"a robot box of {args.robot_size}, centred"
+    name = os.path.splitext(os.path.basename(args.map))[0]
+    return WorldProblem(world, start, goal, bounds, name, below, above, note)
+
+
+def _default_resolution(world: Any, bounds: tuple[tuple[float, ...], tuple[float, ...]] | None) -> float:
+    """An OMPL.app problem without --resolution: 64 cells along the longest side."""
+    import numpy as np
+
+    points = world.triangles.reshape(-1, 3) if len(world.triangles) else world.voxels.reshape(-1, 3)
+    lo, hi = (
+        (np.asarray(bounds[0]), np.asarray(bounds[1])) if bounds else (points.min(axis=0), points.max(axis=0))
+    )
+    return float((hi - lo).max()) / 64

@@ -140,55 +140,20 @@ def map_instances(paths: Sequence[str]) -> list[Instance]:
 
 
 def curated_instances() -> list[Instance]:
-    """The curated family's candidates (`curated`), every one half of a twin pair."""
+    """The curated family's candidates (`curated`), every one half of a twin pair: the
+    maps' ladders (with their real, length and incremental variants), then random 3D
+    boxes, then Table I scenes."""
     from . import curated as c
 
     out: list[Instance] = []
-
-    def twins(
-        family: str, category: str, scenes: Sequence[Scene], key: str, k: int | None, origin: Any
-    ) -> None:
-        for scene in scenes:
-            named = _named(scene, family)
-            out.append(Instance(family, category, named, None, None, k, "shared", origin, key, True))
-
     for kind, side, seed, kmax in (*c.MAPS, *((b, 0, 0, 60) for b in c.BUNDLED)):
-        name, category, problems = c.problems_of(kind, side, seed, kmax)
-        for rung, (k, scene) in enumerate(c.ladder(problems, c.LADDER)):
-            origin = (name, int((scene.name or "").rsplit("-p", 1)[1]))
-            key = f"maps:{scene.name}"
-            twins("maps", category, [scene._replace(segments=n) for n in (k, k - 1)], key, k, origin)
-            if rung in c.REAL.get((kind, side, seed), ()):
-                real = c.real(scene)
-                try:
-                    kr = solve_grid(real._replace(segments=4 * k)).segments
-                except GridTooLarge:
-                    kr = None
-                if kr is not None and kr >= 2:
-                    twins(
-                        "maps-real",
-                        category,
-                        [real._replace(segments=n) for n in (kr, kr - 1)],
-                        key + "-real",
-                        kr,
-                        origin,
-                    )
-            if rung in c.LENGTH.get((kind, side, seed), ()):
-                for variant in (scene, c.real(scene)):
-                    limited = c.length_twins(variant._replace(segments=k + 2))
-                    if limited:
-                        twins("maps-length", category, limited, f"length:{variant.name}", k, origin)
-        if (kind, side, seed) in c.INCREMENTAL:
-            for k, scene in c.ladder(problems, 1):
-                named = _named(scene._replace(segments=k + 3), "incremental")
-                pair = f"incremental:{scene.name}"
-                out.append(Instance("incremental", category, named, None, None, k, "shared", None, pair))
+        out += _curated_map(kind, side, seed, kmax)
     for side, m, seed in c.BOXES:
         scene = small_boxes_scene(side, m, 20, seed)
         k3 = c.fewest_3d(scene)
         if k3 is not None and k3 >= 2:
             boxes = [scene._replace(segments=n) for n in (k3, k3 - 1)]
-            twins("boxes3d", "random", boxes, f"boxes:{scene.name}", k3, None)
+            out += _twins("boxes3d", "random", boxes, f"boxes:{scene.name}", k3, None)
     for w, m, n in c.TABLE1:
         for seed in range(3):
             found = drawn(w, m, n, seed)
@@ -200,7 +165,50 @@ def curated_instances() -> list[Instance]:
                 continue
             if kt is not None and kt >= 2:
                 scenes = [found._replace(segments=j) for j in (kt, kt - 1)]
-                twins("tablei", "random", scenes, f"tablei:{found.name}", kt, None)
+                out += _twins("tablei", "random", scenes, f"tablei:{found.name}", kt, None)
+    return out
+
+
+def _twins(
+    family: str, category: str, scenes: Sequence[Scene], key: str, k: int | None, origin: Any
+) -> list[Instance]:
+    """A twin pair of the curated family (kept both or neither), as instances."""
+    return [
+        Instance(family, category, _named(scene, family), None, None, k, "shared", origin, key, True)
+        for scene in scenes
+    ]
+
+
+def _curated_map(kind: str, side: int, seed: int, kmax: int) -> list[Instance]:
+    """One map's candidates: its ladder of problems at k and k - 1, the chosen rungs' real
+    and length-limited variants, and its incremental problems."""
+    from . import curated as c
+
+    out: list[Instance] = []
+    name, category, problems = c.problems_of(kind, side, seed, kmax)
+    for rung, (k, scene) in enumerate(c.ladder(problems, c.LADDER)):
+        origin = (name, int((scene.name or "").rsplit("-p", 1)[1]))
+        key = f"maps:{scene.name}"
+        out += _twins("maps", category, [scene._replace(segments=n) for n in (k, k - 1)], key, k, origin)
+        if rung in c.REAL.get((kind, side, seed), ()):
+            real = c.real(scene)
+            try:
+                kr = solve_grid(real._replace(segments=4 * k)).segments
+            except GridTooLarge:
+                kr = None
+            if kr is not None and kr >= 2:
+                reals = [real._replace(segments=n) for n in (kr, kr - 1)]
+                out += _twins("maps-real", category, reals, key + "-real", kr, origin)
+        if rung in c.LENGTH.get((kind, side, seed), ()):
+            for variant in (scene, c.real(scene)):
+                limited = c.length_twins(variant._replace(segments=k + 2))
+                if limited:
+                    out += _twins("maps-length", category, limited, f"length:{variant.name}", k, origin)
+    if (kind, side, seed) in c.INCREMENTAL:
+        for k, scene in c.ladder(problems, 1):
+            named = _named(scene._replace(segments=k + 3), "incremental")
+            pair = f"incremental:{scene.name}"
+            out.append(Instance("incremental", category, named, None, None, k, "shared", None, pair))
     return out
 
 
@@ -504,16 +512,7 @@ def family(
         "families": list(families), "timeout": timeout, "maps": [os.path.abspath(p) for p in maps],
         "curated": curated, "set": set_name, "people": people or PEOPLE,
     }  # fmt: skip
-    todo = curated_instances() if curated else instances(rows, seeds, families)
-    sources = [f"{i.family} {i.scene.name}" for i in todo]
-    for path in scenes:
-        scene = load_scene(path)
-        name = os.path.splitext(os.path.basename(path))[0]
-        todo.append(Instance("crafted", "crafted", scene._replace(name=f"crafted-{name}"), None, None))
-        sources.append(path)
-    mapped = map_instances(maps)
-    todo += mapped
-    sources += [f"map problem {i.scene.name}" for i in mapped]
+    todo, sources = _todo(rows, seeds, scenes, maps, families, curated)
     record = os.path.join(out_dir, PROGRESS)
     day, done = (None, {}) if fresh else _resume(record, options, out_dir)
     day = day or f"{datetime.date.today():%Y%m%d}"
@@ -524,25 +523,13 @@ def family(
     os.makedirs(out_dir, exist_ok=True)
     keys = [f"{i}:{instance.family}:{instance.scene.name}" for i, instance in enumerate(todo)]
     results = {key: done[key] for key in keys if key in done}
-    pairs = zip(keys, todo, strict=True)
     tasks = [
         (key, instance, out_dir, day, timeout, set_name, people or PEOPLE)
-        for key, instance in pairs
+        for key, instance in zip(keys, todo, strict=True)
         if key not in done
     ]
-    # the hardest first, so that the workers end together (a map's problem: by its k)
-    tasks.sort(key=lambda t: -len(t[1].scene.obstacles) * max(t[1].scene.segments, 1))
-    with open(record, "w" if not done else "a", encoding="utf-8") as log:
-        if not done:
-            log.write(json.dumps({"day": day, "options": options}) + "\n")
-        for key, found in run_tasks(
-            tasks, write_one, jobs=jobs, scheduler=scheduler, progress=progress, chunksize=1
-        ):
-            if found:
-                ledger.record(found[0]["path"])
-            log.write(json.dumps({"task": key, "rows": found}) + "\n")
-            log.flush()
-            results[key] = found
+    header = None if done else {"day": day, "options": options}
+    results.update(_written(tasks, record, header, ledger, jobs, scheduler, progress))
     notes = report if report is not None else []
     kept = _kept(ledger, todo, keys, results, curated, notes)
     manifest = [row for key in keys if key in kept for row in results[key] or ()]
@@ -554,6 +541,54 @@ def family(
     os.remove(record)
     ledger.compact()
     return manifest
+
+
+def _todo(
+    rows: Sequence[Row],
+    seeds: int,
+    scenes: Sequence[str],
+    maps: Sequence[str],
+    families: Sequence[str],
+    curated: bool,
+) -> tuple[list[Instance], list[str]]:
+    """Every instance of the call, in task order, and where each came from, in words."""
+    todo = curated_instances() if curated else instances(rows, seeds, families)
+    sources = [f"{i.family} {i.scene.name}" for i in todo]
+    for path in scenes:
+        scene = load_scene(path)
+        name = os.path.splitext(os.path.basename(path))[0]
+        todo.append(Instance("crafted", "crafted", scene._replace(name=f"crafted-{name}"), None, None))
+        sources.append(path)
+    mapped = map_instances(maps)
+    return todo + mapped, sources + [f"map problem {i.scene.name}" for i in mapped]
+
+
+def _written(
+    tasks: list[tuple[Any, ...]],
+    record: str,
+    header: dict[str, Any] | None,
+    ledger: Ledger,
+    jobs: int,
+    scheduler: str | None,
+    progress: bool,
+) -> dict[str, list[dict[str, str]] | None]:
+    """Each task's file written (`write_one`), the hardest first so that the workers end
+    together, and recorded in the ledger and in `record` (begun with `header` when new)
+    as it is reported."""
+    tasks = sorted(tasks, key=lambda t: -len(t[1].scene.obstacles) * max(t[1].scene.segments, 1))
+    results = {}
+    with open(record, "a" if header is None else "w", encoding="utf-8") as log:
+        if header is not None:
+            log.write(json.dumps(header) + "\n")
+        for key, found in run_tasks(
+            tasks, write_one, jobs=jobs, scheduler=scheduler, progress=progress, chunksize=1
+        ):
+            if found:
+                ledger.record(found[0]["path"])
+            log.write(json.dumps({"task": key, "rows": found}) + "\n")
+            log.flush()
+            results[key] = found
+    return results
 
 
 def _kept(
@@ -600,24 +635,36 @@ def _kept(
     del profiles
     keep = {key for key in written if group_of[key] not in dropped}
     if curated:
-        from .curated import select
-
-        pairs: dict[str, tuple[str, str, str, list[float]]] = {}
-        for key in keep:
-            rows = results[key] or []
-            pair = group_of[key]
-            track = rows[0]["path"].split(os.sep, 1)[0]  # incremental or non-incremental
-            logic = rows[0]["logic"] if track == "non-incremental" else f"{track} {rows[0]['logic']}"
-            entry = pairs.setdefault(pair, (pair, rows[0]["family"], logic, []))
-            entry[3].append(_fastest(rows[0]))
-        ordered = [pairs[g] for g in dict.fromkeys(group_of[k] for k in written) if g in pairs]
-        chosen, why = select(ordered)
-        notes += why
-        keep = {key for key in keep if group_of[key] in chosen}
+        keep = _selected(keep, written, group_of, results, notes)
     for key in written:
         if key not in keep:
             ledger.remove(results[key][0]["path"])  # type: ignore[index]  # and its folders left empty
     return keep
+
+
+def _selected(
+    keep: set[str],
+    written: Sequence[str],
+    group_of: dict[str, str],
+    results: dict[str, list[dict[str, str]] | None],
+    notes: list[str],
+) -> set[str]:
+    """The tasks of `keep` whose pairs `curated.select` keeps (by logic, family and the
+    fastest solver's seconds), both twins or neither; its reasons go into `notes`."""
+    from .curated import select
+
+    pairs: dict[str, tuple[str, str, str, list[float]]] = {}
+    for key in keep:
+        rows = results[key] or []
+        pair = group_of[key]
+        track = rows[0]["path"].split(os.sep, 1)[0]  # incremental or non-incremental
+        logic = rows[0]["logic"] if track == "non-incremental" else f"{track} {rows[0]['logic']}"
+        entry = pairs.setdefault(pair, (pair, rows[0]["family"], logic, []))
+        entry[3].append(_fastest(rows[0]))
+    ordered = [pairs[g] for g in dict.fromkeys(group_of[k] for k in written) if g in pairs]
+    chosen, why = select(ordered)
+    notes += why
+    return {key for key in keep if group_of[key] in chosen}
 
 
 def _fastest(row: dict[str, str]) -> float:

@@ -382,11 +382,61 @@ def cover_world(
     import numpy as np
 
     source = world.source
+    a, b = _robot(source, resolution, below, above)
+    origin, space = _space(world, resolution, a, b, bounds)
+    lattice = _lattice(source, resolution, origin, space, a, b)
+    blocked = blocked_cells(world, lattice)
+    boxes = _obstacles(blocked, lattice, resolution, origin, space, a, b)
+    ends = {key: _end(source, key, point, origin, space) for key, point in (("start", start), ("goal", goal))}
+    numbers = [*space, *ends["start"], *ends["goal"], *(v for box in boxes for v in (*box.lo, *box.hi))]
+    integral = all(v.denominator == 1 for v in numbers)
+
+    def num(v: Num) -> Num:
+        return int(v) if v.denominator == 1 else v
+
+    scene = Scene(
+        space=tuple(num(v) for v in space),
+        start=tuple(num(v) for v in ends["start"]),
+        goal=tuple(num(v) for v in ends["goal"]),
+        obstacles=tuple(Box(tuple(map(num, box.lo)), tuple(map(num, box.hi))) for box in boxes),
+        segments=segments,
+        clearance=num(frac(resolution) / SUB),
+        domain="int" if integral else "real",
+        name=name,
+        source=source,
+        frame=Frame(origin, (1, 1, 1)),
+        cover="conservative",
+    )
+    _ends_clear(scene, {"start": start, "goal": goal})
+    return Cover(scene, lattice.shape, int(np.asarray(blocked.cells).sum()), len(boxes))
+
+
+def _robot(
+    source: str, resolution: float, below: tuple[float, ...], above: tuple[float, ...]
+) -> tuple[Any, Any]:
+    """The robot's extents below and above its reference point, checked, as arrays."""
+    import numpy as np
+
     if not (math.isfinite(resolution) and resolution > 0):
         raise fail(source, "--resolution", f"must be a positive number, got {resolution!r}")
     a, b = np.asarray(below, dtype=float), np.asarray(above, dtype=float)
     if not (np.isfinite(a).all() and np.isfinite(b).all() and (a >= 0).all() and (b >= 0).all()):
         raise fail(source, "--robot-size", "the robot's extents must be finite and >= 0")
+    return a, b
+
+
+def _space(
+    world: World,
+    resolution: float,
+    a: Any,
+    b: Any,
+    bounds: tuple[tuple[float, ...], tuple[float, ...]] | None,
+) -> tuple[tuple[Fraction, ...], tuple[Fraction, ...]]:
+    """The space's origin and size, exact: `bounds`, or the world's box grown by the
+    robot, out to multiples of R exactly; a count of cells past `MAX_CELLS` refused."""
+    import numpy as np
+
+    source = world.source
     points = world.triangles.reshape(-1, 3) if len(world.triangles) else world.voxels.reshape(-1, 3)
     extent = points.max(axis=0) - points.min(axis=0) + a + b
     if bounds is not None:
@@ -398,23 +448,27 @@ def cover_world(
             source, "--resolution",
             f"{resolution:g} cuts the world into more than {MAX_CELLS:,} cells: take a coarser one",
         )  # fmt: skip
-    if bounds is None:  # the world's box grown by the robot, out to multiples of R exactly
+    if bounds is None:
         first = np.floor((points.min(axis=0) - b) / resolution).astype(np.int64)
         last = np.ceil((points.max(axis=0) + a) / resolution).astype(np.int64)
         origin = tuple(int(i) * frac(resolution) for i in first)
-        space = tuple(int(n) * frac(resolution) for n in last - first)
-    else:
-        lo_b, hi_b = np.asarray(bounds[0], dtype=float), np.asarray(bounds[1], dtype=float)
-        if not (hi_b > lo_b).all():
-            raise fail(source, "--bounds", "every high corner must exceed the low one")
-        origin = tuple(frac(v) for v in lo_b)
-        space = tuple(frac(h) - o for h, o in zip(hi_b, origin, strict=True))
-    unit = resolution / SUB
-    exact_unit = frac(resolution) / SUB
+        return origin, tuple(int(n) * frac(resolution) for n in last - first)
+    lo_b, hi_b = np.asarray(bounds[0], dtype=float), np.asarray(bounds[1], dtype=float)
+    if not (hi_b > lo_b).all():
+        raise fail(source, "--bounds", "every high corner must exceed the low one")
+    origin = tuple(frac(v) for v in lo_b)
+    return origin, tuple(frac(h) - o for h, o in zip(hi_b, origin, strict=True))
+
+
+def _lattice(
+    source: str, resolution: float, origin: tuple[Fraction, ...], space: tuple[Fraction, ...], a: Any, b: Any
+) -> Lattice:
+    """The cells of side R over the space, padded by the cells beyond it that reach in."""
+    import numpy as np
+
     lo_w = np.array([float(v) for v in origin])
-    hi_w = lo_w + np.array([float(w) for w in space])
     size = np.array([float(w) for w in space])
-    if (size < unit).any():
+    if (size < resolution / SUB).any():
         raise fail(source, "--resolution", f"{resolution:g} is coarser than the space ({_shown(size)})")
     pad = np.ceil(np.maximum(a, b) / resolution).astype(np.int64) + 1  # cells beyond the space that reach in
     shape3 = np.ceil(size / resolution).astype(np.int64) + 2 * pad
@@ -424,8 +478,26 @@ def cover_world(
             source, "--resolution",
             f"{resolution:g} cuts the world into {cells:,} cells (at most {MAX_CELLS:,}): take a coarser one",
         )  # fmt: skip
-    lattice = Lattice(lo_w - pad * resolution, resolution, (int(shape3[0]), int(shape3[1]), int(shape3[2])))
-    blocked = blocked_cells(world, lattice)
+    return Lattice(lo_w - pad * resolution, resolution, (int(shape3[0]), int(shape3[1]), int(shape3[2])))
+
+
+def _obstacles(
+    blocked: Any,
+    lattice: Lattice,
+    resolution: float,
+    origin: tuple[Fraction, ...],
+    space: tuple[Fraction, ...],
+    a: Any,
+    b: Any,
+) -> list[Box]:
+    """The obstacles: each merged box of blocked cells, tightened to what it holds, grown
+    by the robot, rounded outward to lattice units and cut to the space."""
+    import numpy as np
+
+    unit = resolution / SUB
+    exact_unit = frac(resolution) / SUB
+    lo_w = np.array([float(v) for v in origin])
+    size = np.array([float(w) for w in space])
     boxes = []
     for first, last in merge(blocked.cells):
         t_lo, t_hi = _tight(blocked, lattice, first, last)
@@ -439,32 +511,25 @@ def cover_world(
             box_lo = tuple(min(max(int(v), 0) * exact_unit, w) for v, w in zip(lo, space, strict=True))
             box_hi = tuple(min(int(v) * exact_unit, w) for v, w in zip(hi, space, strict=True))
             boxes.append(Box(box_lo, box_hi))
-    ends = {}
-    for key, point in (("start", start), ("goal", goal)):
-        ends[key] = tuple(frac(v) - o for v, o in zip(point, origin, strict=True))
-        if not all(0 <= v <= w for v, w in zip(ends[key], space, strict=True)):
-            where = f"{_shown(point)} lies outside the space, {_shown(lo_w)} to {_shown(hi_w)}"
-            raise fail(source, f"--{key}", where)
-    numbers = [*space, *ends["start"], *ends["goal"], *(v for box in boxes for v in (*box.lo, *box.hi))]
-    integral = all(v.denominator == 1 for v in numbers)
+    return boxes
 
-    def num(v: Num) -> Num:
-        return int(v) if v.denominator == 1 else v
 
-    scene = Scene(
-        space=tuple(num(v) for v in space),
-        start=tuple(num(v) for v in ends["start"]),
-        goal=tuple(num(v) for v in ends["goal"]),
-        obstacles=tuple(Box(tuple(map(num, box.lo)), tuple(map(num, box.hi))) for box in boxes),
-        segments=segments,
-        clearance=num(exact_unit),
-        domain="int" if integral else "real",
-        name=name,
-        source=source,
-        frame=Frame(origin, (1, 1, 1)),
-        cover="conservative",
-    )
-    given = {"start": start, "goal": goal}
+def _end(
+    source: str, key: str, point: tuple[float, ...], origin: tuple[Fraction, ...], space: tuple[Fraction, ...]
+) -> tuple[Fraction, ...]:
+    """The start or goal in scene coordinates, refused outside the space."""
+    end = tuple(frac(v) - o for v, o in zip(point, origin, strict=True))
+    if not all(0 <= v <= w for v, w in zip(end, space, strict=True)):
+        hi = [float(o + w) for o, w in zip(origin, space, strict=True)]
+        where = (
+            f"{_shown(point)} lies outside the space, {_shown([float(o) for o in origin])} to {_shown(hi)}"
+        )
+        raise fail(source, f"--{key}", where)
+    return end
+
+
+def _ends_clear(scene: Scene, given: dict[str, tuple[float, ...]]) -> None:
+    """Refuse a start or goal inside the cover (where the robot box meets the world)."""
     for key in given:
         point = getattr(scene, key)
         for box in scene.obstacles:
@@ -473,8 +538,7 @@ def cover_world(
                 where = (
                     f"{list(given[key])} lies in the cover: the robot box there meets the world, or nearly"
                 )
-                raise fail(source, f"--{key}", where)
-    return Cover(scene, lattice.shape, int(blocked.cells.sum()), len(boxes))
+                raise fail(scene.source, f"--{key}", where)
 
 
 def _shown(values: Any) -> str:
