@@ -534,13 +534,19 @@ def family(
     kept = _kept(ledger, todo, keys, results, curated, notes)
     manifest = [row for key in keys if key in kept for row in results[key] or ()]
     manifest.sort(key=lambda r: (r["path"], int(r["check"] or 0)))
-    _check_on_disk(out_dir, manifest)
-    write_csv(os.path.join(out_dir, "manifest.csv"), manifest, COLUMNS, ledger)
+    _close(ledger, manifest, {"day": day, "options": options}, record)
+    return manifest
+
+
+def _close(ledger: Ledger, manifest: list[dict[str, str]], header: dict[str, Any], record: str) -> None:
+    """The files checked on disk, the manifest and the options written, the record of
+    progress removed and the ledger compacted: the family is complete."""
+    _check_on_disk(ledger.folder, manifest)
+    write_csv(os.path.join(ledger.folder, "manifest.csv"), manifest, COLUMNS, ledger)
     with folder_output(ledger, OPTIONS, encoding="utf-8") as f:
-        f.write(json.dumps({"day": day, "options": options}, indent=1) + "\n")
+        f.write(json.dumps(header, indent=1) + "\n")
     os.remove(record)
     ledger.compact()
-    return manifest
 
 
 def _todo(
