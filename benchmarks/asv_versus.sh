@@ -3,7 +3,7 @@
 # Python (not editable), alternated ROUNDS times with --append-samples, then compared;
 # the editable install of this checkout is put back at the end.
 #
-#     bash benchmarks/asv_versus.sh OLD_CHECKOUT [ROUNDS] > benchmarks/records/asv-versus.txt
+#     bash benchmarks/asv_versus.sh OLD_CHECKOUT [ROUNDS] > benchmarks/records/history/asv-second-adversarial-pass.txt
 set -euo pipefail
 cd "$(dirname "$0")/.."
 old=$1

@@ -2,7 +2,7 @@
 read by the pattern reader) and plain (`name: box-0`, read by YAML); best of 5 reads
 in-process, per checkout, alternated over 3 rounds.
 
-    python benchmarks/read_named.py [OTHER_CHECKOUT] > benchmarks/records/read-named-versus.txt
+    python benchmarks/read_named.py [OTHER_CHECKOUT] > benchmarks/records/history/read-named-fast-path.txt
 """
 
 from __future__ import annotations

@@ -4,7 +4,7 @@ is installed, the instructions each command executes (callgrind: the same count 
 after run, whatever else the machine does), which this machine's drifting speed cannot
 blur.
 
-    python benchmarks/startup.py [OTHER_CHECKOUT] > benchmarks/records/startup.txt
+    python benchmarks/startup.py [OTHER_CHECKOUT] > benchmarks/records/history/startup-lazy-imports.txt
 """
 
 from __future__ import annotations
