@@ -34,3 +34,15 @@ def warm_up() -> None:
         env=planc_env(),
         check=True,
     )
+
+
+def maps_folder(argv: list[str] | None = None) -> Path:
+    """The folder of Moving AI maps an experiment reads: its first argument, else
+    PLANC_MAPS, else the maps bundled in `scenes/maps` (never a folder outside the
+    repository that a checkout may not have)."""
+    argv = sys.argv[1:] if argv is None else argv
+    given = argv[0] if argv else os.environ.get("PLANC_MAPS")
+    folder = Path(given) if given else ROOT / "scenes" / "maps"
+    if not folder.is_dir():
+        raise SystemExit(f"{folder}: no such folder of .map files (an argument, or PLANC_MAPS)")
+    return folder

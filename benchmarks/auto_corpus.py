@@ -31,7 +31,7 @@ from smtlib_planner.scene.maps import GridMap, Problem, read_map, read_scen, to_
 from smtlib_planner.scene.model import Scene
 from smtlib_planner.solvers.grid import solve_grid
 
-MAPS = Path(os.environ.get("PLANC_MAPS", ROOT.parent / "shared" / "maps"))  # where the .map files are
+MAPS = Path(os.environ.get("PLANC_MAPS", ROOT / "scenes" / "maps"))  # where the .map files are (PLANC_MAPS)
 FIT_MAPS = ("Boston_0_256", "den520d", "maze-32-32-4", "random-64-64-20", "room-64-64-16")
 VALIDATE_MAPS = ("orz900d", "lak303d", "maze-128-128-2", "warehouse-20-40-10-2-1", "empty-48-48")
 SPLITS = {"fit": (0, 1), "validate": (2, 3)}  # generated scenes' seeds

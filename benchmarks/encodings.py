@@ -15,9 +15,8 @@ import statistics
 import subprocess
 import sys
 import time
-from pathlib import Path
 
-from _common import ROOT
+from _common import maps_folder
 from strategies import MAPS, hardest
 
 from smtlib_planner import api
@@ -31,7 +30,7 @@ def solve(exe: str, text: str) -> tuple[str, float]:
 
 
 def main() -> None:
-    folder = Path(sys.argv[1]) if len(sys.argv) > 1 else ROOT.parent / "shared" / "maps"
+    folder = maps_folder()
     rounds = int(sys.argv[2]) if len(sys.argv) > 2 else 3
     exe = find_command("yices-smt2")  # as planc finds it (the venv's bin too)
     assert exe is not None, "yices-smt2 is not installed"

@@ -9,11 +9,9 @@ scene's zones cover its space and the policy `auto` picks by it.
 
 from __future__ import annotations
 
-import sys
 import time
-from pathlib import Path
 
-from _common import ROOT
+from _common import maps_folder
 from strategies import MAPS, hardest
 
 from smtlib_planner.api import chosen_options
@@ -23,7 +21,7 @@ from smtlib_planner.smt.encode import EncodeOptions
 
 
 def main() -> None:
-    folder = Path(sys.argv[1]) if len(sys.argv) > 1 else ROOT.parent / "shared" / "maps"
+    folder = maps_folder()
     cases = [("3D 1280^3, 16,384 boxes, N=20", small_boxes_scene(1280, 16384, 20, 0))]
     for name in MAPS:
         scene, k = hardest(folder, name)

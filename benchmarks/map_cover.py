@@ -6,21 +6,16 @@ row-runs partition (each row's runs, equal runs of adjacent rows merged), and th
 
 from __future__ import annotations
 
-import sys
 import time
-from pathlib import Path
 
-from _common import ROOT
+from _common import maps_folder
 
 from smtlib_planner.scene.cover import cover, runs
 from smtlib_planner.scene.maps import read_map
 
 
 def main() -> None:
-    shared = ROOT.parent / "shared" / "maps"
-    folder = (
-        Path(sys.argv[1]) if len(sys.argv) > 1 else (shared if shared.is_dir() else ROOT / "scenes" / "maps")
-    )
+    folder = maps_folder()
     print("| map | cells | blocked | row runs | planc's cover | fewer | seconds |")
     print("|---|---:|---:|---:|---:|---:|---:|")
     for path in sorted(folder.glob("*.map")):

@@ -20,7 +20,7 @@ import sys
 import time
 from pathlib import Path
 
-from _common import ROOT
+from _common import maps_folder
 
 from smtlib_planner import api
 from smtlib_planner.errors import GridTooLarge
@@ -99,7 +99,7 @@ def row(label: str, scene: Scene, peer: str = "") -> None:
 
 
 def main() -> None:
-    folder = Path(sys.argv[1]) if len(sys.argv) > 1 else ROOT.parent / "shared" / "maps"
+    folder = maps_folder()
     only_boxes = "--boxes" in sys.argv
     print(
         "| scene | obstacles | status | grid s | full shared s | full s | default s | default/full shared "

@@ -1,11 +1,10 @@
 """Compiling and planning: Table I scenes to SMT-LIB2 text, a plan through the default
-solver, the grid planner's check of an outside solver's unsat, and the command's start."""
+solver, and the grid planner's check of an outside solver's unsat (the command's start-up
+is `bench_pipe.Startup`)."""
 
 from __future__ import annotations
 
 import io
-import subprocess
-import sys
 
 from smtlib_planner.scene.generate import random_scene
 
@@ -50,10 +49,3 @@ class Plan:
         from smtlib_planner.solvers.grid import solve_grid
 
         solve_grid(self.scene._replace(segments=self.scene.segments - 1))
-
-
-class Startup:
-    timeout = 60
-
-    def time_version(self) -> None:
-        subprocess.run([sys.executable, "-m", "smtlib_planner", "--version"], check=True, capture_output=True)

@@ -10,7 +10,7 @@ import tempfile
 def scene_text(boxes: int, named: bool, quoted: bool = True, seed: int | None = None) -> str:
     """A scene of `boxes` 2 x 2 boxes at random in 100,000^2, each named `box-I` when
     `named`: double-quoted as `Scene.to_yaml` writes a name, or plain (`quoted` False).
-    Also the scene of `benchmarks/read_memory.py` and `read_named.py`."""
+    Also the scene of the 10^6-box record (`benchmarks/records/history/read-memory.txt`)."""
     rng = random.Random(boxes if seed is None else seed)
     lines = [
         "space: [100000, 100000]",
