@@ -134,3 +134,17 @@ def test_the_pages_the_readme_names_exist() -> None:
     assert all((ROOT / name).exists() for name in named), sorted(n for n in named if not (ROOT / n).exists())
     for image in re.findall(r"\]\((docs/[\w-]+\.png)\)", text):
         assert (ROOT / image).exists(), image
+
+
+def test_the_path_of_one_solve_is_at_most_twelve_hops_through_modules_that_exist() -> None:
+    """docs/development.md's hop list of `planc --solve`: 12 hops or fewer, each naming
+    files of the package that exist."""
+    import re
+
+    text = (ROOT / "docs" / "development.md").read_text()
+    section = text.split("One `planc --solve scene.yaml` call, hop by hop", 1)[1].split("\n\n", 2)[1]
+    hops = re.findall(r"^(\d+)\. ", section, flags=re.M)
+    assert hops == [str(i) for i in range(1, len(hops) + 1)] and 5 <= len(hops) <= 12, hops
+    named = set(re.findall(r"`((?:[a-z_]+/)?[a-z_]+\.py)`", section))
+    missing = [p for p in named if not (ROOT / "smtlib_planner" / p).exists()]
+    assert named and not missing, missing
