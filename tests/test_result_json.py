@@ -124,3 +124,17 @@ if __name__ == "__main__" and sys.argv[1:] == ["--write"]:
     made = {name: printed(stem, given) for name, stem, given in cases()}
     RECORD.write_text(json.dumps({"versions": versions(), "cases": made}, indent=1) + "\n")
     print(f"wrote {RECORD.relative_to(ROOT)}: {len(made)} cases")
+
+
+def test_a_report_reads_by_key_as_its_json_form_has_it() -> None:
+    from smtlib_planner.planner.runner import Result
+
+    text = _record()["cases"]["sealed-room-explain"]
+    result = Result.from_dict(json.loads(text), _scene("sealed-room"))
+    assert result.explain is not None and result.blocking
+    shown = json.loads(text)["explain"]
+    assert {key: result.explain[key] for key in shown} == shown  # `limits`' keys too
+    assert result.blocking[0]["index"] == result.blocking[0].index == result.blocking[0][0]
+    assert result.explain.get("no such key", "none") == "none"
+    with pytest.raises(KeyError):
+        result.explain["limits"]  # an attribute, not a key of the JSON form

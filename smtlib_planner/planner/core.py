@@ -13,8 +13,6 @@
 
 from __future__ import annotations
 
-from dataclasses import replace
-
 from ..errors import SolverError
 from ..scene.model import Scene
 from ..solvers.base import Adapter, Job
@@ -97,7 +95,7 @@ def _minimized(scene: Scene, options: PlanOptions, adapter: Adapter, plan: Resol
         loaded = decider.loader.report(decider.rounds) if decider.loader else None
     report = result.minimize
     if report is not None:
-        report = replace(report, seconds=round(spent.since(), 6), mode=plan.minimize_mode)
+        report = report._replace(seconds=round(spent.since(), 6), mode=plan.minimize_mode)
     return result.timed(**spent.seconds)._replace(minimize=report, strategy=plan.strategy, lazy=loaded)
 
 

@@ -4,42 +4,46 @@ back from it (`from_dict`), so JSON exists only at the edge (`Result.to_dict`,
 
 `Lazy` (how the lazy strategy went), `Goal` and `Minimized` (`--minimize`), `Blocking` and
 `Explained` (`--explain`), `Times` (seconds per phase).  The smoothing report is
-`smooth.Smoothed`.  Each reads like the dict it prints as well (`report["rounds"]`), as
-the Python API has always offered.
+`smooth.Smoothed`.  Each reads like the dict it prints as well (`report["rounds"]`, `keyed`),
+as the Python API has always offered.
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterator, Mapping
-from dataclasses import dataclass, field, fields
 from fractions import Fraction
 from types import MappingProxyType
-from typing import Any
+from typing import Any, NamedTuple
 
 from ..numbers import Num, exact, json_number
 
 
-class Keyed:
-    """A report read by key as well as by attribute (`report["mode"]`): the fields that
-    its JSON form has."""
+def keyed(cls: Any) -> Any:
+    """A report class (a NamedTuple) read by key as well as by attribute and position
+    (`report["mode"]`, `report.mode`): a key is a field its JSON form has.  A decorator,
+    not a base class: a NamedTuple takes none (and `dataclasses` costs start-up)."""
 
-    def to_dict(self) -> dict[str, Any]:  # pragma: no cover - every report has its own
-        raise NotImplementedError
-
-    def __getitem__(self, key: str) -> Any:
-        if key not in self.to_dict():
+    def item(self: Any, key: Any) -> Any:
+        if not isinstance(key, str):
+            return tuple.__getitem__(self, key)
+        shown = self.to_dict()
+        if key not in shown:
             raise KeyError(key)
-        return getattr(self, key)
+        return getattr(self, key) if hasattr(type(self), key) else shown[key]  # `Explained.limits`' keys
 
-    def get(self, key: str, default: Any = None) -> Any:
+    def get(self: Any, key: str, default: Any = None) -> Any:
         try:
-            return self[key]
+            return item(self, key)
         except KeyError:
             return default
 
+    cls.__getitem__ = item
+    cls.get = get
+    return cls
 
-@dataclass(frozen=True)
-class Lazy(Keyed):
+
+@keyed
+class Lazy(NamedTuple):
     """How the lazy strategy went: questions asked, obstacles loaded of all, its policy."""
 
     rounds: int
@@ -48,15 +52,15 @@ class Lazy(Keyed):
     policy: str
 
     def to_dict(self) -> dict[str, Any]:
-        return {f.name: getattr(self, f.name) for f in fields(self)}
+        return dict(self._asdict())
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> Lazy:
         return cls(int(data["rounds"]), int(data["obstacles"]), int(data["of"]), str(data["policy"]))
 
 
-@dataclass(frozen=True)
-class Goal(Keyed):
+@keyed
+class Goal(NamedTuple):
     """One minimised goal: its optimum (exact), the solves it took, what proves it optimal."""
 
     value: Num
@@ -76,8 +80,8 @@ class Goal(Keyed):
         return cls(exact(Fraction(str(data["value"]))), int(data["solves"]), data.get("proof"))
 
 
-@dataclass(frozen=True)
-class Minimized(Keyed):
+@keyed
+class Minimized(NamedTuple):
     """`--minimize`: each goal in the order it was optimised, the seconds of every solve
     and whether one incremental solver answered them ("incremental") or fresh ones."""
 
@@ -107,11 +111,11 @@ class Minimized(Keyed):
         return cls(goals, data.get("seconds"), data.get("mode"))
 
 
-@dataclass(frozen=True)
-class Blocking(Keyed):
+@keyed
+class Blocking(NamedTuple):
     """One obstacle of an irreducible blocking set: its index in the scene, name and box."""
 
-    index: int
+    index: int  # type: ignore[assignment]  # the field, in place of tuple.index
     lo: tuple[Num, ...]
     hi: tuple[Num, ...]
     name: str | None = None
@@ -135,8 +139,8 @@ class Blocking(Keyed):
         return cls(index, point("lo"), point("hi"), data.get("name"))
 
 
-@dataclass(frozen=True)
-class Explained(Keyed):
+@keyed
+class Explained(NamedTuple):
     """How a blocking set was found and checked, and what the grid planner says of the
     limits (`fewest_segments`, `shortest_length`, `note`; empty when it cannot say)."""
 
@@ -144,16 +148,11 @@ class Explained(Keyed):
     checked: str
     checks: int
     candidates: int
-    limits: Mapping[str, Any] = field(default_factory=lambda: MappingProxyType({}))
+    limits: Mapping[str, Any] = MappingProxyType({})
 
     def to_dict(self) -> dict[str, Any]:
         out = {"method": self.method, "checked": self.checked, "checks": self.checks}
         return {**out, "candidates": self.candidates, **self.limits}
-
-    def __getitem__(self, key: str) -> Any:
-        if key in self.limits:
-            return self.limits[key]
-        return super().__getitem__(key)
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> Explained:

@@ -18,13 +18,12 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any, NamedTuple
 
 from ..numbers import Num, exact, json_number
 from ..scene.model import Scene
-from .reports import Keyed
+from .reports import keyed
 
 Point = tuple[Num, ...]
 SAMPLES = 512  # per arc: the bound is the sampled least distance minus (pi / 4) r / SAMPLES
@@ -38,8 +37,8 @@ class Arc(NamedTuple):
     end: Point
 
 
-@dataclass(frozen=True)
-class Smoothed(Keyed):
+@keyed
+class Smoothed(NamedTuple):
     """The smoothing report: an arc at each turn, what the smoothed path keeps and its length."""
 
     arcs: tuple[Arc, ...]
