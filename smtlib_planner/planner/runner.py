@@ -6,7 +6,7 @@ import time
 from collections.abc import Mapping
 from fractions import Fraction
 from types import MappingProxyType
-from typing import Any, NamedTuple
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 from ..errors import GridTooLarge, SolverError
 from ..numbers import Num, exact, json_number
@@ -17,7 +17,9 @@ from ..solvers.base import Adapter, Answer, Job
 from .path import answer_path, length, tidy, violations
 from .presolve import presolve as presolve_scene
 from .reports import Blocking, Explained, Lazy, Minimized, Times
-from .smooth import Smoothed
+
+if TYPE_CHECKING:
+    from .smooth import Smoothed
 
 PRESOLVE = "presolve"  # the result's `solver` when the presolve answered and no solver ran
 
@@ -183,6 +185,12 @@ def _json(value: Any) -> Any:
     return value
 
 
+def _smoothed(data: Any) -> Smoothed:
+    from .smooth import Smoothed  # imported when a result has one: not on every plan's path
+
+    return Smoothed.from_dict(data)
+
+
 def _mapping(value: Any) -> Mapping[str, str]:
     return MappingProxyType({str(k): str(v) for k, v in value.items()})
 
@@ -190,7 +198,7 @@ def _mapping(value: Any) -> Mapping[str, str]:
 _READ: dict[str, Any] = {  # each report read back from its JSON form
     "strategy": str, "chosen": str, "encoding": str, "unsat_checked": str,
     "lazy": Lazy.from_dict, "minimize": Minimized.from_dict, "explain": Explained.from_dict,
-    "agreement": _mapping, "skipped": _mapping, "smooth": Smoothed.from_dict,
+    "agreement": _mapping, "skipped": _mapping, "smooth": lambda data: _smoothed(data),
     "blocking": lambda items: tuple(Blocking.from_dict(b) for b in items),
 }  # fmt: skip
 
