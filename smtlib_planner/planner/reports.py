@@ -3,14 +3,14 @@ back from it (`from_dict`), so JSON exists only at the edge (`Result.to_dict`,
 `Result.from_dict`), and nothing downstream turns text back into numbers.
 
 `Lazy` (how the lazy strategy went), `Goal` and `Minimized` (`--minimize`), `Blocking` and
-`Explained` (`--explain`), `Times` (seconds per phase).  The smoothing report is
+`Explained` (`--explain`); seconds per phase are `timings.Times`.  The smoothing report is
 `smooth.Smoothed`.  Each reads like the dict it prints as well (`report["rounds"]`, `keyed`),
 as the Python API has always offered.
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Mapping
+from collections.abc import Mapping
 from fractions import Fraction
 from types import MappingProxyType
 from typing import Any, NamedTuple
@@ -161,36 +161,3 @@ class Explained(NamedTuple):
         return cls(
             str(data["method"]), str(data["checked"]), int(data["checks"]), int(data["candidates"]), limits
         )
-
-
-TIMES = ("compile", "solve", "total", "explain")  # the order of `time`'s keys
-
-
-class Times(Mapping[str, float]):
-    """Seconds per phase, frozen: compile and solve (summed over a plan's solves), `total`
-    the whole call, `explain`; printed in that order, then any other phase."""
-
-    __slots__ = ("_seconds",)
-
-    def __init__(self, seconds: Mapping[str, float] | None = None) -> None:
-        self._seconds = dict(seconds or {})
-
-    def __getitem__(self, phase: str) -> float:
-        return self._seconds[phase]
-
-    def __iter__(self) -> Iterator[str]:
-        return iter(self._seconds)
-
-    def __len__(self) -> int:
-        return len(self._seconds)
-
-    def __repr__(self) -> str:
-        return f"Times({self._seconds!r})"
-
-    def added(self, **seconds: float) -> Times:
-        """These times with `seconds` added (or replaced)."""
-        return Times({**self._seconds, **seconds})
-
-    def to_dict(self) -> dict[str, float]:
-        known = [k for k in TIMES if k in self._seconds] + [k for k in self._seconds if k not in TIMES]
-        return {k: round(self._seconds[k], 6) for k in known}

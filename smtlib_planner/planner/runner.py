@@ -16,9 +16,10 @@ from ..smt.formula import Problem
 from ..solvers.base import Adapter, Answer, Job
 from .path import answer_path, length, tidy, violations
 from .presolve import presolve as presolve_scene
-from .reports import Blocking, Explained, Lazy, Minimized, Times
+from .timings import Times
 
-if TYPE_CHECKING:
+if TYPE_CHECKING:  # the reports' modules are imported by what makes or reads a report
+    from .reports import Blocking, Explained, Lazy, Minimized
     from .smooth import Smoothed
 
 PRESOLVE = "presolve"  # the result's `solver` when the presolve answered and no solver ran
@@ -163,7 +164,7 @@ class Result(_Fields):
         raw = data.get("path_exact") or data.get("path")
         path = None if raw is None else [tuple(exact(Fraction(str(v))) for v in p) for p in raw]
         reports: dict[str, Any] = {}
-        for key, read in _READ.items():
+        for key, read in _readers().items():
             if data.get(key) is not None:
                 reports[key] = read(data[key])
         times = {str(k): float(v) for k, v in (data.get("time") or {}).items()}
@@ -185,22 +186,21 @@ def _json(value: Any) -> Any:
     return value
 
 
-def _smoothed(data: Any) -> Smoothed:
-    from .smooth import Smoothed  # imported when a result has one: not on every plan's path
-
-    return Smoothed.from_dict(data)
-
-
 def _mapping(value: Any) -> Mapping[str, str]:
     return MappingProxyType({str(k): str(v) for k, v in value.items()})
 
 
-_READ: dict[str, Any] = {  # each report read back from its JSON form
-    "strategy": str, "chosen": str, "encoding": str, "unsat_checked": str,
-    "lazy": Lazy.from_dict, "minimize": Minimized.from_dict, "explain": Explained.from_dict,
-    "agreement": _mapping, "skipped": _mapping, "smooth": lambda data: _smoothed(data),
-    "blocking": lambda items: tuple(Blocking.from_dict(b) for b in items),
-}  # fmt: skip
+def _readers() -> dict[str, Any]:
+    """Each report read back from its JSON form."""
+    from .reports import Blocking, Explained, Lazy, Minimized
+    from .smooth import Smoothed
+
+    return {
+        "strategy": str, "chosen": str, "encoding": str, "unsat_checked": str,
+        "lazy": Lazy.from_dict, "minimize": Minimized.from_dict, "explain": Explained.from_dict,
+        "agreement": _mapping, "skipped": _mapping, "smooth": Smoothed.from_dict,
+        "blocking": lambda items: tuple(Blocking.from_dict(b) for b in items),
+    }  # fmt: skip
 
 
 def run(

@@ -1,5 +1,6 @@
-"""A plan's seconds per phase, summed as they are lapped: the one place where the
-orchestration (`core`) and the lazy loop add up times, instead of sums kept by hand."""
+"""A plan's seconds per phase: `Timings`, summed as they are lapped (the one place where
+the orchestration, `core`, and the lazy loop add up times, instead of sums kept by hand),
+and `Times`, the frozen mapping a result reports."""
 
 from __future__ import annotations
 
@@ -35,3 +36,36 @@ class Timings:
 
     def since(self) -> float:
         return time.perf_counter() - self.started
+
+
+TIMES = ("compile", "solve", "total", "explain")  # the order of `time`'s keys
+
+
+class Times(Mapping[str, float]):
+    """Seconds per phase, frozen: compile and solve (summed over a plan's solves), `total`
+    the whole call, `explain`; printed in that order, then any other phase."""
+
+    __slots__ = ("_seconds",)
+
+    def __init__(self, seconds: Mapping[str, float] | None = None) -> None:
+        self._seconds = dict(seconds or {})
+
+    def __getitem__(self, phase: str) -> float:
+        return self._seconds[phase]
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._seconds)
+
+    def __len__(self) -> int:
+        return len(self._seconds)
+
+    def __repr__(self) -> str:
+        return f"Times({self._seconds!r})"
+
+    def added(self, **seconds: float) -> Times:
+        """These times with `seconds` added (or replaced)."""
+        return Times({**self._seconds, **seconds})
+
+    def to_dict(self) -> dict[str, float]:
+        known = [k for k in TIMES if k in self._seconds] + [k for k in self._seconds if k not in TIMES]
+        return {k: round(self._seconds[k], 6) for k in known}
