@@ -39,6 +39,31 @@ def test_lazy_answers_as_the_grid_planner_on_random_scenes(solver: str, encoding
     assert statuses == {"sat", "unsat"}
 
 
+@pytest.mark.parametrize(("budget", "share"), [(1, None), (2, None), (None, 0.05)])
+def test_a_lazy_solve_past_its_budget_loads_every_obstacle_and_answers_as_the_grid(
+    monkeypatch: pytest.MonkeyPatch, budget: int | None, share: float | None
+) -> None:
+    """Past `BUDGET` rounds (or `SHARE` of the obstacles joined) every obstacle left joins
+    at once, in the same solver: the answers stay the grid planner's, paths checked."""
+    from smtlib_planner.planner import lazy
+
+    monkeypatch.setattr(lazy, "BUDGET", budget)
+    monkeypatch.setattr(lazy, "SHARE", share)
+    rng = random.Random(20261221)
+    loaded_all = 0
+    scenes = [random_case(rng) for _ in range(30)]  # every kind, sat and unsat
+    scenes += [small_boxes_scene(160, 128, n, seed) for seed in range(6) for n in (8, 12)]  # many rounds
+    for scene in scenes:
+        result = solve_lazy(scene, "yices", timeout=60)
+        assert result.status == solve_grid(scene).status, scene
+        if result.path is not None:
+            assert violations(scene, result.path) == []
+        info = result.extra["lazy"]
+        assert info["rounds"] <= (budget or 10**9) + 1 or share is not None
+        loaded_all += info["obstacles"] == info["of"] and info["rounds"] > 1
+    assert loaded_all > 0  # the fall-back happened
+
+
 @pytest.mark.parametrize("policy", POLICIES)
 def test_each_policy_adds_only_what_it_needs(policy: str) -> None:
     scene = small_boxes_scene(320, 512, 14, 1)

@@ -44,6 +44,10 @@ POLICIES = ("auto", "hit", "near")
 POLICY = "auto"  # by measurement: benchmarks/lazy_policy.py
 DENSE = 2.0  # `auto`: `hit` where the zones cover the space this many times over, else `near`
 REACH = 40  # `near`: around a hit zone, 1/REACH of the space's longest side (at least 2d)
+# After this many rounds, or once this share of the obstacles has joined, every obstacle
+# left joins at once (in the same solver): a worst case near the full formula's (None: never)
+BUDGET: int | None = None
+SHARE: float | None = None
 
 
 class Zones:
@@ -185,6 +189,8 @@ class Loader:
         self.reach = max(int(2 * Fraction(scene.clearance) * k), int(max(scene.space) * k) // REACH)
         self.active: set[int] = set()
         self.compile_seconds = 0.0
+        self.rounds = 0  # candidate paths seen
+        self.budget, self.share = BUDGET, SHARE
 
     def first(self) -> list[Node]:
         """Formula (5) for the zones the monotone routes meet (and their neighbours)."""
@@ -198,11 +204,18 @@ class Loader:
             return None
         if not hit - self.active:
             raise SolverError(f"solver {name} returned a path through an obstacle it was given")
-        return self._add(hit)
+        self.rounds += 1
+        nodes = self._add(hit)
+        out_of_budget = self.budget is not None and self.rounds >= self.budget
+        if out_of_budget or (
+            self.share is not None and len(self.active) >= self.share * len(self.scene.obstacles)
+        ):
+            nodes += self._add(set(range(len(self.scene.obstacles))) - self.active, grow=False)
+        return nodes
 
-    def _add(self, new: set[int]) -> list[Node]:
+    def _add(self, new: set[int], grow: bool = True) -> list[Node]:
         t0 = time.perf_counter()
-        if self.policy == "near" and new:
+        if grow and self.policy == "near" and new:
             new |= self.zones.near(new, self.reach)
         new -= self.active
         self.active |= new
