@@ -3,7 +3,7 @@ runs planc: one `planc --solve` process per problem, wall clock, start-up includ
 best of ROUNDS runs taken in turn (default, full, lazy, default, ...), every status
 checked to agree.
 
-    python benchmarks/default_end_to_end.py measure MAPS_FOLDER [VARIANT=JSON ...] > OUT.tsv
+    python benchmarks/default_end_to_end.py measure MAPS_FOLDER [--maps-only] [VARIANT=JSON ...] > OUT.tsv
     python benchmarks/default_end_to_end.py table OUT.tsv [HELD_OUT_MAPS] > OUT.md
 
 The problems: per Moving AI map of the folder (its `.map` and `-random-1.scen`), the two of
@@ -14,7 +14,9 @@ random, warehouse, empty), or gen3d.
 
 A VARIANT is a candidate default measured beside the three: `NAME={"module.CONSTANT":
 value, ...}` sets planc's constants in the process before it runs (e.g.
-`budget4={"smtlib_planner.planner.lazy.BUDGET": 4}`), with the strategy left to `auto`.
+`budget4={"smtlib_planner.planner.lazy.BUDGET": 4}`), with the strategy left to `auto`;
+`"checkout": PATH` runs another checkout of planc instead (`git worktree add PATH REV`),
+and `"flags": [...]` adds flags (`["--strategy", "full"]`).
 
 `table` sums per family and in all, with default / min(full, lazy) per problem, per
 family and in total (and each variant's); with HELD_OUT_MAPS (comma-separated names) the
@@ -57,7 +59,7 @@ def kind(name: str) -> str:
     return next((k for prefix, k in KINDS.items() if name.startswith(prefix)), "other")
 
 
-def problems(folder: Path) -> list[tuple[str, str, str, object]]:
+def problems(folder: Path, maps_only: bool = False) -> list[tuple[str, str, str, object]]:
     """(family, map, label, scene) of every problem (see the module doc)."""
     out = []
     for path in sorted(folder.glob("*.map")):
@@ -68,36 +70,44 @@ def problems(folder: Path) -> list[tuple[str, str, str, object]]:
         step = max(1, len(listed) // 40)
         for _, label, scene in _questions("maps", path.stem, grid, listed[::step]):
             out.append((kind(path.stem), path.stem, label, scene))
-    for _, label, scene in corpus("validate", "gen3d"):
-        out.append(("gen3d", "gen3d", label, scene))
+    if not maps_only:
+        for _, label, scene in corpus("validate", "gen3d"):
+            out.append(("gen3d", "gen3d", label, scene))
     return out
 
 
-def wall(argv: list[str]) -> tuple[float, str]:
+def wall(argv: list[str], checkout: str | None = None) -> tuple[float, str]:
+    env = planc_env()
+    if checkout is not None:
+        env["PYTHONPATH"] = checkout
     t0 = time.perf_counter()
-    done = subprocess.run(argv, capture_output=True, text=True, env=planc_env(), cwd=ROOT)
+    done = subprocess.run(argv, capture_output=True, text=True, env=env, cwd=ROOT)
     seconds = time.perf_counter() - t0
     if done.returncode not in (0, 1):
         raise SystemExit(f"{argv}: exit {done.returncode}: {done.stderr[-400:]}")
     return seconds, json.loads(done.stdout)["status"]
 
 
-def measure(folder: Path, variants: dict[str, dict[str, object]]) -> None:
-    runs = {name: ("{}", flags) for name, flags in STRATEGIES.items()}
-    runs.update({name: (json.dumps(setting), []) for name, setting in variants.items()})
+def measure(folder: Path, variants: dict[str, dict[str, object]], maps_only: bool = False) -> None:
+    runs: dict[str, tuple[str, list[str], str | None]] = {
+        name: ("{}", flags, None) for name, flags in STRATEGIES.items()
+    }
+    for name, given in variants.items():
+        setting = {k: v for k, v in given.items() if k not in ("checkout", "flags")}
+        runs[name] = (json.dumps(setting), list(given.get("flags", [])), given.get("checkout"))  # type: ignore[arg-type]
     writer = csv.writer(sys.stdout, delimiter="\t", lineterminator="\n")
     writer.writerow(["family", "map", "problem", "obstacles", "status", *runs])
     with tempfile.TemporaryDirectory() as tmp:
-        for family, name, label, scene in problems(folder):
+        for family, name, label, scene in problems(folder, maps_only):
             path = os.path.join(tmp, "scene.yaml")
             Path(path).write_text(scene.to_yaml(), encoding="utf-8")  # type: ignore[attr-defined]
             best = dict.fromkeys(runs, float("inf"))
             statuses = set()
             for _ in range(ROUNDS):
-                for run, (setting, flags) in runs.items():
+                for run, (setting, flags, checkout) in runs.items():
                     argv = [sys.executable, "-c", PROBE, setting, "--solve", "--solver", "yices",
                             "--format", "json", *flags, path]  # fmt: skip
-                    seconds, status = wall(argv)
+                    seconds, status = wall(argv, checkout)
                     best[run] = min(best[run], seconds)
                     statuses.add(status)
             if len(statuses) != 1:
@@ -150,10 +160,10 @@ def table(path: str, held_out: set[str] | None) -> None:
 def main() -> None:
     if len(sys.argv) >= 3 and sys.argv[1] == "measure":
         variants = {}
-        for item in sys.argv[3:]:
+        for item in (a for a in sys.argv[3:] if a != "--maps-only"):
             name, _, setting = item.partition("=")
             variants[name] = json.loads(setting)
-        measure(maps_folder(sys.argv[2:3]), variants)
+        measure(maps_folder(sys.argv[2:3]), variants, "--maps-only" in sys.argv)
     elif len(sys.argv) >= 3 and sys.argv[1] == "table":
         table(sys.argv[2], set(sys.argv[3].split(",")) if len(sys.argv) > 3 else None)
     else:

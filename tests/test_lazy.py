@@ -13,7 +13,7 @@ from helpers import planc
 from smtlib_planner import api
 from smtlib_planner.errors import UsageError
 from smtlib_planner.experiments.selftest import random_case
-from smtlib_planner.planner.lazy import POLICIES, Zones, routes, solve_lazy
+from smtlib_planner.planner.lazy import POLICIES, ArrayZones, ListZones, Zones, routes, solve_lazy
 from smtlib_planner.planner.path import hits, violations
 from smtlib_planner.scene.generate import random_scene, small_boxes_scene
 from smtlib_planner.scene.model import Box
@@ -76,16 +76,33 @@ def test_each_policy_adds_only_what_it_needs(policy: str) -> None:
     assert info["obstacles"] < 512  # not every obstacle was needed
 
 
-def test_the_zone_index_meets_what_the_validator_meets() -> None:
-    """`Zones.hit` (numpy, for the refinement) and `path.hits` (the validator's) agree."""
+INDEXES = [ListZones, ArrayZones]
+
+
+@pytest.mark.parametrize("index_class", INDEXES)
+def test_the_zone_index_meets_what_the_validator_meets(index_class: type) -> None:
+    """`Zones.hit` (plain Python or numpy, for the refinement) and `path.hits` (the
+    validator's) agree, on the routes and on random paths."""
     rng = random.Random(7)
     for _ in range(60):
         scene = random_case(rng)
-        index = Zones(scene, 1 if scene.domain == "int" else scene.denominator())
+        index = index_class(scene, 1 if scene.domain == "int" else scene.denominator())
         zones = scene.zones()
-        for route in routes(scene):
+        paths = [*routes(scene), *(_random_path(rng, scene) for _ in range(5))]
+        for route in paths:
             expected = {j for p, q in itertools.pairwise(route) for j in hits(p, q, zones)}
             assert index.hit(route) == expected
+
+
+def _random_path(rng: random.Random, scene: object) -> list[tuple]:
+    """Axis-parallel segments from the start, at grid points and halves of the space."""
+    point = list(scene.start)  # type: ignore[attr-defined]
+    path = [tuple(point)]
+    for _ in range(rng.randint(1, 6)):
+        axis = rng.randrange(len(point))
+        point[axis] = rng.randint(0, 2 * int(scene.space[axis])) / 2  # type: ignore[attr-defined]
+        path.append(tuple(point))
+    return path
 
 
 def test_strategy_on_the_api_and_the_command_line() -> None:
@@ -150,7 +167,8 @@ def test_a_path_between_the_scenes_grid_points_is_refined_too(solver: str) -> No
     assert result.path is not None and violations(scene, result.path) == []
 
 
-def test_the_near_zones_are_those_a_plain_search_finds() -> None:
+@pytest.mark.parametrize("index_class", INDEXES)
+def test_the_near_zones_are_those_a_plain_search_finds(index_class: type) -> None:
     """`Zones.near` (a slab along x, then exact tests) against every zone tested by hand:
     narrow and wide zones, flat ones, numbers past int64 (object arrays)."""
     rng = random.Random(4)
@@ -166,7 +184,7 @@ def test_the_near_zones_are_those_a_plain_search_finds() -> None:
                 space=(big + 100,) * dim, start=(big,) * dim, goal=(big + 100,) * dim,
                 obstacles=tuple(boxes), clearance=rng.choice([0, 1]),
             )  # fmt: skip
-            index = Zones(scene, 1)
+            index = index_class(scene, 1)
             zones = scene.zones()
             picked = set(rng.sample(range(len(boxes)), rng.randint(1, len(boxes))))
             reach = rng.choice([0, 2, 10])
@@ -189,7 +207,16 @@ def test_auto_takes_hit_where_zones_pile_up_and_near_among_small_boxes() -> None
 
     piled = random_scene((160, 160, 160), 64, 14, 0)  # the paper's large boxes: 2.7 times over
     boxes = small_boxes_scene(640, 512, 18, 0)  # 0.06
-    assert Zones(piled, 1).cover(piled) >= DENSE > Zones(boxes, 1).cover(boxes)
+    for index in INDEXES:
+        assert index(piled, 1).cover(piled) >= DENSE > index(boxes, 1).cover(boxes)
+        assert index(boxes, 1).cover(boxes) == pytest.approx(ArrayZones(boxes, 1).cover(boxes))
+        empty = boxes._replace(obstacles=())
+        assert index(empty, 1).cover(empty) == 0
     assert Loader(piled, SHARED).policy == "hit" and Loader(boxes, SHARED).policy == "near"
-    empty = boxes._replace(obstacles=())
-    assert Zones(empty, 1).cover(empty) == 0
+
+
+def test_the_index_is_plain_python_below_arrays_from_and_numpy_from_there() -> None:
+    from smtlib_planner.planner.lazy import ARRAYS_FROM
+
+    small, large = small_boxes_scene(640, ARRAYS_FROM - 1, 8, 0), small_boxes_scene(640, ARRAYS_FROM, 8, 0)
+    assert type(Zones(small, 1)) is ListZones and type(Zones(large, 1)) is ArrayZones

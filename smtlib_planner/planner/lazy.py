@@ -50,8 +50,112 @@ BUDGET: int | None = None
 SHARE: float | None = None
 
 
+ARRAYS_FROM = 4000  # zones from which the index is numpy's (its import costs a lazy solve 0.05 s)
+
+
 class Zones:
-    """Every obstacle's open clearance zone as integer arrays (the scene scaled by `k`)."""
+    """Every obstacle's open clearance zone, in integers (the scene scaled by `k`), indexed
+    for the questions of the lazy loop: which zones a path meets (`hit`), which meet the
+    zones given grown by a reach (`near`), how many times over they cover the space.
+
+    `Zones(scene, k)` is a `ListZones` (plain Python, a sorted slab along x) below
+    ARRAYS_FROM zones, an `ArrayZones` (numpy) from there: both answer alike."""
+
+    k: int
+
+    def __new__(cls, scene: Scene, k: int) -> Zones:
+        if cls is Zones:
+            cls = ArrayZones if len(scene.obstacles) >= ARRAYS_FROM else ListZones
+        return object.__new__(cls)
+
+    def hit(self, path: list[Point]) -> set[int]:  # pragma: no cover - each index has its own
+        """The zones `path` meets."""
+        raise NotImplementedError
+
+    def near(self, indices: set[int], reach: int) -> set[int]:  # pragma: no cover
+        """The zones meeting one of `indices` grown by `reach` (scaled units) on every side."""
+        raise NotImplementedError
+
+    def cover(self, scene: Scene) -> float:  # pragma: no cover
+        """How many times over the zones cover the space (see `ArrayZones.cover`)."""
+        raise NotImplementedError
+
+    def on_routes(self, scene: Scene) -> set[int]:
+        """The zones the monotone routes from start to goal meet (a first batch)."""
+        return set().union(*(self.hit(route) for route in routes(scene)))
+
+    def _span(self, p: Point, q: Point) -> tuple[list[int], list[int]]:
+        """The closed segment p -> q's span per axis, [a, b] scaled: it meets the open
+        zone (lo, hi), for integers lo, hi, where floor(a) < hi and ceil(b) > lo (a path's
+        coordinates are any rationals, the zones' are multiples of 1/k)."""
+        a = [math.floor(Fraction(min(u, v)) * self.k) for u, v in zip(p, q, strict=True)]
+        b = [math.ceil(Fraction(max(u, v)) * self.k) for u, v in zip(p, q, strict=True)]
+        return a, b
+
+
+class ListZones(Zones):
+    """The zones as tuples of Python ints; each question tests the zones whose low x lies
+    in a slab found by bisection (zones no wider along x than `width`), and the wide ones."""
+
+    def __init__(self, scene: Scene, k: int) -> None:
+        import bisect
+
+        self.bisect = bisect
+        self.k = k
+        self.lo: list[tuple[int, ...]] = []
+        self.hi: list[tuple[int, ...]] = []
+        for zl, zh in scene.zones():
+            self.lo.append(tuple(_up(v, k) for v in zl))
+            self.hi.append(tuple(_up(v, k) for v in zh))
+        self.real = [
+            all(a < b for a, b in zip(zl, zh, strict=True)) for zl, zh in zip(self.lo, self.hi, strict=True)
+        ]
+        widths = sorted(zh[0] - zl[0] for zl, zh in zip(self.lo, self.hi, strict=True))
+        self.width = max(4 * widths[len(widths) // 2], 1) if widths else 1
+        narrow = [
+            i for i, (zl, zh) in enumerate(zip(self.lo, self.hi, strict=True)) if zh[0] - zl[0] <= self.width
+        ]
+        self.order = sorted(narrow, key=lambda i: self.lo[i][0])
+        self.starts = [self.lo[i][0] for i in self.order]
+        self.wide = [i for i in range(len(self.lo)) if self.hi[i][0] - self.lo[i][0] > self.width]
+
+    def _meeting(self, low: list[int], high: list[int]) -> list[int]:
+        """The real zones (lo, hi) with lo < high and hi > low on every axis."""
+        first = self.bisect.bisect_right(self.starts, low[0] - self.width)
+        last = self.bisect.bisect_left(self.starts, high[0])
+        lo, hi, real = self.lo, self.hi, self.real
+        dim = len(low)
+        return [
+            i for i in itertools.chain(self.order[first:last], self.wide)
+            if real[i] and all(hi[i][x] > low[x] and lo[i][x] < high[x] for x in range(dim))
+        ]  # fmt: skip
+
+    def hit(self, path: list[Point]) -> set[int]:
+        found: set[int] = set()
+        for p, q in itertools.pairwise(path):
+            found.update(self._meeting(*self._span(p, q)))
+        return found
+
+    def near(self, indices: set[int], reach: int) -> set[int]:
+        """The zones meeting one of `indices` grown by `reach` (scaled units) on every side."""
+        found: set[int] = set()
+        for i in indices:
+            found.update(self._meeting([v - reach for v in self.lo[i]], [v + reach for v in self.hi[i]]))
+        return found
+
+    def cover(self, scene: Scene) -> float:
+        """How many times over the zones cover the space (see `ArrayZones.cover`)."""
+        top = [int(Fraction(w) * self.k) for w in scene.space]
+        volume = math.prod(top)
+        total = 0
+        for zl, zh, real in zip(self.lo, self.hi, self.real, strict=True):
+            if real:
+                total += math.prod(max(min(h, t) - max(l, 0), 0) for l, h, t in zip(zl, zh, top, strict=True))
+        return total / volume if volume else 0.0
+
+
+class ArrayZones(Zones):
+    """The zones as integer arrays (numpy): each question tests every zone at once."""
 
     def __init__(self, scene: Scene, k: int) -> None:
         import numpy as np
@@ -77,19 +181,12 @@ class Zones:
         self.slabs: tuple[Any, Any, Any, Any] | None = None
 
     def met(self, p: Point, q: Point) -> Any:
-        """Mask of the zones the closed segment p -> q meets: per axis its span [a, b]
-        meets the open (lo, hi), which for integers lo, hi is floor(a) < hi and ceil(b) > lo
-        (a path's coordinates are any rationals, the zones' are multiples of 1/k)."""
-        a = [math.floor(Fraction(min(u, v)) * self.k) for u, v in zip(p, q, strict=True)]
-        b = [math.ceil(Fraction(max(u, v)) * self.k) for u, v in zip(p, q, strict=True)]
+        """Mask of the zones the closed segment p -> q meets (`Zones._span`)."""
+        a, b = self._span(p, q)
         mask: Any = self.real.copy()
         for axis in range(len(a)):
             mask &= (self.hi[:, axis] > a[axis]) & (self.lo[:, axis] < b[axis])
         return mask
-
-    def on_routes(self, scene: Scene) -> set[int]:
-        """The zones the monotone routes from start to goal meet (a first batch)."""
-        return set().union(*(self.hit(route) for route in routes(scene)))
 
     def hit(self, path: list[Point]) -> set[int]:
         import numpy as np
