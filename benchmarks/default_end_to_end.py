@@ -46,7 +46,11 @@ KINDS = {"Boston": "city", "Berlin": "city", "Paris": "city", "den": "game", "la
          "warehouse": "warehouse", "empty": "empty"}  # fmt: skip
 STRATEGIES = {"default": [], "full": ["--strategy", "full"], "lazy": ["--strategy", "lazy"]}
 PROBE = (
-    "import importlib, json, sys\n"
+    "import importlib, json, os, sys\n"
+    "root = os.environ.get('PLANC_CHECKOUT')\n"
+    "if root:  # that checkout, not the one an editable install's finder points to\n"
+    "    sys.meta_path[:] = [f for f in sys.meta_path if 'editable' not in repr(f)]\n"
+    "    sys.path.insert(0, root)\n"
     "for name, value in json.loads(sys.argv[1]).items():\n"
     "    module, _, attribute = name.rpartition('.')\n"
     "    setattr(importlib.import_module(module), attribute, value)\n"
@@ -79,7 +83,7 @@ def problems(folder: Path, maps_only: bool = False) -> list[tuple[str, str, str,
 def wall(argv: list[str], checkout: str | None = None) -> tuple[float, str]:
     env = planc_env()
     if checkout is not None:
-        env["PYTHONPATH"] = checkout
+        env["PLANC_CHECKOUT"] = checkout
     t0 = time.perf_counter()
     done = subprocess.run(argv, capture_output=True, text=True, env=env, cwd=ROOT)
     seconds = time.perf_counter() - t0

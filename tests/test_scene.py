@@ -354,8 +354,9 @@ FAST_CASES = {
 def test_a_long_flow_style_obstacle_list_reads_as_yaml_reads_it(
     case: str, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    """`compose`'s fast path for planc's own flow style: the same nodes (values and
-    positions), the same scene or the same located problems as the YAML parser."""
+    """`compose`'s fast paths for planc's own flow style (the obstacle block, and the whole
+    simple form): the same nodes (values and positions), the same scene or the same
+    located problems as the YAML parser."""
     from smtlib_planner.scene import compose
 
     def nodes(text: str):
@@ -367,12 +368,13 @@ def test_a_long_flow_style_obstacle_list_reads_as_yaml_reads_it(
     text = FAST_CASES[case]
     fast, fast_nodes = _outcome(text), nodes(text)
     monkeypatch.setattr(compose, "FAST_FROM", 10**9)
+    monkeypatch.setattr(compose, "simple_document", lambda text: None)  # YAML alone
     assert fast == _outcome(text)
     assert fast_nodes == nodes(text)
     monkeypatch.undo()
     tried = compose._fast_obstacles(text) is not None  # (a comment at column 0 ends the block:
     # the items after it give `obstacles` a value, and the whole file is read by YAML)
-    declined = ("a name", "a comment", "a blank line", "two indentations", "tabs", "an escaped name",
+    declined = ("a comment", "a blank line", "two indentations", "tabs", "an escaped name",
                 "a separator in a name")  # fmt: skip
     assert tried == (case not in declined)
 

@@ -33,6 +33,12 @@ def megabytes(text: str) -> int:
     return value
 
 
+def _pyyaml(result: dict[str, object]) -> str:
+    import yaml
+
+    return str(yaml.safe_dump(result, sort_keys=False, default_flow_style=None, width=100))
+
+
 def print_result(result: dict[str, object], fmt: str | None) -> None:
     """The result as YAML (the default) or JSON on stdout."""
     if fmt == "json":
@@ -40,9 +46,9 @@ def print_result(result: dict[str, object], fmt: str | None) -> None:
 
         text = json.dumps(result) + "\n"
     else:
-        import yaml
+        from ..text_yaml import dump
 
-        text = yaml.safe_dump(result, sort_keys=False, default_flow_style=None, width=100)
+        text = dump(result) or _pyyaml(result)  # PyYAML's text, without its import where it can
     with stdout_guard():
         sys.stdout.write(text)
         sys.stdout.flush()

@@ -10,11 +10,8 @@ import re
 from collections.abc import Mapping
 from typing import Any
 
-import yaml
-
 from ..errors import SceneError, SceneProblem
 
-_Loader: Any = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 NULL = frozenset(("", "~", "null", "Null", "NULL"))
 
 
@@ -104,8 +101,17 @@ _NUMBER = re.compile(_NUM)
 _WHOLE = r"(?:0|-?[1-9][0-9]{0,29})"
 _INT_ITEM = re.compile(
     rf"( +)- \{{lo: \[({_WHOLE}(?:, {_WHOLE})*)\], hi: \[({_WHOLE}(?:, {_WHOLE})*)\]"
-    r'(?:, name: "([^"\\]*)")?\}[ \t]*'
+    r'(?:, name: (?:"([^"\\]*)"|([A-Za-z0-9_][A-Za-z0-9_.+-]*)))?\}[ \t]*'
 )
+
+
+def _odd_name(match: re.Match[str]) -> bool:
+    """A name the patterns do not read as YAML does: a control character or a line
+    separator in a quoted one, or a plain `null` (YAML: no name at all)."""
+    quoted, plain = match.group(4), match.group(5)
+    return (quoted is not None and not quoted.isprintable()) or (plain is not None and plain in NULL)
+
+
 _BLOCK = re.compile(r"^obstacles:[ \t]*\n", re.MULTILINE)
 _BLOCK_END = re.compile(r"\n(?! )")  # the end of the last line that starts with a space
 _BLANK_INSIDE = re.compile(r"[ \t]*\n ")
@@ -134,8 +140,8 @@ def _fast_obstacles(text: str) -> tuple[str, int, YNode] | None:
         lines.pop()
     for k, line in enumerate(lines):
         whole = _INT_ITEM.fullmatch(line)
-        if whole is not None and whole.group(4) is not None and not whole.group(4).isprintable():
-            return None  # a control or line separator in a name: YAML's reading is not ours
+        if whole is not None and _odd_name(whole):
+            return None  # YAML's reading of the name is not ours
         match = whole or _ITEM.fullmatch(line)
         if match is None or (indent is not None and match.group(1) != indent):
             return None
@@ -183,14 +189,15 @@ class IntLine(YNode):
     is kept (no match object, no text: 10^6 boxes are read in a third of the memory); the
     nodes YAML would compose are rebuilt from the numbers when something asks for them."""
 
-    __slots__ = ("ints", "name")
+    __slots__ = ("ints", "name", "name_plain")
 
     def __init__(self, match: re.Match[str], line: int) -> None:  # line: 0-based
         indent = len(match.group(1))
         self.kind, self.tag, self.plain, self.line, self.col = "map", None, True, line + 1, indent + 3
         lo, hi = match.group(2).split(", "), match.group(3).split(", ")
         self.ints = (tuple(map(int, lo)), tuple(map(int, hi)))
-        self.name: str | None = match.group(4)
+        self.name_plain = match.group(5) is not None  # `name: wall-1`, not `name: "wall-1"`
+        self.name: str | None = match.group(5) if self.name_plain else match.group(4)
 
     @property
     def value(self) -> list[tuple[YNode, YNode]]:
@@ -206,9 +213,9 @@ class IntLine(YNode):
             pairs.append((_node("scalar", key, row, at), _node("seq", numbers, row, start)))
             at = col + 1  # past `], `
         if self.name is not None:
-            quoted = _node("scalar", self.name, row, at + len("name") + 2)
-            quoted.plain = False  # a quoted scalar: never null, a number or a bool
-            pairs.append((_node("scalar", "name", row, at), quoted))
+            named = _node("scalar", self.name, row, at + len("name") + 2)
+            named.plain = self.name_plain  # quoted: never null, a number or a bool
+            pairs.append((_node("scalar", "name", row, at), named))
         return pairs
 
 
@@ -243,8 +250,88 @@ def _node(kind: str, value: Any, line: int, col: int) -> YNode:
     return node
 
 
+_DECIMAL = r"-?[0-9]+(?:\.[0-9]+)?"
+_WORD = r"[A-Za-z0-9_.+][A-Za-z0-9_.+-]*|-[A-Za-z0-9_.+][A-Za-z0-9_.+-]*"  # a plain scalar of one token
+_VECTOR = rf"\[(?:{_DECIMAL}(?:, {_DECIMAL})*)?\]"
+_FIELD = rf"([a-z_]+): ({_VECTOR}|{_WORD})"  # an item of a flow mapping: `origin: [0, 0]`
+_KEY_LINE = re.compile(
+    rf"([a-z_]+):(?: (?:({_VECTOR})|\"([^\"\\]*)\"|({_WORD})|(\{{{_FIELD}(?:, {_FIELD})*\}})))?"
+)
+_FIELDS = re.compile(_FIELD)
+_VECTOR_ITEM = re.compile(_DECIMAL)
+
+
+def _vector_node(text: str, line: int, col: int) -> YNode:
+    """`[1, 2.5]` at `line`, `col` (1-based) as YAML composes it."""
+    items = [_node("scalar", m.group(), line, col + m.start()) for m in _VECTOR_ITEM.finditer(text)]
+    return _node("seq", items, line, col)
+
+
+def simple_document(text: str) -> YNode | None:
+    """The document's nodes, as YAML composes them, when it is in the simple form planc
+    writes (`Scene.to_yaml`, `planc import`): comment lines, `key: value` lines at the
+    margin (a number, a plain word, a double-quoted name without escapes, a list of
+    numbers), and `obstacles:` with its lines of `_INT_ITEM` or `_ITEM`; else None (YAML
+    reads it).  Read without PyYAML, whose import costs a small scene's solve a quarter
+    of its time; `tests/test_compose.py` holds the nodes to YAML's."""
+    if "\r" in text or "\t" in text or text.startswith("\ufeff"):
+        return None
+    lines = text.split("\n")
+    pairs: list[tuple[YNode, YNode]] = []
+    root: YNode | None = None
+    k = 0
+    while k < len(lines):
+        line = lines[k]
+        k += 1
+        if not line or (line[0] == "#" and line.isprintable()):
+            continue
+        match = _KEY_LINE.fullmatch(line)
+        if match is None or not line.isprintable():
+            return None
+        key = _node("scalar", match.group(1), k, 1)
+        root = root or _node("map", pairs, k, 1)
+        vector, quoted, word, fields = match.group(2, 3, 4, 5)
+        if vector is not None:
+            value = _vector_node(vector, k, match.start(2) + 1)
+        elif fields is not None:  # `{origin: [0, 0], y_axis: down}`
+            at = match.start(5)
+            members = []
+            for m in _FIELDS.finditer(fields):
+                name = _node("scalar", m.group(1), k, at + m.start(1) + 1)
+                text, col = m.group(2), at + m.start(2) + 1
+                members.append(
+                    (name, _vector_node(text, k, col) if text[0] == "[" else _node("scalar", text, k, col))
+                )
+            value = _node("map", members, k, at + 1)
+        elif quoted is not None or word is not None:
+            group = 3 if word is None else 4
+            col = match.start(group) + (word is not None)  # a quoted one's is its `"`
+            value = _node("scalar", match.group(group), k, col)
+            value.plain = word is not None
+        else:  # `key:` and the block of obstacle lines under it
+            items, indent = [], None
+            while k < len(lines) and lines[k].startswith(" "):
+                item = _INT_ITEM.fullmatch(lines[k])
+                if item is not None and _odd_name(item):
+                    return None
+                found = item or _ITEM.fullmatch(lines[k])
+                if found is None or (indent is not None and found.group(1) != indent):
+                    return None
+                indent = found.group(1)
+                items.append(IntLine(item, k) if item is not None else BoxLine(found, k))
+                k += 1
+            if not items:
+                return None  # a null value, or a block YAML reads otherwise
+            value = _node("seq", items, k - len(items) + 1, len(indent or "") + 1)
+        pairs.append((key, value))
+    return root
+
+
 def compose(text: str, source: str) -> YNode:
     """The single document of `text` as a mapping node; a `SceneError` otherwise."""
+    simple = simple_document(text)
+    if simple is not None:
+        return simple
     fast = _fast_obstacles(text)
     root = _compose(fast[0] if fast else text, source)
     if fast is not None:
@@ -259,9 +346,11 @@ def compose(text: str, source: str) -> YNode:
 
 
 def _compose(text: str, source: str) -> YNode:
+    import yaml  # here: the simple form needs none (its import: 19 ms)
+
     composer = _Composer(source)
     try:
-        for event in yaml.parse(text, Loader=_Loader):
+        for event in yaml.parse(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader)):
             composer.event(event)
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
