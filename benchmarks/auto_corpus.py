@@ -41,20 +41,22 @@ PER_MAP = 2
 
 def corpus(split: str, only: str | None = None) -> Iterator[tuple[str, str, Scene]]:
     """The split's scenes (of the family `only`, when given)."""
-    for family, label, scene in _corpus(split):
+    for family, label, scene in _corpus(split, only):
         if only in (None, family):
             yield family, label, scene
 
 
-def _corpus(split: str) -> Iterator[tuple[str, str, Scene]]:
+def _corpus(split: str, only: str | None = None) -> Iterator[tuple[str, str, Scene]]:
     names = FIT_MAPS if split == "fit" else VALIDATE_MAPS
-    for name in names:
+    for name in names if only in (None, "maps") else ():
         grid = read_map(str(MAPS / f"{name}.map"))
         problems = read_scen(str(MAPS / f"{name}-random-1.scen"))
         step = max(1, len(problems) // 40)
         yield from _questions("maps", name, grid, problems[::step])
     for seed in SPLITS[split]:
         for kind, size in (("city", 256), ("rooms", 192), ("maze", 128), ("cave", 256), ("noise", 160)):
+            if only not in (None, "gen2d"):
+                break
             grid = GridMap(MAP_MAKERS[kind](size, seed), f"<{kind}-{size}-{seed}>", "movingai")
             yield from _questions("gen2d", f"{kind}-{size}-s{seed}", grid, map_problems(grid, seed))
         for side, m, n in (
@@ -64,10 +66,14 @@ def _corpus(split: str) -> Iterator[tuple[str, str, Scene]]:
             (1280, 4096, 20),
             (1280, 16384, 20),
         ):
+            if only not in (None, "gen3d"):
+                break
             scene = small_boxes_scene(side, m, n, seed)
             yield "gen3d", f"boxes-{side}-M{m}-s{seed} N={n}", scene  # a generous N, as users give
             yield from _twins("gen3d", f"boxes-{side}-M{m}-s{seed}", scene)
-    for w, m, n in TABLE1_ROWS:  # at the paper's N, where the start and goal are free
+    for w, m, n in (
+        TABLE1_ROWS if only in (None, "table1") else ()
+    ):  # at the paper's N, where start and goal are free
         for seed in range(0 if split == "fit" else 1, 48, 2):  # even seeds to fit, odd to validate
             scene = random_scene((w, w, w), m, n, seed)
             if not any(
