@@ -4,6 +4,7 @@ else is left to YAML: bundled scenes, generated and imported ones, and random ed
 
 from __future__ import annotations
 
+import functools
 import random
 from fractions import Fraction
 from pathlib import Path
@@ -45,6 +46,7 @@ def same_as_yaml(text: str) -> bool:
     return simple is not None
 
 
+@functools.cache
 def scene_texts() -> list[str]:
     texts = [path.read_text() for path in sorted((ROOT / "scenes").glob("*.yaml"))]
     rng = random.Random(3)

@@ -32,7 +32,7 @@ from ..numbers import Num
 from ..scene.model import Point, Scene
 from ..smt.encode import SHARED, EncodeOptions, scale_of, zone_assertions
 from ..smt.formula import Node, Problem
-from ..solvers.base import Adapter, Answer, IncrementalForm, Job, incremental_form
+from ..solvers.base import Adapter, Answer, IncrementalForm, Job
 from ..solvers.registry import get_solver
 from .path import answer_path
 from .refine import refine
@@ -379,11 +379,11 @@ def _form(solver: IncrementalForm | Adapter | str, encoding: str) -> Incremental
         adapter = cast(Adapter, solver)
     else:
         return solver
-    from .options import refinement
+    from .options import incremental_for, refinement
 
-    why_not = refinement(adapter, encoding)
-    if why_not is not None:
-        raise SolverError(f"solver {adapter.name} cannot run the lazy strategy: {why_not}")
-    form = incremental_form(adapter)
-    assert form is not None  # refinement says why when there is none
+    form = incremental_for(adapter, encoding)
+    if form is None:
+        raise SolverError(
+            f"solver {adapter.name} cannot run the lazy strategy: {refinement(adapter, encoding)}"
+        )
     return form

@@ -105,6 +105,19 @@ _INT_ITEM = re.compile(
 )
 
 
+def obstacle_line(line: str, row: int, indent: str | None) -> tuple[YNode, str] | None:
+    """The node of one obstacle line in planc's flow style (row 0-based) and its
+    indentation, or None where YAML's reading may not be this one (another indentation
+    than `indent`, an odd name, another form)."""
+    whole = _INT_ITEM.fullmatch(line)
+    if whole is not None and whole.lastindex != 3 and _odd_name(whole):  # 3: no name
+        return None
+    match = whole or _ITEM.fullmatch(line)
+    if match is None or (indent is not None and match.group(1) != indent):
+        return None
+    return (IntLine(whole, row) if whole is not None else BoxLine(match, row)), match.group(1)
+
+
 def _odd_name(match: re.Match[str]) -> bool:
     """A name the patterns do not read as YAML does: a control character or a line
     separator in a quoted one, or a plain `null` (YAML: no name at all)."""
@@ -139,14 +152,11 @@ def _fast_obstacles(text: str) -> tuple[str, int, YNode] | None:
     if lines[-1] == "":
         lines.pop()
     for k, line in enumerate(lines):
-        whole = _INT_ITEM.fullmatch(line)
-        if whole is not None and _odd_name(whole):
-            return None  # YAML's reading of the name is not ours
-        match = whole or _ITEM.fullmatch(line)
-        if match is None or (indent is not None and match.group(1) != indent):
+        item = obstacle_line(line, first + k, indent)
+        if item is None:
             return None
-        indent = match.group(1)
-        items.append(IntLine(whole, first + k) if whole is not None else BoxLine(match, first + k))
+        indent = item[1]
+        items.append(item[0])
     if len(items) < FAST_FROM or _BLANK_INSIDE.match(text, at):
         return None  # a blank line inside the block: YAML's reading is not ours
     block = _node("seq", items, first + 1, len(indent or "") + 1)
@@ -196,8 +206,9 @@ class IntLine(YNode):
         self.kind, self.tag, self.plain, self.line, self.col = "map", None, True, line + 1, indent + 3
         lo, hi = match.group(2).split(", "), match.group(3).split(", ")
         self.ints = (tuple(map(int, lo)), tuple(map(int, hi)))
-        self.name_plain = match.group(5) is not None  # `name: wall-1`, not `name: "wall-1"`
-        self.name: str | None = match.group(5) if self.name_plain else match.group(4)
+        last = match.lastindex or 3  # 3: no name, 4: quoted, 5: plain (`name: wall-1`)
+        self.name_plain = last == 5
+        self.name: str | None = match.group(last) if last != 3 else None
 
     @property
     def value(self) -> list[tuple[YNode, YNode]]:
@@ -309,16 +320,23 @@ def simple_document(text: str) -> YNode | None:
             value = _node("scalar", match.group(group), k, col)
             value.plain = word is not None
         else:  # `key:` and the block of obstacle lines under it
-            items, indent = [], None
+            items: list[YNode] = []
+            indent = None
             while k < len(lines) and lines[k].startswith(" "):
-                item = _INT_ITEM.fullmatch(lines[k])
-                if item is not None and _odd_name(item):
-                    return None
-                found = item or _ITEM.fullmatch(lines[k])
-                if found is None or (indent is not None and found.group(1) != indent):
-                    return None
-                indent = found.group(1)
-                items.append(IntLine(item, k) if item is not None else BoxLine(found, k))
+                whole = _INT_ITEM.fullmatch(lines[k])  # the common line first, inline: 10^6 of them
+                last = whole.lastindex if whole is not None else 0
+                if (
+                    whole is not None
+                    and (last == 3 or (last == 4 and whole.group(4).isprintable()))
+                    and (whole.group(1) == indent)
+                ):
+                    items.append(IntLine(whole, k))
+                else:
+                    item = obstacle_line(lines[k], k, indent)
+                    if item is None:
+                        return None
+                    items.append(item[0])
+                    indent = item[1]
                 k += 1
             if not items:
                 return None  # a null value, or a block YAML reads otherwise
