@@ -270,6 +270,30 @@ def test_a_z_up_collada_world_is_turned_y_up_as_assimp_does(tmp_path: Path) -> N
     assert np.allclose(problem.robot.mean(axis=0), 0)
 
 
+def test_the_robot_s_reference_point_is_its_vertex_mean_as_ompl_app_takes_it(tmp_path: Path) -> None:
+    """A square pyramid: its apex is a corner of 4 triangles, its base's corners of 2 or 3,
+    so the corners' mean (x = 1.2, y = 1.3333) is not the mean of its five vertices,
+    (1.2, 1, 1.2) by hand, which OMPL.app's sceneCenter takes.  In a Z_UP COLLADA file,
+    turned Y-up (x, y, z) -> (x, z, -y) as assimp does: (1.2, 1.2, -1)."""
+    vertices = np.array([[0, 0, 0], [2, 0, 0], [2, 2, 0], [0, 2, 0], [2, 1, 6]], dtype=float)
+    faces = [[0, 2, 1], [0, 3, 2], [0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]]
+    pyramid = trimesh.Trimesh(vertices, faces, process=False)
+    corners = vertices[np.array(faces)].reshape(-1, 3).mean(axis=0)
+    assert not np.allclose(corners, [1.2, 1.2, 1.2])  # the two means differ
+    text = trimesh.exchange.dae.export_collada(pyramid).decode()
+    (tmp_path / "r.dae").write_text(text.replace("<up_axis>Y_UP</up_axis>", "<up_axis>Z_UP</up_axis>"))
+    slab((0.5, 0.5, 0.5), (20, 20, 20)).export(str(tmp_path / "w.stl"))
+    (tmp_path / "p.cfg").write_text(
+        "[problem]\nworld = w.stl\nrobot = r.dae\nstart.x = 5\nstart.y = 5\nstart.z = 5\n"
+        "goal.x = 6\ngoal.y = 6\ngoal.z = 6\n"
+    )
+    problem = read_cfg(str(tmp_path / "p.cfg"))
+    turned = vertices[:, [0, 2, 1]] * [1, 1, -1]  # the file's vertices, Y-up
+    assert np.allclose(turned.mean(axis=0), [1.2, 1.2, -1])
+    assert np.allclose(problem.robot.min(axis=0), turned.min(axis=0) - [1.2, 1.2, -1])
+    assert np.allclose(problem.robot.max(axis=0), turned.max(axis=0) - [1.2, 1.2, -1])
+
+
 @pytest.mark.parametrize(
     ("make", "flags", "phrase"),
     [

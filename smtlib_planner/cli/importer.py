@@ -290,7 +290,7 @@ def _mesh_problem(args: argparse.Namespace) -> WorldProblem:
     bounds = None if corners is None else (corners[:3], corners[3:])
     if args.robot is not None:
         robot = mesh.read_world(args.robot).triangles.reshape(-1, 3)
-        robot = robot - robot.mean(axis=0)
+        robot = robot - mesh.vertex_mean(robot)
         below, above = -robot.min(axis=0), robot.max(axis=0)
         note = f"the robot {args.robot}, about its vertices' mean"
     else:

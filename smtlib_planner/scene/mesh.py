@@ -147,6 +147,15 @@ def _finite(path: str, values: Any) -> None:
         raise fail(path, "", "a vertex coordinate is not a finite number (NaN or inf)")
 
 
+def vertex_mean(triangles: Any) -> Any:
+    """A robot mesh's reference point as OMPL.app takes it: the mean of its vertices, each
+    once (assimp joins identical vertices, and `scene::sceneCenter` averages the vertex
+    list), not of the triangles' corners, where a vertex counts once per triangle."""
+    import numpy as np
+
+    return np.unique(np.asarray(triangles, dtype=float).reshape(-1, 3), axis=0).mean(axis=0)
+
+
 def closed_triangles(faces: Any, triangles: Any) -> Any:
     """Per triangle: whether its connected part (by shared vertex positions) is watertight,
     every edge shared by exactly two of its triangles."""

@@ -4,8 +4,8 @@ the volume the robot's reference point may take, read with OMPL.app's convention
 - the meshes are named relative to the `.cfg`;
 - a COLLADA file whose `up_axis` is `Z_UP` is turned Y-up as assimp does, (x, y, z) ->
   (x, z, -y), and the `.cfg`'s start, goal and volume are in that frame;
-- the robot's reference point is the mean of all its vertices
-  (`RigidBodyGeometry::getRobotCenter`); the robot keeps the start orientation
+- the robot's reference point is the mean of its vertices, each once (`mesh.vertex_mean`,
+  as `RigidBodyGeometry::getRobotCenter` takes it); the robot keeps the start orientation
   (`start.theta` about `start.axis.*`), and a goal with another orientation is refused
   (planc plans translations).
 """
@@ -18,7 +18,7 @@ import os
 import re
 from typing import Any, NamedTuple
 
-from .mesh import World, fail, read_world
+from .mesh import World, fail, read_world, vertex_mean
 
 Vector = tuple[float, float, float]
 
@@ -123,7 +123,7 @@ def read_cfg(path: str) -> Problem:
     robot = meshes["robot"].triangles.reshape(-1, 3)
     if not len(robot):
         raise fail(path, "robot", "the robot mesh has no triangle")
-    robot = _rotated(robot - robot.mean(axis=0), theta, axis)
+    robot = _rotated(robot - vertex_mean(robot), theta, axis)
     bounds = None
     keys = [f"volume.{c}.{a}" for c in ("min", "max") for a in "xyz"]
     if any(section.get(k) is not None for k in keys):
