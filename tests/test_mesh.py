@@ -430,3 +430,21 @@ def test_an_ompl_problem_as_ompl_app_reads_it_bom_and_repeated_planner_keys(tmp_
     done = planc("import", str(cfg), "--resolution", "0.1", "--segments", "3", "-o", str(out))
     assert done.returncode == 0, done.stderr
     assert out.exists()
+
+
+def test_collides_answers_as_every_triangle_tested_against_every_point() -> None:
+    """`mesh.collides` tests only the (triangle, point) pairs whose boxes meet: the same
+    answers as the separating-axis test of every pair, on random triangles and points, with
+    more triangles than one chunk."""
+    rng = np.random.default_rng(5)
+    for count in (1, 7, mesh.COLLIDE_CHUNK + 3):
+        corners = rng.uniform(0, 10, (count, 1, 3)) + rng.uniform(-1.5, 1.5, (count, 3, 3))
+        world = mesh.World(corners, np.zeros((0, 2, 3)), np.zeros(count, dtype=bool), "<random>")
+        points = rng.uniform(-1, 11, (500, 3))
+        below, above = rng.uniform(0, 1, 3), rng.uniform(0, 1, 3)
+        centre, half = points + (above - below) / 2, (above + below) / 2
+        expected = np.zeros(len(points), dtype=bool)
+        for t in corners:
+            expected |= mesh.overlaps(t[0] - centre, t[1] - centre, t[2] - centre, half)
+        assert expected.any() and not expected.all()
+        assert (mesh.collides(world, points, below, above) == expected).all()

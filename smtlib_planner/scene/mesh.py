@@ -578,6 +578,9 @@ def _tight(blocked: Blocked, lattice: Lattice, first: Any, last: Any) -> tuple[A
     return lo, hi
 
 
+COLLIDE_CHUNK = 128  # triangles tested at once against every point's box (128 x 4,000 pairs)
+
+
 def collides(world: World, points: Any, below: Any, above: Any) -> Any:
     """Per robot position (rows of `points`): whether the robot box meets a triangle or a
     filled voxel, or its reference point lies inside a closed part (the exact question
@@ -589,8 +592,15 @@ def collides(world: World, points: Any, below: Any, above: Any) -> Any:
     half = (above + below) / 2
     out = np.zeros(len(points), dtype=bool)
     tri = world.triangles
-    for t in tri:  # per triangle, every point at once
-        out |= overlaps(t[0] - centre, t[1] - centre, t[2] - centre, half)
+    box_lo, box_hi = points - below, points + above
+    tri_lo, tri_hi = (tri.min(axis=1), tri.max(axis=1)) if len(tri) else (tri, tri)
+    for first in range(0, len(tri), COLLIDE_CHUNK):  # the pairs whose boxes meet, then exactly
+        part = slice(first, first + COLLIDE_CHUNK)
+        meet = (tri_lo[part, None] <= box_hi[None]) & (tri_hi[part, None] >= box_lo[None])
+        t, p = np.nonzero(meet.all(axis=2))
+        if len(t):
+            near = tri[part][t] - centre[p][:, None]
+            out[p[overlaps(near[:, 0], near[:, 1], near[:, 2], half)]] = True
     for lo, hi in world.voxels:
         out |= ((points - below <= hi) & (points + above >= lo)).all(axis=1)
     closed = tri[world.closed] if len(tri) else tri
