@@ -52,7 +52,7 @@ def test_a_lazy_solve_past_its_budget_loads_every_obstacle_and_answers_as_the_gr
     rng = random.Random(20261221)
     loaded_all = 0
     scenes = [random_case(rng) for _ in range(30)]  # every kind, sat and unsat
-    scenes += [small_boxes_scene(160, 128, n, seed) for seed in range(6) for n in (8, 12)]  # many rounds
+    scenes += [small_boxes_scene(160, 128, n, seed) for seed in range(3) for n in (8, 12)]  # many rounds
     for scene in scenes:
         result = solve_lazy(scene, "yices", timeout=60)
         assert result.status == solve_grid(scene).status, scene

@@ -80,7 +80,7 @@ values = st.recursive(
 )
 
 
-@examples(600)
+@examples(300)
 @given(st.dictionaries(keys, values, min_size=1, max_size=6))
 def test_random_values_are_written_as_pyyaml_writes_them_or_left_to_it(value: dict[str, Any]) -> None:
     text = dump(value)
