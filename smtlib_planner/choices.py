@@ -8,7 +8,7 @@ from typing import Literal, get_args
 
 Strategy = Literal["auto", "full", "lazy"]
 MinimizeMode = Literal["incremental", "fresh"]
-Goal = Literal["segments", "length"]
+Goal = Literal["segments", "length", "makespan"]  # makespan: scenes with robots
 STRATEGIES: tuple[str, ...] = get_args(Strategy)
 ENCODINGS = ("shared", "paper", "stair")  # `smt.encode.ENCODING` describes each
 ENCODING_CHOICES = ("auto", *ENCODINGS)  # auto: stair where planar, else shared

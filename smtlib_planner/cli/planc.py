@@ -80,6 +80,7 @@ def _solve_arguments(group: argparse._ArgumentGroup) -> list[argparse.Action]:
             "--minimize",
             metavar="GOALS",
             help="segments (fewest, within N), length (shortest, within N) or segments,length; "
+            "makespan (a scene with robots: the least time the last robot arrives); "
             "the result proves the optimum with an unsat answer just below it",
         ),
         add(

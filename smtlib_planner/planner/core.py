@@ -25,7 +25,12 @@ def solve(
     scene: Scene, options: PlanOptions, adapter: Adapter | None, started: float | None = None
 ) -> Result:
     """Plan a path for `scene` with `adapter` (None: every installed solver, compared),
-    check it, and report how it was found (see the module doc)."""
+    check it, and report how it was found (see the module doc).  A scene with robots is
+    planned by `fleet.solve_fleet`."""
+    if scene.robots:
+        from .fleet import solve_fleet
+
+        return solve_fleet(scene, options, adapter, started)
     timings = Timings(started)
     plan = options.resolve(scene, adapter)
     if adapter is None:

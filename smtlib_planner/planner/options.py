@@ -27,7 +27,9 @@ def goals_of(minimize: str | Sequence[str] | None) -> tuple[str, ...]:
         return ()
     goals = [g.strip() for g in minimize.split(",")] if isinstance(minimize, str) else list(minimize)
     if any(g not in GOALS for g in goals) or len(set(goals)) != len(goals) or not goals:
-        raise OptionError(f"{{}}: {minimize!r} must be segments, length or segments,length", "minimize")
+        raise OptionError(
+            f"{{}}: {minimize!r} must be segments, length, segments,length or (robots) makespan", "minimize"
+        )
     return tuple(goals)
 
 
@@ -97,6 +99,8 @@ class PlanOptions(_Options):
         made once: the solvers, the encoding, the strategy, the incremental form (or why
         there is none), the minimising mode and the presolve.  What runs the plan takes
         these and never asks again."""
+        if "makespan" in self.minimize:
+            raise OptionError("{} makespan is for a scene with robots (robots:)", "minimize")
         name = resolve_encoding(scene, self.encoding)
         encode = EncodeOptions(name)
         if adapter is None:

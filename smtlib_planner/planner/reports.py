@@ -97,6 +97,10 @@ class Minimized(NamedTuple):
     def length(self) -> Goal | None:
         return dict(self.goals).get("length")
 
+    @property
+    def makespan(self) -> Goal | None:
+        return dict(self.goals).get("makespan")
+
     def to_dict(self) -> dict[str, Any]:
         out: dict[str, Any] = {name: goal.to_dict() for name, goal in self.goals}
         if self.seconds is not None:
@@ -107,7 +111,7 @@ class Minimized(NamedTuple):
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> Minimized:
-        goals = tuple((k, Goal.from_dict(data[k])) for k in data if k in ("segments", "length"))
+        goals = tuple((k, Goal.from_dict(data[k])) for k in data if k in ("segments", "length", "makespan"))
         return cls(goals, data.get("seconds"), data.get("mode"))
 
 
@@ -161,3 +165,58 @@ class Explained(NamedTuple):
         return cls(
             str(data["method"]), str(data["checked"]), int(data["checks"]), int(data["candidates"]), limits
         )
+
+
+def _exact_list(values: Any) -> tuple[Num, ...]:
+    return tuple(exact(Fraction(str(v))) for v in values)
+
+
+@keyed
+class RobotPlan(NamedTuple):
+    """One robot's part of a joint plan: its waypoints, and when it is at each (it moves
+    linearly between them; `times[0]` is 0, and it stays at its goal after the last)."""
+
+    name: str
+    path: tuple[tuple[Num, ...], ...]
+    times: tuple[Num, ...]
+
+    @property
+    def makespan(self) -> Num:
+        return self.times[-1]
+
+    def to_dict(self, exact_too: bool = False, frame: Any = None) -> dict[str, Any]:
+        """Its JSON form (`exact_too`: also exact text; `frame`: also world coordinates)."""
+        out: dict[str, Any] = {
+            "name": self.name,
+            "path": [[json_number(v) for v in p] for p in self.path],
+            "times": [json_number(t) for t in self.times],
+        }
+        if exact_too:
+            out["path_exact"] = [[str(v) for v in p] for p in self.path]
+            out["times_exact"] = [str(t) for t in self.times]
+        if frame is not None:
+            out["path_world"] = [[json_number(v) for v in frame.world(p)] for p in self.path]
+        return out
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> RobotPlan:
+        path = tuple(_exact_list(p) for p in data.get("path_exact") or data["path"])
+        times = _exact_list(data.get("times_exact") or data["times"])
+        return cls(str(data["name"]), path, times)
+
+
+@keyed
+class Pairs(NamedTuple):
+    """How the lazy strategy of a scene with robots went: questions asked, and the pairs of
+    two robots' pieces kept apart, of all there are."""
+
+    rounds: int
+    added: int
+    of: int
+
+    def to_dict(self) -> dict[str, Any]:
+        return dict(self._asdict())
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> Pairs:
+        return cls(int(data["rounds"]), int(data["added"]), int(data["of"]))

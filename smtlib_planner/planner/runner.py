@@ -19,7 +19,7 @@ from .presolve import presolve as presolve_scene
 from .timings import Times
 
 if TYPE_CHECKING:  # the reports' modules are imported by what makes or reads a report
-    from .reports import Blocking, Explained, Lazy, Minimized
+    from .reports import Blocking, Explained, Lazy, Minimized, Pairs, RobotPlan
     from .smooth import Smoothed
 
 PRESOLVE = "presolve"  # the result's `solver` when the presolve answered and no solver ran
@@ -33,6 +33,7 @@ REPORTS = (
     "strategy",
     "chosen",
     "lazy",
+    "pairs",
     "encoding",
     "blocking",
     "explain",
@@ -64,6 +65,8 @@ class _Fields(NamedTuple):
     support: frozenset[int] | None = None
     unsat_checked: str | None = None  # an outside solver's unsat: "grid" (confirmed) or "none"
     scene: Scene | None = None  # what was planned (not printed): `path_world`, `cover`, `plot`
+    robots: tuple[RobotPlan, ...] | None = None  # a scene with robots: each one's plan
+    pairs: Pairs | None = None  # the lazy strategy of a scene with robots
 
 
 class Result(_Fields):
@@ -103,6 +106,11 @@ class Result(_Fields):
     def length(self) -> Num | None:
         """The path's L1 length, exact."""
         return None if self.path is None else length(self.path)
+
+    @property
+    def makespan(self) -> Num | None:
+        """A joint plan's: when its last robot arrives."""
+        return None if not self.robots else max(plan.makespan for plan in self.robots)
 
     @property
     def time(self) -> dict[str, float]:
@@ -146,6 +154,10 @@ class Result(_Fields):
                 out["path_world"] = [[json_number(v) for v in frame.world(p)] for p in self.path]
             out["segments"] = len(self.path) - 1
             out["length"] = json_number(length(self.path))
+        if self.robots is not None:
+            frame = None if self.scene is None else self.scene.frame
+            out["robots"] = [plan.to_dict(exact, frame) for plan in self.robots]
+            out["makespan"] = json_number(max(plan.makespan for plan in self.robots))
         if self.reason:
             out["reason"] = self.reason
         if self.presolve:
@@ -168,7 +180,12 @@ class Result(_Fields):
             if data.get(key) is not None:
                 reports[key] = read(data[key])
         times = {str(k): float(v) for k, v in (data.get("time") or {}).items()}
-        domain = "real" if "path_exact" in data else "int" if scene is None else scene.domain
+        if data.get("robots") is not None:
+            from .reports import RobotPlan
+
+            reports["robots"] = tuple(RobotPlan.from_dict(plan) for plan in data["robots"])
+        exact_given = "path_exact" in data or any("path_exact" in p for p in data.get("robots") or ())
+        domain = "real" if exact_given else "int" if scene is None else scene.domain
         return cls(
             data["status"], str(data.get("solver", "")), data.get("logic"), path, data.get("reason"),
             Times(times), data.get("presolve"), domain, scene=scene, **reports,
@@ -192,10 +209,11 @@ def _mapping(value: Any) -> Mapping[str, str]:
 
 def _readers() -> dict[str, Any]:
     """Each report read back from its JSON form."""
-    from .reports import Blocking, Explained, Lazy, Minimized
+    from .reports import Blocking, Explained, Lazy, Minimized, Pairs
     from .smooth import Smoothed
 
     return {
+        "pairs": Pairs.from_dict,
         "strategy": str, "chosen": str, "encoding": str, "unsat_checked": str,
         "lazy": Lazy.from_dict, "minimize": Minimized.from_dict, "explain": Explained.from_dict,
         "agreement": _mapping, "skipped": _mapping, "smooth": Smoothed.from_dict,

@@ -9,17 +9,19 @@ from typing import Any, NamedTuple
 from ..errors import SceneError, SceneProblem
 from ..numbers import Num
 from .compose import YNode, compose, from_value, int_box
-from .model import Box, Domain, Frame, Point, Scene
+from .model import Box, Domain, Frame, Point, Robot, Scene
 from .reader import Reader, parse_number
 
 KEYS = (
     "name", "space", "start", "goal", "obstacles", "clearance", "segments", "max_length", "domain", "frame",
-    "cover",
+    "cover", "robots",
 )  # fmt: skip
 FRAME_KEYS = ("origin", "step", "y_axis")
 Y_AXES = ("up", "down")
 COVERS = ("conservative",)
 OBSTACLE_KEYS = ("lo", "hi", "name")
+ROBOT_KEYS = ("name", "start", "goal", "size", "clearance")
+MAX_ROBOTS = 1000
 MAX_SEGMENTS = 10_000
 
 
@@ -60,6 +62,13 @@ def checked(scene: Scene, **changes: Any) -> Scene:
         fields["frame"] = scene.frame._asdict()
     if fields["segments"] == 0:  # a Scene built in code without N: missing, unless given now
         del fields["segments"]
+    if scene.robots:
+        del fields["start"], fields["goal"]
+        fields["robots"] = [robot._asdict() for robot in scene.robots]
+        for robot in fields["robots"]:
+            del robot["line"]
+    else:
+        del fields["robots"]
     fields.update(changes)
     valid = scene_from_mapping(fields, scene.source)
     given = scene.obstacles  # a Scene built in code may hold the short forms of a file
@@ -67,6 +76,8 @@ def checked(scene: Scene, **changes: Any) -> Scene:
         Box(b.lo, b.hi, b.name) for b in given
     ):
         valid = valid._replace(obstacles=tuple(given))  # their line numbers kept
+    if valid.robots == tuple(robot._replace(line=0) for robot in scene.robots):
+        valid = valid._replace(robots=scene.robots)
     return valid
 
 
@@ -82,9 +93,14 @@ def _scene(root: YNode, source: str, overrides: Mapping[str, str] | None) -> Sce
     fields = r.mapping(root, "scene", KEYS)
     domain = _domain(r, fields)
     integer = domain == "int"
-    for key in ("space", "start", "goal"):
+    several = "robots" in fields
+    for key in ("space",) if several else ("space", "start", "goal"):
         if key not in fields:
             r.fail(root, key, "missing (required)")
+    if several:
+        for key in ("start", "goal"):
+            if key in fields:
+                r.fail(fields[key], key, "give start and goal, or robots, not both")
     space = _space(r, fields, integer)
     ends = {key: _end(r, fields, key, integer, space) for key in ("start", "goal") if key in fields}
     obstacles = _obstacles(r, fields.get("obstacles"), integer, len(space) if space else None)
@@ -92,25 +108,107 @@ def _scene(root: YNode, source: str, overrides: Mapping[str, str] | None) -> Sce
     name = r.text(fields["name"], "name") if "name" in fields else None
     frame = _frame(r, fields["frame"], len(space) if space else None) if "frame" in fields else None
     cover = _cover(r, fields["cover"]) if "cover" in fields else None
+    segments, clearance, max_length = limits
+    clearance = 1 if clearance is None else clearance
+    robots = _robots(r, fields["robots"], integer, space, clearance) if several else ()
     error = r.error()
     if error is not None:
         raise error
-    segments, clearance, max_length = limits
     assert space is not None and segments is not None
+    if robots:  # the first robot's, for code that reads one robot (`Scene.robots`)
+        ends = {"start": robots[0].start, "goal": robots[0].goal}
     return Scene(
         space=space,
         start=ends["start"] or (),
         goal=ends["goal"] or (),
         obstacles=tuple(obstacles),
         segments=int(segments),
-        clearance=1 if clearance is None else clearance,
+        clearance=clearance,
         max_length=max_length,
         domain=domain,
         name=name,
         source=source,
         frame=frame,
         cover=cover,
+        robots=robots,
     )
+
+
+def _robots(r: Reader, node: YNode, integer: bool, space: Point | None, clearance: Num) -> tuple[Robot, ...]:
+    """The robots of `robots:`, each field checked as one robot's are (`_end`, `_limits`);
+    names given or `robot1`, `robot2`, ..., and unique."""
+    if not r.check_tag(node, "robots"):
+        return ()
+    if node.kind != "seq" or not node.value:
+        r.fail(node, "robots", "must be a list of robots {name, start, goal, size, clearance}, at least one")
+        return ()
+    if len(node.value) > MAX_ROBOTS:
+        r.fail(node, "robots", f"at most {MAX_ROBOTS} robots, got {len(node.value)}")
+        return ()
+    out = []
+    names: dict[str, int] = {}
+    for i, item in enumerate(node.value):
+        field = f"robots[{i}]"
+        if not r.check_tag(item, field):
+            continue
+        if item.kind != "map":
+            r.fail(item, field, "must be a mapping {name, start, goal, size, clearance}")
+            continue
+        fields = r.mapping(item, field, ROBOT_KEYS)
+        robot = _robot(r, item, field, fields, integer, space, clearance, f"robot{i + 1}")
+        if robot is None:
+            continue
+        if robot.name in names:
+            r.fail(
+                fields.get("name", item),
+                f"{field}.name",
+                f"{robot.name!r} names robots[{names[robot.name]}] too",
+            )
+            continue
+        names[robot.name] = i
+        out.append(robot)
+    return tuple(out)
+
+
+def _robot(
+    r: Reader, node: YNode, field: str, fields: dict[str, YNode], integer: bool, space: Point | None,
+    clearance: Num, default_name: str,
+) -> Robot | None:  # fmt: skip
+    for key in ("start", "goal"):
+        if key not in fields:
+            r.fail(node, f"{field}.{key}", "missing (required)")
+    ends = {
+        key: _end(r, fields, key, integer, space, f"{field}.{key}")
+        for key in ("start", "goal")
+        if key in fields
+    }
+    name = r.text(fields["name"], f"{field}.name") if "name" in fields else default_name
+    own: Num | None = clearance
+    if "clearance" in fields:
+        own = r.number(fields["clearance"], f"{field}.clearance", integer)
+        if own is not None and own < 0:
+            r.fail(fields["clearance"], f"{field}.clearance", f"must be >= 0, got {own}")
+            own = None
+    size: Point | None = None if own is None else (own,) * (len(space) if space else 0)
+    if "size" in fields:  # a half-extent: a half is allowed in an int scene (two robots' sum counts)
+        size = _size(r, fields["size"], f"{field}.size", len(space) if space else None)
+    ok = None not in (ends.get("start"), ends.get("goal"), name, own, size) and len(ends) == 2
+    if not ok or space is None:
+        return None
+    assert own is not None and size is not None and name is not None
+    return Robot(name, ends["start"], ends["goal"], size, own, node.line)  # type: ignore[arg-type]
+
+
+def _size(r: Reader, node: YNode, field: str, dim: int | None) -> Point | None:
+    if node.kind == "seq":
+        size = r.vector(node, field, False, dim)
+    else:
+        one = r.number(node, field, False)
+        size = None if one is None or dim is None else (one,) * dim
+    if size is not None and any(v < 0 for v in size):
+        r.fail(node, field, f"every half-extent must be >= 0, got {[str(v) for v in size]}")
+        return None
+    return size
 
 
 def _frame(r: Reader, node: YNode, dim: int | None) -> Frame | None:
@@ -165,14 +263,17 @@ def _space(r: Reader, fields: dict[str, YNode], integer: bool) -> Point | None:
     return space
 
 
-def _end(r: Reader, fields: dict[str, YNode], key: str, integer: bool, space: Point | None) -> Point | None:
-    point = r.vector(fields[key], key, integer, len(space) if space else None)
+def _end(
+    r: Reader, fields: dict[str, YNode], key: str, integer: bool, space: Point | None, field: str = ""
+) -> Point | None:
+    field = field or key
+    point = r.vector(fields[key], field, integer, len(space) if space else None)
     if (
         point is not None
         and space is not None
         and not all(0 <= p <= w for p, w in zip(point, space, strict=True))
     ):
-        r.fail(fields[key], key, f"{list(point)} lies outside the space {list(space)}")
+        r.fail(fields[key], field, f"{list(point)} lies outside the space {list(space)}")
     return point
 
 

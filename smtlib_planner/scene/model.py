@@ -35,6 +35,19 @@ class Box(NamedTuple):
         return tuple(v - clearance for v in self.lo), tuple(v + clearance for v in self.hi)
 
 
+class Robot(NamedTuple):
+    """One robot of a scene with `robots:` (`../shared/CONTRACT.md`, "Several robots"): its
+    point keeps `clearance` from every obstacle, and the open box of half-extent `size`
+    (per axis) about it never meets another robot's."""
+
+    name: str
+    start: Point
+    goal: Point
+    size: Point
+    clearance: Num
+    line: int = 0
+
+
 class Frame(NamedTuple):
     """World coordinates of a scene: world = origin + step * coordinate, per axis (a
     negative step flips the axis).  Exact numbers, as read.  `y_axis` is how a picture
@@ -84,6 +97,9 @@ class Scene(NamedTuple):
     source: str = "<scene>"
     frame: Frame | None = None  # world coordinates, when the scene has them
     cover: str | None = None  # "conservative": the obstacles cover a world's (a mesh import's)
+    # several robots (`robots:`); then `start` and `goal` are the first one's,
+    # and only `planner.fleet` plans it (`core.solve` and the compiler hand it there)
+    robots: tuple[Robot, ...] = ()
 
     @property
     def dim(self) -> int:
@@ -107,6 +123,10 @@ class Scene(NamedTuple):
     def denominator(self) -> int:
         """The common denominator of every number of the scene (1 for int scenes)."""
         numbers: list[Num] = [*self.space, *self.start, *self.goal, self.clearance]
+        for robot in self.robots:
+            numbers += [*robot.start, *robot.goal, robot.clearance]
+            if self.domain == "real":  # an int scene's sizes act rounded up (`fleet`)
+                numbers += robot.size
         for box in self.obstacles:
             numbers += [*box.lo, *box.hi]
         # ints need no Fraction (which costs a second on 100,000 boxes)
@@ -133,7 +153,16 @@ class Scene(NamedTuple):
         lines = []
         if scene.name:
             lines.append(f"name: {_quote(scene.name)}")
-        lines += [f"space: {vec(scene.space)}", f"start: {vec(scene.start)}", f"goal: {vec(scene.goal)}"]
+        lines.append(f"space: {vec(scene.space)}")
+        if scene.robots:
+            lines.append("robots:")
+            for robot in scene.robots:
+                lines.append(
+                    f"  - {{name: {_quote(robot.name)}, start: {vec(robot.start)}, goal: {vec(robot.goal)}, "
+                    f"size: {vec(robot.size)}, clearance: {decimal(robot.clearance)}}}"
+                )
+        else:
+            lines += [f"start: {vec(scene.start)}", f"goal: {vec(scene.goal)}"]
         if scene.obstacles:
             lines.append("obstacles:")
             for box in scene.obstacles:

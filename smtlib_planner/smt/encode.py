@@ -85,8 +85,10 @@ def resolve_encoding(scene: Scene, name: str) -> str:
     """The encoding `name` for `scene` ("auto": stair where planar, 2.7-4x faster to solve
     on maps, BENCHMARKS.md Decisions; shared in 3D); a `UsageError` for an unknown name or
     a planar-only encoding in 3D."""
+    if scene.robots and name not in ("auto", "shared"):
+        raise UsageError(f"a scene with robots takes the shared encoding, not {name!r}")
     if name == "auto":
-        return "stair" if scene.dim == 2 else "shared"
+        return "stair" if scene.dim == 2 and not scene.robots else "shared"
     if name not in ENCODING:
         raise UsageError(f"encoding {name!r}: choose {', '.join(ENCODING_CHOICES)}")
     if ENCODING[name].planar_only and scene.dim != 2:
@@ -114,21 +116,23 @@ ORIGIN = "o"
 
 
 class VarPool:
-    """Stable SMT names per (vertex, axis): ``x3`` is axis x of vertex 3.  The problem
-    keeps them per path vertex (`Problem.vertices`), so decoding reads them back."""
+    """Stable SMT names per (vertex, axis): ``x3`` is axis x of vertex 3 (``r1x3`` with the
+    prefix ``r1``: robot 1's, `smt.fleet`).  The problem keeps them per path vertex
+    (`Problem.vertices`), so decoding reads them back."""
 
-    def __init__(self, dim: int) -> None:
+    def __init__(self, dim: int, prefix: str = "") -> None:
         self.dim = dim
+        self.prefix = prefix
         self.names: list[str] = [ORIGIN]
 
     def vertex(self, tag: str) -> tuple[str, ...]:
-        names = tuple(f"{AXES[a]}{tag}" for a in range(self.dim))
+        names = tuple(f"{self.prefix}{AXES[a]}{tag}" for a in range(self.dim))
         self.names.extend(names)
         return names
 
     def scalar(self, name: str) -> str:
-        self.names.append(name)
-        return name
+        self.names.append(self.prefix + name)
+        return self.prefix + name
 
 
 def _bounds(v: tuple[str, ...], space: Sequence[Num]) -> Node:
@@ -204,13 +208,14 @@ def _length(segs: list[Segment], lengths: list[str], limit: Num, stair: bool = F
 Segment = tuple[tuple[str, ...], tuple[str, ...]]
 
 
-def _layout(scene: Scene, encoding: str, scale: int = 1) -> tuple[Problem, list[Segment]]:
+def _layout(scene: Scene, encoding: str, scale: int = 1, prefix: str = "") -> tuple[Problem, list[Segment]]:
     """The declarations: every variable, the path vertices, the segments' end points."""
     if encoding not in ENCODINGS:
         raise ValueError(f"unknown encoding {encoding!r}")
     if ENCODING[encoding].slots:
+        assert not prefix, "the stair layout names one robot's variables"
         return _stair_layout(scene, scale)
-    pool = VarPool(scene.dim)
+    pool = VarPool(scene.dim, prefix)
     n = scene.segments
     if not ENCODING[encoding].segment_ends:
         verts = [pool.vertex(str(i)) for i in range(n + 1)]
@@ -364,11 +369,16 @@ def scaled(scene: Scene, k: int) -> Scene:
     )
 
 
-def encode(scene: Scene, options: EncodeOptions = SHARED) -> Problem:
+def encode(scene: Scene, options: EncodeOptions = SHARED, prefix: str = "") -> Problem:
     """Build the formula of `scene` with its N, d and optional L (its numbers scaled to
-    integers, `scale_of`; `Problem.scale` says by what)."""
+    integers, `scale_of`; `Problem.scale` says by what); `prefix` starts each variable's
+    name but the origin's (`VarPool`).  A scene with robots: `smt.fleet.encode_fleet`."""
+    if scene.robots:
+        from .fleet import encode_fleet
+
+        return encode_fleet(scene, options)
     k = options.scale or scale_of(scene)
-    problem, segs = _layout(scene, options.encoding, k)
+    problem, segs = _layout(scene, options.encoding, k, prefix)
     problem.assertions.extend(_assertions(scaled(scene, k), options, problem, segs))
     return problem
 
@@ -389,6 +399,19 @@ def encode_stream(
     """The problem's declarations now and its assertions as they are built, so a printer
     can send text to a solver before the encoding is done.  With `keep` each assertion
     is also stored: once the iterator is exhausted the problem is complete."""
+    if scene.robots:  # built whole: its pairs of robots' segments outnumber its obstacles
+        problem = encode(scene, options)
+        items, problem.assertions = problem.assertions, ([] if keep else problem.assertions)
+        if not keep:
+            return problem, iter(items)
+        store = problem.assertions.append
+
+        def stored() -> Iterator[tuple[str, Node]]:
+            for item in items:
+                store(item)
+                yield item
+
+        return problem, stored()
     k = options.scale or scale_of(scene)
     problem, segs = _layout(scene, options.encoding, k)
     assertions = _assertions(scaled(scene, k), options, problem, segs)
@@ -408,7 +431,10 @@ def declared_logic(scene: Scene) -> str:
     """The logic `encode` produces: linear atoms exactly when a length limit is given.
 
     Used to print a streamed script's header before the formula exists; the streaming
-    code checks it against `formula.logic_of` once the formula is complete."""
+    code checks it against `formula.logic_of` once the formula is complete.  With robots
+    the speed limit (a time against a distance) is a linear atom: QF_LIA / QF_LRA."""
+    if scene.robots:
+        return "QF_LIA" if scene.domain == "int" else "QF_LRA"
     if scene.domain == "int":
         return "QF_IDL" if scene.max_length is None else "QF_LIA"
     return "QF_RDL" if scene.max_length is None else "QF_LRA"
@@ -416,6 +442,10 @@ def declared_logic(scene: Scene) -> str:
 
 def describe(scene: Scene, options: EncodeOptions) -> list[str]:
     """Header lines: what the scene is and what each variable means."""
+    if scene.robots:
+        from .fleet import describe_fleet
+
+        return describe_fleet(scene, options)
     encoding = options.encoding
     axes = ", ".join(AXES[: scene.dim])
     vertex = ENCODING[encoding].vertices

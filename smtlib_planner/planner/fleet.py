@@ -1,0 +1,318 @@
+"""Plans for scenes with robots (`robots:`): `core.solve` hands them here.
+
+1. The presolve: a robot's start or goal in a clearance zone, or two robots whose starts
+   (or goals) overlap, is unsat with the reason.
+2. The strategy: `full` asks for the whole formula (`smt.fleet`, every pair of two robots'
+   pieces kept apart); `lazy` (the default where the solver has an incremental form)
+   starts with none of the pairs, and adds the pairs a candidate plan has meet (its
+   pieces neither apart in time nor in space) until a plan keeps every pair apart, or
+   unsat: CBS's idea, inside one incremental solver.  Both answer the same question.
+3. `--minimize makespan`: a bisection between the longest robot's own least time (its
+   L1 distance) and the first plan's makespan, each question under an assumption on one
+   incremental solver (fresh solves without one); the optimum is proved by an unsat one
+   below it, or by the lower bound itself.
+4. Every plan is checked by `fleet_check`, which shares nothing with the encoder.
+"""
+
+from __future__ import annotations
+
+import itertools
+import time
+from contextlib import closing
+from fractions import Fraction
+from typing import Any
+
+from ..errors import OptionError, SolverError
+from ..numbers import Num, exact, show_point
+from ..scene.model import Point, Scene
+from ..smt import fleet as encoding
+from ..smt.encode import ORIGIN, EncodeOptions, declared_logic, scale_of
+from ..smt.formula import Node, Problem, boolean, implies
+from ..solvers.base import Adapter, Answer, Incremental, Job
+from .fleet_check import plan_violations
+from .options import PlanOptions, incremental_for
+from .path import blocked_reason, length
+from .reports import Goal, Minimized, Pairs, RobotPlan
+from .runner import PRESOLVE, Result
+from .timings import Timings
+
+Raw = list[tuple[list[Point], list[Num]]]  # per robot: its N+1 waypoints and times, as solved
+
+
+def fleet_job(scene: Scene, together: bool, bound: Num | None = None) -> Job:
+    """A job whose formula is the scene's with robots (`smt.fleet.encode_fleet`)."""
+    job = Job(scene, EncodeOptions("shared"))
+    t0 = time.perf_counter()
+    job._problem = encoding.encode_fleet(scene, together=together, bound=bound)
+    job.compile_seconds = time.perf_counter() - t0
+    return job
+
+
+def presolve(scene: Scene) -> str | None:
+    """Why no joint plan can exist before any solving, or None."""
+    for robot in scene.robots:
+        reason = blocked_reason(encoding.robot_scene(scene, robot))
+        if reason is not None:
+            return f"{robot.name}: {reason}"
+    for end in ("start", "goal"):
+        for ra, rb in itertools.combinations(scene.robots, 2):
+            p, q = getattr(ra, end), getattr(rb, end)
+            sums = [Fraction(a) + Fraction(b) for a, b in zip(ra.size, rb.size, strict=True)]
+            if all(abs(Fraction(x) - Fraction(y)) < s for x, y, s in zip(p, q, sums, strict=True)):
+                return (
+                    f"the {end}s of {ra.name} {show_point(p)} and {rb.name} {show_point(q)} overlap "
+                    f"(their sizes keep them {show_point(tuple(exact(s) for s in sums))} apart)"
+                )
+    return None
+
+
+def decoded(scene: Scene, problem: Problem, values: Any) -> Raw:
+    """Every robot's waypoints and times from a model."""
+    out: Raw = []
+    for move in encoding.motions(scene):
+        path = [encoding.point_of(values, v, ORIGIN, problem.scale) for v in move.vertices]
+        times = [encoding.point_of(values, (t,), ORIGIN, problem.scale)[0] for t in move.times]
+        out.append((path, times))
+    return out
+
+
+def tidied(raw: Raw) -> list[tuple[list[Point], list[Num]]]:
+    """Each robot's plan without waypoints that repeat the one before at the same time."""
+    out = []
+    for path, times in raw:
+        keep_p, keep_t = [path[0]], [times[0]]
+        for p, t in zip(path[1:], times[1:], strict=True):
+            if tuple(p) == tuple(keep_p[-1]) and t == keep_t[-1]:
+                continue
+            keep_p.append(p)
+            keep_t.append(t)
+        out.append((keep_p, keep_t))
+    return out
+
+
+def meetings(scene: Scene, raw: Raw) -> list[tuple[int, int, int, int]]:
+    """The pairs (a, j, b, k) whose pieces the candidate plan has neither apart in time nor
+    in space (what `smt.fleet.separation` asks of them)."""
+
+    def piece(r: int, j: int) -> tuple[Fraction, Fraction | None, list[tuple[Fraction, Fraction]]]:
+        path, times = raw[r]
+        if j == encoding.HOLD:
+            p = q = path[-1]
+            start, end = Fraction(times[-1]), None
+        else:
+            p, q = path[j - 1], path[j]
+            start, end = Fraction(times[j - 1]), Fraction(times[j])
+        return start, end, [tuple(sorted((Fraction(a), Fraction(b)))) for a, b in zip(p, q, strict=True)]  # type: ignore[misc]
+
+    found = []
+    pieces = [*range(1, scene.segments + 1), encoding.HOLD]
+    for a, b in itertools.combinations(range(len(scene.robots)), 2):
+        if not encoding.meets(scene, a, b):
+            continue
+        gap = [
+            Fraction(x) + Fraction(y) for x, y in zip(scene.robots[a].size, scene.robots[b].size, strict=True)
+        ]
+        if scene.domain == "int":
+            gap = [Fraction(-(-g.numerator // g.denominator)) for g in gap]
+        for j, k in itertools.product(pieces, pieces):
+            sa, ea, box_a = piece(a, j)
+            sb, eb, box_b = piece(b, k)
+            if (ea is not None and ea <= sb) or (eb is not None and eb <= sa):
+                continue
+            apart = any(
+                ha + g <= lb or hb + g <= la for (la, ha), (lb, hb), g in zip(box_a, box_b, gap, strict=True)
+            )
+            if not apart:
+                found.append((a, j, b, k))
+    return found
+
+
+class Asker:
+    """Answers "a joint plan with makespan <= bound?" for one scene and solver: on one
+    incremental solver (lazy: its pairs added as plans meet), else by fresh solves."""
+
+    def __init__(self, scene: Scene, adapter: Adapter, lazy: bool, timeout: float | None) -> None:
+        self.scene = scene
+        self.adapter = adapter
+        self.timeout = timeout
+        self.lazy = lazy
+        self.scale = scale_of(scene)
+        self.form = incremental_for(adapter)
+        self.solver: Incremental | None = None
+        self.job: Job | None = None
+        self.rounds = 0
+        self.added: set[tuple[int, int, int, int]] = set()
+        self.compile = 0.0
+        self.solve = 0.0
+        self.name = adapter.name
+
+    def close(self) -> None:
+        if self.solver is not None:
+            self.solver.close()
+            self.solver = None
+
+    def __call__(self, bound: Num | None) -> tuple[str, Raw | None]:
+        if self.form is None:
+            return self._fresh(bound)
+        if self.solver is None:
+            self.job = fleet_job(self.scene, together=not self.lazy)
+            t0 = time.perf_counter()
+            self.solver = self.form(self.job, self.timeout)
+            self.name = self.form.name
+            self.compile += self.job.compile_seconds
+            self.solve += time.perf_counter() - t0
+        assert self.job is not None
+        bools: list[str] = []
+        nodes: list[Node] = []
+        assume: list[str] = []
+        if bound is not None:
+            literal = f"mk{self._tag(bound)}"
+            bools, assume = [literal], [literal]
+            nodes = [implies(boolean(literal), encoding.makespan_bound(self.scene, bound, self.scale))]
+        while True:
+            self.rounds += 1
+            answer = self._ask(bools, nodes, assume)
+            bools, nodes = [], []
+            if answer.status != "sat":
+                return answer.status, None
+            raw = decoded(self.scene, self.job.problem, answer.values)
+            met = [m for m in meetings(self.scene, raw) if m not in self.added] if self.lazy else []
+            if not met:
+                return "sat", raw
+            if not self.lazy:  # pragma: no cover - the whole formula keeps every pair apart
+                raise SolverError(f"solver {self.name} returned a plan whose robots meet")
+            self.added.update(met)
+            nodes = encoding.separations(self.scene, self.scale, met)
+
+    def _ask(self, bools: list[str], nodes: list[Node], assume: list[str]) -> Answer:
+        assert self.solver is not None
+        t0 = time.perf_counter()
+        try:
+            return self.solver.ask(bools, nodes, assume, self.timeout)
+        finally:
+            self.solve += time.perf_counter() - t0
+
+    def _tag(self, bound: Num) -> str:
+        value = Fraction(bound) * self.scale
+        return str(value.numerator) if value.denominator == 1 else f"{value.numerator}_{value.denominator}"
+
+    def _fresh(self, bound: Num | None) -> tuple[str, Raw | None]:
+        job = fleet_job(self.scene, together=True, bound=bound)
+        self.adapter.prepare(job)
+        t0 = time.perf_counter()
+        answer = self.adapter.check(job, self.timeout)
+        self.solve += time.perf_counter() - t0
+        self.compile += job.compile_seconds
+        self.rounds += 1
+        if answer.status != "sat":
+            return answer.status, None
+        return "sat", decoded(self.scene, job.problem, answer.values)
+
+
+def solve_fleet(
+    scene: Scene, options: PlanOptions, adapter: Adapter | None, started: float | None = None
+) -> Result:
+    """The joint plan of a scene with robots, checked (module doc); `adapter` None (every
+    solver) is not offered yet."""
+    timings = Timings(started)
+    _refuse(options, adapter)
+    assert adapter is not None
+    logic = declared_logic(scene)
+    if options.presolve:
+        reason = presolve(scene)
+        if reason is not None:
+            result = Result("unsat", PRESOLVE, logic, reason=reason, presolve="blocked", domain=scene.domain)
+            return result._replace(scene=scene).timed(compile=0.0, solve=0.0, total=timings.since())
+    lazy = options.strategy != "full" and incremental_for(adapter) is not None
+    if options.strategy == "lazy" and not lazy:
+        raise OptionError("{} lazy needs a solver with an incremental form", "strategy")
+    with closing(Asker(scene, adapter, lazy, options.timeout)) as ask:
+        if "makespan" in options.minimize:
+            status, raw, report = _least_makespan(scene, ask)
+        else:
+            (status, raw), report = ask(None), None
+    if status not in ("sat", "unsat"):
+        raise SolverError(f"solver {ask.name} answered {status!r}")
+    plans = None
+    if raw is not None:
+        plans = _checked(scene, ask.name, raw)
+    result = Result(
+        status, ask.name, logic, times={"compile": ask.compile, "solve": ask.solve}, domain=scene.domain,
+        strategy="lazy" if lazy else "full", encoding="shared", minimize=report, robots=plans, scene=scene,
+        pairs=Pairs(ask.rounds, len(ask.added), _pair_count(scene)) if lazy else None,
+    )  # fmt: skip
+    return result.timed(total=timings.since())
+
+
+def _refuse(options: PlanOptions, adapter: Adapter | None) -> None:
+    """What a scene with robots does not take (yet), as option errors."""
+    if adapter is None:
+        raise OptionError(
+            "{} all compares one robot's answers; a scene with robots takes one solver", "solver"
+        )
+    if not adapter.uses_smt:
+        raise OptionError(
+            f"{{}} {adapter.name} plans one robot; a scene with robots needs an SMT solver", "solver"
+        )
+    for name, given in (("explain", options.explain), ("smooth", options.smooth)):
+        if given:
+            raise OptionError("{} is for one robot; a scene with robots does not take it", name)
+    other = [g for g in options.minimize if g != "makespan"]
+    if other:
+        raise OptionError(
+            f"{{}} {other[0]} is for one robot; a scene with robots minimises makespan", "minimize"
+        )
+    if options.encoding not in ("auto", "shared"):
+        raise OptionError("{} a scene with robots takes the shared encoding", "encoding")
+
+
+def _pair_count(scene: Scene) -> int:
+    return sum(1 for _ in encoding.pairs(scene))
+
+
+def _checked(scene: Scene, name: str, raw: Raw) -> tuple[RobotPlan, ...]:
+    plans = tidied(raw)
+    problems = plan_violations(scene, plans)
+    if problems:
+        raise SolverError(f"solver {name} returned a joint plan that fails the check: {problems[0]}")
+    return tuple(
+        RobotPlan(robot.name, tuple(map(tuple, path)), tuple(times))
+        for robot, (path, times) in zip(scene.robots, plans, strict=True)
+    )
+
+
+def lower_bound(scene: Scene) -> Num:
+    """No robot arrives before its L1 distance from start to goal."""
+    return max(length([robot.start, robot.goal]) for robot in scene.robots)
+
+
+def _least_makespan(scene: Scene, ask: Asker) -> tuple[str, Raw | None, Minimized | None]:
+    """The least makespan by bisection on integers (module doc)."""
+    if scene.domain != "int":
+        raise OptionError("{} makespan needs a scene with domain int (integer times)", "minimize")
+    t0 = time.perf_counter()
+    status, best = ask(None)
+    solves = 1
+    if best is None:
+        return status, None, None
+    low = int(lower_bound(scene))
+    high = int(max(times[-1] for _, times in best))
+    proof = "lower bound: the longest robot's own distance"
+    while low < high:
+        middle = (low + high) // 2
+        status, raw = ask(middle)
+        solves += 1
+        if status == "sat" and raw is not None:
+            best, high = raw, int(max(times[-1] for _, times in raw))
+        elif status == "unsat":
+            low, proof = middle + 1, f"unsat with makespan <= {middle}"
+        else:
+            raise SolverError(f"solver {ask.name} answered {status!r}")
+    goal = Goal(high, solves, proof)
+    return (
+        "sat",
+        best,
+        Minimized(
+            (("makespan", goal),), round(time.perf_counter() - t0, 6), "incremental" if ask.form else "fresh"
+        ),
+    )

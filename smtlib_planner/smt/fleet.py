@@ -1,0 +1,216 @@
+"""A scene with robots -> formula: each robot's paths as one robot's (formulas (1)-(6)),
+a time per waypoint, the speed limit, and the robots kept apart.
+
+Per robot r (variables ``r{r}x{i}``, ``r{r}t{i}``): the shared encoding of its own scene
+(its start, goal and clearance; `encode.encode` with the prefix ``r{r}``), without
+formula (2b): with times, a move forth and back along one axis is a plan of its own.  Then
+
+- **times**: ``t0 = 0``; per segment i and axis a, ``t_i - t_{i-1} >= +-(a_i - a_{i-1})``:
+  a segment of length l takes at least l (it moves along one axis, so per axis is exact).
+  A time against a distance is not a difference: these atoms make the logic QF_LIA /
+  QF_LRA (`encode.declared_logic`);
+- **separation** (`separation`): the pieces of a robot's motion are its segments, each over
+  ``[t_{i-1}, t_i]``, and its hold at the goal over ``[t_N, inf)``.  Two robots' pieces are
+  apart in time (one ends before the other starts) or in space: along some axis the box
+  that one piece sweeps, grown by both robots' sizes, stays on one side of the other's.
+  A segment reserves its swept box for its whole time: this is exact for plans cut into
+  segments as fine as the motion needs (on a unit grid with unit steps, it is MAPF with
+  vertex, swap and following conflicts), and safe always: every instant lies in one
+  piece of each robot that is not apart in time (`tests/test_fleet.py`);
+- **makespan** (`makespan_bound`): every robot's last time within a bound.
+
+Sizes add: two robots stay apart by ``size_a + size_b`` per axis; an int scene's sum is
+rounded up (its coordinates are integers, so the atoms are the same).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Iterator, Sequence
+from fractions import Fraction
+from typing import NamedTuple
+
+from ..numbers import Num, exact, show_point
+from ..scene.model import Point, Robot, Scene
+from .formula import TRUE, Node, Problem, conj, diff, disj, lin
+
+TIME = "t"
+HOLD = -1  # the piece index of a robot's hold at its goal, after its last waypoint
+
+
+class Motion(NamedTuple):
+    """One robot's variables: its waypoints (one name per axis) and their times."""
+
+    vertices: tuple[tuple[str, ...], ...]
+    times: tuple[str, ...]
+
+    def piece(self, j: int) -> tuple[tuple[str, ...], tuple[str, ...], str, str | None]:
+        """Piece j (1..N: segment j; `HOLD`: the hold): its two ends and its start and end
+        time (None: it never ends)."""
+        if j == HOLD:
+            return self.vertices[-1], self.vertices[-1], self.times[-1], None
+        return self.vertices[j - 1], self.vertices[j], self.times[j - 1], self.times[j]
+
+    def pieces(self) -> list[int]:
+        return [*range(1, len(self.vertices)), HOLD]
+
+
+def robot_scene(scene: Scene, robot: Robot) -> Scene:
+    """The one-robot scene of `robot`: its start, goal and clearance among the obstacles."""
+    return scene._replace(start=robot.start, goal=robot.goal, clearance=robot.clearance, robots=())
+
+
+def motions(scene: Scene) -> tuple[Motion, ...]:
+    """Every robot's variable names, as `encode_fleet` declares them."""
+    from .encode import AXES
+
+    n, dim = scene.segments, scene.dim
+    return tuple(
+        Motion(
+            tuple(tuple(f"r{r}{AXES[a]}{i}" for a in range(dim)) for i in range(n + 1)),
+            tuple(f"r{r}{TIME}{i}" for i in range(n + 1)),
+        )
+        for r in range(len(scene.robots))
+    )
+
+
+def gap(scene: Scene, a: int, b: int, scale: int) -> tuple[Num, ...]:
+    """Per axis, how far apart robots a and b keep (their sizes' sum), in the formula's
+    units: rounded up in an int scene."""
+    out = []
+    for sa, sb in zip(scene.robots[a].size, scene.robots[b].size, strict=True):
+        total = Fraction(sa) + Fraction(sb)
+        out.append(math.ceil(total) * scale if scene.domain == "int" else exact(total * scale))
+    return tuple(out)
+
+
+def meets(scene: Scene, a: int, b: int) -> bool:
+    """Whether robots a and b can meet at all: a zero sum of sizes on one axis makes their
+    open boxes disjoint always."""
+    return all(sa + sb > 0 for sa, sb in zip(scene.robots[a].size, scene.robots[b].size, strict=True))
+
+
+def separation(
+    scene: Scene, moves: Sequence[Motion], origin: str, scale: int, a: int, j: int, b: int, k: int
+) -> Node:
+    """Piece j of robot a and piece k of robot b apart in time or in space (module doc)."""
+    pa, qa, sa, ea = moves[a].piece(j)
+    pb, qb, sb, eb = moves[b].piece(k)
+    parts: list[Node] = []
+    if ea is not None:
+        parts.append(diff("<=", ea, sb, 0))
+    if eb is not None:
+        parts.append(diff("<=", eb, sa, 0))
+    for axis, g in enumerate(gap(scene, a, b, scale)):
+        ends_a = sorted({pa[axis], qa[axis]})
+        ends_b = sorted({pb[axis], qb[axis]})
+        parts.append(conj(diff("<=", x, y, -g) for x in ends_a for y in ends_b))  # a below b
+        parts.append(conj(diff("<=", y, x, -g) for x in ends_a for y in ends_b))  # b below a
+    return disj(parts)
+
+
+def pairs(scene: Scene) -> Iterator[tuple[int, int, int, int]]:
+    """Every (a, j, b, k): robots a < b that can meet, their pieces j and k."""
+    moves = motions(scene)
+    for a in range(len(moves)):
+        for b in range(a + 1, len(moves)):
+            if meets(scene, a, b):
+                for j in moves[a].pieces():
+                    for k in moves[b].pieces():
+                        yield a, j, b, k
+
+
+def separations(scene: Scene, scale: int, chosen: Iterable[tuple[int, int, int, int]]) -> list[Node]:
+    """The separation of each chosen (a, j, b, k) (the hold with itself is constants)."""
+    from .encode import ORIGIN
+
+    moves = motions(scene)
+    return [separation(scene, moves, ORIGIN, scale, a, j, b, k) for a, j, b, k in chosen]
+
+
+def makespan_bound(scene: Scene, bound: Num, scale: int) -> Node:
+    """Every robot at its goal by time `bound` (in the scene's units)."""
+    from .encode import ORIGIN
+
+    limit = exact(Fraction(bound) * scale)
+    return conj(diff("<=", m.times[-1], ORIGIN, limit) for m in motions(scene))
+
+
+def encode_fleet(
+    scene: Scene, options: object = None, *, together: bool = True, bound: Num | None = None
+) -> Problem:
+    """The formula of a scene with robots (module doc): with `together`, every pair of
+    pieces of every two robots kept apart; without, none (`planner.fleet` adds them as
+    plans need them); `bound`: the makespan's."""
+    from .encode import ORIGIN, EncodeOptions, encode, scale_of
+
+    k = scale_of(scene)
+    own = EncodeOptions("shared", turns=False, scale=k)
+    moves = motions(scene)
+    variables = [ORIGIN]
+    vertices: list[tuple[str, ...]] = []
+    lengths: list[str] = []
+    assertions: list[tuple[str, Node]] = []
+    for r, robot in enumerate(scene.robots):
+        one = encode(robot_scene(scene, robot), own, prefix=f"r{r}")
+        variables += one.variables[1:] + list(moves[r].times)
+        vertices += [(*v, t) for v, t in zip(one.vertices, moves[r].times, strict=True)]
+        lengths += one.lengths
+        assertions += one.assertions
+        assertions += (("t", node) for node in _times(moves[r]))
+    if together:
+        assertions += (("7", node) for node in separations(scene, k, pairs(scene)))
+    if bound is not None:
+        assertions.append(("8", makespan_bound(scene, bound, k)))
+    problem = Problem("Int" if scene.domain == "int" else "Real", ORIGIN, variables, vertices, lengths, k)
+    problem.assertions = [(label, node) for label, node in assertions if node != TRUE]
+    return problem
+
+
+def _times(move: Motion) -> list[Node]:
+    """t0 = 0, and each segment at most at unit speed (module doc)."""
+    from .encode import ORIGIN
+
+    out = [diff("=", move.times[0], ORIGIN, 0)]
+    for i in range(1, len(move.times)):
+        t0, t1 = move.times[i - 1], move.times[i]
+        for x0, x1 in zip(move.vertices[i - 1], move.vertices[i], strict=True):
+            out.append(lin(">=", ((1, t1), (-1, t0), (-1, x1), (1, x0)), 0))
+            out.append(lin(">=", ((1, t1), (-1, t0), (1, x1), (-1, x0)), 0))
+    return out
+
+
+def describe_fleet(scene: Scene, options: object = None) -> list[str]:
+    """Header lines of a scene with robots: what each variable means."""
+    from .encode import ORIGIN, scale_of
+
+    lines = [
+        f"scene: {scene.name or '(unnamed)'} from {scene.source}",
+        f"space {show_point(scene.space)}, {len(scene.robots)} robots, {len(scene.obstacles)} obstacles, "
+        f"domain {scene.domain}",
+    ]
+    for r, robot in enumerate(scene.robots):
+        lines.append(
+            f"robot r{r} ({robot.name}): start {show_point(robot.start)}, goal {show_point(robot.goal)}, "
+            f"clearance {robot.clearance}, size {show_point(robot.size)}"
+        )
+    lines += [
+        f"N = {scene.segments} segments per robot, max_length L = "
+        f"{scene.max_length if scene.max_length is not None else 'none'} per robot, encoding shared",
+        f"variables: r<robot><axis><i> vertex i of a robot's path, r<robot>t<i> the time it is there; "
+        f"value = variable - {ORIGIN}",
+        "a segment of length l takes at least l; pieces (segments, the hold at the goal) of two robots "
+        "are apart in time or in space",
+    ]
+    k = scale_of(scene)
+    if k != 1:
+        lines.append(
+            f"scale {k}: every constant is the scene's number x {k}; value = (variable - {ORIGIN}) / {k}"
+        )
+    return lines
+
+
+def point_of(values: dict[str, Num], names: Sequence[str], origin: str, scale: int) -> Point:
+    """A waypoint (or a time) from a model's values."""
+    base = values[origin]
+    return tuple(exact(Fraction(values[n] - base) / scale) for n in names)

@@ -1,0 +1,222 @@
+"""Several robots (`robots:`): the scene's fields, the joint plans and their proofs.
+
+The reference is an exact joint breadth-first search over the robots' cells and unit time
+steps on small grids (`joint_search`), written here and sharing nothing with planc: at
+each step every robot stays or moves to a free neighbour, and no two robots' cells at the
+step's two ends meet (no vertex, swap or following conflict).  A plan in planc's scene of
+such a grid, with sizes 1/2, is exactly such a walk when every robot has as many segments
+as steps (`smt.fleet`'s module doc), so the least makespans must agree.
+"""
+
+from __future__ import annotations
+
+import itertools
+import random
+from collections import deque
+from fractions import Fraction
+
+import pytest
+from helpers import examples, planc
+from hypothesis import given
+from hypothesis import strategies as st
+
+import smtlib_planner as api
+from smtlib_planner.errors import PlancError, SceneError
+from smtlib_planner.planner.fleet_check import collision, plan_violations
+from smtlib_planner.scene.load import load_scene
+
+SWAP = """name: {name}
+space: [6, 1]
+robots:
+  - {{name: east, start: [0, 0], goal: [6, 0], size: 0.5}}
+  - {{name: west, start: [6, 0], goal: [0, 0], size: 0.5}}
+obstacles:
+  - [[0, 1], [2, 1]]
+  - [[{right}, 1], [6, 1]]
+clearance: 1
+segments: 6
+"""
+
+
+def grid_scene(rows: list[str], robots: list[tuple[tuple[int, int], tuple[int, int]]], segments: int) -> str:
+    """A scene of a grid ('#' blocked, one obstacle per blocked cell, clearance 1) with
+    robots of size 1/2, as `planc import --agents` makes them."""
+    lines = [f"space: [{len(rows[0]) - 1}, {len(rows) - 1}]", "robots:"]
+    for i, (s, g) in enumerate(robots):
+        lines.append(f"  - {{name: r{i}, start: [{s[0]}, {s[1]}], goal: [{g[0]}, {g[1]}], size: 0.5}}")
+    cells = [(c, r) for r, row in enumerate(rows) for c, ch in enumerate(row) if ch == "#"]
+    lines.append("obstacles:" + ("" if cells else " []"))
+    lines += [f"  - [[{c}, {r}], [{c}, {r}]]" for c, r in cells]
+    lines += ["clearance: 1", f"segments: {segments}"]
+    return "\n".join(lines) + "\n"
+
+
+def joint_search(
+    rows: list[str], robots: list[tuple[tuple[int, int], tuple[int, int]]], horizon: int
+) -> int | None:
+    """The least makespan of a joint walk on the grid (module doc), or None within `horizon`."""
+    free = {(c, r) for r, row in enumerate(rows) for c, ch in enumerate(row) if ch != "#"}
+
+    def moves(p: tuple[int, int]) -> list[tuple[int, int]]:
+        c, r = p
+        return [q for q in [(c, r), (c + 1, r), (c - 1, r), (c, r + 1), (c, r - 1)] if q in free]
+
+    start = tuple(s for s, _ in robots)
+    goal = tuple(g for _, g in robots)
+    seen = {start}
+    frontier = deque([(start, 0)])
+    while frontier:
+        state, t = frontier.popleft()
+        if state == goal:
+            return t
+        if t == horizon:
+            continue
+        for step in itertools.product(*(moves(p) for p in state)):
+            spans = [{p, q} for p, q in zip(state, step, strict=True)]
+            if any(a & b for a, b in itertools.combinations(spans, 2)):
+                continue
+            if step not in seen:
+                seen.add(step)
+                frontier.append((step, t + 1))
+    return None
+
+
+def random_grid(rng: random.Random) -> tuple[list[str], list[tuple[tuple[int, int], tuple[int, int]]]]:
+    w, h = rng.randint(2, 4), rng.randint(2, 4)
+    cells = [(c, r) for r in range(h) for c in range(w)]
+    blocked = set(rng.sample(cells, rng.randint(0, len(cells) // 3)))
+    free = [p for p in cells if p not in blocked]
+    k = rng.choice([2, 2, 3]) if len(free) >= 3 else 2
+    if len(free) < k:
+        return random_grid(rng)
+    starts, goals = rng.sample(free, k), rng.sample(free, k)
+    rows = ["".join("#" if (c, r) in blocked else "." for c in range(w)) for r in range(h)]
+    return rows, list(zip(starts, goals, strict=True))
+
+
+HORIZON = 7
+
+
+@examples(40)
+@given(st.integers(0, 10**6), st.sampled_from(["full", "lazy"]))
+def test_least_makespan_agrees_with_the_joint_search(seed: int, strategy: str) -> None:
+    rows, robots = random_grid(random.Random(seed))
+    best = joint_search(rows, robots, HORIZON)
+    text = grid_scene(rows, robots, HORIZON)
+    scene = load_scene(text, "<grid>")
+    if best is None:  # none within the horizon: none with HORIZON segments and makespan HORIZON
+        result = _plan(scene, strategy, bound=HORIZON)
+        assert result.status == "unsat", (rows, robots)
+        return
+    result = api.plan(scene, minimize="makespan", strategy=strategy)
+    assert result.status == "sat", (rows, robots)
+    assert result.makespan == best, (rows, robots, result.robots)
+    assert not plan_violations(scene, [(p.path, p.times) for p in result.robots])
+
+
+def _plan(scene, strategy, bound):
+    from smtlib_planner.planner.fleet import Asker
+    from smtlib_planner.solvers.registry import get_solver
+
+    ask = Asker(scene, get_solver("yices"), strategy == "lazy", None)
+    try:
+        status, _ = ask(bound)
+    finally:
+        ask.close()
+    return type("R", (), {"status": status})
+
+
+def test_a_swap_in_a_corridor_needs_the_bay() -> None:
+    with_bay = load_scene(SWAP.format(name="bay", right=4), "<bay>")
+    result = api.plan(with_bay, minimize="makespan")
+    assert result.status == "sat"
+    search = joint_search([".......", "###.###"], [((0, 0), (6, 0)), ((6, 0), (0, 0))], 20)
+    assert result.makespan == search
+    without = load_scene(SWAP.format(name="no bay", right=3), "<no bay>")
+    for strategy in ("full", "lazy"):
+        assert api.plan(without, strategy=strategy).status == "unsat"
+
+
+def test_a_crossroads_is_crossed_in_turn() -> None:
+    rows = ["#.#", "...", "#.#"]
+    robots = [((0, 1), (2, 1)), ((1, 0), (1, 2))]
+    scene = load_scene(grid_scene(rows, robots, 4), "<cross>")
+    result = api.plan(scene, minimize="makespan")
+    assert result.status == "sat"
+    assert result.makespan == joint_search(rows, robots, 10) == 4  # no following: B enters as A leaves
+
+
+def test_the_result_reads_back(tmp_path) -> None:
+    path = tmp_path / "bay.yaml"
+    path.write_text(SWAP.format(name="bay", right=4))
+    out = planc("--solve", str(path), "--format", "json")
+    assert out.returncode == 0, out.stderr
+    import json
+
+    data = json.loads(out.stdout)
+    assert [r["name"] for r in data["robots"]] == ["east", "west"]
+    assert data["makespan"] == max(r["times"][-1] for r in data["robots"])
+    again = api.Result.from_dict(data)
+    assert again.to_dict() == data | {"time": again.to_dict()["time"]}
+
+
+def test_the_checker_finds_meetings_in_continuous_time() -> None:
+    half = (Fraction(1, 2), Fraction(1, 2))
+    # head on along one row: they meet at time 1.5, between waypoints
+    assert collision(half, ([(0, 0), (3, 0)], [0, 3]), half, ([(3, 0), (0, 0)], [0, 3])) is not None
+    # following one cell behind at unit speed: never nearer than 1
+    assert collision(half, ([(0, 0), (3, 0)], [0, 3]), half, ([(1, 0), (4, 0)], [0, 3])) is None
+    # a crossing, in turn and at once
+    assert collision(half, ([(0, 1), (2, 1)], [0, 2]), half, ([(1, 0), (1, 0), (1, 2)], [0, 2, 4])) is None
+    assert collision(half, ([(0, 1), (2, 1)], [0, 2]), half, ([(1, 0), (1, 2)], [0, 2])) == 1
+    # a robot waiting at a waypoint (two waypoints at one place) is there all along
+    assert (
+        collision(half, ([(1, 1), (1, 1)], [0, 5]), half, ([(0, 1), (0, 1), (2, 1)], [0, 3, 5])) is not None
+    )
+
+
+def test_scene_fields_are_checked_and_located() -> None:
+    text = """space: [4, 2]
+start: [0, 0]
+robots:
+  - {name: a, start: [0, 1], goal: [5, 1]}
+  - {name: b, start: [4, 1], size: -1}
+  - {name: a, start: [1, 1], goal: [1, 1]}
+  - [1, 2]
+segments: 6
+"""
+    with pytest.raises(SceneError) as caught:
+        load_scene(text, "s.yaml")
+    shown = str(caught.value)
+    for expected in (
+        "s.yaml:2:8: start: give start and goal, or robots, not both",
+        "s.yaml:4:36: robots[0].goal: [5, 1] lies outside the space",
+        "s.yaml:5:5: robots[1].goal: missing",
+        "robots[1].size: every half-extent must be >= 0",
+        "robots[2].name: 'a' names robots[0] too",
+        "s.yaml:7:5: robots[3]: must be a mapping",
+    ):
+        assert expected in shown, shown
+
+
+def test_overlapping_starts_are_a_presolved_unsat() -> None:
+    text = grid_scene(["....", "...."], [((0, 0), (3, 0)), ((0, 0), (2, 0))], 3)
+    result = api.plan(load_scene(text, "<s>"))
+    assert result.status == "unsat" and result.presolve == "blocked"
+    assert "starts of r0 [0, 0] and r1 [0, 0] overlap" in result.reason
+
+
+def test_a_start_in_a_zone_names_the_robot() -> None:
+    text = grid_scene(["..#.", "...."], [((0, 0), (3, 0)), ((1, 0), (2, 0))], 3)
+    result = api.plan(load_scene(text, "<s>"))
+    assert result.status == "unsat" and result.reason.startswith("r1: the goal [2, 0]")
+
+
+def test_what_a_scene_with_robots_does_not_take() -> None:
+    scene = load_scene(SWAP.format(name="bay", right=4), "<bay>")
+    for option in ({"minimize": "segments"}, {"explain": True}, {"solver": "grid"}, {"encoding": "stair"}):
+        with pytest.raises(PlancError):
+            api.plan(scene, **option)
+    one = load_scene("space: [2, 2]\nstart: [0, 0]\ngoal: [2, 2]\nsegments: 2\n", "<one>")
+    with pytest.raises(PlancError, match="makespan is for a scene with robots"):
+        api.plan(one, minimize="makespan")
