@@ -8,6 +8,7 @@ from __future__ import annotations
 import argparse
 import os
 import sys
+from fractions import Fraction
 from typing import TYPE_CHECKING, Any, NamedTuple
 
 from ..errors import InternalError, SceneError, SceneProblem, UsageError
@@ -44,6 +45,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         help="a Moving AI problem list for the map (default: the one beside it)",
     )
     p.add_argument("--index", type=int, default=0, metavar="I", help="which problem of --scen, from 0 (0)")
+    p.add_argument(
+        "--agents",
+        type=int,
+        metavar="K",
+        help="K robots: problems I .. I+K-1 of --scen (a MAPF scenario), each a robot of size 1/2",
+    )
     p.add_argument("--start", metavar="X,Y", help="the start cell (column, row), instead of --scen")
     p.add_argument("--goal", metavar="X,Y", help="the goal cell (column, row), instead of --scen")
     p.add_argument(
@@ -120,6 +127,8 @@ def run(args: argparse.Namespace) -> int:
     grid = read_map(args.map)
     if args.scen is None and not (args.start or args.goal) and args.map.lower().endswith(".map"):
         args.scen = scen_of(args.map)  # the problem list beside the map, as `planc family --maps` finds it
+    if args.agents is not None:
+        return _agents(args, grid)
     if args.scen is not None:
         if args.start or args.goal:
             raise UsageError("give --scen or --start and --goal, not both")
@@ -160,6 +169,55 @@ def run(args: argparse.Namespace) -> int:
         notes.append(grid.note)
     _emit("".join(f"# {printable(line)}\n" for line in notes) + scene.to_yaml(), args.output)
     print(printable(f"planc import: {notes[1].split(';')[0]}; {notes[2]}"), file=sys.stderr)
+    return 0
+
+
+# Segments beyond the most any one robot needs alone, for the waits and side steps that
+# robots make for each other (an import without --segments): `benchmarks/fleet_margin.py`
+# measured how many the bundled maps' scenarios need (benchmarks/records/fleet-margin.md).
+AGENT_MARGIN = 2
+
+
+def _agents(args: argparse.Namespace, grid: Any) -> int:
+    """`--agents K`: the scenario's problems I .. I+K-1 as K robots on the map's cells."""
+    from ..scene.maps import read_scen, to_scene
+    from ..scene.model import Robot
+
+    if args.start or args.goal or args.scen is None:
+        raise UsageError(
+            "--agents takes its robots from a scenario: --scen FILE.scen, not --start and --goal"
+        )
+    if args.agents < 1:
+        raise UsageError("--agents must be >= 1")
+    problems = read_scen(args.scen)
+    chosen = problems[args.index : args.index + args.agents]
+    if args.index < 0 or len(chosen) < args.agents:
+        raise UsageError(
+            f"--index {args.index} --agents {args.agents}: {args.scen} has problems 0 to {len(problems) - 1}"
+        )
+    scenes = [to_scene(grid, problem, 1)[0]._replace(clearance=args.clearance) for problem in chosen]
+    alone = [_segments(scene, None, "map") for scene in scenes]
+    most = max(n for n, _ in alone)
+    segments = args.segments or most + AGENT_MARGIN
+    robots = tuple(
+        Robot(f"agent{args.index + i}", s.start, s.goal, (Fraction(1, 2),) * 2, args.clearance)
+        for i, s in enumerate(scenes)
+    )
+    name = os.path.splitext(os.path.basename(args.map))[0]
+    scene = scenes[0]._replace(
+        robots=robots, segments=segments, name=f"{name}-agents-{args.index}-{args.agents}"
+    )
+    how = f"the most one robot needs alone ({most}) + {AGENT_MARGIN}, for waits"
+    last = args.index + args.agents - 1
+    notes = [
+        f"planc import {args.map}: problems {args.index} to {last} of {args.scen} as robots",
+        f"{grid.width} x {grid.height} cells, covered by {len(scene.obstacles)} rectangles; "
+        "cell (c, r) is the point (c, r); robots of size 1/2:"
+        " two never share a cell or pass through each other",
+        f"segments {segments} per robot: {'as given' if args.segments else how}",
+    ]
+    _emit("".join(f"# {printable(line)}\n" for line in notes) + scene.to_yaml(), args.output)
+    print(printable(f"planc import: {args.agents} robots; {notes[2]}"), file=sys.stderr)
     return 0
 
 

@@ -8,8 +8,9 @@ from contextlib import contextmanager
 from typing import IO
 
 from ..scene.model import Scene
+from . import fleet
 from .encode import SHARED, EncodeOptions, declared_logic, describe, encode, encode_stream
-from .formula import Problem
+from .formula import Node, Problem
 from .printer import BenchmarkInfo, write_problem
 
 
@@ -27,23 +28,52 @@ def no_gc() -> Iterator[None]:
 
 
 def build(scene: Scene, options: EncodeOptions = SHARED) -> Problem:
+    """The formula of `scene` (one robot: `encode.encode`; robots: `fleet.encode_fleet`)."""
     with no_gc():
-        return encode(scene, options)
+        return fleet.encode_fleet(scene) if scene.robots else encode(scene, options)
+
+
+def header(scene: Scene, options: EncodeOptions = SHARED) -> list[str]:
+    """The script's header comment lines (`encode.describe`, `fleet.describe_fleet`)."""
+    return fleet.describe_fleet(scene) if scene.robots else describe(scene, options)
+
+
+def stream(
+    scene: Scene, options: EncodeOptions = SHARED, keep: bool = True
+) -> tuple[Problem, Iterator[tuple[str, Node]]]:
+    """`encode.encode_stream`; a scene with robots is built whole (its pairs of two robots'
+    pieces outnumber its obstacles), then handed out the same way."""
+    if not scene.robots:
+        return encode_stream(scene, options, keep)
+    problem = fleet.encode_fleet(scene)
+    items = problem.assertions
+    if not keep:
+        return problem, iter(items)
+    problem.assertions = []
+    store = problem.assertions.append
+
+    def stored() -> Iterator[tuple[str, Node]]:
+        for item in items:
+            store(item)
+            yield item
+
+    return problem, stored()
 
 
 def emit(
-    scene: Scene, stream: IO[str], options: EncodeOptions = SHARED, benchmark: BenchmarkInfo | None = None
+    scene: Scene, out: IO[str], options: EncodeOptions = SHARED, benchmark: BenchmarkInfo | None = None
 ) -> str:
-    """Write the script for `scene` to `stream` as it is built; returns its logic.  With
+    """Write the script for `scene` to `out` as it is built; returns its logic.  With
     `benchmark`, an SMT-LIB benchmark file (`printer.BenchmarkInfo`).
 
     Assertions are printed and dropped one by one, so memory stays proportional to one
     vertex's clearance atoms, not to the whole formula."""
     with no_gc():
-        problem, assertions = encode_stream(scene, options, keep=False)
-        header = describe(scene, options)
+        problem, assertions = stream(scene, options, keep=False)
         logic = declared_logic(scene)
-        return write_problem(problem, header, stream.write, logic, assertions, benchmark=benchmark)
+        return write_problem(
+            problem, header(scene, options), out.write, logic, assertions, benchmark=benchmark
+        )
 
 
 def emit_file(

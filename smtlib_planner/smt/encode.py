@@ -372,11 +372,8 @@ def scaled(scene: Scene, k: int) -> Scene:
 def encode(scene: Scene, options: EncodeOptions = SHARED, prefix: str = "") -> Problem:
     """Build the formula of `scene` with its N, d and optional L (its numbers scaled to
     integers, `scale_of`; `Problem.scale` says by what); `prefix` starts each variable's
-    name but the origin's (`VarPool`).  A scene with robots: `smt.fleet.encode_fleet`."""
-    if scene.robots:
-        from .fleet import encode_fleet
-
-        return encode_fleet(scene, options)
+    name but the origin's (`VarPool`).  A scene with robots: `smt.fleet.encode_fleet`
+    (`compile.build` and `compile.stream` choose)."""
     k = options.scale or scale_of(scene)
     problem, segs = _layout(scene, options.encoding, k, prefix)
     problem.assertions.extend(_assertions(scaled(scene, k), options, problem, segs))
@@ -399,19 +396,6 @@ def encode_stream(
     """The problem's declarations now and its assertions as they are built, so a printer
     can send text to a solver before the encoding is done.  With `keep` each assertion
     is also stored: once the iterator is exhausted the problem is complete."""
-    if scene.robots:  # built whole: its pairs of robots' segments outnumber its obstacles
-        problem = encode(scene, options)
-        items, problem.assertions = problem.assertions, ([] if keep else problem.assertions)
-        if not keep:
-            return problem, iter(items)
-        store = problem.assertions.append
-
-        def stored() -> Iterator[tuple[str, Node]]:
-            for item in items:
-                store(item)
-                yield item
-
-        return problem, stored()
     k = options.scale or scale_of(scene)
     problem, segs = _layout(scene, options.encoding, k)
     assertions = _assertions(scaled(scene, k), options, problem, segs)
@@ -442,10 +426,6 @@ def declared_logic(scene: Scene) -> str:
 
 def describe(scene: Scene, options: EncodeOptions) -> list[str]:
     """Header lines: what the scene is and what each variable means."""
-    if scene.robots:
-        from .fleet import describe_fleet
-
-        return describe_fleet(scene, options)
     encoding = options.encoding
     axes = ", ".join(AXES[: scene.dim])
     vertex = ENCODING[encoding].vertices

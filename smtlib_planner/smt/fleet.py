@@ -32,6 +32,7 @@ from typing import NamedTuple
 
 from ..numbers import Num, exact, show_point
 from ..scene.model import Point, Robot, Scene
+from .encode import AXES, ORIGIN, EncodeOptions, encode, scale_of
 from .formula import TRUE, Node, Problem, conj, diff, disj, lin
 
 TIME = "t"
@@ -62,8 +63,6 @@ def robot_scene(scene: Scene, robot: Robot) -> Scene:
 
 def motions(scene: Scene) -> tuple[Motion, ...]:
     """Every robot's variable names, as `encode_fleet` declares them."""
-    from .encode import AXES
-
     n, dim = scene.segments, scene.dim
     return tuple(
         Motion(
@@ -122,16 +121,12 @@ def pairs(scene: Scene) -> Iterator[tuple[int, int, int, int]]:
 
 def separations(scene: Scene, scale: int, chosen: Iterable[tuple[int, int, int, int]]) -> list[Node]:
     """The separation of each chosen (a, j, b, k) (the hold with itself is constants)."""
-    from .encode import ORIGIN
-
     moves = motions(scene)
     return [separation(scene, moves, ORIGIN, scale, a, j, b, k) for a, j, b, k in chosen]
 
 
 def makespan_bound(scene: Scene, bound: Num, scale: int) -> Node:
     """Every robot at its goal by time `bound` (in the scene's units)."""
-    from .encode import ORIGIN
-
     limit = exact(Fraction(bound) * scale)
     return conj(diff("<=", m.times[-1], ORIGIN, limit) for m in motions(scene))
 
@@ -142,8 +137,6 @@ def encode_fleet(
     """The formula of a scene with robots (module doc): with `together`, every pair of
     pieces of every two robots kept apart; without, none (`planner.fleet` adds them as
     plans need them); `bound`: the makespan's."""
-    from .encode import ORIGIN, EncodeOptions, encode, scale_of
-
     k = scale_of(scene)
     own = EncodeOptions("shared", turns=False, scale=k)
     moves = motions(scene)
@@ -169,8 +162,6 @@ def encode_fleet(
 
 def _times(move: Motion) -> list[Node]:
     """t0 = 0, and each segment at most at unit speed (module doc)."""
-    from .encode import ORIGIN
-
     out = [diff("=", move.times[0], ORIGIN, 0)]
     for i in range(1, len(move.times)):
         t0, t1 = move.times[i - 1], move.times[i]
@@ -182,8 +173,6 @@ def _times(move: Motion) -> list[Node]:
 
 def describe_fleet(scene: Scene, options: object = None) -> list[str]:
     """Header lines of a scene with robots: what each variable means."""
-    from .encode import ORIGIN, scale_of
-
     lines = [
         f"scene: {scene.name or '(unnamed)'} from {scene.source}",
         f"space {show_point(scene.space)}, {len(scene.robots)} robots, {len(scene.obstacles)} obstacles, "

@@ -12,8 +12,8 @@ from typing import Protocol
 
 from ..numbers import Num
 from ..scene.model import Point, Scene
-from ..smt.compile import build, no_gc
-from ..smt.encode import SHARED, EncodeOptions, declared_logic, describe, encode_stream
+from ..smt.compile import build, header, no_gc, stream
+from ..smt.encode import SHARED, EncodeOptions, declared_logic
 from ..smt.formula import Node, Problem, logic_of
 from ..smt.printer import CHUNK, Shapes, conjunction, write_problem
 
@@ -110,20 +110,18 @@ class Job:
         t0 = time.perf_counter()
         size = chunk_size or CHUNK
         with no_gc():
-            header = describe(self.scene, self.options)
+            lines = header(self.scene, self.options)
             if self._problem is None:  # encode while printing; the problem is kept for decoding
-                problem, assertions = encode_stream(self.scene, self.options)
+                problem, assertions = stream(self.scene, self.options)
                 self._logic = declared_logic(self.scene)
                 try:
                     write_problem(
-                        problem, header, write, self._logic, assertions, size, ending, shapes=self.shapes
+                        problem, lines, write, self._logic, assertions, size, ending, shapes=self.shapes
                     )
                 finally:  # complete only when every assertion went out
                     self._problem = problem if next(assertions, None) is None else None
             else:
-                write_problem(
-                    self._problem, header, write, self.logic, None, size, ending, shapes=self.shapes
-                )
+                write_problem(self._problem, lines, write, self.logic, None, size, ending, shapes=self.shapes)
         self.compile_seconds += time.perf_counter() - t0
 
     @property
