@@ -52,6 +52,10 @@ def _title(scene: Scene, result: Result | None) -> str:
     if result is None:  # the scene alone
         return f"{name}: {numbers.count(len(scene.obstacles), 'obstacle')}, N = {scene.segments}"
     text = f"{name}: {result.status}"
+    if scene.robots:
+        text += f", {len(scene.robots)} robots"
+        if result.robots:
+            text += f", makespan {numbers.json_number(max(plan.times[-1] for plan in result.robots))}"
     if result.path is not None:
         text += f", {result.segments} segments, length {numbers.json_number(length(result.path))}"
     if result.blocking is not None:
@@ -144,6 +148,7 @@ def _planar(
     points: list[list[float]],
     smooth: list[list[float]],
     colours: dict[int, tuple[str, str]],
+    fleet: Any = None,
 ) -> None:
     """A planar scene in world units when it has a frame (a ROS map's y points up): the
     obstacles as one collection (the blocking ones as another), the zones' outlines up to
@@ -175,8 +180,42 @@ def _planar(
         zones = _quads(scene, range(len(scene.obstacles)), d)
         ax.add_collection(PolyCollection(zones, facecolor="none", edgecolor="#d08c00", linestyle="--",
                                          linewidth=0.8, zorder=1.5))  # fmt: skip
-    _planar_path(ax, scene, [world(p) for p in points], [world(p) for p in smooth])
+    if scene.robots:
+        _robots(ax, scene, fleet)
+    else:
+        _planar_path(ax, scene, [world(p) for p in points], [world(p) for p in smooth])
     _planar_axes(ax, scene)
+
+
+ROBOT_COLOURS = ("#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf", "#8c564b", "#e377c2",
+                 "#7f7f7f", "#bcbd22")  # fmt: skip
+
+
+def _robots(ax: Any, scene: Scene, fleet: Any) -> None:
+    """Each robot in its own colour: its path with the time at each waypoint, its start
+    (a circle) and goal (a star); the scene alone: the starts and goals."""
+    world = _to_world(scene)
+    plans = {plan.name: plan for plan in fleet or ()}
+    for i, robot in enumerate(scene.robots):
+        colour = ROBOT_COLOURS[i % len(ROBOT_COLOURS)]
+        plan = plans.get(robot.name)
+        if plan is not None:
+            points = [world(p) for p in plan.path]
+            ax.plot(
+                *zip(*points, strict=True), color=colour, linewidth=2, marker=".", label=robot.name, zorder=3
+            )
+            shown: dict[tuple[float, ...], list[str]] = {}
+            for p, t in zip(points, plan.times, strict=True):
+                shown.setdefault(tuple(p), []).append(str(numbers.json_number(t)))
+            for p, ticks in shown.items():
+                label = "t=" + ",".join(dict.fromkeys(ticks))
+                ax.annotate(
+                    label, p, textcoords="offset points", xytext=(3, 3), fontsize=7, color=colour, zorder=5
+                )
+        else:
+            ax.plot([], [], color=colour, linewidth=2, label=robot.name)
+        ax.plot(*world(robot.start), marker="o", color=colour, markersize=9, linestyle="", zorder=4)
+        ax.plot(*world(robot.goal), marker="*", color=colour, markersize=13, linestyle="", zorder=4)
 
 
 def _planar_path(ax: Any, scene: Scene, points: list[list[float]], smooth: list[list[float]]) -> None:
@@ -230,9 +269,11 @@ def _spatial(
     points: list[list[float]],
     smooth: list[list[float]],
     colours: dict[int, tuple[str, str]],
+    fleet: Any = None,
 ) -> None:
     """A 3D scene in world units when it has a frame: the obstacles as one collection (the
-    blocking ones, when there are, as another on top), the path, start and goal."""
+    blocking ones, when there are, as another on top), the path, start and goal (each
+    robot's path in its own colour, of a scene with robots)."""
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
     world = _to_world(scene)
@@ -254,13 +295,28 @@ def _spatial(
         )
     points = [world(p) for p in points]
     smooth = [world(p) for p in smooth]
+    for i, plan in enumerate(fleet or ()):
+        path = [world(p) for p in plan.path]
+        ax.plot(
+            *zip(*path, strict=True),
+            color=ROBOT_COLOURS[i % len(ROBOT_COLOURS)],
+            linewidth=2,
+            label=plan.name,
+        )
+    if fleet:
+        points = []  # the robots' paths are drawn
     if points and smooth:
         ax.plot(*zip(*points, strict=True), color="#1f5fbf", linewidth=1, linestyle=":", label="path")
         ax.plot(*zip(*smooth, strict=True), color="#1f5fbf", linewidth=2, label="smoothed")
     elif points:
         ax.plot(*zip(*points, strict=True), color="#1f5fbf", linewidth=2, marker=".")
-    ax.scatter(*[[v] for v in world(scene.start)], color="green", s=60, label="start")
-    ax.scatter(*[[v] for v in world(scene.goal)], color="red", marker="*", s=120, label="goal")
+    for robot in scene.robots or (None,):
+        start, goal = (scene.start, scene.goal) if robot is None else (robot.start, robot.goal)
+        named = robot is None or robot is scene.robots[0]
+        ax.scatter(*[[v] for v in world(start)], color="green", s=60, label="start" if named else None)
+        ax.scatter(
+            *[[v] for v in world(goal)], color="red", marker="*", s=120, label="goal" if named else None
+        )
     corners = [world((0, 0, 0)), world(scene.space)]
     for axis, setter in enumerate((ax.set_xlim, ax.set_ylim, ax.set_zlim)):
         setter(min(c[axis] for c in corners), max(c[axis] for c in corners))
@@ -296,8 +352,11 @@ def figure(scene: Scene, result: Result | None = None, ax: Any = None) -> Any:
     else:
         fig = ax.figure
         ax.set_title(_title(scene, result))
-    draw = _planar if scene.dim == 2 else _spatial
-    draw(ax, scene, points, smooth, _colours(result))
+    fleet = None if result is None else result.robots
+    if scene.dim == 2:
+        _planar(ax, scene, points, smooth, _colours(result), fleet)
+    else:
+        _spatial(ax, scene, points, smooth, _colours(result), fleet)
     return fig
 
 

@@ -14,6 +14,7 @@ import itertools
 import random
 from collections import deque
 from fractions import Fraction
+from pathlib import Path
 
 import pytest
 from helpers import examples, planc
@@ -21,9 +22,13 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 import smtlib_planner as api
+from smtlib_planner.cli.importer import AGENT_MARGIN
 from smtlib_planner.errors import PlancError, SceneError
 from smtlib_planner.planner.fleet_check import collision, plan_violations
 from smtlib_planner.scene.load import load_scene
+from smtlib_planner.smt.fleet import robot_scene
+
+ROOT = Path(__file__).resolve().parent.parent
 
 SWAP = """name: {name}
 space: [6, 1]
@@ -220,3 +225,52 @@ def test_what_a_scene_with_robots_does_not_take() -> None:
     one = load_scene("space: [2, 2]\nstart: [0, 0]\ngoal: [2, 2]\nsegments: 2\n", "<one>")
     with pytest.raises(PlancError, match="makespan is for a scene with robots"):
         api.plan(one, minimize="makespan")
+
+
+def test_a_mapf_scenario_imports_as_robots(tmp_path) -> None:
+    out = tmp_path / "agents.yaml"
+    done = planc(
+        "import", str(ROOT / "scenes" / "maps" / "maze-32-32-4.map"), "--agents", "4", "-o", str(out)
+    )
+    assert done.returncode == 0, done.stderr
+    scene = api.load_scene(out)
+    assert [r.name for r in scene.robots] == ["agent0", "agent1", "agent2", "agent3"]
+    alone = [api.fewest_segments(robot_scene(scene, r)).segments for r in scene.robots]
+    assert [r.segments for r in scene.robots] == [n + AGENT_MARGIN for n in alone]
+    assert all(r.size == (Fraction(1, 2),) * 2 for r in scene.robots)
+    assert "per robot: each robot's own: the fewest it needs alone + 2" in out.read_text()
+    result = api.plan(scene)
+    assert result.status == "sat"
+    assert not plan_violations(scene, [(p.path, p.times) for p in result.robots])
+    bad = planc(
+        "import", str(ROOT / "scenes" / "maps" / "maze-32-32-4.map"), "--agents", "4", "--start", "1,1"
+    )
+    assert bad.returncode == 2 and "--agents takes its robots from a scenario" in bad.stderr
+
+
+def test_a_robot_may_have_its_own_segments() -> None:
+    text = SWAP.format(name="own", right=4).replace(
+        "goal: [0, 0], size: 0.5}", "goal: [0, 0], size: 0.5, segments: 2}"
+    )
+    scene = load_scene(text, "<own>")
+    assert [r.segments for r in scene.robots] == [0, 2]
+    assert load_scene(scene.to_yaml(), "<again>").robots[1].segments == 2
+    result = api.plan(scene)  # west may not wait in 2 segments: east waits in the bay
+    assert result.status == "sat" and len(result.robots[1].path) <= 3
+    assert load_scene(text, "<own>", {"segments": "6"}).robots[1].segments == 0  # --segments: every robot's
+    with pytest.raises(SceneError, match=r"robots\[1\].segments: must be between 1"):
+        load_scene(text.replace("segments: 2}", "segments: 0}"), "<zero>")
+
+
+def test_a_joint_result_is_drawn_robot_by_robot(tmp_path) -> None:
+    scene = load_scene(SWAP.format(name="bay", right=4), "<bay>")
+    result = api.plan(scene)
+    fig = result.plot()
+    labels = fig.axes[0].get_legend_handles_labels()[1]
+    assert labels[-2:] == ["east", "west"]
+    assert "2 robots, makespan" in fig._suptitle.get_text()
+    target = tmp_path / "bay.png"
+    assert (
+        planc("--solve", str(ROOT / "scenes" / "corridor-swap.yaml"), "--plot", str(target)).returncode == 0
+    )
+    assert target.read_bytes()[:4] == b"\x89PNG"

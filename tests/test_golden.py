@@ -14,6 +14,7 @@ from smtlib_planner.smt.check import check_text
 ROOT = Path(__file__).resolve().parent.parent
 SCENES = sorted((ROOT / "scenes").glob("*.yaml"))
 EXPECTED = {
+    "corridor-swap": "sat",  # two robots (robots:), QF_LIA
     "drone-building": "sat",
     "gridless": "sat",
     "length-limited": "unsat",

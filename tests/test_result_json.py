@@ -29,6 +29,11 @@ def cases() -> list[tuple[str, str, dict[str, Any]]]:
     out: list[tuple[str, str, dict[str, Any]]] = []
     for scene in SCENES:
         stem = scene.stem
+        if "robots:" in scene.read_text():  # a scene with robots: its own options
+            out.append((f"{stem}", stem, {}))
+            out.append((f"{stem}-full", stem, {"strategy": "full", "presolve": False}))
+            out.append((f"{stem}-min", stem, {"minimize": "makespan"}))
+            continue
         out.append((f"{stem}", stem, {}))
         out.append((f"{stem}-full", stem, {"strategy": "full", "presolve": False}))
         out.append((f"{stem}-lazy", stem, {"strategy": "lazy", "presolve": False}))

@@ -200,21 +200,28 @@ def _agents(args: argparse.Namespace, grid: Any) -> int:
     most = max(n for n, _ in alone)
     segments = args.segments or most + AGENT_MARGIN
     robots = tuple(
-        Robot(f"agent{args.index + i}", s.start, s.goal, (Fraction(1, 2),) * 2, args.clearance)
-        for i, s in enumerate(scenes)
+        Robot(
+            f"agent{args.index + i}",
+            s.start,
+            s.goal,
+            (Fraction(1, 2),) * 2,
+            args.clearance,
+            0 if args.segments else n + AGENT_MARGIN,
+        )
+        for i, (s, (n, _)) in enumerate(zip(scenes, alone, strict=True))
     )
     name = os.path.splitext(os.path.basename(args.map))[0]
     scene = scenes[0]._replace(
         robots=robots, segments=segments, name=f"{name}-agents-{args.index}-{args.agents}"
     )
-    how = f"the most one robot needs alone ({most}) + {AGENT_MARGIN}, for waits"
+    how = f"each robot's own: the fewest it needs alone + {AGENT_MARGIN}, for waits (the most: {segments})"
     last = args.index + args.agents - 1
     notes = [
         f"planc import {args.map}: problems {args.index} to {last} of {args.scen} as robots",
         f"{grid.width} x {grid.height} cells, covered by {len(scene.obstacles)} rectangles; "
         "cell (c, r) is the point (c, r); robots of size 1/2:"
         " two never share a cell or pass through each other",
-        f"segments {segments} per robot: {'as given' if args.segments else how}",
+        f"segments per robot: {f'{segments}, as given' if args.segments else how}",
     ]
     _emit("".join(f"# {printable(line)}\n" for line in notes) + scene.to_yaml(), args.output)
     print(printable(f"planc import: {args.agents} robots; {notes[2]}"), file=sys.stderr)

@@ -36,6 +36,7 @@ from .reports import Goal, Minimized, Pairs, RobotPlan
 from .runner import PRESOLVE, Result
 from .timings import Timings
 
+WHOLE_PAIRS = True
 Raw = list[tuple[list[Point], list[Num]]]  # per robot: its N+1 waypoints and times, as solved
 
 
@@ -105,7 +106,7 @@ def meetings(scene: Scene, raw: Raw) -> list[tuple[int, int, int, int]]:
         return start, end, [tuple(sorted((Fraction(a), Fraction(b)))) for a, b in zip(p, q, strict=True)]  # type: ignore[misc]
 
     found = []
-    pieces = [*range(1, scene.segments + 1), encoding.HOLD]
+    moves = encoding.motions(scene)
     for a, b in itertools.combinations(range(len(scene.robots)), 2):
         if not encoding.meets(scene, a, b):
             continue
@@ -114,7 +115,7 @@ def meetings(scene: Scene, raw: Raw) -> list[tuple[int, int, int, int]]:
         ]
         if scene.domain == "int":
             gap = [Fraction(-(-g.numerator // g.denominator)) for g in gap]
-        for j, k in itertools.product(pieces, pieces):
+        for j, k in itertools.product(moves[a].pieces(), moves[b].pieces()):
             sa, ea, box_a = piece(a, j)
             sb, eb, box_b = piece(b, k)
             if (ea is not None and ea <= sb) or (eb is not None and eb <= sa):
@@ -181,6 +182,11 @@ class Asker:
                 return "sat", raw
             if not self.lazy:  # pragma: no cover - the whole formula keeps every pair apart
                 raise SolverError(f"solver {self.name} returned a plan whose robots meet")
+            if WHOLE_PAIRS:  # every piece of two robots that met, against every piece of the other
+                robots = {(a, b) for a, _, b, _ in met}
+                met = [
+                    p for p in encoding.pairs(self.scene) if (p[0], p[2]) in robots and p not in self.added
+                ]
             self.added.update(met)
             nodes = encoding.separations(self.scene, self.scale, met)
 

@@ -24,7 +24,10 @@ F = Fraction
 
 
 def _one(scene: Scene, robot: Robot) -> Scene:
-    return scene._replace(start=robot.start, goal=robot.goal, clearance=robot.clearance, robots=())
+    n = robot.segments or scene.segments
+    return scene._replace(
+        start=robot.start, goal=robot.goal, clearance=robot.clearance, segments=n, robots=()
+    )
 
 
 def _moves(path: Sequence[Point]) -> list[Point]:

@@ -20,7 +20,7 @@ FRAME_KEYS = ("origin", "step", "y_axis")
 Y_AXES = ("up", "down")
 COVERS = ("conservative",)
 OBSTACLE_KEYS = ("lo", "hi", "name")
-ROBOT_KEYS = ("name", "start", "goal", "size", "clearance")
+ROBOT_KEYS = ("name", "start", "goal", "size", "clearance", "segments")
 MAX_ROBOTS = 1000
 MAX_SEGMENTS = 10_000
 
@@ -67,6 +67,8 @@ def checked(scene: Scene, **changes: Any) -> Scene:
         fields["robots"] = [robot._asdict() for robot in scene.robots]
         for robot in fields["robots"]:
             del robot["line"]
+            if not robot["segments"]:
+                del robot["segments"]
     else:
         del fields["robots"]
     fields.update(changes)
@@ -111,6 +113,8 @@ def _scene(root: YNode, source: str, overrides: Mapping[str, str] | None) -> Sce
     segments, clearance, max_length = limits
     clearance = 1 if clearance is None else clearance
     robots = _robots(r, fields["robots"], integer, space, clearance) if several else ()
+    if "segments" in (overrides or {}):  # --segments N: every robot's N
+        robots = tuple(robot._replace(segments=0) for robot in robots)
     error = r.error()
     if error is not None:
         raise error
@@ -189,14 +193,25 @@ def _robot(
         if own is not None and own < 0:
             r.fail(fields["clearance"], f"{field}.clearance", f"must be >= 0, got {own}")
             own = None
+    segments = 0
+    if "segments" in fields:
+        n = r.number(fields["segments"], f"{field}.segments", True)
+        if n is not None and not 1 <= n <= MAX_SEGMENTS:
+            r.fail(fields["segments"], f"{field}.segments", f"must be between 1 and {MAX_SEGMENTS}, got {n}")
+            n = None
+        segments = -1 if n is None else int(n)
     size: Point | None = None if own is None else (own,) * (len(space) if space else 0)
     if "size" in fields:  # a half-extent: a half is allowed in an int scene (two robots' sum counts)
         size = _size(r, fields["size"], f"{field}.size", len(space) if space else None)
-    ok = None not in (ends.get("start"), ends.get("goal"), name, own, size) and len(ends) == 2
+    ok = (
+        None not in (ends.get("start"), ends.get("goal"), name, own, size)
+        and len(ends) == 2
+        and segments >= 0
+    )
     if not ok or space is None:
         return None
     assert own is not None and size is not None and name is not None
-    return Robot(name, ends["start"], ends["goal"], size, own, node.line)  # type: ignore[arg-type]
+    return Robot(name, ends["start"], ends["goal"], size, own, segments, node.line)  # type: ignore[arg-type]
 
 
 def _size(r: Reader, node: YNode, field: str, dim: int | None) -> Point | None:

@@ -45,6 +45,7 @@ class Robot(NamedTuple):
     goal: Point
     size: Point
     clearance: Num
+    segments: int = 0  # its own N; 0: the scene's
     line: int = 0
 
 
@@ -159,7 +160,8 @@ class Scene(NamedTuple):
             for robot in scene.robots:
                 lines.append(
                     f"  - {{name: {_quote(robot.name)}, start: {vec(robot.start)}, goal: {vec(robot.goal)}, "
-                    f"size: {vec(robot.size)}, clearance: {decimal(robot.clearance)}}}"
+                    f"size: {vec(robot.size)}, clearance: {decimal(robot.clearance)}"
+                    + (f", segments: {robot.segments}}}" if robot.segments else "}")
                 )
         else:
             lines += [f"start: {vec(scene.start)}", f"goal: {vec(scene.goal)}"]

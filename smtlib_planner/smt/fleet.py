@@ -57,19 +57,22 @@ class Motion(NamedTuple):
 
 
 def robot_scene(scene: Scene, robot: Robot) -> Scene:
-    """The one-robot scene of `robot`: its start, goal and clearance among the obstacles."""
-    return scene._replace(start=robot.start, goal=robot.goal, clearance=robot.clearance, robots=())
+    """The one-robot scene of `robot`: its start, goal, clearance and N among the obstacles."""
+    n = robot.segments or scene.segments
+    return scene._replace(
+        start=robot.start, goal=robot.goal, clearance=robot.clearance, segments=n, robots=()
+    )
 
 
 def motions(scene: Scene) -> tuple[Motion, ...]:
     """Every robot's variable names, as `encode_fleet` declares them."""
-    n, dim = scene.segments, scene.dim
+    dim = scene.dim
     return tuple(
         Motion(
             tuple(tuple(f"r{r}{AXES[a]}{i}" for a in range(dim)) for i in range(n + 1)),
             tuple(f"r{r}{TIME}{i}" for i in range(n + 1)),
         )
-        for r in range(len(scene.robots))
+        for r, n in enumerate(robot.segments or scene.segments for robot in scene.robots)
     )
 
 
@@ -181,10 +184,11 @@ def describe_fleet(scene: Scene, options: object = None) -> list[str]:
     for r, robot in enumerate(scene.robots):
         lines.append(
             f"robot r{r} ({robot.name}): start {show_point(robot.start)}, goal {show_point(robot.goal)}, "
-            f"clearance {robot.clearance}, size {show_point(robot.size)}"
+            f"clearance {robot.clearance}, size {show_point(robot.size)}, "
+            f"N = {robot.segments or scene.segments}"
         )
     lines += [
-        f"N = {scene.segments} segments per robot, max_length L = "
+        f"N = {scene.segments} segments per robot (unless its own is given), max_length L = "
         f"{scene.max_length if scene.max_length is not None else 'none'} per robot, encoding shared",
         f"variables: r<robot><axis><i> vertex i of a robot's path, r<robot>t<i> the time it is there; "
         f"value = variable - {ORIGIN}",
