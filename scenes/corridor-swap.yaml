@@ -1,6 +1,7 @@
 # Two robots swap ends of a corridor with one passing bay (at x = 3): one waits in the bay
 # while the other goes by.  Robots of size 1/2 on the cell lattice never share a cell or
-# pass through each other.  planc --solve scenes/corridor-swap.yaml --minimize makespan
+# pass through each other (drawn as the cells of a grid map).
+# planc --solve scenes/corridor-swap.yaml --minimize makespan
 name: corridor-swap
 space: [6, 1]
 robots:
@@ -11,3 +12,4 @@ obstacles:
   - {lo: [4, 1], hi: [6, 1], name: wall-right}
 clearance: 1
 segments: 6
+frame: {origin: [0, 0], step: [1, 1]}   # cells: each point is the centre of a unit cell

@@ -106,6 +106,7 @@ def plan(
     memory: int | None = None,
     encoding: str = "auto",
     presolve: bool = True,
+    max_makespan: Any = None,
 ) -> Result:
     """Plan a path for `scene` (a `Scene`, a file path or a mapping) and check it.
 
@@ -119,7 +120,9 @@ def plan(
     `timeout` bounds each solver call, `memory` (MB) a solver binary's address space.
     `encoding`: "shared", "paper", "stair" (planar scenes) or "auto" (stair where planar,
     else shared; the result's `extra["encoding"]` says which ran).
-    `presolve=False` always asks the solver.  The result's `time["total"]` is the whole
+    `presolve=False` always asks the solver.  A scene with robots (`robots:`) gives a joint
+    plan (`Result.robots`, `Result.makespan`; `docs/several-robots.md`): `minimize`
+    "makespan", `max_makespan` bounds it.  The result's `time["total"]` is the whole
     call, every solve of a minimisation included.  The options are checked before
     anything runs (`planner.options.PlanOptions`); the plan is `planner.core.solve`."""
     from .planner.options import PlanOptions
@@ -128,7 +131,7 @@ def plan(
     options = PlanOptions.make(
         minimize, solver=solver, solver_cmd=solver_cmd, minimize_mode=minimize_mode, smooth=smooth,
         strategy=strategy, explain=explain, timeout=timeout, memory=memory, encoding=encoding,
-        presolve=presolve,
+        presolve=presolve, max_makespan=max_makespan,
     )  # fmt: skip
     adapter = solver_for(options)  # a named solver is checked before anything else
     limits = {"segments": segments, "clearance": clearance, "max_length": max_length}

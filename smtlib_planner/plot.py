@@ -196,26 +196,36 @@ def _robots(ax: Any, scene: Scene, fleet: Any) -> None:
     (a circle) and goal (a star); the scene alone: the starts and goals."""
     world = _to_world(scene)
     plans = {plan.name: plan for plan in fleet or ()}
+    unit = min(abs(_f(v)) for v in scene.frame.step) if scene.frame is not None else 1.0
+    count = len(scene.robots)
     for i, robot in enumerate(scene.robots):
         colour = ROBOT_COLOURS[i % len(ROBOT_COLOURS)]
         plan = plans.get(robot.name)
+        shift = (i - (count - 1) / 2) * min(0.25, 0.6 / count) * unit  # robots on one lane side by side
         if plan is not None:
-            points = [world(p) for p in plan.path]
+            points = [[v + shift for v in world(p)] for p in plan.path]
             ax.plot(
                 *zip(*points, strict=True), color=colour, linewidth=2, marker=".", label=robot.name, zorder=3
             )
             shown: dict[tuple[float, ...], list[str]] = {}
-            for p, t in zip(points, plan.times, strict=True):
-                shown.setdefault(tuple(p), []).append(str(numbers.json_number(t)))
-            for p, ticks in shown.items():
+            for point, t in zip(points, plan.times, strict=True):
+                shown.setdefault(tuple(point), []).append(str(numbers.json_number(t)))
+            for at, ticks in shown.items():
                 label = "t=" + ",".join(dict.fromkeys(ticks))
                 ax.annotate(
-                    label, p, textcoords="offset points", xytext=(3, 3), fontsize=7, color=colour, zorder=5
+                    label,
+                    at,
+                    textcoords="offset points",
+                    xytext=(4, 4 - 12 * (i % 2)),
+                    fontsize=7,
+                    color=colour,
+                    zorder=5,
                 )
         else:
             ax.plot([], [], color=colour, linewidth=2, label=robot.name)
-        ax.plot(*world(robot.start), marker="o", color=colour, markersize=9, linestyle="", zorder=4)
-        ax.plot(*world(robot.goal), marker="*", color=colour, markersize=13, linestyle="", zorder=4)
+        start, goal = ([v + shift for v in world(p)] for p in (robot.start, robot.goal))
+        ax.plot(*start, marker="o", color=colour, markersize=8, linestyle="", zorder=4)
+        ax.plot(*goal, marker="*", color=colour, markersize=12, linestyle="", zorder=4)
 
 
 def _planar_path(ax: Any, scene: Scene, points: list[list[float]], smooth: list[list[float]]) -> None:
@@ -238,7 +248,8 @@ def _planar_axes(ax: Any, scene: Scene) -> None:
     """The space's extent with a margin, rows downward for an image map, equal aspect,
     the axes' titles and the legend outside."""
     world = _to_world(scene)
-    corners = [world((0, 0)), world(scene.space)]
+    cells = 0.5 if scene.frame is not None else 0.0  # a grid map's cells reach half a cell beyond
+    corners = [world((-cells, -cells)), world([_f(w) + cells for w in scene.space])]
     (x0, x1), (y0, y1) = (sorted(c[k] for c in corners) for k in range(2))
     pad_x, pad_y = 0.02 * (x1 - x0), 0.02 * (y1 - y0)
     ax.set_xlim(x0 - pad_x, x1 + pad_x)

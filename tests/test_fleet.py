@@ -274,3 +274,11 @@ def test_a_joint_result_is_drawn_robot_by_robot(tmp_path) -> None:
         planc("--solve", str(ROOT / "scenes" / "corridor-swap.yaml"), "--plot", str(target)).returncode == 0
     )
     assert target.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_a_makespan_bound_is_kept_or_refuted() -> None:
+    path = str(ROOT / "scenes" / "corridor-swap.yaml")
+    assert planc("--solve", path, "--max-makespan", "9").returncode == 1  # the least is 10
+    fast = api.plan(path, max_makespan=10)
+    assert fast.status == "sat" and fast.makespan <= 10
+    assert planc("--solve", str(ROOT / "scenes" / "maze.yaml"), "--max-makespan", "3").returncode == 2

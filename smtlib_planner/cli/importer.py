@@ -180,52 +180,66 @@ AGENT_MARGIN = 2
 
 def _agents(args: argparse.Namespace, grid: Any) -> int:
     """`--agents K`: the scenario's problems I .. I+K-1 as K robots on the map's cells."""
-    from ..scene.maps import read_scen, to_scene
-    from ..scene.model import Robot
-
     if args.start or args.goal or args.scen is None:
         raise UsageError(
             "--agents takes its robots from a scenario: --scen FILE.scen, not --start and --goal"
         )
-    if args.agents < 1:
-        raise UsageError("--agents must be >= 1")
-    problems = read_scen(args.scen)
-    chosen = problems[args.index : args.index + args.agents]
-    if args.index < 0 or len(chosen) < args.agents:
-        raise UsageError(
-            f"--index {args.index} --agents {args.agents}: {args.scen} has problems 0 to {len(problems) - 1}"
-        )
-    scenes = [to_scene(grid, problem, 1)[0]._replace(clearance=args.clearance) for problem in chosen]
-    alone = [_segments(scene, None, "map") for scene in scenes]
-    most = max(n for n, _ in alone)
-    segments = args.segments or most + AGENT_MARGIN
-    robots = tuple(
-        Robot(
-            f"agent{args.index + i}",
-            s.start,
-            s.goal,
-            (Fraction(1, 2),) * 2,
-            args.clearance,
-            0 if args.segments else n + AGENT_MARGIN,
-        )
-        for i, (s, (n, _)) in enumerate(zip(scenes, alone, strict=True))
+    scene, notes = agents_scene(
+        args.map, grid, args.scen, args.index, args.agents, args.clearance, args.segments
     )
-    name = os.path.splitext(os.path.basename(args.map))[0]
-    scene = scenes[0]._replace(
-        robots=robots, segments=segments, name=f"{name}-agents-{args.index}-{args.agents}"
-    )
-    how = f"each robot's own: the fewest it needs alone + {AGENT_MARGIN}, for waits (the most: {segments})"
-    last = args.index + args.agents - 1
-    notes = [
-        f"planc import {args.map}: problems {args.index} to {last} of {args.scen} as robots",
-        f"{grid.width} x {grid.height} cells, covered by {len(scene.obstacles)} rectangles; "
-        "cell (c, r) is the point (c, r); robots of size 1/2:"
-        " two never share a cell or pass through each other",
-        f"segments per robot: {f'{segments}, as given' if args.segments else how}",
-    ]
     _emit("".join(f"# {printable(line)}\n" for line in notes) + scene.to_yaml(), args.output)
     print(printable(f"planc import: {args.agents} robots; {notes[2]}"), file=sys.stderr)
     return 0
+
+
+def agents_scene(
+    map_path: str,
+    grid: Any,
+    scen: str,
+    index: int,
+    agents: int,
+    clearance: int = 1,
+    segments: int | None = None,
+) -> tuple[Scene, list[str]]:
+    """The scene of problems `index` .. `index + agents - 1` of the scenario `scen` as robots
+    of size 1/2 on `grid`, each with its own N (the fewest it needs alone + `AGENT_MARGIN`)
+    unless `segments` is given; and the notes that say so."""
+    from ..scene.maps import read_scen, to_scene
+    from ..scene.model import Robot
+
+    if agents < 1:
+        raise UsageError("--agents must be >= 1")
+    problems = read_scen(scen)
+    chosen = problems[index : index + agents] if index >= 0 else []
+    if len(chosen) < agents:
+        raise UsageError(f"--index {index} --agents {agents}: {scen} has problems 0 to {len(problems) - 1}")
+    scenes = [to_scene(grid, problem, 1)[0]._replace(clearance=clearance) for problem in chosen]
+    alone = [_segments(scene, None, "map")[0] for scene in scenes]
+    most = max(alone) + AGENT_MARGIN
+    robots = tuple(
+        Robot(
+            f"agent{index + i}",
+            s.start,
+            s.goal,
+            (Fraction(1, 2),) * 2,
+            clearance,
+            0 if segments else n + AGENT_MARGIN,
+        )
+        for i, (s, n) in enumerate(zip(scenes, alone, strict=True))
+    )
+    name = os.path.splitext(os.path.basename(map_path))[0]
+    scene = scenes[0]._replace(
+        robots=robots, segments=segments or most, name=f"{name}-agents-{index}-{agents}"
+    )
+    how = f"each robot's own: the fewest it needs alone + {AGENT_MARGIN}, for waits (the most: {most})"
+    notes = [
+        f"planc import {map_path}: problems {index} to {index + agents - 1} of {scen} as robots",
+        f"{grid.width} x {grid.height} cells, covered by {len(scene.obstacles)} rectangles; "
+        "cell (c, r) is the point (c, r); robots of size 1/2:"
+        " two never share a cell or pass through each other",
+        f"segments per robot: {f'{segments}, as given' if segments else how}",
+    ]
+    return scene, notes
 
 
 def _segments(scene: Scene, given: int | None, what: str) -> tuple[int, str]:

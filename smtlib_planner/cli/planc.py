@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 import sys
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from ..choices import CATEGORIES, ENCODING_CHOICES, FORMATS, LAZY_FROM, MINIMIZE_MODES, STATUSES, STRATEGIES
 from ..errors import SolverError, UsageError
@@ -84,6 +84,12 @@ def _solve_arguments(group: argparse._ArgumentGroup) -> list[argparse.Action]:
             "the result proves the optimum with an unsat answer just below it",
         ),
         add(
+            "--max-makespan",
+            metavar="T",
+            type=makespan,
+            help="a scene with robots: every robot at its goal by time T (a whole number in an int scene)",
+        ),
+        add(
             "--minimize-mode",
             choices=MINIMIZE_MODES,
             help="incremental (default): one solver process answers every question by "
@@ -122,6 +128,21 @@ def _solve_arguments(group: argparse._ArgumentGroup) -> list[argparse.Action]:
             "reports the arcs and the clearance the smoothed path keeps",
         ),
     ]
+
+
+def makespan(text: str) -> Any:
+    """An argparse type: a number >= 0 (exact: a decimal stays a fraction)."""
+    from fractions import Fraction
+
+    from ..numbers import exact
+
+    try:
+        value = Fraction(text)
+    except (ValueError, ZeroDivisionError):
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"must be >= 0: {text!r}")
+    return exact(value)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -173,7 +194,7 @@ def plan_options(args: argparse.Namespace) -> PlanOptions:
             args.minimize, solver=args.solver, solver_cmd=args.solver_cmd, minimize_mode=args.minimize_mode,
             smooth=bool(args.smooth), strategy=args.strategy or "auto", explain=bool(args.explain),
             timeout=args.timeout, memory=args.memory, encoding=args.encoding or "auto",
-            presolve=not args.no_presolve,
+            presolve=not args.no_presolve, max_makespan=args.max_makespan,
         )  # fmt: skip
     except OptionError as exc:
         raise exc.for_flags() from None

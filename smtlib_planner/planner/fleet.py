@@ -233,15 +233,18 @@ def solve_fleet(
     if options.strategy == "lazy" and not lazy:
         raise OptionError("{} lazy needs a solver with an incremental form", "strategy")
     with closing(Asker(scene, adapter, lazy, options.timeout)) as ask:
+        bound = options.max_makespan
+        if bound is not None and scene.domain == "int" and Fraction(bound).denominator != 1:
+            raise OptionError(f"{{}} must be a whole number in an int scene, got {bound}", "max_makespan")
         if "makespan" in options.minimize:
-            status, raw, report = _least_makespan(scene, ask)
+            status, raw, report = _least_makespan(scene, ask, bound)
         else:
-            (status, raw), report = ask(None), None
+            (status, raw), report = ask(bound), None
     if status not in ("sat", "unsat"):
         raise SolverError(f"solver {ask.name} answered {status!r}")
     plans = None
     if raw is not None:
-        plans = _checked(scene, ask.name, raw)
+        plans = _checked(scene, ask.name, raw, bound)
     result = Result(
         status, ask.name, logic, times={"compile": ask.compile, "solve": ask.solve}, domain=scene.domain,
         strategy="lazy" if lazy else "full", encoding="shared", minimize=report, robots=plans, scene=scene,
@@ -276,9 +279,9 @@ def _pair_count(scene: Scene) -> int:
     return sum(1 for _ in encoding.pairs(scene))
 
 
-def _checked(scene: Scene, name: str, raw: Raw) -> tuple[RobotPlan, ...]:
+def _checked(scene: Scene, name: str, raw: Raw, bound: Num | None) -> tuple[RobotPlan, ...]:
     plans = tidied(raw)
-    problems = plan_violations(scene, plans)
+    problems = plan_violations(scene, plans, bound)
     if problems:
         raise SolverError(f"solver {name} returned a joint plan that fails the check: {problems[0]}")
     return tuple(
@@ -292,12 +295,12 @@ def lower_bound(scene: Scene) -> Num:
     return max(length([robot.start, robot.goal]) for robot in scene.robots)
 
 
-def _least_makespan(scene: Scene, ask: Asker) -> tuple[str, Raw | None, Minimized | None]:
-    """The least makespan by bisection on integers (module doc)."""
+def _least_makespan(scene: Scene, ask: Asker, bound: Num | None) -> tuple[str, Raw | None, Minimized | None]:
+    """The least makespan (within `bound`) by bisection on integers (module doc)."""
     if scene.domain != "int":
         raise OptionError("{} makespan needs a scene with domain int (integer times)", "minimize")
     t0 = time.perf_counter()
-    status, best = ask(None)
+    status, best = ask(bound)
     solves = 1
     if best is None:
         return status, None, None

@@ -45,6 +45,7 @@ class _Options(NamedTuple):
     memory: int | None = None
     encoding: str = "auto"
     presolve: bool = True
+    max_makespan: Any = None  # a scene with robots: every robot at its goal by then
 
 
 class PlanOptions(_Options):
@@ -101,6 +102,8 @@ class PlanOptions(_Options):
         these and never asks again."""
         if "makespan" in self.minimize:
             raise OptionError("{} makespan is for a scene with robots (robots:)", "minimize")
+        if self.max_makespan is not None:
+            raise OptionError("{} is for a scene with robots (robots:)", "max_makespan")
         name = resolve_encoding(scene, self.encoding)
         encode = EncodeOptions(name)
         if adapter is None:

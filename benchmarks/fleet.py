@@ -1,0 +1,141 @@
+"""Several robots on the Moving AI maps, beside a grid MAPF solver (pymapf) on the same agents.
+
+    python benchmarks/fleet.py [MAPS] [--agents 2,4,8,16] [--timeout S] [--maps a,b] \
+        > benchmarks/records/fleet.md
+
+For each map and K: the first K problems of its `-random-1.scen` as K robots
+(`planc import MAP --agents K`, each robot's N its own fewest + 2), then in this process:
+
+- planc, default strategy (lazy robot pairs on yices' incremental form): the time to a
+  checked plan, its makespan, the pairs of robots kept apart;
+- planc `--minimize makespan`: the least makespan within the N's and the time to prove it;
+- pymapf's CBS (optimal sum of costs) and LaCAM (fast, suboptimal) on the same agents as a
+  discrete problem (vertex and swap conflicts; pymapf allows following, planc does not),
+  each in a child process stopped at the timeout: solved, makespan, time.
+
+Times are wall-clock seconds of the whole call (import excluded). `-` is a timeout.
+"""
+
+from __future__ import annotations
+
+import argparse
+import multiprocessing
+import time
+from typing import Any
+
+from _common import maps_folder
+
+import smtlib_planner as planc
+from smtlib_planner.cli.importer import agents_scene
+from smtlib_planner.errors import SolverError
+from smtlib_planner.scene.maps import read_map
+
+MAPS = ("maze-32-32-4", "empty-48-48", "random-64-64-20", "room-64-64-16", "warehouse-20-40-10-2-1")
+
+
+def planc_runs(scene: Any, timeout: float) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    t0 = time.perf_counter()
+    try:
+        result = planc.plan(scene, timeout=timeout)
+        out["plan"] = time.perf_counter() - t0
+        out["status"] = result.status
+        out["makespan"] = result.makespan
+        out["pairs"] = result.pairs.added if result.pairs else None
+        out["of"] = result.pairs.of if result.pairs else None
+    except SolverError:
+        out["status"] = "timeout"
+        return out
+    if result.status != "sat":
+        return out
+    t0 = time.perf_counter()
+    try:
+        best = planc.plan(scene, timeout=timeout, minimize="makespan")
+        out["least"] = best.makespan
+        out["prove"] = time.perf_counter() - t0
+    except SolverError:
+        pass
+    return out
+
+
+def _peer(algorithm: str, rows: list[list[int]], agents: list[tuple[Any, Any]], box: Any) -> None:
+    import pymapf
+
+    problem = pymapf.MAPFProblem(
+        pymapf.GridMap(rows), [pymapf.Agent(f"a{i}", s, g) for i, (s, g) in enumerate(agents)]
+    )
+    t0 = time.perf_counter()
+    solution = pymapf.solve(problem, algorithm)
+    box.put(
+        (
+            solution is not None and bool(solution.paths),
+            getattr(solution, "makespan", None),
+            time.perf_counter() - t0,
+        )
+    )
+
+
+def peer(algorithm: str, scene: Any, grid: Any, timeout: float) -> tuple[Any, Any, Any]:
+    """(solved, makespan, seconds) of pymapf's `algorithm`, or ("-", "-", "-") at the timeout."""
+    rows = [[int(v) for v in row] for row in grid.blocked.tolist()]
+    agents = [((r.start[1], r.start[0]), (r.goal[1], r.goal[0])) for r in scene.robots]  # (row, column)
+    box: Any = multiprocessing.Queue()
+    child = multiprocessing.Process(target=_peer, args=(algorithm, rows, agents, box))
+    child.start()
+    child.join(timeout)
+    if child.is_alive():
+        child.kill()
+        child.join()
+        return "-", "-", "-"
+    return box.get() if not box.empty() else ("error", "-", "-")
+
+
+def show(value: Any) -> str:
+    if value is None:
+        return "-"
+    if isinstance(value, float):
+        return f"{value:.2f}"
+    return str(value)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("maps", nargs="?", help="the Moving AI maps' folder (PLANC_MAPS, else scenes/maps)")
+    parser.add_argument("--agents", default="2,4,8,16")
+    parser.add_argument("--timeout", type=float, default=60.0)
+    parser.add_argument("--maps", dest="names", default=",".join(MAPS))
+    args = parser.parse_args()
+    folder = maps_folder([args.maps] if args.maps else [])
+    print("| map | K | planc plan s | makespan | pairs kept apart | least makespan | proved in s |"
+          " CBS solved | CBS makespan | CBS s | LaCAM solved | LaCAM makespan | LaCAM s |")  # fmt: skip
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for name in args.names.split(","):
+        path = folder / f"{name}.map"
+        scen = folder / f"{name}-random-1.scen"
+        if not path.exists() or not scen.exists():
+            continue
+        grid = read_map(str(path))
+        for k in (int(v) for v in args.agents.split(",")):
+            scene, _ = agents_scene(str(path), grid, str(scen), 0, k)
+            ours = planc_runs(scene, args.timeout)
+            cbs = peer("cbs", scene, grid, args.timeout)
+            lacam = peer("lacam", scene, grid, args.timeout)
+            plan = show(ours.get("plan")) if ours["status"] != "timeout" else "-"
+            pairs = f"{ours.get('pairs')} of {ours.get('of')}" if ours.get("pairs") is not None else "-"
+            cells = [
+                name,
+                k,
+                plan,
+                show(ours.get("makespan")),
+                pairs,
+                show(ours.get("least")),
+                show(ours.get("prove")),
+            ]
+            cells += [show(v) for v in (*cbs, *lacam)]
+            print("| " + " | ".join(str(c) for c in cells) + " |", flush=True)
+    print()
+    print(f"Each call bounded by {args.timeout:g} s (planc: per solver call; pymapf: the whole solve).")
+
+
+if __name__ == "__main__":
+    main()
