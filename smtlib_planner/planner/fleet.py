@@ -36,6 +36,8 @@ from .reports import Goal, Minimized, Pairs, RobotPlan
 from .runner import PRESOLVE, Result
 from .timings import Timings
 
+# lazy: every pair of pieces of two robots that met joins at once (False: only the pieces that
+# met): 0.72 s against 92 s on 8 agents of maze-32-32-4 (docs/decisions.md)
 WHOLE_PAIRS = True
 Raw = list[tuple[list[Point], list[Num]]]  # per robot: its N+1 waypoints and times, as solved
 
