@@ -441,8 +441,65 @@ def view_figure(scene: Scene, result: Result | None = None) -> Any:
     groups.append(("blocking", sorted(colours), BLOCKING, True))
     draw = _view_planar if scene.dim == 2 else _view_spatial
     draw(go, fig, scene, groups, points, d)
+    if result is not None and result.robots and scene.dim == 2:
+        _view_robots(go, fig, scene, result.robots)
     fig.update_layout(title=_title(scene, result).replace("\n", "<br>"), template="plotly_white")
     return fig
+
+
+VIEW_STEPS = 60  # the time slider's instants besides the waypoints' own
+
+
+def _view_robots(go: Any, fig: Any, scene: Scene, plans: Any) -> None:
+    """A joint plan in the 2D view: each robot's path, and its position at the time a
+    slider (or the play button) shows, as plotly frames."""
+    from .planner.fleet_check import position
+
+    world = _to_world(scene)
+    for i, plan in enumerate(plans):
+        xs, ys = zip(*(world(p) for p in plan.path), strict=True)
+        colour = ROBOT_COLOURS[i % len(ROBOT_COLOURS)]
+        fig.add_trace(
+            go.Scatter(x=xs, y=ys, mode="lines", name=f"{plan.name} path", line={"color": colour, "width": 2})
+        )
+    end = max(_f(plan.times[-1]) for plan in plans) or 1.0
+    instants = sorted(
+        {_f(t) for plan in plans for t in plan.times} | {end * k / VIEW_STEPS for k in range(VIEW_STEPS + 1)}
+    )
+    first = len(fig.data)
+
+    def markers(t: float) -> list[Any]:
+        out = []
+        for i, plan in enumerate(plans):
+            x, y = world(
+                [_f(v) for v in position(plan.path, plan.times, Fraction(t).limit_denominator(10**6))]
+            )
+            colour = ROBOT_COLOURS[i % len(ROBOT_COLOURS)]
+            out.append(go.Scatter(x=[x], y=[y], mode="markers", name=plan.name,
+                                  marker={"size": 16, "color": colour, "symbol": "square"}))  # fmt: skip
+        return out
+
+    for trace in markers(0.0):
+        fig.add_trace(trace)
+    indices = list(range(first, first + len(plans)))
+    fig.frames = [go.Frame(data=markers(t), traces=indices, name=f"{t:g}") for t in instants]
+    steps = [
+        {
+            "method": "animate",
+            "label": f"{t:g}",
+            "args": [[f"{t:g}"], {"mode": "immediate", "frame": {"duration": 0}}],
+        }
+        for t in instants
+    ]
+    play = {
+        "label": "play",
+        "method": "animate",
+        "args": [None, {"frame": {"duration": 80}, "fromcurrent": True}],
+    }
+    fig.update_layout(
+        sliders=[{"steps": steps, "currentvalue": {"prefix": "time "}, "pad": {"t": 40}}],
+        updatemenus=[{"type": "buttons", "buttons": [play], "x": 0, "y": -0.15, "xanchor": "left"}],
+    )
 
 
 def _view_planar(go: Any, fig: Any, scene: Scene, groups: list[Any], points: list[Any], d: float) -> None:
@@ -466,10 +523,14 @@ def _view_planar(go: Any, fig: Any, scene: Scene, groups: list[Any], points: lis
         fig.add_trace(
             go.Scatter(x=xs, y=ys, mode="lines+markers", name="path", line={"color": "#1f5fbf", "width": 3})
         )
-    for name, p, symbol, colour in (
-        ("start", scene.start, "circle", "green"),
-        ("goal", scene.goal, "star", "red"),
-    ):
+    ends = [("start", scene.start, "circle", "green"), ("goal", scene.goal, "star", "red")]
+    if scene.robots:
+        ends = [
+            (f"{robot.name} {end}", getattr(robot, end), symbol, ROBOT_COLOURS[i % len(ROBOT_COLOURS)])
+            for i, robot in enumerate(scene.robots)
+            for end, symbol in (("start", "circle-open"), ("goal", "star"))
+        ]
+    for name, p, symbol, colour in ends:
         x, y = world(p)
         fig.add_trace(
             go.Scatter(

@@ -7,6 +7,7 @@ from __future__ import annotations
 import os
 import shutil
 import subprocess
+from fractions import Fraction
 from pathlib import Path
 
 import pytest
@@ -29,7 +30,8 @@ def browser() -> str:
 
 
 @pytest.mark.parametrize(
-    ("scene", "flags"), [("maze", []), ("drone-building", []), ("walled-in", ["--explain"])]
+    ("scene", "flags"),
+    [("maze", []), ("drone-building", []), ("walled-in", ["--explain"]), ("corridor-swap", [])],
 )
 def test_the_html_view_is_drawn_by_a_browser(tmp_path: Path, scene: str, flags: list[str]) -> None:
     page = tmp_path / f"{scene}.html"
@@ -82,3 +84,27 @@ def test_the_view_has_what_the_docs_say(scene: str) -> None:
     if loaded.dim == 2:
         assert "space" in traces
         assert fig.layout.xaxis.title.text == "x" and fig.layout.yaxis.title.text == "y"
+
+
+def test_a_joint_plan_moves_on_a_time_slider() -> None:
+    """docs/several-robots.md: each robot's path, and a slider of instants that moves a
+    marker per robot to where the robot is then."""
+    import smtlib_planner as api
+    from smtlib_planner.plot import view_figure
+
+    loaded = api.load_scene(str(ROOT / "scenes" / "corridor-swap.yaml"))
+    result = api.plan(loaded, minimize="makespan")
+    fig = view_figure(loaded, result)
+    names = [trace.name for trace in fig.data]
+    assert {"east path", "west path", "east", "west"} <= set(names)
+    slider = fig.layout.sliders[0]
+    assert slider.steps[0].label == "0" and slider.steps[-1].label == f"{result.makespan:g}"
+    from smtlib_planner.planner.fleet_check import position
+
+    waypoint_times = {t for plan in result.robots for t in plan.times}
+    assert {f"{t:g}" for t in waypoint_times} <= {frame.name for frame in fig.frames}
+    for frame in fig.frames:  # each marker where its robot is at the frame's time (named to 6 digits)
+        t = Fraction(frame.name)
+        for marker, plan in zip(frame.data, result.robots, strict=True):
+            x, y = position(plan.path, plan.times, t)
+            assert abs(marker.x[0] - x) < 1e-4 and abs(marker.y[0] - y) < 1e-4, (t, plan.name)

@@ -92,6 +92,11 @@ def _at(path: Sequence[Point], times: Sequence[Num], t: Fraction, after: bool) -
     return tuple(F(v) for v in (path[0] if t < F(times[0]) else path[-1]))
 
 
+def position(path: Sequence[Point], times: Sequence[Num], t: Num) -> tuple[Fraction, ...]:
+    """Where a robot of a joint plan is at time `t` (at its goal after its last waypoint)."""
+    return _at(path, times, Fraction(t), after=True)
+
+
 def _instants(path: Sequence[Point], times: Sequence[Num], t: Fraction) -> list[tuple[Fraction, ...]]:
     """Every position the robot has at instant `t` (several: waypoints at one time)."""
     found = [tuple(F(v) for v in p) for p, s in zip(path, times, strict=True) if F(s) == t]
