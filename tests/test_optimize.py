@@ -106,7 +106,7 @@ def test_goals() -> None:
     assert goals_of("segments,length") == ("segments", "length") == goals_of(["segments", "length"])
     assert goals_of(None) == ()
     for bad in ("speed", "length,length", ""):
-        with pytest.raises(UsageError, match=r"minimize: .* must be segments, length or segments,length"):
+        with pytest.raises(UsageError, match=r"minimize: .* must be segments, length, segments,length or"):
             goals_of(bad)
 
 
