@@ -317,7 +317,10 @@ def benchmark_status(
         if not adapter.available():
             continue
         try:
-            result = run(scene, adapter, job, timeout, presolve=False)
+            if scene.robots:  # the whole joint formula, each plan checked (`planner.fleet`)
+                result = plan(scene, solver=adapter, strategy="full", presolve=False, timeout=timeout)
+            else:
+                result = run(scene, adapter, job, timeout, presolve=False)
         except SolverError as exc:
             if "timed out" not in exc.message:
                 raise
@@ -328,7 +331,8 @@ def benchmark_status(
     from .solvers.grid import solve_grid
 
     try:
-        answers["grid"] = solve_grid(scene, timeout=timeout).status
+        if not scene.robots:  # the grid planner plans one robot
+            answers["grid"] = solve_grid(scene, timeout=timeout).status
     except GridTooLarge:
         pass
     except SolverError:  # the grid planner's own time limit: not a verdict

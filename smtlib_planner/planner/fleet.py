@@ -57,6 +57,13 @@ def presolve(scene: Scene) -> str | None:
         reason = blocked_reason(encoding.robot_scene(scene, robot))
         if reason is not None:
             return f"{robot.name}: {reason}"
+    if scene.max_makespan is not None:
+        for robot in scene.robots:
+            if length([robot.start, robot.goal]) > scene.max_makespan:
+                return (
+                    f"{robot.name} is {length([robot.start, robot.goal])} from its goal, "
+                    f"more than the makespan bound {scene.max_makespan}"
+                )
     for end in ("start", "goal"):
         for ra, rb in itertools.combinations(scene.robots, 2):
             p, q = getattr(ra, end), getattr(rb, end)
@@ -225,6 +232,8 @@ def solve_fleet(
     timings = Timings(started)
     _refuse(options, adapter)
     assert adapter is not None
+    if options.max_makespan is not None:  # the flag's bound, as the scene's (its scale counted)
+        scene = scene._replace(max_makespan=options.max_makespan)
     logic = declared_logic(scene)
     if options.presolve:
         reason = presolve(scene)
@@ -235,7 +244,7 @@ def solve_fleet(
     if options.strategy == "lazy" and not lazy:
         raise OptionError("{} lazy needs a solver with an incremental form", "strategy")
     with closing(Asker(scene, adapter, lazy, options.timeout)) as ask:
-        bound = options.max_makespan
+        bound = scene.max_makespan
         if bound is not None and scene.domain == "int" and Fraction(bound).denominator != 1:
             raise OptionError(f"{{}} must be a whole number in an int scene, got {bound}", "max_makespan")
         if "makespan" in options.minimize:

@@ -14,7 +14,7 @@ from .reader import Reader, parse_number
 
 KEYS = (
     "name", "space", "start", "goal", "obstacles", "clearance", "segments", "max_length", "domain", "frame",
-    "cover", "robots",
+    "cover", "robots", "max_makespan",
 )  # fmt: skip
 FRAME_KEYS = ("origin", "step", "y_axis")
 Y_AXES = ("up", "down")
@@ -55,7 +55,7 @@ def checked(scene: Scene, **changes: Any) -> Scene:
     file would be: a `Scene` built in code gets the same checks as one read from YAML."""
     fields = {key: value for key, value in scene._asdict().items() if key in KEYS}
     fields["obstacles"] = list(scene.obstacles)
-    for key in ("frame", "cover"):
+    for key in ("frame", "cover", "max_makespan"):
         if fields[key] is None:
             del fields[key]
     if scene.frame is not None:
@@ -113,6 +113,13 @@ def _scene(root: YNode, source: str, overrides: Mapping[str, str] | None) -> Sce
     segments, clearance, max_length = limits
     clearance = 1 if clearance is None else clearance
     robots = _robots(r, fields["robots"], integer, space, clearance) if several else ()
+    max_makespan = None
+    if "max_makespan" in fields:
+        max_makespan = r.number(fields["max_makespan"], "max_makespan", integer)
+        if not several:
+            r.fail(fields["max_makespan"], "max_makespan", "is for a scene with robots (robots:)")
+        elif max_makespan is not None and max_makespan < 0:
+            r.fail(fields["max_makespan"], "max_makespan", f"must be >= 0, got {max_makespan}")
     if "segments" in (overrides or {}):  # --segments N: every robot's N
         robots = tuple(robot._replace(segments=0) for robot in robots)
     error = r.error()
@@ -135,6 +142,7 @@ def _scene(root: YNode, source: str, overrides: Mapping[str, str] | None) -> Sce
         frame=frame,
         cover=cover,
         robots=robots,
+        max_makespan=max_makespan,
     )
 
 

@@ -101,6 +101,7 @@ class Scene(NamedTuple):
     # several robots (`robots:`); then `start` and `goal` are the first one's,
     # and only `planner.fleet` plans it (`core.solve` and the compiler hand it there)
     robots: tuple[Robot, ...] = ()
+    max_makespan: Num | None = None  # with robots: every robot at its goal by then
 
     @property
     def dim(self) -> int:
@@ -177,6 +178,8 @@ class Scene(NamedTuple):
             lines.append(f"segments: {scene.segments}")
         if scene.max_length is not None:
             lines.append(f"max_length: {decimal(scene.max_length)}")
+        if scene.max_makespan is not None:
+            lines.append(f"max_makespan: {decimal(scene.max_makespan)}")
         lines.append(f"domain: {scene.domain}")
         if scene.frame is not None:
             down = ", y_axis: down" if scene.frame.y_axis == "down" else ""

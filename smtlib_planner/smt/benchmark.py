@@ -35,6 +35,15 @@ def source(
         f"Scene: {scene.name or '(unnamed)'}, {size}, {len(scene.obstacles)} obstacles, "
         f"N = {scene.segments}, d = {scene.clearance}, {limit}",
         *(
+            (
+                f"Robots: {len(scene.robots)}, planned together: each segment of one apart in time or in "
+                "space from each of another's (planc docs/several-robots.md); makespan at most "
+                f"{'unbounded' if scene.max_makespan is None else scene.max_makespan}",
+            )
+            if scene.robots
+            else ()
+        ),
+        *(
             (f"Encoding: {encoding} (planc docs/encodings-and-strategies.md)",)
             if encoding != "shared"
             else ()

@@ -345,7 +345,7 @@ def scale_of(scene: Scene) -> int:
     """What every number of `scene` is multiplied by in the formula so that each constant
     is a numeral (QF_RDL's core language has no `/`): the common denominator of all its
     numbers, the length limit included; 1 for an int scene."""
-    limit = [] if scene.max_length is None else [Fraction(scene.max_length).denominator]
+    limit = [Fraction(v).denominator for v in (scene.max_length, scene.max_makespan) if v is not None]
     return math.lcm(scene.denominator(), *limit)
 
 

@@ -139,8 +139,9 @@ def encode_fleet(
 ) -> Problem:
     """The formula of a scene with robots (module doc): with `together`, every pair of
     pieces of every two robots kept apart; without, none (`planner.fleet` adds them as
-    plans need them); `bound`: the makespan's."""
+    plans need them); `bound`: the makespan's (default: the scene's `max_makespan`)."""
     k = scale_of(scene)
+    bound = scene.max_makespan if bound is None else bound
     own = EncodeOptions("shared", turns=False, scale=k)
     moves = motions(scene)
     variables = [ORIGIN]
@@ -189,7 +190,8 @@ def describe_fleet(scene: Scene, options: object = None) -> list[str]:
         )
     lines += [
         f"N = {scene.segments} segments per robot (unless its own is given), max_length L = "
-        f"{scene.max_length if scene.max_length is not None else 'none'} per robot, encoding shared",
+        f"{scene.max_length if scene.max_length is not None else 'none'} per robot, max_makespan "
+        f"{scene.max_makespan if scene.max_makespan is not None else 'none'}, encoding shared",
         f"variables: r<robot><axis><i> vertex i of a robot's path, r<robot>t<i> the time it is there; "
         f"value = variable - {ORIGIN}",
         "a segment of length l takes at least l; pieces (segments, the hold at the goal) of two robots "
