@@ -393,3 +393,26 @@ def test_the_command_line_picks_the_curated_family(
     cli.add_arguments(parser)
     assert cli.run(parser.parse_args(["out", *argv])) == 0
     assert seen["curated"] is curated and seen["timeout"] == timeout
+
+
+def test_the_robots_family(tmp_path: Path) -> None:
+    """Joint problems at their least makespan (sat) and one below it (unsat), in QF_LIA
+    and QF_LRA: each file carries its bound, passes the library's checks and gets the
+    status it says from yices as the library would run it; and from planc's own plan."""
+    manifest = family(str(tmp_path), [], seeds=1, families=["robots"])
+    assert {r["logic"] for r in manifest} == {"QF_LIA", "QF_LRA"}
+    yices = solver_binary("yices-smt2")
+    bounds: dict[str, dict[str, str]] = {}
+    for row in manifest:
+        text = (tmp_path / row["path"]).read_text()
+        assert check_benchmark(text) == [], row["path"]
+        assert "Robots: " in text and "max_makespan" in text
+        if yices is not None:
+            out = subprocess.run([yices], input=text, capture_output=True, text=True).stdout.split()
+            assert out == [row["status"]], row["path"]
+        base, bound = row["name"].removesuffix("-real").rsplit("-T", 1)
+        bounds.setdefault(base + row["logic"], {})[bound] = row["status"]
+    assert len(bounds) >= 4
+    for statuses in bounds.values():  # at M sat, at M - 1 unsat
+        (low, below), (high, above) = sorted(statuses.items(), key=lambda kv: int(kv[0]))
+        assert int(high) == int(low) + 1 and (below, above) == ("unsat", "sat")

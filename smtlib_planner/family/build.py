@@ -53,7 +53,7 @@ from ..files import Ledger, folder_output, output
 from ..numbers import exact
 from ..planner.decider import empty_segments
 from ..planner.path import blocked_reason
-from ..scene.generate import random_scene, small_boxes_scene
+from ..scene.generate import random_scene, robots_grid, small_boxes_scene
 from ..scene.model import Scene
 from ..scene.paper import Row
 from ..smt.benchmark import PEOPLE
@@ -74,8 +74,8 @@ COLUMNS = [
     "obstacles", "bytes", "sha256", "yices_s", "z3_s", "encoding", "cvc5_s", "map", "problem", "k",
     "check", "note",
 ]  # fmt: skip
-FAMILIES = ("tablei", "phase", "length", "incremental", "large")
-DEFAULT = FAMILIES[:4]  # large on request only
+FAMILIES = ("tablei", "phase", "length", "incremental", "large", "robots")
+DEFAULT = FAMILIES[:4]  # large and robots on request only
 # the scaled-up 3D family: 1280^3 with many small boxes (M, N), one seed; 5-21 MB a file
 LARGE = ((1024, 20), (1024, 4), (4096, 20), (4096, 4))
 
@@ -229,6 +229,55 @@ def instances(rows: Sequence[Row], seeds: int, families: Sequence[str] = DEFAULT
             if "tablei" in families:
                 out.append(Instance("tablei", "random", _named(found, "tablei"), row, seed))
             out += _pairs(found, row, seed, families)
+    if "robots" in families:
+        out += robot_instances(seeds)
+    return out
+
+
+# The robots family's grids (side, robots) and each robot's segments beyond its own fewest
+ROBOT_GRIDS = ((6, 3), (8, 4), (10, 5))
+ROBOT_MARGIN = 2
+ROBOT_SECONDS = 60.0  # per solver call, when the least makespan is found
+
+
+def robot_instances(seeds: int) -> list[Instance]:
+    """Joint problems of several robots (`generate.robots_grid`, each robot its own fewest
+    segments + ROBOT_MARGIN): at the least makespan M (found by planc, `--minimize
+    makespan`) and at M - 1, each in QF_LIA (domain int) and QF_LRA (domain real, the
+    same numbers); the statuses come from the solvers when each file is written."""
+    from ..api import plan
+    from ..smt.fleet import robot_scene
+
+    out = []
+    for side, k in ROBOT_GRIDS:
+        for seed in range(seeds):
+            for draw in range(RESAMPLE):
+                scene = robots_grid(side, k, seed * RESAMPLE + draw)
+                fewest = [
+                    solve_grid(robot_scene(scene._replace(segments=4 * side), r)).segments
+                    for r in scene.robots
+                ]
+                alone = [n for n in fewest if n is not None]
+                if len(alone) == len(fewest):  # every robot reaches its goal alone
+                    break
+            else:
+                continue
+            robots = tuple(
+                r._replace(segments=n + ROBOT_MARGIN) for r, n in zip(scene.robots, alone, strict=True)
+            )
+            scene = scene._replace(robots=robots, segments=max(alone) + ROBOT_MARGIN)
+            try:
+                best = plan(scene, minimize="makespan", timeout=ROBOT_SECONDS)
+            except SolverError:
+                continue
+            if best.status != "sat" or best.makespan is None:
+                continue
+            for domain in ("int", "real"):
+                pair = f"robots:{scene.name}:{domain}"
+                for bound in (best.makespan, best.makespan - 1):
+                    named = f"robots-{scene.name}-T{bound}" + ("-real" if domain == "real" else "")
+                    variant = scene._replace(domain=domain, max_makespan=bound, name=named)
+                    out.append(Instance("robots", "random", variant, None, seed, pair=pair))
     return out
 
 

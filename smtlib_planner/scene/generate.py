@@ -188,3 +188,32 @@ def noise_map(size: int, seed: int) -> Any:
 
 
 MAP_MAKERS = {"city": city_map, "rooms": rooms_map, "maze": maze_map, "cave": cave_map, "noise": noise_map}
+
+
+def robots_grid(side: int, robots: int, seed: int, blocked: float = 0.2) -> Scene:
+    """A `side` x `side` grid of cells with a share `blocked` of them blocked at random (one
+    unit obstacle per cell, clearance 1: the cells are the lattice points), and `robots`
+    robots of size 1/2 on distinct free cells going to distinct free cells; `segments` 0
+    (each robot's N is the caller's to set, `Robot.segments`).  The same arguments give
+    the same scene."""
+    from fractions import Fraction
+
+    from .model import Robot
+
+    rng = random.Random(seed)
+    cells = [(c, r) for r in range(side) for c in range(side)]
+    walls = set(rng.sample(cells, int(blocked * len(cells))))
+    free = [p for p in cells if p not in walls]
+    starts, goals = rng.sample(free, robots), rng.sample(free, robots)
+    half = (Fraction(1, 2), Fraction(1, 2))
+    return Scene(
+        space=(side - 1, side - 1),
+        start=starts[0],
+        goal=goals[0],
+        obstacles=tuple(Box(p, p) for p in sorted(walls)),
+        clearance=1,
+        name=f"grid{side}-k{robots}-s{seed}",
+        robots=tuple(
+            Robot(f"r{i}", s, g, half, 1) for i, (s, g) in enumerate(zip(starts, goals, strict=True))
+        ),
+    )
