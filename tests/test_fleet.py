@@ -269,6 +269,11 @@ def test_a_joint_result_is_drawn_robot_by_robot(tmp_path) -> None:
     labels = fig.axes[0].get_legend_handles_labels()[1]
     assert labels[-2:] == ["east", "west"]
     assert "2 robots, makespan" in fig._suptitle.get_text()
+    saved = tmp_path / "bay.json"
+    saved.write_text(planc("--solve", str(ROOT / "scenes" / "corridor-swap.yaml"), "--format", "json").stdout)
+    redrawn = tmp_path / "again.png"  # planc plot of a saved joint result
+    done = planc("plot", str(ROOT / "scenes" / "corridor-swap.yaml"), str(saved), "-o", str(redrawn))
+    assert done.returncode == 0 and redrawn.read_bytes()[:4] == b"\x89PNG", done.stderr
     target = tmp_path / "bay.png"
     assert (
         planc("--solve", str(ROOT / "scenes" / "corridor-swap.yaml"), "--plot", str(target)).returncode == 0
