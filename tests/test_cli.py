@@ -234,6 +234,7 @@ def test_every_solve_flag_needs_solve(capsys: pytest.CaptureFixture[str]) -> Non
     values["--minimize-mode"] = ["fresh"]
     values["--strategy"] = ["lazy"]
     values["--explain"] = []
+    values["--max-makespan"] = ["9"]
     for flag in flags:
         assert main([MAZE, flag, *values.get(flag, ["x"])]) == 2, flag
         assert f"{flag} needs --solve" in capsys.readouterr().err, flag
