@@ -2,7 +2,7 @@
 ; space [6, 1], 2 robots, 2 obstacles, domain int
 ; robot r0 (east): start [0, 0], goal [6, 0], clearance 1, size [1/2, 1/2], N = 6
 ; robot r1 (west): start [6, 0], goal [0, 0], clearance 1, size [1/2, 1/2], N = 6
-; N = 6 segments per robot (unless its own is given), max_length L = none per robot, encoding shared
+; N = 6 segments per robot (unless its own is given), max_length L = none per robot, max_makespan none, encoding shared
 ; variables: r<robot><axis><i> vertex i of a robot's path, r<robot>t<i> the time it is there; value = variable - o
 ; a segment of length l takes at least l; pieces (segments, the hold at the goal) of two robots are apart in time or in space
 ; logic QF_LIA: every atom is linear over Int

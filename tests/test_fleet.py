@@ -103,8 +103,20 @@ HORIZON = 7
 
 
 @examples(40)
-@given(st.integers(0, 10**6), st.sampled_from(["full", "lazy"]))
-def test_least_makespan_agrees_with_the_joint_search(seed: int, strategy: str) -> None:
+@given(st.integers(0, 10**6), st.sampled_from(["full", "lazy"]), st.booleans())
+def test_least_makespan_agrees_with_the_joint_search(seed: int, strategy: str, padding_last: bool) -> None:
+    """... also with `fleet.PADDING_LAST`'s symmetry breaking (off by default)."""
+    from smtlib_planner.smt import fleet
+
+    was = fleet.PADDING_LAST
+    fleet.PADDING_LAST = padding_last
+    try:
+        _agrees(seed, strategy)
+    finally:
+        fleet.PADDING_LAST = was
+
+
+def _agrees(seed: int, strategy: str) -> None:
     rows, robots = random_grid(random.Random(seed))
     best = joint_search(rows, robots, HORIZON)
     text = grid_scene(rows, robots, HORIZON)

@@ -17,7 +17,8 @@ formula (2b): with times, a move forth and back along one axis is a plan of its 
   segments as fine as the motion needs (on a unit grid with unit steps, it is MAPF with
   vertex, swap and following conflicts), and safe always: every instant lies in one
   piece of each robot that is not apart in time (`tests/test_fleet.py`);
-- **makespan** (`makespan_bound`): every robot's last time within a bound.
+- **makespan** (`makespan_bound`): every robot's last time within a bound;
+- **padding last** (`_padding_last`): symmetry breaking that keeps every answer.
 
 Sizes add: two robots stay apart by ``size_a + size_b`` per axis; an int scene's sum is
 rounded up (its coordinates are integers, so the atoms are the same).
@@ -36,6 +37,7 @@ from .encode import AXES, ORIGIN, EncodeOptions, encode, scale_of
 from .formula import TRUE, Node, Problem, conj, diff, disj, lin
 
 TIME = "t"
+PADDING_LAST = False  # `_padding_last`: off, measured in docs/decisions.md (mixed: 0.6-1.6x)
 HOLD = -1  # the piece index of a robot's hold at its goal, after its last waypoint
 
 
@@ -155,6 +157,8 @@ def encode_fleet(
         lengths += one.lengths
         assertions += one.assertions
         assertions += (("t", node) for node in _times(moves[r]))
+        if PADDING_LAST:
+            assertions += (("s", node) for node in _padding_last(moves[r]))
     if together:
         assertions += (("7", node) for node in separations(scene, k, pairs(scene)))
     if bound is not None:
@@ -172,6 +176,27 @@ def _times(move: Motion) -> list[Node]:
         for x0, x1 in zip(move.vertices[i - 1], move.vertices[i], strict=True):
             out.append(lin(">=", ((1, t1), (-1, t0), (-1, x1), (1, x0)), 0))
             out.append(lin(">=", ((1, t1), (-1, t0), (1, x1), (-1, x0)), 0))
+    return out
+
+
+def _padding_last(move: Motion) -> list[Node]:
+    """Symmetry breaking that keeps every answer: a segment of length 0 and time 0 (padding)
+    is followed by padding only, and two waits in a row (length 0) are one wait and then
+    padding.  Padding removed from the middle of a plan and put after its last waypoint,
+    or a wait merged into the wait before it, asks nothing new of the other robots (the
+    hold at the goal, or the one longer wait, asked it already)."""
+    out = []
+
+    def still(i: int) -> Node:
+        a, b = move.vertices[i - 1], move.vertices[i]
+        return conj(diff("=", x, y, 0) for x, y in zip(a, b, strict=True))
+
+    def instant(i: int) -> Node:
+        return diff("=", move.times[i], move.times[i - 1], 0)
+
+    for i in range(1, len(move.vertices) - 1):
+        out.append(disj([("not", conj([still(i), instant(i)])), conj([still(i + 1), instant(i + 1)])]))
+        out.append(disj([("not", conj([still(i), still(i + 1)])), instant(i + 1)]))
     return out
 
 
