@@ -189,6 +189,10 @@ def decode(scene: SceneLike, answer: str, *, encoding: str | None = None, source
     `SolverError`."""
     t0 = time.perf_counter()
     chosen = load_scene(scene)
+    if chosen.robots:
+        from .planner.fleet import decode_fleet
+
+        return decode_fleet(chosen, answer, source)
     tried = (
         [encoding]
         if encoding is not None

@@ -12,12 +12,13 @@ from __future__ import annotations
 
 import itertools
 import random
+import re
 from collections import deque
 from fractions import Fraction
 from pathlib import Path
 
 import pytest
-from helpers import examples, planc
+from helpers import SOLVER_CMDS, examples, planc, run_solver
 from hypothesis import given
 from hypothesis import strategies as st
 
@@ -299,3 +300,20 @@ def test_a_makespan_bound_is_kept_or_refuted() -> None:
     fast = api.plan(path, max_makespan=10)
     assert fast.status == "sat" and fast.makespan <= 10
     assert planc("--solve", str(ROOT / "scenes" / "maze.yaml"), "--max-makespan", "3").returncode == 2
+
+
+@pytest.mark.parametrize("solver", sorted(SOLVER_CMDS))
+def test_a_solvers_answer_to_the_text_decodes_to_a_checked_joint_plan(tmp_path, solver: str) -> None:
+    """`planc SCENE | z3 -in | planc decode SCENE -`: the joint plan, checked; a lying
+    answer (robot r0 at waypoint 2 at time 0: faster than unit speed) is exit 3."""
+    scene_path = ROOT / "scenes" / "corridor-swap.yaml"
+    answer = run_solver(SOLVER_CMDS[solver], api.compile_scene(str(scene_path)))
+    result = api.decode(str(scene_path), answer)
+    assert result.status == "sat" and [p.name for p in result.robots] == ["east", "west"]
+    assert not plan_violations(result.scene, [(p.path, p.times) for p in result.robots])
+    lie = tmp_path / "lie.txt"
+    o = re.search(r"\(o (\(- \d+\)|\d+)\)", answer)
+    assert o is not None
+    lie.write_text(re.sub(r"\(r0t2 [^()]*(\([^()]*\))?[^()]*\)", f"(r0t2 {o.group(1)})", answer))
+    told = planc("decode", str(scene_path), str(lie))
+    assert told.returncode == 3 and "fails the check" in told.stderr, told.stderr

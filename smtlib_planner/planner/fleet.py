@@ -336,3 +336,22 @@ def _least_makespan(scene: Scene, ask: Asker, bound: Num | None) -> tuple[str, R
             (("makespan", goal),), round(time.perf_counter() - t0, 6), "incremental" if ask.form else "fresh"
         ),
     )
+
+
+def decode_fleet(scene: Scene, answer: str, source: str = "answer") -> Result:
+    """What a solver printed for `planc SCENE` of a scene with robots, its joint plan checked
+    (`api.decode`); an unsat is the solver's word (`unsat_checked: none`: no second method
+    plans several robots yet)."""
+    from ..solvers.answer import parse_answer
+
+    t0 = time.perf_counter()
+    job = fleet_job(scene, together=True)
+    found = parse_answer(source, answer, "", 0, job.problem.names())
+    plans = None
+    if found.status == "sat":
+        plans = _checked(scene, source, decoded(scene, job.problem, found.values), scene.max_makespan)
+    times = {"compile": job.compile_seconds, "total": time.perf_counter() - t0}
+    return Result(
+        found.status, "decode", declared_logic(scene), times=times, domain=scene.domain, encoding="shared",
+        robots=plans, scene=scene, unsat_checked="none" if found.status == "unsat" else None,
+    )  # fmt: skip
