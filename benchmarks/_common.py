@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import contextlib
 import os
 import subprocess
 import sys
 from pathlib import Path
+from typing import Any
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
@@ -46,3 +48,27 @@ def maps_folder(argv: list[str] | None = None) -> Path:
     if not folder.is_dir():
         raise SystemExit(f"{folder}: no such folder of .map files (an argument, or PLANC_MAPS)")
     return folder
+
+
+def bounded(work: Any, args: tuple[Any, ...], seconds: float) -> Any:
+    """`work(*args)` in a child process stopped (with what it started) after `seconds` of wall
+    clock: its return value, or None when it ran out of time.  A benchmark's bound on a
+    whole call, where planc's `timeout` bounds each solver call."""
+    import multiprocessing
+    import signal
+
+    box: Any = multiprocessing.Queue()
+
+    def child() -> None:
+        os.setsid()  # its solvers in its own process group: stopped with it
+        box.put(work(*args))
+
+    process = multiprocessing.get_context("fork").Process(target=child)
+    process.start()
+    process.join(seconds)
+    if process.is_alive():
+        with contextlib.suppress(ProcessLookupError):  # it ended just now
+            os.killpg(process.pid, signal.SIGKILL)
+        process.join()
+        return None
+    return box.get() if not box.empty() else None

@@ -13,7 +13,8 @@ For each map and K: the first K problems of its `-random-1.scen` as K robots
   discrete problem (vertex and swap conflicts; pymapf allows following, planc does not),
   each in a child process stopped at the timeout: solved, makespan, time.
 
-Times are wall-clock seconds of the whole call (import excluded). `-` is a timeout.
+Times are wall-clock seconds of the whole call, each in a child process stopped at the
+timeout (import excluded). `-` is a timeout.
 """
 
 from __future__ import annotations
@@ -23,7 +24,7 @@ import multiprocessing
 import time
 from typing import Any
 
-from _common import maps_folder
+from _common import bounded, maps_folder
 
 import smtlib_planner as planc
 from smtlib_planner.cli.importer import agents_scene
@@ -33,28 +34,27 @@ from smtlib_planner.scene.maps import read_map
 MAPS = ("maze-32-32-4", "empty-48-48", "random-64-64-20", "room-64-64-16", "warehouse-20-40-10-2-1")
 
 
+def _timed(scene: Any, minimize: str | None) -> tuple[Any, ...] | None:
+    t0 = time.perf_counter()
+    try:
+        result = planc.plan(scene, minimize=minimize)
+    except SolverError:
+        return None
+    pairs = (result.pairs.added, result.pairs.of) if result.pairs else (None, None)
+    return result.status, result.makespan, *pairs, time.perf_counter() - t0
+
+
 def planc_runs(scene: Any, timeout: float) -> dict[str, Any]:
-    out: dict[str, Any] = {}
-    t0 = time.perf_counter()
-    try:
-        result = planc.plan(scene, timeout=timeout)
-        out["plan"] = time.perf_counter() - t0
-        out["status"] = result.status
-        out["makespan"] = result.makespan
-        out["pairs"] = result.pairs.added if result.pairs else None
-        out["of"] = result.pairs.of if result.pairs else None
-    except SolverError:
-        out["status"] = "timeout"
+    """planc's plan and its least makespan, each in a child process bounded by `timeout`."""
+    out: dict[str, Any] = {"status": "timeout"}
+    first = bounded(_timed, (scene, None), timeout)
+    if first is None:
         return out
-    if result.status != "sat":
-        return out
-    t0 = time.perf_counter()
-    try:
-        best = planc.plan(scene, timeout=timeout, minimize="makespan")
-        out["least"] = best.makespan
-        out["prove"] = time.perf_counter() - t0
-    except SolverError:
-        pass
+    out["status"], out["makespan"], out["pairs"], out["of"], out["plan"] = first
+    if out["status"] == "sat":
+        best = bounded(_timed, (scene, "makespan"), timeout)
+        if best is not None:
+            out["least"], out["prove"] = best[1], best[4]
     return out
 
 
@@ -134,7 +134,9 @@ def main() -> None:
             cells += [show(v) for v in (*cbs, *lacam)]
             print("| " + " | ".join(str(c) for c in cells) + " |", flush=True)
     print()
-    print(f"Each call bounded by {args.timeout:g} s (planc: per solver call; pymapf: the whole solve).")
+    print(
+        f"Each call bounded by {args.timeout:g} s of wall clock (planc: the plan, then the least makespan)."
+    )
 
 
 if __name__ == "__main__":

@@ -4,8 +4,8 @@
         > benchmarks/records/fleet-margin.md
 
 For each map and K, the first K problems of its `-random-1.scen` as robots, each with N its
-own fewest + margin; planc's default plan (in this process), its status and wall-clock
-seconds, `-` past the timeout (per solver call). Too few segments make the joint problem
+own fewest + margin; planc's default plan (in a child process), its status and wall-clock
+seconds, `-` past the timeout (the whole call). Too few segments make the joint problem
 unsat (robots cannot wait or step aside); too many make the formula larger.
 """
 
@@ -14,7 +14,7 @@ from __future__ import annotations
 import argparse
 import time
 
-from _common import maps_folder
+from _common import bounded, maps_folder
 
 import smtlib_planner as planc
 from smtlib_planner.cli import importer
@@ -22,6 +22,14 @@ from smtlib_planner.errors import SolverError
 from smtlib_planner.scene.maps import read_map
 
 MAPS = ("maze-32-32-4", "empty-48-48", "random-64-64-20", "room-64-64-16", "warehouse-20-40-10-2-1")
+
+
+def _plan(scene: object) -> tuple[str, float] | None:
+    t0 = time.perf_counter()
+    try:
+        return planc.plan(scene).status, time.perf_counter() - t0
+    except SolverError:
+        return None
 
 
 def main() -> None:
@@ -46,15 +54,11 @@ def main() -> None:
             for margin in margins:
                 importer.AGENT_MARGIN = margin
                 scene, _ = importer.agents_scene(str(path), grid, str(scen), 0, k)
-                t0 = time.perf_counter()
-                try:
-                    result = planc.plan(scene, timeout=args.timeout)
-                    cells.append(f"{result.status} {time.perf_counter() - t0:.2f} s")
-                except SolverError:
-                    cells.append("-")
+                answered = bounded(_plan, (scene,), args.timeout)
+                cells.append("-" if answered is None else f"{answered[0]} {answered[1]:.2f} s")
             print(f"| {name} | {k} | " + " | ".join(cells) + " |", flush=True)
     print()
-    print(f"Each solver call bounded by {args.timeout:g} s; `-`: past it.")
+    print(f"Each plan bounded by {args.timeout:g} s of wall clock; `-`: past it.")
 
 
 if __name__ == "__main__":
