@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import itertools
 import json
+import math
 from pathlib import Path
 
 import numpy as np
@@ -20,6 +21,7 @@ from hypothesis import strategies as st
 from smtlib_planner import api
 from smtlib_planner.errors import SceneError
 from smtlib_planner.scene import mesh
+from smtlib_planner.scene.load import read_scene
 from smtlib_planner.scene.ompl_cfg import read_cfg
 
 MESHES = ROOT / "scenes" / "meshes"
@@ -248,6 +250,19 @@ def test_an_ompl_problem_passes_the_slot_only_in_the_orientation_that_fits(tmp_p
             assert swept_is_free(
                 world, result["path_world"], -problem.robot.min(axis=0), problem.robot.max(axis=0)
             )
+    # a half turn about z keeps the robot's box: it passes, and its path is written as OMPL
+    # prints one, in OMPL.app's frame, with the start orientation (qx, qy, qz, qw) = (0, 0, 1, 0)
+    cfg = tmp_path / "half.cfg"
+    cfg.write_text(CFG.format(theta=math.pi, goal_theta=math.pi))
+    out = tmp_path / "half.yaml"
+    assert planc("import", str(cfg), "--resolution", "0.1", "--segments", "3", "-o", str(out)).returncode == 0
+    assert read_scene(str(out)).orientation is not None
+    path = tmp_path / "path.txt"
+    assert planc("--solve", str(out), "--ompl-path", str(path)).returncode == 0
+    states = [[float(v) for v in line.split()] for line in path.read_text().splitlines()]
+    solved = json.loads(planc("--solve", str(out), "--format", "json").stdout)
+    assert [s[:3] for s in states] == solved["path_world"]
+    assert all(np.allclose(s[3:], [0, 0, 1, 0]) for s in states)
     cfg = tmp_path / "turned.cfg"
     cfg.write_text(CFG.format(theta=0, goal_theta=1.0))
     done = planc("import", str(cfg), "--resolution", "0.1", "-o", str(tmp_path / "turned.yaml"))
@@ -448,3 +463,18 @@ def test_collides_answers_as_every_triangle_tested_against_every_point() -> None
             expected |= mesh.overlaps(t[0] - centre, t[1] - centre, t[2] - centre, half)
         assert expected.any() and not expected.all()
         assert (mesh.collides(world, points, below, above) == expected).all()
+
+
+def test_a_scene_s_orientation_is_a_unit_quaternion_of_a_3d_robot() -> None:
+    base = "space: [4, 4, 4]\nstart: [0, 0, 0]\ngoal: [4, 4, 4]\nsegments: 3\n"
+    assert (
+        api.load_scene({"space": [4, 4, 4], "start": [0, 0, 0], "goal": [4, 4, 4], "segments": 3}).orientation
+        is None
+    )
+    from smtlib_planner.scene.load import load_scene
+
+    assert load_scene(base + "orientation: [0, 0, 0, 1]\n").orientation == (0, 0, 0, 1)
+    with pytest.raises(SceneError, match="orientation: must be a unit quaternion"):
+        load_scene(base + "orientation: [1, 1, 0, 0]\n", "s.yaml")
+    with pytest.raises(SceneError, match="orientation: is for a 3D scene"):
+        load_scene("space: [4, 4]\nstart: [0, 0]\ngoal: [4, 4]\nsegments: 3\norientation: [1, 0, 0, 0]\n")

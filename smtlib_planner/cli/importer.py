@@ -296,6 +296,7 @@ class WorldProblem(NamedTuple):
     below: Any
     above: Any
     robot_note: str
+    orientation: tuple[float, ...] | None = None  # an OMPL.app problem's start orientation [w, x, y, z]
 
 
 def run_world(args: argparse.Namespace) -> int:
@@ -307,7 +308,7 @@ def run_world(args: argparse.Namespace) -> int:
     if args.segments is not None and args.segments < 1:
         raise UsageError("--segments must be >= 1")
     problem = _cfg_problem(args) if args.map.lower().endswith(".cfg") else _mesh_problem(args)
-    world, start, goal, bounds, name, below, above, robot_note = problem
+    world, start, goal, bounds, name, below, above, robot_note, orientation = problem
     resolution = args.resolution if args.resolution is not None else _default_resolution(world, bounds)
     import time
 
@@ -316,6 +317,8 @@ def run_world(args: argparse.Namespace) -> int:
     scene = covered.scene
     segments, how = _segments(scene, args.segments or None, "world")
     scene = scene._replace(segments=segments)
+    if orientation is not None:  # OMPL's frame of the robot: what --ompl-path writes
+        scene = scene._replace(orientation=tuple(Fraction(repr(round(v, 12))) for v in orientation))
     loose = mesh.looseness(world, scene, below, above)
     seconds = time.perf_counter() - t0
     notes = [
@@ -348,8 +351,9 @@ def _cfg_problem(args: argparse.Namespace) -> WorldProblem:
     below, above = -problem.robot.min(axis=0), problem.robot.max(axis=0)
     note = f"the robot of {args.map}, about its vertices' mean, at the start orientation"
     return WorldProblem(
-        problem.world, problem.start, problem.goal, problem.bounds, problem.name, below, above, note
-    )
+        problem.world, problem.start, problem.goal, problem.bounds, problem.name, below, above, note,
+        problem.orientation,
+    )  # fmt: skip
 
 
 def _mesh_problem(args: argparse.Namespace) -> WorldProblem:

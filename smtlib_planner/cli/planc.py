@@ -84,6 +84,13 @@ def _solve_arguments(group: argparse._ArgumentGroup) -> list[argparse.Action]:
             "the result proves the optimum with an unsat answer just below it",
         ),
         add(
+            "--ompl-path",
+            metavar="FILE",
+            help="also write the path as OMPL's PathGeometric::printAsMatrix does: a state a line, "
+            "x y z qx qy qz qw in 3D (the scene's orientation; OMPL.app's frame for an imported .cfg), "
+            "x y yaw in 2D",
+        ),
+        add(
             "--max-makespan",
             metavar="T",
             type=makespan,
@@ -128,6 +135,34 @@ def _solve_arguments(group: argparse._ArgumentGroup) -> list[argparse.Action]:
             "reports the arcs and the clearance the smoothed path keeps",
         ),
     ]
+
+
+def ompl_path_text(scene: Scene, path: Any) -> str:
+    """`path` as OMPL's `PathGeometric::printAsMatrix` prints it: one state a line, in world
+    coordinates (the scene's frame); SE(3) `x y z qx qy qz qw` with the scene's orientation
+    (the identity without one), SE(2) `x y yaw` with yaw 0."""
+    from ..numbers import json_number
+
+    quaternion = scene.orientation or (1, 0, 0, 0)
+    turn = [quaternion[1], quaternion[2], quaternion[3], quaternion[0]] if scene.dim == 3 else [0]
+    lines = []
+    for point in path:
+        world = scene.frame.world(point) if scene.frame is not None else point
+        lines.append(" ".join(str(json_number(v)) for v in (*world, *turn)))
+    return "\n".join(lines) + "\n"
+
+
+def _write_ompl_path(target: str, result: Any) -> None:
+    """--ompl-path: the checked path, written whole or not at all; no file without a path."""
+    from ..files import output
+
+    scene = result.scene
+    if result.path is None or scene is None:
+        print(f"no path: {target} not written", file=sys.stderr)
+        return
+    with output(target, encoding="ascii", newline="\n") as out:
+        out.write(ompl_path_text(scene, result.path))
+    print(f"wrote {target}", file=sys.stderr)
 
 
 def makespan(text: str) -> Any:
@@ -212,12 +247,16 @@ def solve(args: argparse.Namespace) -> int:
         try:
             adapter = api.solver_for(options)  # checked before anything else
             scene = load(args)
+            if args.ompl_path and scene.robots:
+                raise UsageError("--ompl-path writes one robot's path; a scene with robots has several")
             result = plan(scene, options, adapter)
         except OptionError as exc:  # the solver's (--memory) or the scene's (an encoding in 3D)
             raise exc.for_flags() from None
     except SolverError as exc:
         print_failure(exc, args.format)
         raise
+    if args.ompl_path:
+        _write_ompl_path(args.ompl_path, result)
     if args.plot:
         from ..plot import plot
 

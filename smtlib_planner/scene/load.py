@@ -14,7 +14,7 @@ from .reader import Reader, parse_number
 
 KEYS = (
     "name", "space", "start", "goal", "obstacles", "clearance", "segments", "max_length", "domain", "frame",
-    "cover", "robots", "max_makespan",
+    "cover", "robots", "max_makespan", "orientation",
 )  # fmt: skip
 FRAME_KEYS = ("origin", "step", "y_axis")
 Y_AXES = ("up", "down")
@@ -55,7 +55,7 @@ def checked(scene: Scene, **changes: Any) -> Scene:
     file would be: a `Scene` built in code gets the same checks as one read from YAML."""
     fields = {key: value for key, value in scene._asdict().items() if key in KEYS}
     fields["obstacles"] = list(scene.obstacles)
-    for key in ("frame", "cover", "max_makespan"):
+    for key in ("frame", "cover", "max_makespan", "orientation"):
         if fields[key] is None:
             del fields[key]
     if scene.frame is not None:
@@ -110,6 +110,7 @@ def _scene(root: YNode, source: str, overrides: Mapping[str, str] | None) -> Sce
     name = r.text(fields["name"], "name") if "name" in fields else None
     frame = _frame(r, fields["frame"], len(space) if space else None) if "frame" in fields else None
     cover = _cover(r, fields["cover"]) if "cover" in fields else None
+    orientation = _orientation(r, fields["orientation"], space) if "orientation" in fields else None
     segments, clearance, max_length = limits
     clearance = 1 if clearance is None else clearance
     robots = _robots(r, fields["robots"], integer, space, clearance) if several else ()
@@ -143,7 +144,28 @@ def _scene(root: YNode, source: str, overrides: Mapping[str, str] | None) -> Sce
         cover=cover,
         robots=robots,
         max_makespan=max_makespan,
+        orientation=orientation,
     )
+
+
+def _orientation(r: Reader, node: YNode, space: Point | None) -> Point | None:
+    """A 3D robot's orientation: a unit quaternion [w, x, y, z] (to 1e-6)."""
+    if not r.check_tag(node, "orientation"):
+        return None
+    if node.kind != "seq" or len(node.value) != 4:
+        r.fail(node, "orientation", "must be a unit quaternion [w, x, y, z]")
+        return None
+    values = [r.number(item, f"orientation[{i}]", False) for i, item in enumerate(node.value)]
+    if any(v is None for v in values):
+        return None
+    quaternion = tuple(v for v in values if v is not None)
+    if space is not None and len(space) != 3:
+        r.fail(node, "orientation", "is for a 3D scene (the robot's turn in space)")
+        return None
+    if abs(sum(float(v) ** 2 for v in quaternion) - 1) > 1e-6:
+        r.fail(node, "orientation", f"must be a unit quaternion, got {[str(v) for v in quaternion]}")
+        return None
+    return quaternion
 
 
 def _robots(r: Reader, node: YNode, integer: bool, space: Point | None, clearance: Num) -> tuple[Robot, ...]:

@@ -102,6 +102,7 @@ class Scene(NamedTuple):
     # and only `planner.fleet` plans it (`core.solve` and the compiler hand it there)
     robots: tuple[Robot, ...] = ()
     max_makespan: Num | None = None  # with robots: every robot at its goal by then
+    orientation: Point | None = None  # 3D: the robot's orientation, a unit quaternion [w, x, y, z]
 
     @property
     def dim(self) -> int:
@@ -186,6 +187,8 @@ class Scene(NamedTuple):
             lines.append(f"frame: {{origin: {vec(scene.frame.origin)}, step: {vec(scene.frame.step)}{down}}}")
         if scene.cover is not None:
             lines.append(f"cover: {scene.cover}")
+        if scene.orientation is not None:
+            lines.append(f"orientation: {vec(scene.orientation)}")
         return "\n".join(lines) + "\n"
 
 

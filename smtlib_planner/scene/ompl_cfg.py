@@ -30,6 +30,7 @@ class Problem(NamedTuple):
     goal: Vector
     bounds: tuple[Vector, Vector] | None
     name: str
+    orientation: tuple[float, float, float, float] = (1.0, 0.0, 0.0, 0.0)  # the start's, [w, x, y, z]
 
 
 MAX_COORDINATE = 1e12  # a .cfg's numbers past this are refused (1e300 overflowed the lattice)
@@ -131,7 +132,17 @@ def read_cfg(path: str) -> Problem:
         hi = (number("volume.max.x"), number("volume.max.y"), number("volume.max.z"))
         bounds = (lo, hi)
     name = os.path.splitext(os.path.basename(path))[0]
-    return Problem(meshes["world"], robot, start, goal, bounds, name)
+    return Problem(meshes["world"], robot, start, goal, bounds, name, quaternion(theta, axis))
+
+
+def quaternion(theta: float, axis: Vector) -> tuple[float, float, float, float]:
+    """The unit quaternion [w, x, y, z] of a turn by `theta` about `axis` (OMPL.app's
+    `start.theta` and `start.axis.*`); the identity for no turn."""
+    norm = math.sqrt(sum(a * a for a in axis))
+    if theta == 0 or norm == 0:
+        return (1.0, 0.0, 0.0, 0.0)
+    half = math.sin(theta / 2) / norm
+    return (math.cos(theta / 2), axis[0] * half, axis[1] * half, axis[2] * half)
 
 
 def _y_up(world: World) -> World:
