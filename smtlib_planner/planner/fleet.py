@@ -2,11 +2,11 @@
 
 1. The presolve: a robot's start or goal in a clearance zone, or two robots whose starts
    (or goals) overlap, is unsat with the reason.
-2. The strategy: `full` asks for the whole formula (`smt.fleet`, every pair of two robots'
-   pieces kept apart); `lazy` (the default where the solver has an incremental form)
-   starts with none of the pairs, and adds the pairs a candidate plan has meet (its
-   pieces neither apart in time nor in space) until a plan keeps every pair apart, or
-   unsat: CBS's idea, inside one incremental solver.  Both answer the same question.
+2. The strategy: `full` (the default, `auto`) asks for the whole formula (`smt.fleet`,
+   every pair of two robots' pieces kept apart); `lazy` starts with none of the pairs,
+   and adds the pairs a candidate plan has meet (its pieces neither apart in time nor
+   in space) until a plan keeps every pair apart, or unsat: CBS's idea, inside one
+   incremental solver.  Both answer the same question.
 3. `--minimize makespan`: a bisection between the longest robot's own least time (its
    L1 distance) and the first plan's makespan, each question under an assumption on one
    incremental solver (fresh solves without one); the optimum is proved by an unsat one
@@ -240,8 +240,11 @@ def solve_fleet(
         if reason is not None:
             result = Result("unsat", PRESOLVE, logic, reason=reason, presolve="blocked", domain=scene.domain)
             return result._replace(scene=scene).timed(compile=0.0, solve=0.0, total=timings.since())
-    lazy = options.strategy != "full" and incremental_for(adapter) is not None
-    if options.strategy == "lazy" and not lazy:
+    # `auto` is full: to a first plan on 5 maps x 8 and 16 agents, lazy took 1.73x full's
+    # time in total and up to 3.2x on one scene, gaining at most 1.7x (0.24 s against 0.42)
+    # (benchmarks/records/fleet-strategy.md)
+    lazy = options.strategy == "lazy"
+    if lazy and incremental_for(adapter) is None:
         raise OptionError("{} lazy needs a solver with an incremental form", "strategy")
     with closing(Asker(scene, adapter, lazy, options.timeout)) as ask:
         bound = scene.max_makespan
@@ -258,7 +261,9 @@ def solve_fleet(
         plans = _checked(scene, ask.name, raw, bound)
     result = Result(
         status, ask.name, logic, times={"compile": ask.compile, "solve": ask.solve}, domain=scene.domain,
-        strategy="lazy" if lazy else "full", encoding="shared", minimize=report, robots=plans, scene=scene,
+        strategy="lazy" if lazy else "full", encoding="shared",
+        chosen="several robots: full (lazy on request)" if options.strategy == "auto" else None,
+        minimize=report, robots=plans, scene=scene,
         pairs=Pairs(ask.rounds, len(ask.added), _pair_count(scene)) if lazy else None,
     )  # fmt: skip
     return result.timed(total=timings.since())
