@@ -317,3 +317,17 @@ def test_a_solvers_answer_to_the_text_decodes_to_a_checked_joint_plan(tmp_path, 
     lie.write_text(re.sub(r"\(r0t2 [^()]*(\([^()]*\))?[^()]*\)", f"(r0t2 {o.group(1)})", answer))
     told = planc("decode", str(scene_path), str(lie))
     assert told.returncode == 3 and "fails the check" in told.stderr, told.stderr
+
+
+def test_the_least_total_length_is_proved() -> None:
+    """--minimize length: the robots' lengths summed, least within their N's: the swap needs
+    the straight 6 + 6 and one robot's step into the bay and back, 14 (13 is unsat)."""
+    result = api.plan(str(ROOT / "scenes" / "corridor-swap.yaml"), minimize="length")
+    assert result.status == "sat"
+    total = sum(
+        api.Result(status="sat", solver="", logic=None, path=list(p.path)).length for p in result.robots
+    )
+    assert total == result.minimize.length.value == 14
+    assert result.minimize.length.proof == "unsat with total length <= 13"
+    with pytest.raises(PlancError, match="makespan or length"):
+        api.plan(str(ROOT / "scenes" / "corridor-swap.yaml"), minimize="length,makespan")

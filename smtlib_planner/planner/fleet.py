@@ -27,7 +27,7 @@ from ..numbers import Num, exact, show_point
 from ..scene.model import Point, Scene
 from ..smt import fleet as encoding
 from ..smt.encode import ORIGIN, EncodeOptions, declared_logic, scale_of
-from ..smt.formula import Node, Problem, boolean, implies
+from ..smt.formula import Node, Problem, boolean, implies, lin
 from ..solvers.base import Adapter, Answer, Incremental, Job
 from .fleet_check import plan_violations
 from .options import PlanOptions, incremental_for
@@ -87,7 +87,8 @@ def decoded(scene: Scene, problem: Problem, values: Any) -> Raw:
 
 
 def tidied(raw: Raw) -> list[tuple[list[Point], list[Num]]]:
-    """Each robot's plan without waypoints that repeat the one before at the same time."""
+    """Each robot's plan without waypoints that repeat the one before at the same time, nor
+    waits at its goal after its last move (it stays there all the same)."""
     out = []
     for path, times in raw:
         keep_p, keep_t = [path[0]], [times[0]]
@@ -96,6 +97,9 @@ def tidied(raw: Raw) -> list[tuple[list[Point], list[Num]]]:
                 continue
             keep_p.append(p)
             keep_t.append(t)
+        while len(keep_p) > 1 and tuple(keep_p[-1]) == tuple(keep_p[-2]):  # a wait at the goal: the hold
+            keep_p.pop()
+            keep_t.pop()
         out.append((keep_p, keep_t))
     return out
 
@@ -161,8 +165,14 @@ class Asker:
             self.solver.close()
             self.solver = None
 
-    def __call__(self, bound: Num | None) -> tuple[str, Raw | None]:
+    def __call__(self, bound: Num | None, total: Num | None = None) -> tuple[str, Raw | None]:
+        """A plan with makespan <= `bound` (and, with `total`, the robots' lengths summed
+        at most it: the scene needs length variables, a `max_length`), or unsat."""
         if self.form is None:
+            if total is not None:
+                raise OptionError(
+                    "{} length of several robots needs a solver with an incremental form", "minimize"
+                )
             return self._fresh(bound)
         if self.solver is None:
             self.job = fleet_job(self.scene, together=not self.lazy)
@@ -179,6 +189,11 @@ class Asker:
             literal = f"mk{self._tag(bound)}"
             bools, assume = [literal], [literal]
             nodes = [implies(boolean(literal), encoding.makespan_bound(self.scene, bound, self.scale))]
+        if total is not None:
+            literal = f"ln{self._tag(total)}"
+            terms = tuple((1, name) for name in self.job.problem.lengths)
+            bools, assume = [*bools, literal], [*assume, literal]
+            nodes = [*nodes, implies(boolean(literal), lin("<=", terms, exact(Fraction(total) * self.scale)))]
         while True:
             self.rounds += 1
             answer = self._ask(bools, nodes, assume)
@@ -246,12 +261,18 @@ def solve_fleet(
     lazy = options.strategy == "lazy"
     if lazy and incremental_for(adapter) is None:
         raise OptionError("{} lazy needs a solver with an incremental form", "strategy")
-    with closing(Asker(scene, adapter, lazy, options.timeout)) as ask:
+    asked = scene
+    if (
+        "length" in options.minimize and scene.max_length is None
+    ):  # length variables, a bound every plan keeps
+        most = max(robot.segments or scene.segments for robot in scene.robots)
+        asked = scene._replace(max_length=most * max(scene.space))
+    with closing(Asker(asked, adapter, lazy, options.timeout)) as ask:
         bound = scene.max_makespan
         if bound is not None and scene.domain == "int" and Fraction(bound).denominator != 1:
             raise OptionError(f"{{}} must be a whole number in an int scene, got {bound}", "max_makespan")
-        if "makespan" in options.minimize:
-            status, raw, report = _least_makespan(scene, ask, bound)
+        if options.minimize:
+            status, raw, report = _least(scene, ask, options.minimize[0], bound)
         else:
             (status, raw), report = ask(bound), None
     if status not in ("sat", "unsat"):
@@ -282,10 +303,10 @@ def _refuse(options: PlanOptions, adapter: Adapter | None) -> None:
     for name, given in (("explain", options.explain), ("smooth", options.smooth)):
         if given:
             raise OptionError("{} is for one robot; a scene with robots does not take it", name)
-    other = [g for g in options.minimize if g != "makespan"]
-    if other:
+    if "segments" in options.minimize or len(options.minimize) > 1:
         raise OptionError(
-            f"{{}} {other[0]} is for one robot; a scene with robots minimises makespan", "minimize"
+            "{} a scene with robots minimises makespan or length (the robots' summed), one of them",
+            "minimize",
         )
     if options.encoding not in ("auto", "shared"):
         raise OptionError("{} a scene with robots takes the shared encoding", "encoding")
@@ -311,36 +332,50 @@ def lower_bound(scene: Scene) -> Num:
     return max(length([robot.start, robot.goal]) for robot in scene.robots)
 
 
-def _least_makespan(scene: Scene, ask: Asker, bound: Num | None) -> tuple[str, Raw | None, Minimized | None]:
-    """The least makespan (within `bound`) by bisection on integers (module doc)."""
+def _least(
+    scene: Scene, ask: Asker, goal: str, bound: Num | None
+) -> tuple[str, Raw | None, Minimized | None]:
+    """The least makespan, or the least sum of the robots' lengths (within the makespan
+    `bound`), by bisection on integers between a lower bound and the first plan's (module
+    doc)."""
     if scene.domain != "int":
-        raise OptionError("{} makespan needs a scene with domain int (integer times)", "minimize")
+        raise OptionError(f"{{}} {goal} needs a scene with domain int (integer times)", "minimize")
     t0 = time.perf_counter()
     status, best = ask(bound)
     solves = 1
     if best is None:
         return status, None, None
-    low = int(lower_bound(scene))
-    high = int(max(times[-1] for _, times in best))
-    proof = "lower bound: the longest robot's own distance"
+    if goal == "makespan":
+        low, what = int(lower_bound(scene)), "lower bound: the longest robot's own distance"
+    else:
+        low, what = (
+            int(sum(length([r.start, r.goal]) for r in scene.robots)),
+            "lower bound: the robots' own distances",
+        )
+    high = _measure(goal, best)
     while low < high:
         middle = (low + high) // 2
-        status, raw = ask(middle)
+        status, raw = ask(middle) if goal == "makespan" else ask(bound, total=middle)
         solves += 1
         if status == "sat" and raw is not None:
-            best, high = raw, int(max(times[-1] for _, times in raw))
+            best, high = raw, _measure(goal, raw)
         elif status == "unsat":
-            low, proof = middle + 1, f"unsat with makespan <= {middle}"
+            low, what = (
+                middle + 1,
+                f"unsat with {'makespan' if goal == 'makespan' else 'total length'} <= {middle}",
+            )
         else:
             raise SolverError(f"solver {ask.name} answered {status!r}")
-    goal = Goal(high, solves, proof)
-    return (
-        "sat",
-        best,
-        Minimized(
-            (("makespan", goal),), round(time.perf_counter() - t0, 6), "incremental" if ask.form else "fresh"
-        ),
-    )
+    seconds = round(time.perf_counter() - t0, 6)
+    report = Minimized(((goal, Goal(high, solves, what)),), seconds, "incremental" if ask.form else "fresh")
+    return "sat", best, report
+
+
+def _measure(goal: str, raw: Raw) -> int:
+    """A plan's makespan, or its robots' lengths summed."""
+    if goal == "makespan":
+        return int(max(times[-1] for _, times in raw))
+    return int(sum(length(path) for path, _ in raw))
 
 
 def decode_fleet(scene: Scene, answer: str, source: str = "answer") -> Result:
