@@ -232,7 +232,12 @@ def test_a_start_in_a_zone_names_the_robot() -> None:
 
 def test_what_a_scene_with_robots_does_not_take() -> None:
     scene = load_scene(SWAP.format(name="bay", right=4), "<bay>")
-    for option in ({"minimize": "segments"}, {"explain": True}, {"solver": "grid"}, {"encoding": "stair"}):
+    for option in (
+        {"minimize": "segments,length"},
+        {"explain": True},
+        {"solver": "grid"},
+        {"encoding": "stair"},
+    ):
         with pytest.raises(PlancError):
             api.plan(scene, **option)
     one = load_scene("space: [2, 2]\nstart: [0, 0]\ngoal: [2, 2]\nsegments: 2\n", "<one>")
@@ -329,5 +334,14 @@ def test_the_least_total_length_is_proved() -> None:
     )
     assert total == result.minimize.length.value == 14
     assert result.minimize.length.proof == "unsat with total length <= 13"
-    with pytest.raises(PlancError, match="makespan or length"):
+    with pytest.raises(PlancError, match="one of makespan, length or segments"):
         api.plan(str(ROOT / "scenes" / "corridor-swap.yaml"), minimize="length,makespan")
+
+
+def test_the_fewest_segments_in_all_are_proved() -> None:
+    """--minimize segments: the segments that move or wait, all robots' summed: the swap
+    needs 7 (east waits, then goes; west goes to the bay, steps in, waits, steps out, goes)."""
+    result = api.plan(str(ROOT / "scenes" / "corridor-swap.yaml"), minimize="segments")
+    assert result.status == "sat"
+    assert sum(len(p.path) - 1 for p in result.robots) == result.minimize.segments.value == 7
+    assert result.minimize.segments.proof == "unsat with segments in all <= 6"

@@ -42,11 +42,11 @@ WHOLE_PAIRS = True
 Raw = list[tuple[list[Point], list[Num]]]  # per robot: its N+1 waypoints and times, as solved
 
 
-def fleet_job(scene: Scene, together: bool, bound: Num | None = None) -> Job:
+def fleet_job(scene: Scene, together: bool, bound: Num | None = None, counts: bool = False) -> Job:
     """A job whose formula is the scene's with robots (`smt.fleet.encode_fleet`)."""
     job = Job(scene, EncodeOptions("shared"))
     t0 = time.perf_counter()
-    job._problem = encoding.encode_fleet(scene, together=together, bound=bound)
+    job._problem = encoding.encode_fleet(scene, together=together, bound=bound, counts=counts)
     job.compile_seconds = time.perf_counter() - t0
     return job
 
@@ -145,8 +145,11 @@ class Asker:
     """Answers "a joint plan with makespan <= bound?" for one scene and solver: on one
     incremental solver (lazy: its pairs added as plans meet), else by fresh solves."""
 
-    def __init__(self, scene: Scene, adapter: Adapter, lazy: bool, timeout: float | None) -> None:
+    def __init__(
+        self, scene: Scene, adapter: Adapter, lazy: bool, timeout: float | None, counts: bool = False
+    ) -> None:
         self.scene = scene
+        self.counts = counts
         self.adapter = adapter
         self.timeout = timeout
         self.lazy = lazy
@@ -165,17 +168,21 @@ class Asker:
             self.solver.close()
             self.solver = None
 
-    def __call__(self, bound: Num | None, total: Num | None = None) -> tuple[str, Raw | None]:
+    def __call__(
+        self, bound: Num | None, total: Num | None = None, segments: int | None = None
+    ) -> tuple[str, Raw | None]:
         """A plan with makespan <= `bound` (and, with `total`, the robots' lengths summed
-        at most it: the scene needs length variables, a `max_length`), or unsat."""
+        at most it: the scene needs length variables, a `max_length`; with `segments`, at
+        most that many segments that move or wait, all robots': made with `counts`), or
+        unsat."""
         if self.form is None:
-            if total is not None:
+            if total is not None or segments is not None:
                 raise OptionError(
                     "{} length of several robots needs a solver with an incremental form", "minimize"
                 )
             return self._fresh(bound)
         if self.solver is None:
-            self.job = fleet_job(self.scene, together=not self.lazy)
+            self.job = fleet_job(self.scene, together=not self.lazy, counts=self.counts)
             t0 = time.perf_counter()
             self.solver = self.form(self.job, self.timeout)
             self.name = self.form.name
@@ -194,6 +201,12 @@ class Asker:
             terms = tuple((1, name) for name in self.job.problem.lengths)
             bools, assume = [*bools, literal], [*assume, literal]
             nodes = [*nodes, implies(boolean(literal), lin("<=", terms, exact(Fraction(total) * self.scale)))]
+        if segments is not None:
+            literal = f"sg{segments}"
+            names = [u for r, move in enumerate(encoding.motions(self.scene)) for u in encoding.used(move, r)]
+            terms = (*((1, u) for u in names), (-len(names), ORIGIN))
+            bools, assume = [*bools, literal], [*assume, literal]
+            nodes = [*nodes, implies(boolean(literal), lin("<=", terms, segments * self.scale))]
         while True:
             self.rounds += 1
             answer = self._ask(bools, nodes, assume)
@@ -267,7 +280,8 @@ def solve_fleet(
     ):  # length variables, a bound every plan keeps
         most = max(robot.segments or scene.segments for robot in scene.robots)
         asked = scene._replace(max_length=most * max(scene.space))
-    with closing(Asker(asked, adapter, lazy, options.timeout)) as ask:
+    counts = "segments" in options.minimize
+    with closing(Asker(asked, adapter, lazy, options.timeout, counts)) as ask:
         bound = scene.max_makespan
         if bound is not None and scene.domain == "int" and Fraction(bound).denominator != 1:
             raise OptionError(f"{{}} must be a whole number in an int scene, got {bound}", "max_makespan")
@@ -303,9 +317,9 @@ def _refuse(options: PlanOptions, adapter: Adapter | None) -> None:
     for name, given in (("explain", options.explain), ("smooth", options.smooth)):
         if given:
             raise OptionError("{} is for one robot; a scene with robots does not take it", name)
-    if "segments" in options.minimize or len(options.minimize) > 1:
+    if len(options.minimize) > 1:
         raise OptionError(
-            "{} a scene with robots minimises makespan or length (the robots' summed), one of them",
+            "{} takes one of makespan, length or segments (all robots' summed) for a scene with robots",
             "minimize",
         )
     if options.encoding not in ("auto", "shared"):
@@ -335,9 +349,9 @@ def lower_bound(scene: Scene) -> Num:
 def _least(
     scene: Scene, ask: Asker, goal: str, bound: Num | None
 ) -> tuple[str, Raw | None, Minimized | None]:
-    """The least makespan, or the least sum of the robots' lengths (within the makespan
-    `bound`), by bisection on integers between a lower bound and the first plan's (module
-    doc)."""
+    """The least makespan, the least sum of the robots' lengths, or the fewest segments
+    in all (within the makespan `bound`), by bisection on integers between a lower bound
+    and the first plan's (module doc)."""
     if scene.domain != "int":
         raise OptionError(f"{{}} {goal} needs a scene with domain int (integer times)", "minimize")
     t0 = time.perf_counter()
@@ -345,25 +359,22 @@ def _least(
     solves = 1
     if best is None:
         return status, None, None
-    if goal == "makespan":
-        low, what = int(lower_bound(scene)), "lower bound: the longest robot's own distance"
-    else:
-        low, what = (
-            int(sum(length([r.start, r.goal]) for r in scene.robots)),
-            "lower bound: the robots' own distances",
-        )
+    low, what = _lower(scene, goal)
     high = _measure(goal, best)
+    named = {"makespan": "makespan", "length": "total length", "segments": "segments in all"}[goal]
     while low < high:
         middle = (low + high) // 2
-        status, raw = ask(middle) if goal == "makespan" else ask(bound, total=middle)
+        if goal == "makespan":
+            status, raw = ask(middle)
+        elif goal == "length":
+            status, raw = ask(bound, total=middle)
+        else:
+            status, raw = ask(bound, segments=middle)
         solves += 1
         if status == "sat" and raw is not None:
             best, high = raw, _measure(goal, raw)
         elif status == "unsat":
-            low, what = (
-                middle + 1,
-                f"unsat with {'makespan' if goal == 'makespan' else 'total length'} <= {middle}",
-            )
+            low, what = middle + 1, f"unsat with {named} <= {middle}"
         else:
             raise SolverError(f"solver {ask.name} answered {status!r}")
     seconds = round(time.perf_counter() - t0, 6)
@@ -371,11 +382,26 @@ def _least(
     return "sat", best, report
 
 
+def _lower(scene: Scene, goal: str) -> tuple[int, str]:
+    """A bound no plan beats, and why."""
+    if goal == "makespan":
+        return int(lower_bound(scene)), "lower bound: the longest robot's own distance"
+    if goal == "length":
+        return int(
+            sum(length([r.start, r.goal]) for r in scene.robots)
+        ), "lower bound: the robots' own distances"
+    moves = sum(sum(a != b for a, b in zip(r.start, r.goal, strict=True)) for r in scene.robots)
+    return moves, "lower bound: a segment per axis each robot must move along"
+
+
 def _measure(goal: str, raw: Raw) -> int:
-    """A plan's makespan, or its robots' lengths summed."""
+    """A plan's makespan, its robots' lengths summed, or its segments in all (as tidied:
+    the plan that is reported)."""
     if goal == "makespan":
         return int(max(times[-1] for _, times in raw))
-    return int(sum(length(path) for path, _ in raw))
+    if goal == "length":
+        return int(sum(length(path) for path, _ in raw))
+    return sum(len(path) - 1 for path, _ in tidied(raw))
 
 
 def decode_fleet(scene: Scene, answer: str, source: str = "answer") -> Result:

@@ -137,11 +137,17 @@ def makespan_bound(scene: Scene, bound: Num, scale: int) -> Node:
 
 
 def encode_fleet(
-    scene: Scene, options: object = None, *, together: bool = True, bound: Num | None = None
+    scene: Scene,
+    options: object = None,
+    *,
+    together: bool = True,
+    bound: Num | None = None,
+    counts: bool = False,
 ) -> Problem:
     """The formula of a scene with robots (module doc): with `together`, every pair of
     pieces of every two robots kept apart; without, none (`planner.fleet` adds them as
-    plans need them); `bound`: the makespan's (default: the scene's `max_makespan`)."""
+    plans need them); `bound`: the makespan's (default: the scene's `max_makespan`);
+    `counts`: a 0/1 variable per segment, 1 when the segment moves or waits (`used`)."""
     k = scale_of(scene)
     bound = scene.max_makespan if bound is None else bound
     own = EncodeOptions("shared", turns=False, scale=k)
@@ -159,6 +165,9 @@ def encode_fleet(
         assertions += (("t", node) for node in _times(moves[r]))
         if PADDING_LAST:
             assertions += (("s", node) for node in _padding_last(moves[r]))
+        if counts:
+            variables += used(moves[r], r)
+            assertions += (("u", node) for node in _counted(moves[r], r, k))
     if together:
         assertions += (("7", node) for node in separations(scene, k, pairs(scene)))
     if bound is not None:
@@ -166,6 +175,31 @@ def encode_fleet(
     problem = Problem("Int" if scene.domain == "int" else "Real", ORIGIN, variables, vertices, lengths, k)
     problem.assertions = [(label, node) for label, node in assertions if node != TRUE]
     return problem
+
+
+def used(move: Motion, r: int) -> list[str]:
+    """Robot r's 0/1 variables ``r{r}u{i}``: segment i moves or waits (`encode_fleet`'s
+    `counts`)."""
+    return [f"r{r}u{i}" for i in range(1, len(move.vertices))]
+
+
+def _counted(move: Motion, r: int, scale: int) -> list[Node]:
+    """0 <= u_i <= 1, and u_i = 1 unless segment i keeps its place and its time."""
+    out = []
+    for i, u in enumerate(used(move, r), 1):
+        a, b = move.vertices[i - 1], move.vertices[i]
+        still = conj(
+            [
+                *(diff("=", x, y, 0) for x, y in zip(a, b, strict=True)),
+                diff("=", move.times[i], move.times[i - 1], 0),
+            ]
+        )
+        out += [
+            diff(">=", u, ORIGIN, 0),
+            diff("<=", u, ORIGIN, scale),
+            disj([diff(">=", u, ORIGIN, scale), still]),
+        ]
+    return out
 
 
 def _times(move: Motion) -> list[Node]:
