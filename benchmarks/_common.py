@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import functools
 import os
 import subprocess
 import sys
@@ -72,3 +73,38 @@ def bounded(work: Any, args: tuple[Any, ...], seconds: float) -> Any:
         process.join()
         return None
     return box.get() if not box.empty() else None
+
+
+MAPF_MAPS = ("maze-32-32-4", "empty-48-48", "random-64-64-20", "room-64-64-16", "warehouse-20-40-10-2-1")
+
+
+def mapf_arguments(description: str, agents: str) -> Any:
+    """The fleet benchmarks' arguments: the maps' folder, --agents K,K, --timeout S, --maps."""
+    import argparse
+
+    parser = argparse.ArgumentParser(description=description)
+    parser.add_argument("maps", nargs="?", help="the Moving AI maps' folder (PLANC_MAPS, else scenes/maps)")
+    parser.add_argument("--agents", default=agents)
+    parser.add_argument("--timeout", type=float, default=60.0)
+    parser.add_argument("--margins", default="1,2,3,4,6")
+    parser.add_argument("--maps", dest="names", default=",".join(MAPF_MAPS))
+    return parser.parse_args()
+
+
+def mapf_scenarios(args: Any) -> Any:
+    """(map name, K, a function of no argument that makes the scene) for each map of
+    `args.names` in the maps' folder that has its `-random-1.scen`, and each K: the first
+    K agents as robots (`planc import --agents`; made when called, so a caller may set
+    `importer.AGENT_MARGIN` first)."""
+    from smtlib_planner.cli.importer import agents_scene
+    from smtlib_planner.scene.maps import read_map
+
+    folder = maps_folder([args.maps] if args.maps else [])
+    for name in args.names.split(","):
+        path, scen = folder / f"{name}.map", folder / f"{name}-random-1.scen"
+        if not path.exists() or not scen.exists():
+            continue
+        grid = read_map(str(path))
+        for k in (int(v) for v in args.agents.split(",")):
+            made = functools.partial(agents_scene, str(path), grid, str(scen), 0, k)
+            yield name, k, grid, (lambda made=made: made()[0])

@@ -19,19 +19,13 @@ timeout (import excluded). `-` is a timeout.
 
 from __future__ import annotations
 
-import argparse
-import multiprocessing
 import time
 from typing import Any
 
-from _common import bounded, maps_folder
+from _common import bounded, mapf_arguments, mapf_scenarios
 
 import smtlib_planner as planc
-from smtlib_planner.cli.importer import agents_scene
 from smtlib_planner.errors import SolverError
-from smtlib_planner.scene.maps import read_map
-
-MAPS = ("maze-32-32-4", "empty-48-48", "random-64-64-20", "room-64-64-16", "warehouse-20-40-10-2-1")
 
 
 def _timed(scene: Any, minimize: str | None) -> tuple[Any, ...] | None:
@@ -58,7 +52,7 @@ def planc_runs(scene: Any, timeout: float) -> dict[str, Any]:
     return out
 
 
-def _peer(algorithm: str, rows: list[list[int]], agents: list[tuple[Any, Any]], box: Any) -> None:
+def _peer(algorithm: str, rows: list[list[int]], agents: list[tuple[Any, Any]]) -> tuple[Any, Any, Any]:
     import pymapf
 
     problem = pymapf.MAPFProblem(
@@ -66,28 +60,16 @@ def _peer(algorithm: str, rows: list[list[int]], agents: list[tuple[Any, Any]], 
     )
     t0 = time.perf_counter()
     solution = pymapf.solve(problem, algorithm)
-    box.put(
-        (
-            solution is not None and bool(solution.paths),
-            getattr(solution, "makespan", None),
-            time.perf_counter() - t0,
-        )
-    )
+    solved = solution is not None and bool(solution.paths)
+    return solved, getattr(solution, "makespan", None), time.perf_counter() - t0
 
 
 def peer(algorithm: str, scene: Any, grid: Any, timeout: float) -> tuple[Any, Any, Any]:
     """(solved, makespan, seconds) of pymapf's `algorithm`, or ("-", "-", "-") at the timeout."""
     rows = [[int(v) for v in row] for row in grid.blocked.tolist()]
     agents = [((r.start[1], r.start[0]), (r.goal[1], r.goal[0])) for r in scene.robots]  # (row, column)
-    box: Any = multiprocessing.Queue()
-    child = multiprocessing.Process(target=_peer, args=(algorithm, rows, agents, box))
-    child.start()
-    child.join(timeout)
-    if child.is_alive():
-        child.kill()
-        child.join()
-        return "-", "-", "-"
-    return box.get() if not box.empty() else ("error", "-", "-")
+    found = bounded(_peer, (algorithm, rows, agents), timeout)
+    return ("-", "-", "-") if found is None else found
 
 
 def show(value: Any) -> str:
@@ -99,40 +81,28 @@ def show(value: Any) -> str:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("maps", nargs="?", help="the Moving AI maps' folder (PLANC_MAPS, else scenes/maps)")
-    parser.add_argument("--agents", default="2,4,8,16")
-    parser.add_argument("--timeout", type=float, default=60.0)
-    parser.add_argument("--maps", dest="names", default=",".join(MAPS))
-    args = parser.parse_args()
-    folder = maps_folder([args.maps] if args.maps else [])
+    args = mapf_arguments(__doc__.splitlines()[0], "2,4,8,16")
     print("| map | K | planc plan s | makespan | pairs kept apart | least makespan | proved in s |"
           " CBS solved | CBS makespan | CBS s | LaCAM solved | LaCAM makespan | LaCAM s |")  # fmt: skip
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
-    for name in args.names.split(","):
-        path = folder / f"{name}.map"
-        scen = folder / f"{name}-random-1.scen"
-        if not path.exists() or not scen.exists():
-            continue
-        grid = read_map(str(path))
-        for k in (int(v) for v in args.agents.split(",")):
-            scene, _ = agents_scene(str(path), grid, str(scen), 0, k)
-            ours = planc_runs(scene, args.timeout)
-            cbs = peer("cbs", scene, grid, args.timeout)
-            lacam = peer("lacam", scene, grid, args.timeout)
-            plan = show(ours.get("plan")) if ours["status"] != "timeout" else "-"
-            pairs = f"{ours.get('pairs')} of {ours.get('of')}" if ours.get("pairs") is not None else "-"
-            cells = [
-                name,
-                k,
-                plan,
-                show(ours.get("makespan")),
-                pairs,
-                show(ours.get("least")),
-                show(ours.get("prove")),
-            ]
-            cells += [show(v) for v in (*cbs, *lacam)]
-            print("| " + " | ".join(str(c) for c in cells) + " |", flush=True)
+    for name, k, grid, make in mapf_scenarios(args):
+        scene = make()
+        ours = planc_runs(scene, args.timeout)
+        cbs = peer("cbs", scene, grid, args.timeout)
+        lacam = peer("lacam", scene, grid, args.timeout)
+        plan = show(ours.get("plan")) if ours["status"] != "timeout" else "-"
+        pairs = f"{ours.get('pairs')} of {ours.get('of')}" if ours.get("pairs") is not None else "-"
+        cells = [
+            name,
+            k,
+            plan,
+            show(ours.get("makespan")),
+            pairs,
+            show(ours.get("least")),
+            show(ours.get("prove")),
+        ]
+        cells += [show(v) for v in (*cbs, *lacam)]
+        print("| " + " | ".join(str(c) for c in cells) + " |", flush=True)
     print()
     print(
         f"Each call bounded by {args.timeout:g} s of wall clock (planc: the plan, then the least makespan)."
