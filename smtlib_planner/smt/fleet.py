@@ -138,7 +138,6 @@ def makespan_bound(scene: Scene, bound: Num, scale: int) -> Node:
 
 def encode_fleet(
     scene: Scene,
-    options: object = None,
     *,
     together: bool = True,
     bound: Num | None = None,
@@ -234,7 +233,7 @@ def _padding_last(move: Motion) -> list[Node]:
     return out
 
 
-def describe_fleet(scene: Scene, options: object = None) -> list[str]:
+def describe_fleet(scene: Scene) -> list[str]:
     """Header lines of a scene with robots: what each variable means."""
     lines = [
         f"scene: {scene.name or '(unnamed)'} from {scene.source}",
