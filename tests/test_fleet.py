@@ -345,3 +345,14 @@ def test_the_fewest_segments_in_all_are_proved() -> None:
     assert result.status == "sat"
     assert sum(len(p.path) - 1 for p in result.robots) == result.minimize.segments.value == 7
     assert result.minimize.segments.proof == "unsat with segments in all <= 6"
+
+
+def test_segments_given_to_plan_are_every_robot_s_as_the_flag() -> None:
+    text = SWAP.format(name="own", right=4).replace("size: 0.5}", "size: 0.5, segments: 2}")
+    scene = load_scene(text, "<own>")
+    assert [r.segments for r in scene.robots] == [2, 2]
+    from smtlib_planner.scene.load import checked
+
+    assert [r.segments for r in checked(scene, segments=6).robots] == [0, 0]
+    assert api.plan(scene).status == "unsat"  # two segments each: no one can wait in the bay
+    assert api.plan(scene, segments=6).status == "sat"

@@ -67,7 +67,7 @@ def checked(scene: Scene, **changes: Any) -> Scene:
         fields["robots"] = [robot._asdict() for robot in scene.robots]
         for robot in fields["robots"]:
             del robot["line"]
-            if not robot["segments"]:
+            if not robot["segments"] or "segments" in changes:  # segments=N: every robot's, as --segments
                 del robot["segments"]
     else:
         del fields["robots"]
