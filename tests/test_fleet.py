@@ -104,17 +104,19 @@ HORIZON = 7
 
 
 @examples(40)
-@given(st.integers(0, 10**6), st.sampled_from(["full", "lazy"]), st.booleans())
+@given(st.integers(0, 10**6), st.sampled_from(["full", "lazy", "lazy-obstacles"]), st.booleans())
 def test_least_makespan_agrees_with_the_joint_search(seed: int, strategy: str, padding_last: bool) -> None:
-    """... also with `fleet.PADDING_LAST`'s symmetry breaking (off by default)."""
+    """... also with `fleet.PADDING_LAST`'s symmetry breaking and the lazy strategy's
+    obstacles loaded as paths hit them (`planner.fleet.LAZY_OBSTACLES`), both off by default."""
+    from smtlib_planner.planner import fleet as planner
     from smtlib_planner.smt import fleet
 
-    was = fleet.PADDING_LAST
-    fleet.PADDING_LAST = padding_last
+    was = fleet.PADDING_LAST, planner.LAZY_OBSTACLES
+    fleet.PADDING_LAST, planner.LAZY_OBSTACLES = padding_last, strategy == "lazy-obstacles"
     try:
-        _agrees(seed, strategy)
+        _agrees(seed, strategy.removesuffix("-obstacles"))
     finally:
-        fleet.PADDING_LAST = was
+        fleet.PADDING_LAST, planner.LAZY_OBSTACLES = was
 
 
 def _agrees(seed: int, strategy: str) -> None:

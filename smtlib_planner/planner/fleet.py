@@ -31,7 +31,7 @@ from ..smt.formula import Node, Problem, boolean, implies, lin
 from ..solvers.base import Adapter, Answer, Incremental, Job
 from .fleet_check import plan_violations
 from .options import PlanOptions, incremental_for
-from .path import blocked_reason, length
+from .path import blocked_reason, hits, length
 from .reports import Goal, Minimized, Pairs, RobotPlan
 from .runner import PRESOLVE, Result
 from .timings import Timings
@@ -39,14 +39,20 @@ from .timings import Timings
 # lazy: every pair of pieces of two robots that met joins at once (False: only the pieces that
 # met): 0.72 s against 92 s on 8 agents of maze-32-32-4 (docs/decisions.md)
 WHOLE_PAIRS = True
+# lazy: obstacles join each robot's formula as its candidate paths hit them, too
+LAZY_OBSTACLES = False  # measured worse: 3.80x full in total, against 1.73x without (docs/decisions.md)
 Raw = list[tuple[list[Point], list[Num]]]  # per robot: its N+1 waypoints and times, as solved
 
 
-def fleet_job(scene: Scene, together: bool, bound: Num | None = None, counts: bool = False) -> Job:
+def fleet_job(
+    scene: Scene, together: bool, bound: Num | None = None, counts: bool = False, obstacles: bool = True
+) -> Job:
     """A job whose formula is the scene's with robots (`smt.fleet.encode_fleet`)."""
     job = Job(scene, EncodeOptions("shared"))
     t0 = time.perf_counter()
-    job._problem = encoding.encode_fleet(scene, together=together, bound=bound, counts=counts)
+    job._problem = encoding.encode_fleet(
+        scene, together=together, bound=bound, counts=counts, obstacles=obstacles
+    )
     job.compile_seconds = time.perf_counter() - t0
     return job
 
@@ -159,6 +165,7 @@ class Asker:
         self.job: Job | None = None
         self.rounds = 0
         self.added: set[tuple[int, int, int, int]] = set()
+        self.loaded: dict[int, set[int]] = {}  # per robot, the obstacles in the formula (lazy)
         self.compile = 0.0
         self.solve = 0.0
         self.name = adapter.name
@@ -182,7 +189,8 @@ class Asker:
                 )
             return self._fresh(bound)
         if self.solver is None:
-            self.job = fleet_job(self.scene, together=not self.lazy, counts=self.counts)
+            obstacles = not (self.lazy and LAZY_OBSTACLES)
+            self.job = fleet_job(self.scene, together=not self.lazy, counts=self.counts, obstacles=obstacles)
             t0 = time.perf_counter()
             self.solver = self.form(self.job, self.timeout)
             self.name = self.form.name
@@ -215,8 +223,14 @@ class Asker:
                 return answer.status, None
             raw = decoded(self.scene, self.job.problem, answer.values)
             met = [m for m in meetings(self.scene, raw) if m not in self.added] if self.lazy else []
-            if not met:
+            hit = self._hit(raw) if self.lazy and LAZY_OBSTACLES else {}
+            if not met and not hit:
                 return "sat", raw
+            nodes = [
+                node for r, boxes in hit.items() for node in encoding.obstacle_nodes(self.scene, r, boxes)
+            ]
+            if not met:
+                continue
             if not self.lazy:  # pragma: no cover - the whole formula keeps every pair apart
                 raise SolverError(f"solver {self.name} returned a plan whose robots meet")
             if WHOLE_PAIRS:  # every piece of two robots that met, against every piece of the other
@@ -225,7 +239,20 @@ class Asker:
                     p for p in encoding.pairs(self.scene) if (p[0], p[2]) in robots and p not in self.added
                 ]
             self.added.update(met)
-            nodes = encoding.separations(self.scene, self.scale, met)
+            nodes += encoding.separations(self.scene, self.scale, met)
+
+    def _hit(self, raw: Raw) -> dict[int, list[Any]]:
+        """Per robot, the obstacles not yet in the formula whose zones its candidate path
+        enters; they join it for good (`LAZY_OBSTACLES`)."""
+        out: dict[int, list[Any]] = {}
+        for r, ((path, _), robot) in enumerate(zip(raw, self.scene.robots, strict=True)):
+            zones = [box.zone(robot.clearance) for box in self.scene.obstacles]
+            loaded = self.loaded.setdefault(r, set())
+            found = {j for p, q in itertools.pairwise(path) for j in hits(p, q, zones)} - loaded
+            if found:
+                loaded.update(found)
+                out[r] = [self.scene.obstacles[j] for j in sorted(found)]
+        return out
 
     def _ask(self, bools: list[str], nodes: list[Node], assume: list[str]) -> Answer:
         assert self.solver is not None

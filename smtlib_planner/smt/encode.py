@@ -380,12 +380,14 @@ def encode(scene: Scene, options: EncodeOptions = SHARED, prefix: str = "") -> P
     return problem
 
 
-def zone_assertions(scene: Scene, boxes: Sequence[Box], options: EncodeOptions) -> list[Node]:
-    """Formula (5) for `boxes` alone, on the variables of `encode(scene, options)` (with
-    `options.scale` the scale of the scene they come from): what the lazy strategy adds
-    to a formula first built without them."""
+def zone_assertions(
+    scene: Scene, boxes: Sequence[Box], options: EncodeOptions, prefix: str = ""
+) -> list[Node]:
+    """Formula (5) for `boxes` alone, on the variables of `encode(scene, options, prefix)`
+    (with `options.scale` the scale of the scene they come from): what the lazy strategy
+    adds to a formula first built without them."""
     k = options.scale or scale_of(scene)
-    problem, segs = _layout(scene, options.encoding, k)
+    problem, segs = _layout(scene, options.encoding, k, prefix)
     part = scaled(scene._replace(obstacles=tuple(boxes), max_length=None), k)
     return [node for label, node in _assertions(part, options, problem, segs) if label == "5"]
 

@@ -32,8 +32,8 @@ from fractions import Fraction
 from typing import NamedTuple
 
 from ..numbers import Num, exact, show_point
-from ..scene.model import Point, Robot, Scene
-from .encode import AXES, ORIGIN, EncodeOptions, encode, scale_of
+from ..scene.model import Box, Point, Robot, Scene
+from .encode import AXES, ORIGIN, EncodeOptions, encode, scale_of, zone_assertions
 from .formula import TRUE, Node, Problem, conj, diff, disj, lin
 
 TIME = "t"
@@ -124,6 +124,13 @@ def pairs(scene: Scene) -> Iterator[tuple[int, int, int, int]]:
                         yield a, j, b, k
 
 
+def obstacle_nodes(scene: Scene, r: int, boxes: Sequence[Box]) -> list[Node]:
+    """Formula (5) of robot r for `boxes` alone, on its variables (`encode_fleet` without
+    `obstacles`)."""
+    own = EncodeOptions("shared", turns=False, scale=scale_of(scene))
+    return zone_assertions(robot_scene(scene, scene.robots[r]), boxes, own, prefix=f"r{r}")
+
+
 def separations(scene: Scene, scale: int, chosen: Iterable[tuple[int, int, int, int]]) -> list[Node]:
     """The separation of each chosen (a, j, b, k) (the hold with itself is constants)."""
     moves = motions(scene)
@@ -142,11 +149,13 @@ def encode_fleet(
     together: bool = True,
     bound: Num | None = None,
     counts: bool = False,
+    obstacles: bool = True,
 ) -> Problem:
     """The formula of a scene with robots (module doc): with `together`, every pair of
     pieces of every two robots kept apart; without, none (`planner.fleet` adds them as
     plans need them); `bound`: the makespan's (default: the scene's `max_makespan`);
-    `counts`: a 0/1 variable per segment, 1 when the segment moves or waits (`used`)."""
+    `counts`: a 0/1 variable per segment, 1 when the segment moves or waits (`used`);
+    without `obstacles`, none of them (`obstacle_nodes` adds them as plans hit them)."""
     k = scale_of(scene)
     bound = scene.max_makespan if bound is None else bound
     own = EncodeOptions("shared", turns=False, scale=k)
@@ -156,7 +165,8 @@ def encode_fleet(
     lengths: list[str] = []
     assertions: list[tuple[str, Node]] = []
     for r, robot in enumerate(scene.robots):
-        one = encode(robot_scene(scene, robot), own, prefix=f"r{r}")
+        alone = robot_scene(scene, robot)
+        one = encode(alone if obstacles else alone._replace(obstacles=()), own, prefix=f"r{r}")
         variables += one.variables[1:] + list(moves[r].times)
         vertices += [(*v, t) for v, t in zip(one.vertices, moves[r].times, strict=True)]
         lengths += one.lengths
