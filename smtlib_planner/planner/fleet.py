@@ -129,11 +129,7 @@ def meetings(scene: Scene, raw: Raw) -> list[tuple[int, int, int, int]]:
     for a, b in itertools.combinations(range(len(scene.robots)), 2):
         if not encoding.meets(scene, a, b):
             continue
-        gap = [
-            Fraction(x) + Fraction(y) for x, y in zip(scene.robots[a].size, scene.robots[b].size, strict=True)
-        ]
-        if scene.domain == "int":
-            gap = [Fraction(-(-g.numerator // g.denominator)) for g in gap]
+        gap = encoding.gap(scene, a, b, 1)  # the sizes' sum, in the scene's units (an int scene's rounded up)
         for j, k in itertools.product(moves[a].pieces(), moves[b].pieces()):
             sa, ea, box_a = piece(a, j)
             sb, eb, box_b = piece(b, k)
@@ -185,43 +181,20 @@ class Asker:
         if self.form is None:
             if total is not None or segments is not None:
                 raise OptionError(
-                    "{} length of several robots needs a solver with an incremental form", "minimize"
+                    "{} length or segments of several robots needs a solver with an incremental form",
+                    "minimize",
                 )
             return self._fresh(bound)
-        if self.solver is None:
-            obstacles = not (self.lazy and LAZY_OBSTACLES)
-            self.job = fleet_job(self.scene, together=not self.lazy, counts=self.counts, obstacles=obstacles)
-            t0 = time.perf_counter()
-            self.solver = self.form(self.job, self.timeout)
-            self.name = self.form.name
-            self.compile += self.job.compile_seconds
-            self.solve += time.perf_counter() - t0
-        assert self.job is not None
-        bools: list[str] = []
-        nodes: list[Node] = []
-        assume: list[str] = []
-        if bound is not None:
-            literal = f"mk{self._tag(bound)}"
-            bools, assume = [literal], [literal]
-            nodes = [implies(boolean(literal), encoding.makespan_bound(self.scene, bound, self.scale))]
-        if total is not None:
-            literal = f"ln{self._tag(total)}"
-            terms = tuple((1, name) for name in self.job.problem.lengths)
-            bools, assume = [*bools, literal], [*assume, literal]
-            nodes = [*nodes, implies(boolean(literal), lin("<=", terms, exact(Fraction(total) * self.scale)))]
-        if segments is not None:
-            literal = f"sg{segments}"
-            names = [u for r, move in enumerate(encoding.motions(self.scene)) for u in encoding.used(move, r)]
-            terms = (*((1, u) for u in names), (-len(names), ORIGIN))
-            bools, assume = [*bools, literal], [*assume, literal]
-            nodes = [*nodes, implies(boolean(literal), lin("<=", terms, segments * self.scale))]
+        job = self._started()
+        limits = self._limits(job, bound, total, segments)
+        bools, nodes, assume = list(limits), list(limits.values()), list(limits)
         while True:
             self.rounds += 1
             answer = self._ask(bools, nodes, assume)
             bools, nodes = [], []
             if answer.status != "sat":
                 return answer.status, None
-            raw = decoded(self.scene, self.job.problem, answer.values)
+            raw = decoded(self.scene, job.problem, answer.values)
             met = [m for m in meetings(self.scene, raw) if m not in self.added] if self.lazy else []
             hit = self._hit(raw) if self.lazy and LAZY_OBSTACLES else {}
             if not met and not hit:
@@ -253,6 +226,36 @@ class Asker:
                 loaded.update(found)
                 out[r] = [self.scene.obstacles[j] for j in sorted(found)]
         return out
+
+    def _started(self) -> Job:
+        """The job, and its incremental solver, made at the first question."""
+        assert self.form is not None  # `__call__` asks fresh solves without one
+        if self.solver is None:
+            obstacles = not (self.lazy and LAZY_OBSTACLES)
+            self.job = fleet_job(self.scene, together=not self.lazy, counts=self.counts, obstacles=obstacles)
+            t0 = time.perf_counter()
+            self.solver = self.form(self.job, self.timeout)
+            self.name = self.form.name
+            self.compile += self.job.compile_seconds
+            self.solve += time.perf_counter() - t0
+        assert self.job is not None
+        return self.job
+
+    def _limits(
+        self, job: Job, bound: Num | None, total: Num | None, segments: int | None
+    ) -> dict[str, Node]:
+        """Each limit of a question as an activation literal and what it implies."""
+        out: dict[str, Node] = {}
+        if bound is not None:
+            out[f"mk{self._tag(bound)}"] = encoding.makespan_bound(self.scene, bound, self.scale)
+        if total is not None:
+            terms = tuple((1, name) for name in job.problem.lengths)
+            out[f"ln{self._tag(total)}"] = lin("<=", terms, exact(Fraction(total) * self.scale))
+        if segments is not None:
+            names = [u for r, move in enumerate(encoding.motions(self.scene)) for u in encoding.used(move, r)]
+            terms = (*((1, u) for u in names), (-len(names), ORIGIN))
+            out[f"sg{segments}"] = lin("<=", terms, segments * self.scale)
+        return {literal: implies(boolean(literal), node) for literal, node in out.items()}
 
     def _ask(self, bools: list[str], nodes: list[Node], assume: list[str]) -> Answer:
         assert self.solver is not None
