@@ -358,3 +358,23 @@ def test_segments_given_to_plan_are_every_robot_s_as_the_flag() -> None:
     assert [r.segments for r in checked(scene, segments=6).robots] == [0, 0]
     assert api.plan(scene).status == "unsat"  # two segments each: no one can wait in the bay
     assert api.plan(scene, segments=6).status == "sat"
+
+
+def test_bad_robot_flags_are_usage_errors(tmp_path) -> None:
+    maze = str(ROOT / "scenes" / "maps" / "maze-32-32-4.map")
+    for flags, says in (
+        (["import", maze, "--agents", "0"], "--agents must be >= 1"),
+        (["import", maze, "--agents", "100000"], "has problems 0 to"),
+        (["--solve", str(ROOT / "scenes" / "corridor-swap.yaml"), "--max-makespan", "-1"], "must be >= 0"),
+        (["--solve", str(ROOT / "scenes" / "corridor-swap.yaml"), "--max-makespan", "1.5"], "whole number"),
+        (
+            ["--solve", str(ROOT / "scenes" / "corridor-swap.yaml"), "--ompl-path", str(tmp_path / "p")],
+            "one robot",
+        ),
+    ):
+        done = planc(*flags)
+        assert done.returncode == 2 and says in done.stderr and done.stderr.count("\n") == 1, (
+            flags,
+            done.stderr,
+        )
+    assert not (tmp_path / "p").exists()

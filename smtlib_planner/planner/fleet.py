@@ -291,6 +291,10 @@ def solve_fleet(
     _refuse(options, adapter)
     assert adapter is not None
     if options.max_makespan is not None:  # the flag's bound, as the scene's (its scale counted)
+        if scene.domain == "int" and Fraction(options.max_makespan).denominator != 1:
+            raise OptionError(
+                f"{{}} must be a whole number in an int scene, got {options.max_makespan}", "max_makespan"
+            )
         scene = scene._replace(max_makespan=options.max_makespan)
     logic = declared_logic(scene)
     if options.presolve:
@@ -313,8 +317,6 @@ def solve_fleet(
     counts = "segments" in options.minimize
     with closing(Asker(asked, adapter, lazy, options.timeout, counts)) as ask:
         bound = scene.max_makespan
-        if bound is not None and scene.domain == "int" and Fraction(bound).denominator != 1:
-            raise OptionError(f"{{}} must be a whole number in an int scene, got {bound}", "max_makespan")
         if options.minimize:
             status, raw, report = _least(scene, ask, options.minimize[0], bound)
         else:
