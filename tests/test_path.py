@@ -86,6 +86,37 @@ def test_decode_subtracts_the_origin() -> None:
     assert decode(problem, values) == [(0, 0), (10, 0)]
 
 
+def test_hits_is_the_open_zone_meeting_the_closed_box() -> None:
+    """`hits` (unrolled for 2D and 3D, a loop otherwise) against its definition, stated
+    here once: the closed box spanned by p and q meets the open zone (lo, hi) exactly when
+    on every axis lo < hi, min(p, q) < hi and max(p, q) > lo.  Flat zones, faces touched,
+    Fractions, 1 to 4 dimensions."""
+    import random
+    from fractions import Fraction
+
+    from smtlib_planner.planner.path import hits
+
+    rng = random.Random(5)
+
+    def num():
+        return rng.randint(0, 8) if rng.random() < 0.6 else Fraction(rng.randint(0, 32), 4)
+
+    for _ in range(200):
+        dim = rng.randint(1, 4)
+        zones = []
+        for _ in range(12):
+            a, b = [num() for _ in range(dim)], [num() for _ in range(dim)]
+            zones.append((tuple(map(min, a, b)), tuple(map(max, a, b))))
+        p = tuple(num() for _ in range(dim))
+        q = tuple(num() if rng.random() < 0.5 else v for v in p)
+        expected = [
+            j
+            for j, (lo, hi) in enumerate(zones)
+            if all(lo[k] < hi[k] and min(p[k], q[k]) < hi[k] and max(p[k], q[k]) > lo[k] for k in range(dim))
+        ]
+        assert hits(p, q, zones) == expected
+
+
 def test_the_float_index_misses_no_zone_a_segment_meets() -> None:
     """`hits` with a `FloatIndex` (its candidates, then the exact test) finds exactly the
     zones it finds without one: int and Fraction corners, flat zones, segments that run

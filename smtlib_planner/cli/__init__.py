@@ -6,6 +6,6 @@
 scene.yaml` starts fast.
 """
 
-from .main import main
+from .main import entry, main
 
-__all__ = ["main"]
+__all__ = ["entry", "main"]

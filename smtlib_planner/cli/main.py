@@ -218,5 +218,17 @@ def _guarded(command: Callable[[], int], debug: bool = False) -> int:
         return InternalError.exit_code
 
 
+def entry() -> NoReturn:
+    """The `planc` command (and `python -m smtlib_planner`): `main`, with the objects of
+    the run frozen out of the interpreter's last collections at exit (`gc.freeze`): they
+    are freed all the same, without a search for cycles among the formula's tuples (~6 ms
+    of a 512-box solve's ~100 ms of CPU; `benchmarks/suite/bench_pipe.py`)."""
+    code = main()
+    import gc
+
+    gc.freeze()
+    raise SystemExit(code)
+
+
 if __name__ == "__main__":
-    raise SystemExit(main())
+    entry()

@@ -8,12 +8,11 @@ from typing import TYPE_CHECKING, Any
 
 from ..choices import CATEGORIES, ENCODING_CHOICES, FORMATS, LAZY_FROM, MINIMIZE_MODES, STATUSES, STRATEGIES
 from ..errors import SolverError, UsageError
-from ..scene.load import read_scene
-from ..scene.model import Scene
 from .common import megabytes, print_failure, print_result, seconds, stdout_guard
 
 if TYPE_CHECKING:
     from ..planner.options import PlanOptions
+    from ..scene.model import Scene
 
 OVERRIDES = ("segments", "clearance", "max_length")
 
@@ -198,6 +197,8 @@ def run(args: argparse.Namespace) -> int:
 
 
 def load(args: argparse.Namespace) -> Scene:
+    from ..scene.load import read_scene  # here: `planc --version` and `--help` read no scene
+
     overrides = {k: getattr(args, k) for k in OVERRIDES if getattr(args, k) is not None}
     return read_scene(args.scene, overrides)
 

@@ -81,10 +81,30 @@ def _clear(p: Point, q: Point, zones: Sequence[Zone]) -> bool:
 
 def hits(p: Point, q: Point, zones: Sequence[Zone], index: FloatIndex | None = None) -> list[int]:
     """Indices of the zones (`Scene.zones`) that the closed box spanned by p and q meets;
-    with `index`, only its candidates are tested (exactly, like all of them would be)."""
+    with `index`, only its candidates are tested (exactly, like all of them would be).
+    A zone is met when, on every axis, it is not empty and overlaps the box's span."""
     box = [(a, b) if a <= b else (b, a) for a, b in zip(p, q, strict=True)]
+    picked = range(len(zones)) if index is None else index.candidates(box)
+    if len(box) == 2:  # one comparison chain per zone (the usual dimensions, unrolled)
+        (a0, b0), (a1, b1) = box
+        return [
+            j
+            for j in picked
+            for (l0, l1), (h0, h1) in (zones[j],)
+            if a0 < h0 and b0 > l0 and l0 < h0 and a1 < h1 and b1 > l1 and l1 < h1
+        ]
+    if len(box) == 3:
+        (a0, b0), (a1, b1), (a2, b2) = box
+        return [
+            j
+            for j in picked
+            for (l0, l1, l2), (h0, h1, h2) in (zones[j],)
+            if (a0 < h0 and b0 > l0 and l0 < h0)
+            and (a1 < h1 and b1 > l1 and l1 < h1)
+            and (a2 < h2 and b2 > l2 and l2 < h2)
+        ]
     out = []
-    for j in range(len(zones)) if index is None else index.candidates(box):
+    for j in picked:
         lo, hi = zones[j]  # an empty (flat) zone meets nothing
         for (a, b), low, high in zip(box, lo, hi, strict=True):
             if not (low < high and a < high and b > low):

@@ -118,7 +118,7 @@ class Scene(NamedTuple):
         if last is not None and last[0] is self.obstacles and last[1] == d and type(last[1]) is type(d):
             return list(last[2])
         zones = [box.zone(d) for box in self.obstacles]
-        if len(zones) < 1000:
+        if len(zones) < 64:
             return zones
         _LAST_ZONES = (self.obstacles, d, zones)
         return list(zones)  # the kept list stays the callers' to change

@@ -5,10 +5,10 @@ from __future__ import annotations
 import gc
 from collections.abc import Iterator
 from contextlib import contextmanager
+from types import ModuleType
 from typing import IO
 
 from ..scene.model import Scene
-from . import fleet
 from .encode import SHARED, EncodeOptions, declared_logic, describe, encode, encode_stream
 from .formula import Node, Problem
 from .printer import BenchmarkInfo, write_problem
@@ -27,15 +27,22 @@ def no_gc() -> Iterator[None]:
             gc.enable()
 
 
+def _fleet() -> ModuleType:
+    """`smt.fleet`, imported for the first scene with robots (not at every start)."""
+    from . import fleet
+
+    return fleet
+
+
 def build(scene: Scene, options: EncodeOptions = SHARED) -> Problem:
     """The formula of `scene` (one robot: `encode.encode`; robots: `fleet.encode_fleet`)."""
     with no_gc():
-        return fleet.encode_fleet(scene) if scene.robots else encode(scene, options)
+        return _fleet().encode_fleet(scene) if scene.robots else encode(scene, options)
 
 
 def header(scene: Scene, options: EncodeOptions = SHARED) -> list[str]:
     """The script's header comment lines (`encode.describe`, `fleet.describe_fleet`)."""
-    return fleet.describe_fleet(scene) if scene.robots else describe(scene, options)
+    return _fleet().describe_fleet(scene) if scene.robots else describe(scene, options)
 
 
 def stream(
@@ -45,7 +52,7 @@ def stream(
     pieces outnumber its obstacles), then handed out the same way."""
     if not scene.robots:
         return encode_stream(scene, options, keep)
-    problem = fleet.encode_fleet(scene)
+    problem = _fleet().encode_fleet(scene)
     items = problem.assertions
     if not keep:
         return problem, iter(items)

@@ -6,6 +6,7 @@ The printer is a table with one entry per node kind plus one function for consta
 
 from __future__ import annotations
 
+import bisect
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from fractions import Fraction
 from typing import Any, NamedTuple
@@ -33,6 +34,7 @@ def _sum(terms: list[tuple[Num, str]]) -> str:
     return parts[0] if len(parts) == 1 else f"(+ {' '.join(parts)})"
 
 
+ZoneText = tuple[tuple[bool, ...], tuple[str, ...]]  # a zone's pattern of zero bounds, its constants
 Pattern = tuple[tuple[int, int, bool], ...]  # a zone's sides kept: (axis, 0 below / 1 above, bound is 0)
 SMALL_TABLE = 2000  # zones up to which a table is read without numpy (its import: 0.1 s)
 MEMO_LIMIT = 1 << 20  # texts held by the memo before it is cleared (~80 MB at most)
@@ -48,10 +50,8 @@ class Printer:
 
     def __init__(self) -> None:
         self.memo: dict[int, str] = {}
-        self.zone_texts: dict[tuple[int, int], tuple[tuple[bool, ...], tuple[str, ...]]] = {}
-        self.zone_tables: dict[
-            int, tuple[tuple[str, ...] | None, list[tuple[bool, ...]], list[tuple[str, ...]]]
-        ] = {}
+        self.zone_texts: dict[tuple[int, int], ZoneText] = {}
+        self.zone_tables: dict[int, tuple[tuple[str, ...], dict[int, ZoneText]]] = {}
         self.pinned_tables: dict[tuple[int, tuple[Num, ...]], list[tuple[Pattern, tuple[str, ...]]]] = {}
         self.templates: dict[tuple[tuple[str, ...], tuple[str, ...], tuple[bool, ...]], str] = {}
         self.bound_texts: dict[int, tuple[list[str], bool]] = {}
@@ -161,37 +161,52 @@ class Printer:
             table = self.zone_tables[id(zones)] = self._clear_table(zones)
             self.pins.append(zones)
             self.held += len(zones)
-        flat, patterns, consts = table
-        if flat is not None:
-            line = prefix + self._template(a, b, o, (False,) * (2 * len(a))) + suffix
-            width = 4 * len(a)  # constants per line: both bounds per axis, each twice
-            count = len(flat) // width
-            block = "\n".join([line] * per)
+        flat, special = table
+        line = prefix + self._template(a, b, o, (False,) * (2 * len(a))) + suffix
+        width = 4 * len(a)  # constants per line: both bounds per axis, each twice
+        count = len(flat) // width
+        block = "\n".join([line] * per)
+        if not special:
             for at in range(0, count, per):
                 k = min(per, count - at)
                 yield ("\n".join([line] * k) if k < per else block) % flat[at * width : (at + k) * width], k
             return
+        # the zones with a bound at 0 print by their own templates; the runs between
+        # them take one `%` each, as above
         templates: dict[tuple[bool, ...], str] = {}
-        out = []
-        for zeros, c in zip(patterns, consts, strict=True):
-            if zeros not in templates:
-                templates[zeros] = prefix + self._template(a, b, o, zeros) + suffix
-            out.append(templates[zeros] % c)
-        yield from _joined(out, per)
+        marks = sorted(special)
+        for at in range(0, count, per):
+            end = min(at + per, count)
+            parts = []
+            i = at
+            for j in marks[bisect.bisect_left(marks, at) : bisect.bisect_left(marks, end)]:
+                if j > i:
+                    parts.append("\n".join([line] * (j - i)) % flat[i * width : j * width])
+                zeros, consts = special[j]
+                template = templates.get(zeros)
+                if template is None:
+                    template = templates[zeros] = prefix + self._template(a, b, o, zeros) + suffix
+                parts.append(template % consts)
+                i = j + 1
+            if end > i:
+                run = "\n".join([line] * (end - i)) if end - i < per else block
+                parts.append(run % flat[i * width : end * width])
+            yield "\n".join(parts), end - at
 
     def _clear_table(
         self, zones: Sequence[tuple[tuple[Num, ...], tuple[Num, ...]]]
-    ) -> tuple[tuple[str, ...] | None, list[tuple[bool, ...]], list[tuple[str, ...]]]:
-        """A zone table's constants: flat (each twice, zone after zone) when no bound is
-        0, else per zone with its pattern of zero bounds (`_zone`)."""
+    ) -> tuple[tuple[str, ...], dict[int, ZoneText]]:
+        """A zone table's constants, flat (each twice, zone after zone), and the zones
+        with a bound at 0 (which prints as `(op x o)`), by position, with their pattern of
+        zero bounds and constants (`_zone`)."""
         texts, zero = self._bound_texts(zones)
-        if not zero:
-            doubled: list[str] = [""] * (2 * len(texts))
-            doubled[::2] = texts
-            doubled[1::2] = texts
-            return tuple(doubled), [], []
-        pairs = [self._zone(lo, hi) for lo, hi in zones]
-        return None, [p for p, _ in pairs], [c for _, c in pairs]
+        doubled: list[str] = [""] * (2 * len(texts))
+        doubled[::2] = texts
+        doubled[1::2] = texts
+        special = {}
+        if zero:
+            special = {i: self._zone(lo, hi) for i, (lo, hi) in enumerate(zones) if 0 in lo or 0 in hi}
+        return tuple(doubled), special
 
     def _bound_texts(
         self, zones: Sequence[tuple[tuple[Num, ...], tuple[Num, ...]]]
@@ -209,11 +224,12 @@ class Printer:
     def _pinned_table(
         self, zones: Sequence[tuple[tuple[Num, ...], tuple[Num, ...]]], point: tuple[Num, ...]
     ) -> list[tuple[Pattern, tuple[str, ...]]]:
-        """Per zone, its pattern for `point` and the constants it keeps (`_pinned_zone`);
-        many zones by numpy, each zone's pattern a number."""
+        """Per zone, its pattern for `point` (the sides of the zone the point is on, each
+        with whether its bound is 0) and the constants it keeps (`_pinned_small`); many
+        zones by numpy, each zone's pattern a number."""
         texts, zero = self._bound_texts(zones)
         if zero or len(zones) <= SMALL_TABLE:
-            return [self._pinned_zone(point, lo, hi) for lo, hi in zones]
+            return _pinned_small(texts, zones, point)
         import numpy as np
 
         dim = len(point)
@@ -265,19 +281,6 @@ class Printer:
             out.append(templates[kept] % consts)
         return out
 
-    def _pinned_zone(
-        self, point: tuple[Num, ...], lo: tuple[Num, ...], hi: tuple[Num, ...]
-    ) -> tuple[Pattern, tuple[str, ...]]:
-        kept: list[tuple[int, int, bool]] = []
-        consts: list[str] = []
-        for k, (p, low, high) in enumerate(zip(point, lo, hi, strict=True)):
-            for side, c, holds in ((0, low, p <= low), (1, high, p >= high)):
-                if holds:
-                    kept.append((k, side, c == 0))
-                    if c != 0:
-                        consts.append(self._const(c))
-        return tuple(kept), tuple(consts)
-
     def _clears(self, n: Node) -> str:
         return "(and " + " ".join(self.clear_lines(n)) + ")"
 
@@ -294,6 +297,38 @@ class Printer:
     def _nary(self, n: Node) -> str:
         get, table = self.memo.get, self.table
         return f"({n[0]} {' '.join([get(id(a)) or table[a[0]](a) for a in n[1:]])})"
+
+
+def _pinned_small(
+    texts: list[str], zones: Sequence[tuple[tuple[Num, ...], tuple[Num, ...]]], point: tuple[Num, ...]
+) -> list[tuple[Pattern, tuple[str, ...]]]:
+    """Per zone, the sides of it that `point` is on, (axis, 0 below / 1 above, bound is
+    0), in axis order, and each kept side's constant, taken from the table's `texts` (lo x,
+    hi x, lo y, ... zone after zone); a bound at 0 keeps none (it prints as `(op x o)`)."""
+    out = []
+    axes = [(k, c, 2 * k, (k, 0, False), (k, 1, False)) for k, c in enumerate(point)]
+    base = 0
+    for lo, hi in zones:
+        kept = []
+        consts = []
+        for k, c, at, below, above in axes:
+            low = lo[k]
+            if c <= low:
+                if low == 0:
+                    kept.append((k, 0, True))
+                else:
+                    kept.append(below)
+                    consts.append(texts[base + at])
+            high = hi[k]
+            if c >= high:
+                if high == 0:
+                    kept.append((k, 1, True))
+                else:
+                    kept.append(above)
+                    consts.append(texts[base + at + 1])
+        out.append((tuple(kept), tuple(consts)))
+        base += 2 * len(axes)
+    return out
 
 
 def _joined(lines: list[str], per: int) -> Iterator[tuple[str, int]]:

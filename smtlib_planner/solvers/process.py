@@ -12,7 +12,6 @@ import atexit
 import contextlib
 import functools
 import os
-import shutil
 import signal
 import subprocess
 import sys
@@ -34,8 +33,24 @@ def search_path() -> str:
 
 
 def find_command(command: str) -> str | None:
-    """Where `command` is installed (this Python's bin folder first), or None."""
-    return shutil.which(command, path=search_path())
+    """Where `command` is installed (this Python's bin folder first), or None: as
+    `shutil.which` finds it on POSIX (a name with a folder taken as it is, else the first
+    executable file of that name along the path), without importing shutil and the
+    compression modules it brings (~3 ms of every start)."""
+    if os.path.dirname(command):
+        return command if _executable(command) else None
+    seen = set()
+    for folder in search_path().split(os.pathsep):
+        if folder not in seen:
+            seen.add(folder)
+            found = os.path.join(folder, command)
+            if _executable(found):
+                return found
+    return None
+
+
+def _executable(path: str) -> bool:
+    return os.path.exists(path) and os.access(path, os.F_OK | os.X_OK) and not os.path.isdir(path)
 
 
 # A solver runs in its own process group (a session), so that it and everything it starts

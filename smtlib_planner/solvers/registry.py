@@ -17,7 +17,6 @@ from typing import Any, NamedTuple
 from ..errors import OptionError, SolverUnavailable
 from .base import Adapter, Incremental, IncrementalForm, Job
 from .process import PipeSolver, find_command
-from .session import PipeIncremental, SessionSolver
 
 
 class Binary(NamedTuple):
@@ -174,6 +173,8 @@ class RegistryIncremental:
     def __call__(self, job: Job, timeout: float | None = None, cores: bool = False) -> Incremental:
         form, spec = self.form(), self.spec
         if form == "pipe":
+            from .session import PipeIncremental  # a process for many questions: not every start's import
+
             assert spec.incremental is not None
             return PipeIncremental(spec.name, spec.incremental.argv, job, spec.incremental.preamble, cores)
         if form == "inprocess":
@@ -216,6 +217,8 @@ def batch_solver(name: str) -> Adapter:
     """`get_solver(name)`, or its long-lived session for many scenes in one process."""
     spec = spec_of(name)
     if spec.session is not None:
+        from .session import SessionSolver
+
         adapter = SessionSolver(spec.name, spec.session.argv, spec.session.preamble)
         if adapter.available():
             return adapter
