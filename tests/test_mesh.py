@@ -478,3 +478,82 @@ def test_a_scene_s_orientation_is_a_unit_quaternion_of_a_3d_robot() -> None:
         load_scene(base + "orientation: [1, 1, 0, 0]\n", "s.yaml")
     with pytest.raises(SceneError, match="orientation: is for a 3D scene"):
         load_scene("space: [4, 4]\nstart: [0, 0]\ngoal: [4, 4]\nsegments: 3\norientation: [1, 0, 0, 0]\n")
+
+
+class Terminal:
+    """A stderr that says it is a terminal, and keeps what was written."""
+
+    def __init__(self, tty: bool = True) -> None:
+        self.tty, self.parts = tty, []
+
+    def isatty(self) -> bool:
+        return self.tty
+
+    def write(self, text: str) -> int:
+        self.parts.append(text)
+        return len(text)
+
+    def flush(self) -> None:
+        pass
+
+    def text(self) -> str:
+        return "".join(self.parts)
+
+
+@pytest.mark.parametrize("tty", [True, False])
+def test_the_import_shows_its_steps_on_a_terminal_only(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, tty: bool
+) -> None:
+    """On a terminal, `planc import` says what it is doing on one line, rewritten in
+    place (the covering with its share done), and wipes it before its summary; in a log
+    or a pipe only the summary is written."""
+    import sys
+
+    from smtlib_planner.cli import main
+
+    world = tmp_path / "office.stl"
+    office().export(world)
+    terminal = Terminal(tty)
+    monkeypatch.setattr(sys, "stderr", terminal)
+    code = main(["import", str(world), "--resolution", "0.2", "--start", "2.5,5,1", "--goal", "7.5,5,1",
+                 "--robot-size", "0.5,0.5,0.5", "-o", str(tmp_path / "office.yaml")])  # fmt: skip
+    assert code == 0
+    out = terminal.text()
+    summary = out[out.rindex("planc import: ") :]
+    assert "cells of side 0.2" in summary and summary.endswith("\n")
+    if not tty:
+        assert "\r" not in out and out.count("planc import:") == 1
+        return
+    shown = [part for part in terminal.parts if part.startswith("\r") and part.strip()]
+    steps = [part.strip() for part in shown]
+    assert steps[0] == "planc import: reading the world ..."
+    assert "planc import: covering the world: 0%" in steps
+    assert steps.index("planc import: merging the blocked cells into boxes ...") > steps.index(
+        "planc import: covering the world: 0%"
+    )
+    assert "planc import: finding the fewest segments ..." in steps
+    wiped = out[: out.rindex("planc import: ")]
+    assert wiped.endswith("\r"), "the summary starts on a wiped line"
+    assert wiped.rstrip("\r").endswith(" " * len(steps[-1]))
+
+
+def test_steps_are_shown_at_most_every_so_often_and_each_new_step_at_once() -> None:
+    from smtlib_planner.cli.common import Steps
+
+    now = [0.0]
+    terminal = Terminal()
+    steps = Steps("planc x", stream=terminal, every=0.1, clock=lambda: now[0])
+    steps("covering", 0.0)
+    now[0] = 0.05
+    steps("covering", 0.5)  # too soon: not shown
+    steps("merging")  # a new step: shown at once
+    now[0] = 0.2
+    steps("merging")
+    with steps:
+        pass
+    assert terminal.parts == [
+        "\rplanc x: covering: 0%",
+        "\r" + "planc x: merging ...".ljust(len("planc x: covering: 0%")),  # the longer line covered
+        "\rplanc x: merging ...",
+        "\r" + " " * len("planc x: merging ...") + "\r",
+    ]

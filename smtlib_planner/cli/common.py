@@ -11,6 +11,51 @@ from typing import Any
 from ..errors import SolverError, StdoutClosed, StdoutFailed, Terminated
 
 
+class Steps:
+    """What a long command is doing, on a terminal: one line on stderr, rewritten in place
+    (`planc import: covering the world: 45%`) at most every `every` seconds, and wiped when
+    the command ends (its own summary line follows).  Off a terminal (a log, a pipe, CI)
+    nothing: the summary says what was done."""
+
+    def __init__(self, command: str, stream: Any = None, every: float = 0.1, clock: Any = None) -> None:
+        import time
+
+        self.stream = sys.stderr if stream is None else stream
+        self.command, self.every = command, every
+        self.clock = time.monotonic if clock is None else clock
+        self.on = bool(getattr(self.stream, "isatty", lambda: False)())
+        self.width, self.last, self.what = 0, float("-inf"), ""
+
+    def __call__(self, what: str, done: float | None = None) -> None:
+        """Now doing `what` (a new step is shown at once), `done` of it (0 to 1) if known."""
+        if not self.on:
+            return
+        now = self.clock()
+        if what == self.what and now - self.last < self.every:
+            return
+        self.what, self.last = what, now
+        text = f"{self.command}: {what}" + (f": {done:.0%}" if done is not None else " ...")
+        self._show(text)
+
+    def _show(self, text: str) -> None:
+        self.stream.write("\r" + text.ljust(self.width))
+        self.stream.flush()
+        self.width = len(text)
+
+    def close(self) -> None:
+        """Wipe the line (the command's own output follows on a clean line)."""
+        if self.on and self.width:
+            self.stream.write("\r" + " " * self.width + "\r")
+            self.stream.flush()
+            self.width = 0
+
+    def __enter__(self) -> Steps:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()  # an error's line too starts on a clean line
+
+
 def seconds(text: str) -> float:
     """An argparse type: a positive, finite number of seconds."""
     try:

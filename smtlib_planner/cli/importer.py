@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 
 from ..errors import InternalError, SceneError, SceneProblem, UsageError
 from ..text import printable, shown
-from .common import stdout_guard
+from .common import Steps, stdout_guard
 
 if TYPE_CHECKING:
     from ..scene.model import Scene
@@ -115,8 +115,14 @@ def _numbers(text: str | None, flag: str, count: int) -> tuple[float, ...] | Non
 
 
 def run(args: argparse.Namespace) -> int:
-    if not args.map.lower().endswith(GRID_SUFFIXES):
-        return run_world(args)
+    with Steps("planc import") as steps:  # on a terminal, what the import is doing
+        if not args.map.lower().endswith(GRID_SUFFIXES):
+            return run_world(args, steps)
+        return run_map(args, steps)
+
+
+def run_map(args: argparse.Namespace, steps: Steps) -> int:
+    """`planc import MAP` (a Moving AI or ROS grid map)."""
     for flag in ("resolution", "robot", "robot_size", "bounds"):
         if getattr(args, flag) is not None:
             raise UsageError(
@@ -124,11 +130,12 @@ def run(args: argparse.Namespace) -> int:
             )
     from ..scene.maps import Problem, read_map, read_scen, scen_of, to_scene
 
+    steps("reading the map")
     grid = read_map(args.map)
     if args.scen is None and not (args.start or args.goal) and args.map.lower().endswith(".map"):
         args.scen = scen_of(args.map)  # the problem list beside the map, as `planc family --maps` finds it
     if args.agents is not None:
-        return _agents(args, grid)
+        return _agents(args, grid, steps)
     if args.scen is not None:
         if args.start or args.goal:
             raise UsageError("give --scen or --start and --goal, not both")
@@ -149,12 +156,15 @@ def run(args: argparse.Namespace) -> int:
     if args.segments is not None and args.segments < 1:
         raise UsageError("--segments must be >= 1")
     name = os.path.splitext(os.path.basename(args.map))[0]
+    steps("covering the map by rectangles")
     scene, cells = to_scene(
         grid, problem, args.segments or 1, name=f"{name}-{args.index if args.scen else 'cells'}"
     )
     scene = scene._replace(clearance=args.clearance)
+    steps("finding the fewest segments")
     segments, how = _segments(scene, args.segments, "map")
     scene = scene._replace(segments=segments)
+    steps.close()
     notes = [
         f"planc import {args.map}: {origin}",
         f"{grid.width} x {grid.height} cells, {cells} blocked, covered by {len(scene.obstacles)} rectangles;"
@@ -178,15 +188,17 @@ def run(args: argparse.Namespace) -> int:
 AGENT_MARGIN = 2
 
 
-def _agents(args: argparse.Namespace, grid: Any) -> int:
+def _agents(args: argparse.Namespace, grid: Any, steps: Steps) -> int:
     """`--agents K`: the scenario's problems I .. I+K-1 as K robots on the map's cells."""
     if args.start or args.goal or args.scen is None:
         raise UsageError(
             "--agents takes its robots from a scenario: --scen FILE.scen, not --start and --goal"
         )
+    steps("covering the map, each robot's fewest segments")
     scene, notes = agents_scene(
         args.map, grid, args.scen, args.index, args.agents, args.clearance, args.segments
     )
+    steps.close()
     _emit("".join(f"# {printable(line)}\n" for line in notes) + scene.to_yaml(), args.output)
     print(printable(f"planc import: {args.agents} robots; {notes[2]}"), file=sys.stderr)
     return 0
@@ -299,7 +311,7 @@ class WorldProblem(NamedTuple):
     orientation: tuple[float, ...] | None = None  # an OMPL.app problem's start orientation [w, x, y, z]
 
 
-def run_world(args: argparse.Namespace) -> int:
+def run_world(args: argparse.Namespace, steps: Steps) -> int:
     """`planc import MESH ...` or `planc import PROBLEM.cfg`."""
     from ..scene import mesh
 
@@ -307,20 +319,26 @@ def run_world(args: argparse.Namespace) -> int:
         raise UsageError("--scen and --clearance are for grid maps; a 3D world takes --robot or --robot-size")
     if args.segments is not None and args.segments < 1:
         raise UsageError("--segments must be >= 1")
+    steps("reading the world")
     problem = _cfg_problem(args) if args.map.lower().endswith(".cfg") else _mesh_problem(args)
     world, start, goal, bounds, name, below, above, robot_note, orientation = problem
     resolution = args.resolution if args.resolution is not None else _default_resolution(world, bounds)
     import time
 
     t0 = time.perf_counter()
-    covered = mesh.cover_world(world, resolution, start, goal, below, above, bounds, args.segments or 1, name)
+    covered = mesh.cover_world(
+        world, resolution, start, goal, below, above, bounds, args.segments or 1, name, report=steps
+    )
     scene = covered.scene
+    steps("finding the fewest segments")
     segments, how = _segments(scene, args.segments or None, "world")
     scene = scene._replace(segments=segments)
     if orientation is not None:  # OMPL's frame of the robot: what --ompl-path writes
         scene = scene._replace(orientation=tuple(Fraction(repr(round(v, 12))) for v in orientation))
+    steps("sampling the looseness of the cover")
     loose = mesh.looseness(world, scene, below, above)
     seconds = time.perf_counter() - t0
+    steps.close()
     notes = [
         f"planc import {args.map}: start {list(start)}, goal {list(goal)}, {robot_note}",
         f"{covered.cells[0]} x {covered.cells[1]} x {covered.cells[2]} cells of side {resolution:g}, "

@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import math
 import os
+from collections.abc import Callable
 from fractions import Fraction
 from typing import Any, NamedTuple
 
@@ -58,6 +59,13 @@ class Cover(NamedTuple):
     cells: tuple[int, int, int]  # the lattice's cells per axis
     blocked: int  # blocked cells
     boxes: int  # boxes after merging
+
+
+Report = Callable[[str, float | None], None] | None  # (step, share done), as `cover_world` says
+
+
+def _quiet(step: str, done: float | None) -> None:
+    """A report that shows nothing."""
 
 
 def fail(source: str, field: str, message: str) -> SceneError:
@@ -224,9 +232,12 @@ class Blocked(NamedTuple):
     tight_hi: Any
 
 
-def blocked_cells(world: World, lattice: Lattice) -> Blocked:
-    """The cells that meet a triangle, a filled voxel, or lie inside a closed part."""
+def blocked_cells(world: World, lattice: Lattice, report: Report = None) -> Blocked:
+    """The cells that meet a triangle, a filled voxel, or lie inside a closed part
+    (`report`, if given, hears how far: `cover_world`)."""
     import numpy as np
+
+    say = report or _quiet
 
     solid = np.zeros(lattice.shape, dtype=bool)
     top = np.array(lattice.shape) - 1
@@ -242,10 +253,12 @@ def blocked_cells(world: World, lattice: Lattice) -> Blocked:
         half = np.full(3, step / 2 * (1 + 2 * EPS))
         start = 0
         while start < len(ids):  # triangles in groups of about CHUNK candidate cells
+            say("covering the world", start / len(ids))
             stop = start + max(1, int(np.searchsorted(np.cumsum(counts[start:]), CHUNK)))
             found.append(_mark_triangles(tri[ids[start:stop]], lo[start:stop], hi[start:stop], lattice, half))
             start = stop
         if world.closed.any():
+            say("filling the closed parts", None)
             _fill_inside(solid, tri[world.closed], lattice)
     if len(world.voxels):  # cell i meets [l, h] iff i <= h' and i + 1 >= l'; cut to the cell
         v_lo, v_hi = world.voxels[:, 0], world.voxels[:, 1]
@@ -384,17 +397,23 @@ def cover_world(
     bounds: tuple[tuple[float, ...], tuple[float, ...]] | None,
     segments: int,
     name: str,
+    report: Report = None,
 ) -> Cover:
     """The scene of `world` for a robot occupying [p - below, p + above] at p (see the
     module doc); its reference point ranges over `bounds` (default: the world's bounding
-    box grown by the robot)."""
+    box grown by the robot).  `report(step, share done or None)`, if given, hears each
+    step as it starts and how far the covering is (`cli.common.Steps` shows it)."""
     import numpy as np
+
+    say = report or _quiet
 
     source = world.source
     a, b = _robot(source, resolution, below, above)
     origin, space = _space(world, resolution, a, b, bounds)
     lattice = _lattice(source, resolution, origin, space, a, b)
-    blocked = blocked_cells(world, lattice)
+    say("covering the world", 0.0)
+    blocked = blocked_cells(world, lattice, say)
+    say("merging the blocked cells into boxes", None)
     boxes = _obstacles(blocked, lattice, resolution, origin, space, a, b)
     ends = {key: _end(source, key, point, origin, space) for key, point in (("start", start), ("goal", goal))}
     numbers = [*space, *ends["start"], *ends["goal"], *(v for box in boxes for v in (*box.lo, *box.hi))]
