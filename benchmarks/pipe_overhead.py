@@ -75,7 +75,8 @@ def main(argv: list[str]) -> None:
     names = list(checkouts)
     print(f"# python benchmarks/pipe_overhead.py {' '.join(argv)}: best of {rounds}, taken in turn")
     print()
-    print("| seed | yices-smt2 FILE s | " + " | ".join(f"{n} s | {n} / yices | {n} cpu ms" for n in names) + " |")
+    columns = " | ".join(f"{n} s | {n} / yices | {n} cpu ms" for n in names)
+    print(f"| seed | yices-smt2 FILE s | {columns} |")
     print("|---|---:|" + "---:|---:|---:|" * len(names))
     with tempfile.TemporaryDirectory() as tmp:
         for seed in SEEDS:
@@ -95,8 +96,10 @@ def main(argv: list[str]) -> None:
             for _ in range(rounds):
                 wall["yices"] = min(wall["yices"], _wall([yices, str(smt2)], env))
                 for n, path in checkouts.items():
-                    wall[n] = min(wall[n], _wall(_planc(path, [*FLAGS, "--solver", "yices", str(scene)]), env))
-                    cpu[n] = min(cpu[n], _cpu(_planc(path, [*FLAGS, "--solver-cmd", str(fake), str(scene)]), env))
+                    solve = _planc(path, [*FLAGS, "--solver", "yices", str(scene)])
+                    replay = _planc(path, [*FLAGS, "--solver-cmd", str(fake), str(scene)])
+                    wall[n] = min(wall[n], _wall(solve, env))
+                    cpu[n] = min(cpu[n], _cpu(replay, env))
             y = wall["yices"]
             cells = " | ".join(f"{wall[n]:.3f} | {wall[n] / y:.2f} | {1000 * cpu[n]:.1f}" for n in names)
             print(f"| {seed} | {y:.3f} | {cells} |", flush=True)

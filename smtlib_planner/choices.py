@@ -24,3 +24,9 @@ ALL = "all"  # the solver name that asks every installed solver
 # benchmarks/records/auto-fit.md): within 1.09x of the better of full and lazy per family
 # of the validation corpus, 1.07x in total.
 LAZY_FROM = 50
+# ... unless the zones do not pile up (the lazy loop's `near` policy) and its first round
+# would load this share of them or more (`lazy.first_round`): there the loop goes on to
+# load most of the rest, a round at a time, and the full formula is faster, end to end
+# (benchmarks/first_share.py, benchmarks/records/first-share.md: fitted on one split, 1.05x
+# the better of full and lazy in total; 1.03x on the other, where lazy always took 1.24x).
+FIRST_SHARE = 0.09

@@ -220,3 +220,63 @@ def test_the_index_is_plain_python_below_arrays_from_and_numpy_from_there() -> N
 
     small, large = small_boxes_scene(640, ARRAYS_FROM - 1, 8, 0), small_boxes_scene(640, ARRAYS_FROM, 8, 0)
     assert type(Zones(small, 1)) is ListZones and type(Zones(large, 1)) is ArrayZones
+
+
+def test_the_first_round_is_what_the_loader_loads_first_and_the_run_after_it_is_the_same() -> None:
+    """`first_round` gives the policy and the share of obstacles `Loader.first` loads (the
+    routes' zones, grown by the policy), and a lazy run that reuses what it found (its
+    zones and first round) loads, asks and answers exactly as one that finds them itself."""
+    from smtlib_planner.planner import lazy
+    from smtlib_planner.smt.encode import SHARED
+
+    rng = random.Random(7)
+    scenes = [random_case(rng) for _ in range(25)]
+    scenes += [small_boxes_scene(160, 128, 10, seed) for seed in range(2)]
+    scenes += [random_scene((320, 320, 320), 64, 14, seed) for seed in range(3)]  # large boxes
+    for scene in (s for s in scenes if s.obstacles):
+        lazy._LAST_START[0] = None
+        fresh = lazy.Loader(scene, SHARED)
+        fresh.first()
+        loaded = set(fresh.active)
+        plain = solve_lazy(scene, "yices", timeout=60)
+        lazy._LAST_START[0] = None
+        policy, share = lazy.first_round(scene)
+        assert (policy, share) == (fresh.policy, len(loaded) / len(scene.obstacles))
+        known = lazy.Loader(scene, SHARED)
+        assert known.known_first == loaded and known.policy == fresh.policy
+        known.first()
+        assert known.active == loaded
+        again = solve_lazy(scene, "yices", timeout=60)  # reuses the kept start
+        assert (again.status, again.path, again.lazy) == (plain.status, plain.path, plain.lazy)
+    other = scenes[0]._replace(goal=scenes[0].start)  # another scene's start is not reused
+    lazy.first_round(scenes[1])
+    assert lazy.Loader(other, SHARED).known_first is None
+
+
+def test_auto_is_full_where_zones_do_not_pile_up_and_the_first_lazy_round_loads_a_large_share() -> None:
+    """From LAZY_FROM obstacles `auto` is lazy, unless the zones do not pile up (the lazy
+    loop's `near` policy) and its first round would load FIRST_SHARE of them or more: a
+    rooms map (walls about the routes) against a space of many small boxes (few of them
+    near the routes), and a map whose rectangles pile up (`hit`: lazy whatever the share)."""
+    from smtlib_planner.choices import FIRST_SHARE, LAZY_FROM
+    from smtlib_planner.planner import lazy
+    from smtlib_planner.planner.options import choose_strategy
+    from smtlib_planner.scene.generate import MAP_MAKERS, map_problems
+    from smtlib_planner.scene.maps import GridMap, to_scene
+
+    grid = GridMap(MAP_MAKERS["rooms"](192, 2), "<rooms>", "movingai")
+    rooms = [to_scene(grid, p, 20)[0] for p in map_problems(grid, 2)]
+    crowded = next(s for s in rooms if lazy.first_round(s) >= ("near", 2 * FIRST_SHARE))
+    sparse = small_boxes_scene(640, 512, 18, 0)
+    assert len(crowded.obstacles) >= LAZY_FROM and len(sparse.obstacles) >= LAZY_FROM
+    strategy, why = choose_strategy(crowded)
+    assert strategy == "full" and f"full from {FIRST_SHARE:.0%}" in why, why
+    assert lazy.first_round(sparse)[1] < FIRST_SHARE
+    assert choose_strategy(sparse) == ("lazy", f"3D, 512 obstacles (lazy from {LAZY_FROM})")
+    result = api.plan(crowded, solver="yices", presolve=False)
+    assert result.strategy == "full" and result.chosen == why
+    piled = next(
+        s for seed in range(40)
+        if lazy.first_round(s := random_scene((320, 320, 320), 64, 14, seed)) >= ("hit", FIRST_SHARE)
+    )  # fmt: skip
+    assert choose_strategy(piled)[0] == "lazy"

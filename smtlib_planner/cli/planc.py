@@ -6,7 +6,16 @@ import argparse
 import sys
 from typing import TYPE_CHECKING, Any
 
-from ..choices import CATEGORIES, ENCODING_CHOICES, FORMATS, LAZY_FROM, MINIMIZE_MODES, STATUSES, STRATEGIES
+from ..choices import (
+    CATEGORIES,
+    ENCODING_CHOICES,
+    FIRST_SHARE,
+    FORMATS,
+    LAZY_FROM,
+    MINIMIZE_MODES,
+    STATUSES,
+    STRATEGIES,
+)
 from ..errors import SolverError, UsageError
 from .common import megabytes, print_failure, print_result, seconds, stdout_guard
 
@@ -107,8 +116,10 @@ def _solve_arguments(group: argparse._ArgumentGroup) -> list[argparse.Action]:
             choices=STRATEGIES,
             help="full: every obstacle against every segment (the paper's); lazy: obstacles join "
             "the formula as candidate paths hit them, on one incremental solver; auto (default): "
-            f"lazy from {LAZY_FROM} obstacles where the solver has an incremental form, else full (fitted "
-            "on one corpus of maps and 3D scenes, validated on another: BENCHMARKS.md, The default strategy)",
+            f"lazy from {LAZY_FROM} obstacles where the solver has an incremental form, else full; "
+            "full too where the zones do not pile up and the lazy loop's first round would load "
+            f"{FIRST_SHARE * 100:.0f}%% of them or more (fitted on one corpus of maps and scenes, "
+            "validated on another: BENCHMARKS.md, The default strategy)",
         ),
         add(
             "--explain",

@@ -25,7 +25,7 @@ import time
 from collections.abc import Callable
 from contextlib import closing
 from fractions import Fraction
-from typing import Any, cast
+from typing import Any, NamedTuple, cast
 
 from ..errors import SolverError
 from ..numbers import Num
@@ -268,6 +268,43 @@ def routes(scene: Scene) -> list[list[Point]]:
     return out
 
 
+class Start(NamedTuple):
+    """What `first_round` found for a scene, kept for the lazy run that may follow: its
+    zones' index, the policy, and the obstacles of the first round."""
+
+    obstacles: object
+    ends: tuple[object, ...]
+    k: int
+    zones: Zones
+    policy: str
+    first: frozenset[int]
+
+    def of(self, scene: Scene, k: int) -> bool:
+        return self.obstacles is scene.obstacles and self.ends == _ends(scene) and self.k == k
+
+
+_LAST_START: list[Start | None] = [None]
+
+
+def _ends(scene: Scene) -> tuple[object, ...]:
+    return (scene.start, scene.goal, scene.clearance, type(scene.clearance), scene.space)
+
+
+def first_round(scene: Scene, options: EncodeOptions = SHARED) -> tuple[str, float]:
+    """The lazy loop's policy for `scene` and the share of its obstacles that the first
+    round loads (`Loader.first`).  Where the zones do not pile up (`near`) and that share
+    is large, the loop goes on to load most of the rest a round at a time, and the full
+    formula is faster (`choices.FIRST_SHARE`).  What it found is kept for the lazy run that
+    may follow, which then builds nothing twice."""
+    if not scene.obstacles:
+        return POLICY, 0.0
+    loader = Loader(scene, options)
+    first = frozenset(loader.first_set())
+    k = loader.zones.k
+    _LAST_START[0] = Start(scene.obstacles, _ends(scene), k, loader.zones, loader.policy, first)
+    return loader.policy, len(first) / len(scene.obstacles)
+
+
 class Loader:
     """Which obstacles join an incremental formula, and their formula (5), as candidate
     paths hit them (see the module doc); shared by `solve_lazy` and the lazy decider of
@@ -278,11 +315,16 @@ class Loader:
             raise ValueError(f"policy {policy!r}: choose {', '.join(POLICIES)}")
         self.scene = scene
         self.options = options
-        self.zones = Zones(scene, options.scale or scale_of(scene))
-        if policy == "auto":
-            policy = "hit" if self.zones.cover(scene) >= DENSE else "near"
+        k = options.scale or scale_of(scene)
+        known = _LAST_START[0]  # one read: another thread may replace it
+        self.known_first: frozenset[int] | None = None
+        if known is not None and known.of(scene, k) and policy in ("auto", known.policy):
+            self.zones, policy, self.known_first = known.zones, known.policy, known.first
+        else:
+            self.zones = Zones(scene, k)
+            if policy == "auto":
+                policy = "hit" if self.zones.cover(scene) >= DENSE else "near"
         self.policy = policy
-        k = self.zones.k
         self.reach = max(int(2 * Fraction(scene.clearance) * k), int(max(scene.space) * k) // REACH)
         self.active: set[int] = set()
         self.compile_seconds = 0.0
@@ -291,7 +333,16 @@ class Loader:
 
     def first(self) -> list[Node]:
         """Formula (5) for the zones the monotone routes meet (and their neighbours)."""
+        if self.known_first is not None:  # as `first_round` found them for this scene
+            return self._add(set(self.known_first), grow=False)
         return self._add(self.zones.on_routes(self.scene))
+
+    def first_set(self) -> set[int]:
+        """The obstacles `first` loads (the routes' zones, grown by the policy)."""
+        found = self.zones.on_routes(self.scene)
+        if self.policy == "near" and found:
+            found |= self.zones.near(found, self.reach)
+        return found
 
     def more(self, path: list[Point], name: str) -> list[Node] | None:
         """Formula (5) for the obstacles `path` hits and had not joined (and, by the

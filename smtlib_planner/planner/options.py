@@ -14,7 +14,7 @@ from collections.abc import Sequence
 from typing import Any, NamedTuple
 
 from .. import numbers
-from ..choices import ALL, ENCODING_CHOICES, GOALS, LAZY_FROM, MINIMIZE_MODES, STRATEGIES
+from ..choices import ALL, ENCODING_CHOICES, FIRST_SHARE, GOALS, LAZY_FROM, MINIMIZE_MODES, STRATEGIES
 from ..errors import OptionError
 from ..scene.model import Scene
 from ..smt.encode import ENCODING, EncodeOptions, resolve_encoding
@@ -129,13 +129,22 @@ class PlanOptions(_Options):
 
 
 def choose_strategy(scene: Scene) -> tuple[str, str]:
-    """`auto`'s strategy for `scene`, and why, in words.  The rule looks at the obstacles'
-    count alone: fitted over the cheap features `benchmarks/auto.py` measures, nothing
-    else did better on the scenes the fitting never saw (BENCHMARKS.md "The default
-    strategy")."""
+    """`auto`'s strategy for `scene`, and why, in words: lazy from LAZY_FROM obstacles
+    (fitted over the cheap features `benchmarks/auto.py` measures), unless the zones do not
+    pile up (the lazy loop's `near` policy) and its first round would already load
+    FIRST_SHARE of them (`lazy.first_round`; fitted end to end on one split of maps and
+    generated scenes, validated on the other: `benchmarks/first_share.py`)."""
     count = len(scene.obstacles)
     why = f"{scene.dim}D, {numbers.count(count, 'obstacle')} (lazy from {LAZY_FROM})"
-    return ("lazy" if count >= LAZY_FROM else "full"), why
+    if count < LAZY_FROM:
+        return "full", why
+    from .lazy import first_round
+
+    policy, share = first_round(scene)
+    if policy == "near" and share >= FIRST_SHARE:
+        first = f"{share:.0%} of them in the lazy loop's first round (full from {FIRST_SHARE:.0%})"
+        return "full", f"{why}, {first}"
+    return "lazy", why
 
 
 class Resolved(NamedTuple):
