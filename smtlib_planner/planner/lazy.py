@@ -34,6 +34,7 @@ from ..smt.encode import SHARED, EncodeOptions, scale_of, zone_assertions
 from ..smt.formula import Node, Problem
 from ..solvers.base import Adapter, Answer, IncrementalForm, Job
 from ..solvers.registry import get_solver
+from .forms import incremental_for, refinement
 from .path import answer_path
 from .refine import refine
 from .reports import Lazy
@@ -430,8 +431,6 @@ def _form(solver: IncrementalForm | Adapter | str, encoding: str) -> Incremental
         adapter = cast(Adapter, solver)
     else:
         return solver
-    from .options import incremental_for, refinement
-
     form = incremental_for(adapter, encoding)
     if form is None:
         raise SolverError(

@@ -17,8 +17,10 @@ from .. import numbers
 from ..choices import ALL, ENCODING_CHOICES, FIRST_SHARE, GOALS, LAZY_FROM, MINIMIZE_MODES, STRATEGIES
 from ..errors import OptionError
 from ..scene.model import Scene
-from ..smt.encode import ENCODING, EncodeOptions, resolve_encoding
+from ..smt.encode import EncodeOptions, resolve_encoding
 from ..solvers.base import Adapter, IncrementalForm, incremental_form
+from .forms import incremental_for as incremental_for  # for direct callers (tests, the selftest)
+from .forms import refinement
 
 
 def goals_of(minimize: str | Sequence[str] | None) -> tuple[str, ...]:
@@ -166,27 +168,6 @@ class Resolved(NamedTuple):
     @property
     def incremental(self) -> bool:
         return self.cannot_refine is None
-
-
-def refinement(adapter: Adapter, encoding: str) -> str | None:
-    """Why `adapter` on `encoding` cannot answer incremental questions (the lazy strategy,
-    incremental minimising and explaining), or None when it can: it must be an SMT solver
-    with an incremental form here (the registry's solvers; not a `--solver-cmd` binary,
-    whose protocol planc cannot know), and the encoding must allow them."""
-    if not adapter.uses_smt:
-        return f"{adapter.name} is not an SMT solver"
-    if incremental_form(adapter) is None:
-        kind = "a --solver-cmd binary" if adapter.foreign else "as it runs here"
-        return (
-            f"{adapter.name} ({kind}) has no incremental form: the yices, z3 and cvc5 binaries "
-            "on PATH and yices-lib have one"
-        )
-    return ENCODING[encoding].not_incremental
-
-
-def incremental_for(adapter: Adapter, encoding: str = "shared") -> IncrementalForm | None:
-    """`adapter`'s incremental form on `encoding`, when it can refine (`refinement`)."""
-    return incremental_form(adapter) if refinement(adapter, encoding) is None else None
 
 
 def _choice(value: object, choices: tuple[str, ...], option: str) -> None:
