@@ -235,6 +235,7 @@ class Fewest(NamedTuple):
 
     segments: int | None
     why: str
+    walled: bool = False  # the grid planner proved no path at any N (of this scene's cover)
 
 
 def fewest_segments(scene: SceneLike, timeout: float = 30.0) -> Fewest:
@@ -253,7 +254,7 @@ def fewest_segments(scene: SceneLike, timeout: float = 30.0) -> Fewest:
     except SolverError:
         return Fewest(None, f"the grid planner found no fewest within {timeout:g} s")
     if answer.segments is None:
-        return Fewest(None, "no path at any N (planc's grid planner): the goal is walled off")
+        return Fewest(None, "no path at any N (planc's grid planner): the goal is walled off", walled=True)
     return Fewest(max(answer.segments, 1), "the fewest with which a path exists (planc's grid planner)")
 
 

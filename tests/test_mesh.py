@@ -557,3 +557,37 @@ def test_steps_are_shown_at_most_every_so_often_and_each_new_step_at_once() -> N
         "\rplanc x: merging ...",
         "\r" + " " * len("planc x: merging ...") + "\r",
     ]
+
+
+def test_a_cover_that_walls_the_goal_off_is_cut_again_finer(tmp_path: Path) -> None:
+    """A slot 0.6 wide in a wall, a robot 0.3 wide: at a cell side of 0.8 the cells on the
+    slot's two sides close it (a false wall), so the import covers the world again at half
+    the side, where the slot opens, says so, and the path it leads to clears the world.
+    Without the slot the goal stays walled off, and the import says at which side, after
+    at most `REFINE` halvings."""
+    from smtlib_planner.cli.importer import REFINE
+
+    def imported(walls: list[trimesh.Trimesh], name: str) -> tuple[Path, str]:
+        world = tmp_path / f"{name}.stl"
+        trimesh.util.concatenate(office_walls() + walls).export(world)
+        out = tmp_path / f"{name}.yaml"
+        done = planc("import", str(world), "--resolution", "0.8", "--start", "2.5,5,1", "--goal", "7.5,5,1",
+                     "--robot-size", "0.3,0.3,0.3", "-o", str(out))  # fmt: skip
+        assert done.returncode == 0, done.stderr
+        return out, out.read_text()
+
+    slot = [slab((0.2, 4.7, 3), (5, 2.35, 1.5)), slab((0.2, 4.7, 3), (5, 7.65, 1.5))]  # 4.7 <= y <= 5.3 open
+    scene_file, text = imported(slot, "slot")
+    assert "cells of side 0.4," in text
+    assert "at cell side 0.4 (at side 0.8 the cover walled the goal off)" in text
+    done = planc("--solve", str(scene_file), "--format", "json")
+    assert done.returncode == 0, done.stderr
+    path = json.loads(done.stdout)["path_world"]
+    tri = np.asarray(trimesh.util.concatenate(office_walls() + slot).triangles, dtype=float)
+    half = np.array([0.15, 0.15, 0.15])
+    assert swept_is_free(tri, path, half, half)
+
+    closed = [slab((0.2, 10, 3), (5, 5, 1.5))]
+    _, text = imported(closed, "closed")
+    assert REFINE == 2 and "cells of side 0.2," in text
+    assert "walled off, at cell side 0.2, the finest tried (at most 2 halvings; at side 0.8, 0.4 too)" in text

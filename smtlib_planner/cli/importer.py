@@ -6,6 +6,7 @@ robot box (see `scene/mesh.py`, `scene/ompl_cfg.py`)."""
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import sys
 from fractions import Fraction
@@ -31,6 +32,10 @@ DESCRIPTION = (
 )
 GRID_SUFFIXES = (".map", ".yaml", ".yml")
 DEFAULT_SEGMENTS = 32  # when the grid planner cannot say the fewest (a map too large for it)
+# A 3D world whose cover walls the goal off is covered again at half the cell side, this
+# many times at most (R / 4): a passage narrower than a cell of R is closed by the cells on
+# its two sides, and opens at a finer lattice; a "no path" is then said of the finest.
+REFINE = 2
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -257,14 +262,20 @@ def agents_scene(
 def _segments(scene: Scene, given: int | None, what: str) -> tuple[int, str]:
     """N as given, or the fewest segments a path needs (`api.fewest_segments`), else
     DEFAULT_SEGMENTS with the reason."""
+    segments, how, _ = _fewest(scene, given, what)
+    return segments, how
+
+
+def _fewest(scene: Scene, given: int | None, what: str) -> tuple[int, str, bool]:
+    """`_segments`, and whether the grid planner proved the goal walled off."""
     from ..api import fewest_segments
 
     if given is not None:
-        return given, "as given"
+        return given, "as given", False
     found = fewest_segments(scene)
     if found.segments is None:
-        return DEFAULT_SEGMENTS, found.why.replace("too large", f"the {what} is too large", 1)
-    return found.segments, found.why
+        return DEFAULT_SEGMENTS, found.why.replace("too large", f"the {what} is too large", 1), found.walled
+    return found.segments, found.why, False
 
 
 def _emit(text: str, output: str | None) -> None:
@@ -326,12 +337,29 @@ def run_world(args: argparse.Namespace, steps: Steps) -> int:
     import time
 
     t0 = time.perf_counter()
-    covered = mesh.cover_world(
-        world, resolution, start, goal, below, above, bounds, args.segments or 1, name, report=steps
-    )
-    scene = covered.scene
-    steps("finding the fewest segments")
-    segments, how = _segments(scene, args.segments or None, "world")
+    coarser: list[float] = []  # the cell sides whose cover walled the goal off
+    while True:
+        covered = mesh.cover_world(
+            world, resolution, start, goal, below, above, bounds, args.segments or 1, name, report=steps
+        )
+        scene = covered.scene
+        steps("finding the fewest segments")
+        segments, how, walled = _fewest(scene, args.segments or None, "world")
+        finer = math.prod(covered.cells) * 8 <= mesh.MAX_CELLS
+        if not walled or len(coarser) == REFINE or not finer:
+            break
+        coarser.append(resolution)
+        resolution /= 2
+        steps(f"the cover walls the goal off at side {coarser[-1]:g}: cutting it again at {resolution:g}")
+    sides = ", ".join(f"{r:g}" for r in coarser)
+    if coarser and not walled:
+        how = f"{how}, at cell side {resolution:g} (at side {sides} the cover walled the goal off)"
+    elif walled:
+        limit = (
+            f"at most {REFINE} halvings" if len(coarser) == REFINE else f"at most {mesh.MAX_CELLS:,} cells"
+        )
+        tried = f"; at side {sides} too" if coarser else ""
+        how = f"{how}, at cell side {resolution:g}, the finest tried ({limit}{tried})"
     scene = scene._replace(segments=segments)
     if orientation is not None:  # OMPL's frame of the robot: what --ompl-path writes
         scene = scene._replace(orientation=tuple(Fraction(repr(round(v, 12))) for v in orientation))
