@@ -119,7 +119,7 @@ class FloatIndex:
     to floats is monotone, so a < high implies float(a) <= float(high), and no zone the
     segment meets is missed; `hits` then decides each candidate exactly."""
 
-    FROM = 2000  # zones from which it pays (numpy's import: 0.1 s)
+    FROM = 6000  # zones from which it pays (numpy's import: 0.07 s; the unrolled `hits` is cheap below)
 
     def __init__(self, zones: Sequence[Zone]) -> None:
         import numpy as np

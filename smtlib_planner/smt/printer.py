@@ -36,7 +36,7 @@ def _sum(terms: list[tuple[Num, str]]) -> str:
 
 ZoneText = tuple[tuple[bool, ...], tuple[str, ...]]  # a zone's pattern of zero bounds, its constants
 Pattern = tuple[tuple[int, int, bool], ...]  # a zone's sides kept: (axis, 0 below / 1 above, bound is 0)
-SMALL_TABLE = 2000  # zones up to which a table is read without numpy (its import: 0.1 s)
+SMALL_TABLE = 6000  # zones up to which a table is read without numpy (its import: 0.07 s)
 MEMO_LIMIT = 1 << 20  # texts held by the memo before it is cleared (~80 MB at most)
 
 

@@ -23,7 +23,9 @@ def _below(a: Num, b: Num) -> bool:
     return a < b
 
 
-SMALL_ZONE_COUNT = 2000  # up to this many zones `outermost` needs no numpy (its import: 0.1 s)
+# up to this many zones `outermost` needs no numpy: its import takes 0.07 s, and 4,096
+# zones 59 ms in Python against 24 with it (8,192: 114 against 29)
+SMALL_ZONE_COUNT = 6000
 
 
 def outermost(zone_list: list[Zone], small: int = SMALL_ZONE_COUNT) -> list[Zone]:
