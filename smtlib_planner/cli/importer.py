@@ -337,30 +337,10 @@ def run_world(args: argparse.Namespace, steps: Steps) -> int:
     import time
 
     t0 = time.perf_counter()
-    coarser: list[float] = []  # the cell sides whose cover walled the goal off
-    while True:
-        covered = mesh.cover_world(
-            world, resolution, start, goal, below, above, bounds, args.segments or 1, name, report=steps
-        )
-        scene = covered.scene
-        steps("finding the fewest segments")
-        segments, how, walled = _fewest(scene, args.segments or None, "world")
-        finer = math.prod(covered.cells) * 8 <= mesh.MAX_CELLS
-        if not walled or len(coarser) == REFINE or not finer:
-            break
-        coarser.append(resolution)
-        resolution /= 2
-        steps(f"the cover walls the goal off at side {coarser[-1]:g}: cutting it again at {resolution:g}")
-    sides = ", ".join(f"{r:g}" for r in coarser)
-    if coarser and not walled:
-        how = f"{how}, at cell side {resolution:g} (at side {sides} the cover walled the goal off)"
-    elif walled:
-        limit = (
-            f"at most {REFINE} halvings" if len(coarser) == REFINE else f"at most {mesh.MAX_CELLS:,} cells"
-        )
-        tried = f"; at side {sides} too" if coarser else ""
-        how = f"{how}, at cell side {resolution:g}, the finest tried ({limit}{tried})"
-    scene = scene._replace(segments=segments)
+    covered, segments, how, resolution = _refined(
+        world, resolution, (start, goal, below, above, bounds, name), args.segments, steps
+    )
+    scene = covered.scene._replace(segments=segments)
     if orientation is not None:  # OMPL's frame of the robot: what --ompl-path writes
         scene = scene._replace(orientation=tuple(Fraction(repr(round(v, 12))) for v in orientation))
     steps("sampling the looseness of the cover")
@@ -384,6 +364,39 @@ def run_world(args: argparse.Namespace, steps: Steps) -> int:
         file=sys.stderr,
     )
     return 0
+
+
+def _refined(
+    world: Any, resolution: float, problem: tuple[Any, ...], given: int | None, steps: Steps
+) -> tuple[Any, int, str, float]:
+    """The world's cover and its N: cut again at half the cell side while the grid planner
+    proves the goal walled off, `REFINE` times at most (and never past `MAX_CELLS`); the
+    reason says at which side the path opened, or that none did."""
+    from ..scene import mesh
+
+    start, goal, below, above, bounds, name = problem
+    coarser: list[float] = []  # the cell sides whose cover walled the goal off
+    while True:
+        covered = mesh.cover_world(
+            world, resolution, start, goal, below, above, bounds, given or 1, name, report=steps
+        )
+        steps("finding the fewest segments")
+        segments, how, walled = _fewest(covered.scene, given, "world")
+        finer = math.prod(covered.cells) * 8 <= mesh.MAX_CELLS
+        if not walled or len(coarser) == REFINE or not finer:
+            break
+        coarser.append(resolution)
+        resolution /= 2
+        steps(f"the cover walls the goal off at side {coarser[-1]:g}: cutting it again at {resolution:g}")
+    sides = ", ".join(f"{r:g}" for r in coarser)
+    if coarser and not walled:
+        how = f"{how}, at cell side {resolution:g} (at side {sides} the cover walled the goal off)"
+    elif walled:
+        cap = f"at most {mesh.MAX_CELLS:,} cells"
+        limit = f"at most {REFINE} halvings" if len(coarser) == REFINE else cap
+        tried = f"; at side {sides} too" if coarser else ""
+        how = f"{how}, at cell side {resolution:g}, the finest tried ({limit}{tried})"
+    return covered, segments, how, resolution
 
 
 def _cfg_problem(args: argparse.Namespace) -> WorldProblem:

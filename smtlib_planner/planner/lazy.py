@@ -333,10 +333,10 @@ class Loader:
         self.budget, self.share = BUDGET, SHARE
 
     def first(self) -> list[Node]:
-        """Formula (5) for the zones the monotone routes meet (and their neighbours)."""
-        if self.known_first is not None:  # as `first_round` found them for this scene
-            return self._add(set(self.known_first), grow=False)
-        return self._add(self.zones.on_routes(self.scene))
+        """Formula (5) for the zones the monotone routes meet (and their neighbours): as
+        `first_round` found them for this scene, if it did."""
+        known = self.known_first
+        return self._add(set(known) if known is not None else self.first_set(), grow=False)
 
     def first_set(self) -> set[int]:
         """The obstacles `first` loads (the routes' zones, grown by the policy)."""
