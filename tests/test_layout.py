@@ -16,7 +16,7 @@ ROOT = "smtlib_planner"
 # The layers in the order data flows; a module may import only from its own layer or
 # earlier ones (the package's own __init__ and __main__ stand apart).
 LAYERS = [
-    ["errors", "numbers", "version", "text", "text_yaml", "files", "choices", "program"],
+    ["errors", "numbers", "version", "text", "text_yaml", "files", "choices", "program", "progress"],
     ["scene"],
     ["smt"],
     ["solvers"],

@@ -280,3 +280,33 @@ def test_auto_is_full_where_zones_do_not_pile_up_and_the_first_lazy_round_loads_
         if lazy.first_round(s := random_scene((320, 320, 320), 64, 14, seed)) >= ("hit", FIRST_SHARE)
     )  # fmt: skip
     assert choose_strategy(piled)[0] == "lazy"
+
+
+@pytest.mark.parametrize("tty", [True, False])
+def test_a_solve_shows_its_steps_on_a_terminal_only(
+    tmp_path, monkeypatch: pytest.MonkeyPatch, tty: bool
+) -> None:
+    """On a terminal, `planc --solve` says what it is doing on one stderr line (each lazy
+    round with its obstacles, each question of a minimize search), wiped before the
+    result; in a log or a pipe nothing but the result."""
+    import sys
+
+    from test_mesh import Terminal
+
+    from smtlib_planner.cli import main
+
+    scene = tmp_path / "boxes.yaml"
+    scene.write_text(small_boxes_scene(160, 128, 10, 1).to_yaml())
+    terminal = Terminal(tty)
+    monkeypatch.setattr(sys, "stderr", terminal)
+    code = main(["--solve", "--solver", "yices", "--strategy", "lazy", "--no-presolve",
+                 "--minimize", "segments", str(scene)])  # fmt: skip
+    assert code == 0
+    steps = [part.strip() for part in terminal.parts if part.startswith("\r") and part.strip()]
+    if not tty:
+        assert terminal.text() == ""
+        return
+    rounds = [step for step in steps if step.startswith("planc: lazy: round ")]
+    assert rounds and all(step.endswith(" of 128 obstacles ...") for step in rounds), steps
+    assert any(step.startswith("planc: the fewest segments: more than 0, at most ") for step in steps), steps
+    assert terminal.text().endswith("\r"), "wiped before the result"

@@ -17,7 +17,8 @@ from ..choices import (
     STRATEGIES,
 )
 from ..errors import SolverError, UsageError
-from .common import megabytes, print_failure, print_result, seconds, stdout_guard
+from ..progress import shown
+from .common import Steps, megabytes, print_failure, print_result, seconds, stdout_guard
 
 if TYPE_CHECKING:
     from ..planner.options import PlanOptions
@@ -261,7 +262,8 @@ def solve(args: argparse.Namespace) -> int:
             scene = load(args)
             if args.ompl_path and scene.robots:
                 raise UsageError("--ompl-path writes one robot's path; a scene with robots has several")
-            result = plan(scene, options, adapter)
+            with Steps("planc") as steps, shown(steps):  # on a terminal, what the solve is doing
+                result = plan(scene, options, adapter)
         except OptionError as exc:  # the solver's (--memory) or the scene's (an encoding in 3D)
             raise exc.for_flags() from None
     except SolverError as exc:

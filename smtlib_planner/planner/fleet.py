@@ -24,6 +24,7 @@ from typing import Any
 
 from ..errors import OptionError, SolverError
 from ..numbers import Num, exact, show_point
+from ..progress import say
 from ..scene.model import Point, Scene
 from ..smt import fleet as encoding
 from ..smt.encode import ORIGIN, EncodeOptions, declared_logic, scale_of
@@ -396,6 +397,7 @@ def _least(
     named = {"makespan": "makespan", "length": "total length", "segments": "segments in all"}[goal]
     while low < high:
         middle = (low + high) // 2
+        say(f"the least {named}: at least {low}, at most {high}; asking {middle}")
         if goal == "makespan":
             status, raw = ask(middle)
         elif goal == "length":

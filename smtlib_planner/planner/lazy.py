@@ -29,6 +29,7 @@ from typing import Any, NamedTuple, cast
 
 from ..errors import SolverError
 from ..numbers import Num
+from ..progress import say
 from ..scene.model import Point, Scene
 from ..smt.encode import SHARED, EncodeOptions, scale_of, zone_assertions
 from ..smt.formula import Node, Problem
@@ -355,6 +356,7 @@ class Loader:
             raise SolverError(f"solver {name} returned a path through an obstacle it was given")
         self.rounds += 1
         nodes = self._add(hit)
+        say(f"lazy: round {self.rounds + 1}, {len(self.active):,} of {len(self.scene.obstacles):,} obstacles")
         out_of_budget = self.budget is not None and self.rounds >= self.budget
         if out_of_budget or (
             self.share is not None and len(self.active) >= self.share * len(self.scene.obstacles)

@@ -20,6 +20,7 @@ from fractions import Fraction
 
 from ..errors import GridTooLarge, SolverError
 from ..numbers import count, exact
+from ..progress import say
 from ..scene.model import Scene
 from ..solvers.grid import solve_grid
 from .path import length
@@ -43,6 +44,7 @@ def fewest_segments(scene: Scene, best: Result, decide: Decide) -> tuple[Result,
     while hi - lo > 1:
         mid = (lo + hi) // 2
         solves += 1
+        say(f"the fewest segments: more than {lo}, at most {hi}; asking {max(mid, 1)}")
         result = decide(scene._replace(segments=max(mid, 1)))
         if result.status == "sat":
             best, hi = result, min(_segments(result), mid)
@@ -84,6 +86,7 @@ def shortest_length(
             probes.pop(0)
         mid = probes.pop(0) if probes else (lo + hi) // 2
         solves += 1
+        say(f"the shortest length: at most {Fraction(hi, scale)}; asking {Fraction(mid, scale)}")
         result = decide(scene._replace(max_length=exact(Fraction(mid, scale))))
         if result.status == "sat":
             best = result

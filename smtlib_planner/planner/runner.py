@@ -9,7 +9,8 @@ from types import MappingProxyType
 from typing import TYPE_CHECKING, Any, NamedTuple
 
 from ..errors import GridTooLarge, SolverError
-from ..numbers import Num, exact, json_number
+from ..numbers import Num, count, exact, json_number
+from ..progress import say
 from ..scene.model import Point, Scene, drawing
 from ..smt.encode import SHARED, EncodeOptions, declared_logic
 from ..smt.formula import Problem
@@ -244,6 +245,7 @@ def run(
     adapter.prepare(job)  # compile what the adapter reads, so the solve time is the solver's
     compiled = job.compile_seconds
     t1 = time.perf_counter()
+    say(f"asking {adapter.name}: N = {scene.segments}, {count(len(scene.obstacles), 'obstacle')}")
     answer = adapter.check(job, timeout)
     solve = time.perf_counter() - t1 - (job.compile_seconds - compiled)  # minus in-process conversion
     path = checked_path(scene, adapter.name, job.problem, answer, adapter.discard)
