@@ -235,7 +235,6 @@ def test_a_start_in_a_zone_names_the_robot() -> None:
 def test_what_a_scene_with_robots_does_not_take() -> None:
     scene = load_scene(SWAP.format(name="bay", right=4), "<bay>")
     for option in (
-        {"minimize": "segments,length"},
         {"explain": True},
         {"solver": "grid"},
         {"encoding": "stair"},
@@ -336,8 +335,53 @@ def test_the_least_total_length_is_proved() -> None:
     )
     assert total == result.minimize.length.value == 14
     assert result.minimize.length.proof == "unsat with total length <= 13"
-    with pytest.raises(PlancError, match="one of makespan, length or segments"):
-        api.plan(str(ROOT / "scenes" / "corridor-swap.yaml"), minimize="length,makespan")
+
+
+def least_moves(rows: list[str], robots: list[tuple[tuple[int, int], tuple[int, int]]], horizon: int) -> int:
+    """The fewest unit moves in all (waits are free) of a joint walk that ends with every
+    robot at its goal by time `horizon`, by the joint search's steps, layer by layer."""
+    free = {(c, r) for r, row in enumerate(rows) for c, ch in enumerate(row) if ch != "#"}
+
+    def moves(p: tuple[int, int]) -> list[tuple[int, int]]:
+        c, r = p
+        return [q for q in [(c, r), (c + 1, r), (c - 1, r), (c, r + 1), (c, r - 1)] if q in free]
+
+    layer = {tuple(s for s, _ in robots): 0}
+    for _ in range(horizon):
+        following: dict[tuple, int] = {}
+        for state, cost in layer.items():
+            for step in itertools.product(*(moves(p) for p in state)):
+                spans = [{p, q} for p, q in zip(state, step, strict=True)]
+                if any(a & b for a, b in itertools.combinations(spans, 2)):
+                    continue
+                moved = cost + sum(p != q for p, q in zip(state, step, strict=True))
+                if moved < following.get(step, moved + 1):
+                    following[step] = moved
+        layer = following
+    return layer[tuple(g for _, g in robots)]
+
+
+@examples(15)
+@given(st.integers(0, 10**6))
+def test_makespan_then_length_is_the_least_length_at_the_least_makespan(seed: int) -> None:
+    """--minimize makespan,length: the least makespan, then, kept, the least total length:
+    both as the joint search finds them (its fewest moves by that time)."""
+    rows, robots = random_grid(random.Random(seed))
+    best = joint_search(rows, robots, HORIZON)
+    if best is None:
+        return
+    scene = load_scene(grid_scene(rows, robots, HORIZON), "<grid>")
+    result = api.plan(scene, minimize="makespan,length")
+    assert result.status == "sat", (rows, robots)
+    fewest = least_moves(rows, robots, best)
+    assert (result.makespan, result.minimize.length.value) == (best, fewest), (rows, robots)
+    total = sum(
+        api.Result(status="sat", solver="", logic=None, path=list(p.path)).length for p in result.robots
+    )
+    assert total == fewest
+    assert not plan_violations(scene, [(p.path, p.times) for p in result.robots])
+    if fewest > sum(abs(a - c) + abs(b - d) for (a, b), (c, d) in robots):
+        assert result.minimize.length.proof == f"unsat with total length <= {fewest - 1}, makespan {best}"
 
 
 def test_the_fewest_segments_in_all_are_proved() -> None:

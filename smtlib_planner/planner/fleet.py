@@ -162,6 +162,7 @@ class Asker:
         self.job: Job | None = None
         self.rounds = 0
         self.added: set[tuple[int, int, int, int]] = set()
+        self.limits: set[str] = set()  # the activation literals declared (each limit once)
         self.loaded: dict[int, set[int]] = {}  # per robot, the obstacles in the formula (lazy)
         self.compile = 0.0
         self.solve = 0.0
@@ -188,7 +189,9 @@ class Asker:
             return self._fresh(bound)
         job = self._started()
         limits = self._limits(job, bound, total, segments)
-        bools, nodes, assume = list(limits), list(limits.values()), list(limits)
+        new = {name: node for name, node in limits.items() if name not in self.limits}
+        self.limits.update(new)  # a limit asked again (a later goal's) is assumed, not declared again
+        bools, nodes, assume = list(new), list(new.values()), list(limits)
         while True:
             self.rounds += 1
             answer = self._ask(bools, nodes, assume)
@@ -319,7 +322,7 @@ def solve_fleet(
     with closing(Asker(asked, adapter, lazy, options.timeout, counts)) as ask:
         bound = scene.max_makespan
         if options.minimize:
-            status, raw, report = _least(scene, ask, options.minimize[0], bound)
+            status, raw, report = _least(scene, ask, options.minimize, bound)
         else:
             (status, raw), report = ask(bound), None
     if status not in ("sat", "unsat"):
@@ -350,11 +353,6 @@ def _refuse(options: PlanOptions, adapter: Adapter | None) -> None:
     for name, given in (("explain", options.explain), ("smooth", options.smooth)):
         if given:
             raise OptionError("{} is for one robot; a scene with robots does not take it", name)
-    if len(options.minimize) > 1:
-        raise OptionError(
-            "{} takes one of makespan, length or segments (all robots' summed) for a scene with robots",
-            "minimize",
-        )
     if options.encoding not in ("auto", "shared"):
         raise OptionError("{} a scene with robots takes the shared encoding", "encoding")
 
@@ -380,40 +378,46 @@ def lower_bound(scene: Scene) -> Num:
 
 
 def _least(
-    scene: Scene, ask: Asker, goal: str, bound: Num | None
+    scene: Scene, ask: Asker, goals: tuple[str, ...], bound: Num | None
 ) -> tuple[str, Raw | None, Minimized | None]:
-    """The least makespan, the least sum of the robots' lengths, or the fewest segments
-    in all (within the makespan `bound`), by bisection on integers between a lower bound
-    and the first plan's (module doc)."""
+    """The least makespan, the least sum of the robots' lengths, or the fewest segments in
+    all (within the makespan `bound`), each by bisection on integers between a lower bound
+    and the best plan's (module doc); with several goals, in their order, each kept at its
+    least while the next is minimised (lexicographic)."""
     if scene.domain != "int":
-        raise OptionError(f"{{}} {goal} needs a scene with domain int (integer times)", "minimize")
+        raise OptionError(f"{{}} {goals[0]} needs a scene with domain int (integer times)", "minimize")
     t0 = time.perf_counter()
     status, best = ask(bound)
-    solves = 1
     if best is None:
         return status, None, None
-    low, what = _lower(scene, goal)
-    high = _measure(goal, best)
-    named = {"makespan": "makespan", "length": "total length", "segments": "segments in all"}[goal]
-    while low < high:
-        middle = (low + high) // 2
-        say(f"the least {named}: at least {low}, at most {high}; asking {middle}")
-        if goal == "makespan":
-            status, raw = ask(middle)
-        elif goal == "length":
-            status, raw = ask(bound, total=middle)
-        else:
-            status, raw = ask(bound, segments=middle)
-        solves += 1
-        if status == "sat" and raw is not None:
-            best, high = raw, _measure(goal, raw)
-        elif status == "unsat":
-            low, what = middle + 1, f"unsat with {named} <= {middle}"
-        else:
-            raise SolverError(f"solver {ask.name} answered {status!r}")
+    limits: dict[str, Num | None] = {"makespan": bound, "length": None, "segments": None}
+    entries: list[tuple[str, Goal]] = []
+    kept = ""  # the goals already at their least, for the proofs of the next
+    for goal in goals:
+        solves = 1 if not entries else 0
+        low, what = _lower(scene, goal)
+        high = _measure(goal, best)
+        named = {"makespan": "makespan", "length": "total length", "segments": "segments in all"}[goal]
+        while low < high:
+            middle = (low + high) // 2
+            say(f"the least {named}: at least {low}, at most {high}; asking {middle}")
+            asked = {**limits, goal: middle}
+            segments = asked["segments"]
+            status, raw = ask(
+                asked["makespan"], total=asked["length"], segments=None if segments is None else int(segments)
+            )
+            solves += 1
+            if status == "sat" and raw is not None:
+                best, high = raw, _measure(goal, raw)
+            elif status == "unsat":
+                low, what = middle + 1, f"unsat with {named} <= {middle}{kept}"
+            else:
+                raise SolverError(f"solver {ask.name} answered {status!r}")
+        limits[goal] = high
+        kept += f", {named} {high}"
+        entries.append((goal, Goal(high, solves, what)))
     seconds = round(time.perf_counter() - t0, 6)
-    report = Minimized(((goal, Goal(high, solves, what)),), seconds, "incremental" if ask.form else "fresh")
-    return "sat", best, report
+    return "sat", best, Minimized(tuple(entries), seconds, "incremental" if ask.form else "fresh")
 
 
 def _lower(scene: Scene, goal: str) -> tuple[int, str]:
