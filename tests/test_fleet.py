@@ -157,6 +157,30 @@ def test_a_swap_in_a_corridor_needs_the_bay() -> None:
         assert api.plan(without, strategy=strategy).status == "unsat"
 
 
+def test_every_solver_plans_the_swap_and_they_must_agree(monkeypatch: pytest.MonkeyPatch) -> None:
+    """--solver all: each installed SMT solver plans the scene (each plan checked); the
+    statuses agree (sat with the bay, unsat without), or it is a solver failure."""
+    from smtlib_planner.errors import SolverError
+    from smtlib_planner.planner import fleet as planner
+
+    with_bay = load_scene(SWAP.format(name="bay", right=4), "<bay>")
+    result = api.plan(with_bay, solver="all")
+    assert result.status == "sat" and set(result.agreement.values()) == {"sat"}
+    assert {"yices", "z3"} <= set(result.agreement)
+    assert not plan_violations(with_bay, [(p.path, p.times) for p in result.robots])
+    without = load_scene(SWAP.format(name="no bay", right=3), "<no bay>")
+    assert set(api.plan(without, solver="all").agreement.values()) == {"unsat"}
+    solve = planner.solve_fleet
+
+    def lying(scene, options, adapter, started=None):  # z3 says unsat where the others plan
+        result = solve(scene, options, adapter, started)
+        return result._replace(status="unsat", robots=None) if adapter.name == "z3" else result
+
+    monkeypatch.setattr(planner, "solve_fleet", lying)
+    with pytest.raises(SolverError, match="solvers disagree: yices sat, z3 unsat"):
+        planner._every_solver(with_bay, planner.PlanOptions())
+
+
 def test_a_crossroads_is_crossed_in_turn() -> None:
     rows = ["#.#", "...", "#.#"]
     robots = [((0, 1), (2, 1)), ((1, 0), (1, 2))]

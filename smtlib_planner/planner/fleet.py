@@ -289,11 +289,12 @@ class Asker:
 def solve_fleet(
     scene: Scene, options: PlanOptions, adapter: Adapter | None, started: float | None = None
 ) -> Result:
-    """The joint plan of a scene with robots, checked (module doc); `adapter` None (every
-    solver) is not offered yet."""
+    """The joint plan of a scene with robots, checked (module doc); `adapter` None: every
+    installed SMT solver plans it, and their answers must agree (`_every_solver`)."""
     timings = Timings(started)
     _refuse(options, adapter)
-    assert adapter is not None
+    if adapter is None:
+        return _every_solver(scene, options).timed(total=timings.since())
     if options.max_makespan is not None:  # the flag's bound, as the scene's (its scale counted)
         if scene.domain == "int" and Fraction(options.max_makespan).denominator != 1:
             raise OptionError(
@@ -340,13 +341,26 @@ def solve_fleet(
     return result.timed(total=timings.since())
 
 
+def _every_solver(scene: Scene, options: PlanOptions) -> Result:
+    """`--solver all`: each installed SMT solver plans the scene on its own (every plan
+    checked); their statuses must agree, or it is a solver failure.  The first solver's
+    plan is the result, with `agreement`.  (`--minimize` takes one solver.)"""
+    from types import MappingProxyType
+
+    from ..solvers.registry import installed
+
+    results = {a.name: solve_fleet(scene, options, a) for a in installed() if a.uses_smt}
+    if not results:
+        raise SolverError("no SMT solver is installed")
+    statuses = {name: r.status for name, r in results.items()}
+    if len(set(statuses.values())) > 1:
+        raise SolverError("solvers disagree: " + ", ".join(f"{n} {s}" for n, s in statuses.items()))
+    return next(iter(results.values()))._replace(agreement=MappingProxyType(statuses))
+
+
 def _refuse(options: PlanOptions, adapter: Adapter | None) -> None:
     """What a scene with robots does not take (yet), as option errors."""
-    if adapter is None:
-        raise OptionError(
-            "{} all compares one robot's answers; a scene with robots takes one solver", "solver"
-        )
-    if not adapter.uses_smt:
+    if adapter is not None and not adapter.uses_smt:
         raise OptionError(
             f"{{}} {adapter.name} plans one robot; a scene with robots needs an SMT solver", "solver"
         )
