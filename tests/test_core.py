@@ -97,7 +97,8 @@ def test_the_command_line_and_the_api_give_one_result(
         ),
         pytest.param(
             {"minimize": "turns"},
-            "minimize: 'turns' must be segments, length, segments,length or (robots) makespan",
+            "minimize: 'turns' must be segments, length or (robots) makespan, or several of them "
+            "(each once, comma-separated)",
             ["--minimize", "turns"],
             "--minimize: 'turns' must be",
             id="goal",

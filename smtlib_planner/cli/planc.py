@@ -89,8 +89,9 @@ def _solve_arguments(group: argparse._ArgumentGroup) -> list[argparse.Action]:
             "--minimize",
             metavar="GOALS",
             help="segments (fewest, within N), length (shortest, within N) or segments,length; "
-            "makespan (a scene with robots: the least time the last robot arrives); "
-            "the result proves the optimum with an unsat answer just below it",
+            "makespan (a scene with robots: the least time the last robot arrives; its goals may "
+            "come in any order, makespan,length: the shortest of the fastest); the result proves "
+            "each optimum with an unsat answer just below it",
         ),
         add(
             "--ompl-path",

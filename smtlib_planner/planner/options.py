@@ -30,7 +30,9 @@ def goals_of(minimize: str | Sequence[str] | None) -> tuple[str, ...]:
     goals = [g.strip() for g in minimize.split(",")] if isinstance(minimize, str) else list(minimize)
     if any(g not in GOALS for g in goals) or len(set(goals)) != len(goals) or not goals:
         raise OptionError(
-            f"{{}}: {minimize!r} must be segments, length, segments,length or (robots) makespan", "minimize"
+            f"{{}}: {minimize!r} must be segments, length or (robots) makespan, or several of them "
+            "(each once, comma-separated)",
+            "minimize",
         )
     return tuple(goals)
 
