@@ -105,8 +105,9 @@ def test_shortest_length_is_exact(scene: Scene, mode: str) -> None:
 def test_goals() -> None:
     assert goals_of("segments,length") == ("segments", "length") == goals_of(["segments", "length"])
     assert goals_of(None) == ()
+    wanted = r"minimize: .* must be segments, length or \(robots\) makespan, or several"
     for bad in ("speed", "length,length", ""):
-        with pytest.raises(UsageError, match=r"minimize: .* must be segments, length, segments,length or"):
+        with pytest.raises(UsageError, match=wanted):
             goals_of(bad)
 
 
