@@ -149,9 +149,9 @@ class Printer:
     def clear_pieces(self, n: Node, prefix: str, suffix: str, per: int) -> Iterator[tuple[str, int]]:
         """A `clears` (or `clears1`) node's texts, `per` zones' lines (joined by newlines)
         at a time, with their count.  A zone table's constants are formatted once, into
-        one flat tuple when no face of a zone is at 0 (the usual case): then `per` lines
-        take a single `%` on a template repeated `per` times, no Python work per zone
-        (`benchmarks/throughput.py`)."""
+        one flat tuple: `per` lines take a single `%` on a template repeated `per` times,
+        no Python work per zone, except for the zones with a face at 0 (their own
+        templates; `benchmarks/suite/bench_emit.py` times it)."""
         if n[0] == "clears1":
             yield from _joined(self._pinned_lines(n, prefix, suffix), per)
             return
@@ -166,13 +166,8 @@ class Printer:
         width = 4 * len(a)  # constants per line: both bounds per axis, each twice
         count = len(flat) // width
         block = "\n".join([line] * per)
-        if not special:
-            for at in range(0, count, per):
-                k = min(per, count - at)
-                yield ("\n".join([line] * k) if k < per else block) % flat[at * width : (at + k) * width], k
-            return
-        # the zones with a bound at 0 print by their own templates; the runs between
-        # them take one `%` each, as above
+        # `per` lines take one `%` on the template repeated; a zone with a bound at 0
+        # prints by its own template, and the runs between such zones one `%` each
         templates: dict[tuple[bool, ...], str] = {}
         marks = sorted(special)
         for at in range(0, count, per):
