@@ -31,6 +31,10 @@ def solve(
         from .fleet import solve_fleet
 
         return solve_fleet(scene, options, adapter, started)
+    if scene.poses:
+        from .turning import solve_turning
+
+        return solve_turning(scene, options, adapter, started)
     timings = Timings(started)
     plan = options.resolve(scene, adapter)
     if adapter is None:

@@ -68,6 +68,11 @@ class _Fields(NamedTuple):
     scene: Scene | None = None  # what was planned (not printed): `path_world`, `cover`, `plot`
     robots: tuple[RobotPlan, ...] | None = None  # a scene with robots: each one's plan
     pairs: Pairs | None = None  # the lazy strategy of a scene with robots
+    # a robot that turns (`poses:`): each segment's pose, its rotation (a unit quaternion
+    # [w, x, y, z], when the poses have them) and the scene's rotation set
+    poses: tuple[int, ...] | None = None
+    rotations: tuple[Point, ...] | None = None
+    rotation_set: str | None = None
 
 
 class Result(_Fields):
@@ -155,6 +160,12 @@ class Result(_Fields):
                 out["path_world"] = [[json_number(v) for v in frame.world(p)] for p in self.path]
             out["segments"] = len(self.path) - 1
             out["length"] = json_number(length(self.path))
+        if self.poses is not None:
+            out["poses"] = list(self.poses)
+            if self.rotations is not None:
+                out["rotations"] = [[json_number(v) for v in q] for q in self.rotations]
+            if self.rotation_set is not None:
+                out["rotation_set"] = self.rotation_set
         if self.robots is not None:
             frame = None if self.scene is None else self.scene.frame
             out["robots"] = [plan.to_dict(exact, frame) for plan in self.robots]
@@ -185,6 +196,12 @@ class Result(_Fields):
             from .reports import RobotPlan
 
             reports["robots"] = tuple(RobotPlan.from_dict(plan) for plan in data["robots"])
+        if data.get("poses") is not None:
+            reports["poses"] = tuple(int(p) for p in data["poses"])
+            if data.get("rotations") is not None:
+                reports["rotations"] = tuple(tuple(exact(Fraction(str(v))) for v in q) for q in data["rotations"])
+            if data.get("rotation_set") is not None:
+                reports["rotation_set"] = str(data["rotation_set"])
         exact_given = "path_exact" in data or any("path_exact" in p for p in data.get("robots") or ())
         domain = "real" if exact_given else "int" if scene is None else scene.domain
         return cls(

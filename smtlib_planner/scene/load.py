@@ -9,13 +9,16 @@ from typing import Any, NamedTuple
 from ..errors import SceneError, SceneProblem
 from ..numbers import Num
 from .compose import YNode, compose, from_value, int_box
-from .model import Box, Domain, Frame, Point, Robot, Scene
+from .model import Box, Domain, Frame, Point, Pose, Robot, Scene, Turn
 from .reader import Reader, parse_number
 
 KEYS = (
     "name", "space", "start", "goal", "obstacles", "clearance", "segments", "max_length", "domain", "frame",
-    "cover", "robots", "max_makespan", "orientation",
+    "cover", "robots", "max_makespan", "orientation", "poses", "turns", "goal_pose", "rotation_set",
 )  # fmt: skip
+POSE_KEYS = ("rotation", "obstacles")
+TURN_KEYS = ("between", "obstacles")
+MAX_POSES = 1000
 FRAME_KEYS = ("origin", "step", "y_axis")
 Y_AXES = ("up", "down")
 COVERS = ("conservative",)
@@ -55,9 +58,21 @@ def checked(scene: Scene, **changes: Any) -> Scene:
     file would be: a `Scene` built in code gets the same checks as one read from YAML."""
     fields = {key: value for key, value in scene._asdict().items() if key in KEYS}
     fields["obstacles"] = list(scene.obstacles)
-    for key in ("frame", "cover", "max_makespan", "orientation"):
+    for key in ("frame", "cover", "max_makespan", "orientation", "goal_pose", "rotation_set"):
         if fields[key] is None:
             del fields[key]
+    if scene.poses:
+        fields["poses"] = [
+            {**({"rotation": p.rotation} if p.rotation is not None else {}),
+             **({"obstacles": [_obstacle_value(b) for b in p.obstacles]} if i else {})}
+            for i, p in enumerate(scene.poses)
+        ]  # fmt: skip
+        fields["turns"] = [
+            {"between": list(t.between), "obstacles": [_obstacle_value(b) for b in t.obstacles]}
+            for t in scene.turns
+        ]
+    else:
+        del fields["poses"], fields["turns"]
     if scene.frame is not None:
         fields["frame"] = scene.frame._asdict()
     if fields["segments"] == 0:  # a Scene built in code without N: missing, unless given now
@@ -121,6 +136,9 @@ def _scene(root: YNode, source: str, overrides: Mapping[str, str] | None) -> Sce
             r.fail(fields["max_makespan"], "max_makespan", "is for a scene with robots (robots:)")
         elif max_makespan is not None and max_makespan < 0:
             r.fail(fields["max_makespan"], "max_makespan", f"must be >= 0, got {max_makespan}")
+    turning = _turning(r, fields, integer, space, tuple(obstacles))
+    if turning[0] and several:
+        r.fail(fields["poses"], "poses", "is for one robot that turns, not a scene with robots")
     if "segments" in (overrides or {}):  # --segments N: every robot's N
         robots = tuple(robot._replace(segments=0) for robot in robots)
     error = r.error()
@@ -145,25 +163,114 @@ def _scene(root: YNode, source: str, overrides: Mapping[str, str] | None) -> Sce
         robots=robots,
         max_makespan=max_makespan,
         orientation=orientation,
+        poses=turning[0],
+        turns=turning[1],
+        goal_pose=turning[2],
+        rotation_set=turning[3],
     )
 
 
-def _orientation(r: Reader, node: YNode, space: Point | None) -> Point | None:
-    """A 3D robot's orientation: a unit quaternion [w, x, y, z] (to 1e-6)."""
-    if not r.check_tag(node, "orientation"):
+def _turning(
+    r: Reader, fields: dict[str, YNode], integer: bool, space: Point | None, obstacles: tuple[Box, ...]
+) -> tuple[tuple[Pose, ...], tuple[Turn, ...], int | None, str | None]:
+    """A robot that turns: `poses:` (pose 0 the start's, with the scene's obstacles),
+    `turns:` (pairs of poses, each once, with the obstacles of the turn), `goal_pose` and
+    `rotation_set`; the last three only with `poses`."""
+    dim = len(space) if space else None
+    if "poses" not in fields:
+        for key in ("turns", "goal_pose", "rotation_set"):
+            if key in fields:
+                r.fail(fields[key], key, "is for a robot that turns (poses:)")
+        return (), (), None, None
+    node = fields["poses"]
+    if not r.check_tag(node, "poses"):
+        return (), (), None, None
+    if node.kind != "seq" or not node.value:
+        r.fail(node, "poses", "must be a list of poses {rotation, obstacles}, at least one")
+        return (), (), None, None
+    if len(node.value) > MAX_POSES:
+        r.fail(node, "poses", f"at most {MAX_POSES} poses, got {len(node.value)}")
+        return (), (), None, None
+    poses = []
+    for i, item in enumerate(node.value):
+        field = f"poses[{i}]"
+        if not r.check_tag(item, field):
+            continue
+        if item.kind != "map":
+            r.fail(item, field, "must be a mapping {rotation, obstacles}")
+            continue
+        own = r.mapping(item, field, POSE_KEYS)
+        rotation = _orientation(r, own["rotation"], space, f"{field}.rotation") if "rotation" in own else None
+        boxes = obstacles
+        if i == 0 and "obstacles" in own:
+            r.fail(own["obstacles"], f"{field}.obstacles", "pose 0 is the start's: its obstacles are the scene's")
+        elif i:
+            boxes = tuple(_obstacles(r, own.get("obstacles"), integer, dim, f"{field}.obstacles"))
+        poses.append(Pose(rotation, boxes, item.line))
+    turns = _turns(r, fields.get("turns"), integer, dim, len(node.value))
+    goal_pose = None
+    if "goal_pose" in fields:
+        value = r.number(fields["goal_pose"], "goal_pose", True)
+        if value is not None and not 0 <= value < len(node.value):
+            r.fail(fields["goal_pose"], "goal_pose", f"must name a pose, 0 to {len(node.value) - 1}, got {value}")
+        goal_pose = None if value is None else int(value)
+    name = r.text(fields["rotation_set"], "rotation_set") if "rotation_set" in fields else None
+    return tuple(poses), turns, goal_pose, name
+
+
+def _turns(r: Reader, node: YNode | None, integer: bool, dim: int | None, count: int) -> tuple[Turn, ...]:
+    if node is None or not r.check_tag(node, "turns"):
+        return ()
+    if node.kind != "seq":
+        r.fail(node, "turns", "must be a list of turns {between: [i, j], obstacles}")
+        return ()
+    out: list[Turn] = []
+    seen: dict[frozenset[int], int] = {}
+    for i, item in enumerate(node.value):
+        field = f"turns[{i}]"
+        if not r.check_tag(item, field):
+            continue
+        if item.kind != "map":
+            r.fail(item, field, "must be a mapping {between: [i, j], obstacles}")
+            continue
+        own = r.mapping(item, field, TURN_KEYS)
+        if "between" not in own:
+            r.fail(item, f"{field}.between", "missing (required)")
+            continue
+        pair = r.vector(own["between"], f"{field}.between", True, 2)
+        if pair is None:
+            continue
+        a, b = int(pair[0]), int(pair[1])
+        if a == b or not (0 <= a < count and 0 <= b < count):
+            r.fail(own["between"], f"{field}.between", f"must name two poses, 0 to {count - 1}, got [{a}, {b}]")
+            continue
+        key = frozenset((a, b))
+        if key in seen:
+            r.fail(own["between"], f"{field}.between", f"turns[{seen[key]}] gives this turn too")
+            continue
+        seen[key] = i
+        boxes = tuple(_obstacles(r, own.get("obstacles"), integer, dim, f"{field}.obstacles"))
+        out.append(Turn((a, b), boxes, item.line))
+    return tuple(out)
+
+
+def _orientation(r: Reader, node: YNode, space: Point | None, field: str = "orientation") -> Point | None:
+    """A robot's orientation: a unit quaternion [w, x, y, z] (to 1e-6); `orientation` is
+    3D only, a pose's rotation may turn a planar robot too (about z)."""
+    if not r.check_tag(node, field):
         return None
     if node.kind != "seq" or len(node.value) != 4:
-        r.fail(node, "orientation", "must be a unit quaternion [w, x, y, z]")
+        r.fail(node, field, "must be a unit quaternion [w, x, y, z]")
         return None
-    values = [r.number(item, f"orientation[{i}]", False) for i, item in enumerate(node.value)]
+    values = [r.number(item, f"{field}[{i}]", False) for i, item in enumerate(node.value)]
     if any(v is None for v in values):
         return None
     quaternion = tuple(v for v in values if v is not None)
-    if space is not None and len(space) != 3:
-        r.fail(node, "orientation", "is for a 3D scene (the robot's turn in space)")
+    if field == "orientation" and space is not None and len(space) != 3:
+        r.fail(node, field, "is for a 3D scene (the robot's turn in space)")
         return None
     if abs(sum(float(v) ** 2 for v in quaternion) - 1) > 1e-6:
-        r.fail(node, "orientation", f"must be a unit quaternion, got {[str(v) for v in quaternion]}")
+        r.fail(node, field, f"must be a unit quaternion, got {[str(v) for v in quaternion]}")
         return None
     return quaternion
 
@@ -322,15 +429,17 @@ def _end(
     return point
 
 
-def _obstacles(r: Reader, node: YNode | None, integer: bool, dim: int | None) -> list[Box]:
-    if node is None or not r.check_tag(node, "obstacles"):
+def _obstacles(
+    r: Reader, node: YNode | None, integer: bool, dim: int | None, field: str = "obstacles"
+) -> list[Box]:
+    if node is None or not r.check_tag(node, field):
         return []
     if node.kind != "seq":
-        r.fail(node, "obstacles", "must be a list")
+        r.fail(node, field, "must be a list")
         return []
     if dim is None:
         return []
-    boxes = (_obstacle(r, item, f"obstacles[{i}]", integer, dim) for i, item in enumerate(node.value))
+    boxes = (_obstacle(r, item, f"{field}[{i}]", integer, dim) for i, item in enumerate(node.value))
     return [box for box in boxes if box is not None]
 
 

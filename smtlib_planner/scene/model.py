@@ -49,6 +49,26 @@ class Robot(NamedTuple):
     line: int = 0
 
 
+class Pose(NamedTuple):
+    """One orientation of a robot that turns (`../shared/CONTRACT.md`, "Importing meshes"):
+    its rotation, a unit quaternion [w, x, y, z] in the world frame (None: not given, an
+    abstract pose), and the obstacles a segment in this pose keeps clear of (pose 0's are
+    the scene's `obstacles`: the start orientation)."""
+
+    rotation: Point | None
+    obstacles: tuple[Box, ...]
+    line: int = 0
+
+
+class Turn(NamedTuple):
+    """A turn the robot may make in place, at a waypoint, between poses `between` (either
+    way): the waypoint keeps clear of `obstacles` (the turn's swept robot, covered)."""
+
+    between: tuple[int, int]
+    obstacles: tuple[Box, ...]
+    line: int = 0
+
+
 class Frame(NamedTuple):
     """World coordinates of a scene: world = origin + step * coordinate, per axis (a
     negative step flips the axis).  Exact numbers, as read.  `y_axis` is how a picture
@@ -103,6 +123,12 @@ class Scene(NamedTuple):
     robots: tuple[Robot, ...] = ()
     max_makespan: Num | None = None  # with robots: every robot at its goal by then
     orientation: Point | None = None  # 3D: the robot's orientation, a unit quaternion [w, x, y, z]
+    # a robot that turns: its poses (pose 0, the start's, has `obstacles`), the turns between
+    # them, the pose it must end in (None: any) and the set's name (`yaw:4`, `cube`)
+    poses: tuple[Pose, ...] = ()
+    turns: tuple[Turn, ...] = ()
+    goal_pose: int | None = None
+    rotation_set: str | None = None
 
     @property
     def dim(self) -> int:
@@ -132,6 +158,9 @@ class Scene(NamedTuple):
                 numbers += robot.size
         for box in self.obstacles:
             numbers += [*box.lo, *box.hi]
+        for part in (*self.poses[1:], *self.turns):
+            for box in part.obstacles:
+                numbers += [*box.lo, *box.hi]
         # ints need no Fraction (which costs a second on 100,000 boxes)
         return math.lcm(1, *{v.denominator for v in numbers if not isinstance(v, int)})
 
@@ -189,7 +218,43 @@ class Scene(NamedTuple):
             lines.append(f"cover: {scene.cover}")
         if scene.orientation is not None:
             lines.append(f"orientation: {vec(scene.orientation)}")
+        if scene.poses:
+            lines += _turning_yaml(scene, vec)
         return "\n".join(lines) + "\n"
+
+
+def _turning_yaml(scene: Scene, vec: Callable[[Sequence[Num]], str]) -> list[str]:
+    """The `poses:`, `turns:`, `goal_pose` and `rotation_set` lines of a robot that turns."""
+
+    def boxes(items: tuple[Box, ...], indent: str) -> list[str]:
+        if not items:
+            return [f"{indent}obstacles: []"]
+        out = [f"{indent}obstacles:"]
+        for box in map(_as_box, items):
+            named = f", name: {_quote(box.name)}" if box.name else ""
+            out.append(f"{indent}  - {{lo: {vec(box.lo)}, hi: {vec(box.hi)}{named}}}")
+        return out
+
+    lines = []
+    if scene.rotation_set is not None:
+        lines.append(f"rotation_set: {_quote(scene.rotation_set)}")
+    lines.append("poses:")
+    for i, pose in enumerate(scene.poses):
+        rotation = f"rotation: {vec(pose.rotation)}" if pose.rotation is not None else ""
+        if i == 0:  # its obstacles are the scene's
+            lines.append(f"  - {{{rotation}}}")
+            continue
+        lines.append(f"  - {rotation}" if rotation else "  - obstacles: []" if not pose.obstacles else "  -")
+        if rotation or pose.obstacles:
+            lines += boxes(pose.obstacles, "    ")
+    if scene.turns:
+        lines.append("turns:")
+        for turn in scene.turns:
+            lines.append(f"  - between: [{turn.between[0]}, {turn.between[1]}]")
+            lines += boxes(turn.obstacles, "    ")
+    if scene.goal_pose is not None:
+        lines.append(f"goal_pose: {scene.goal_pose}")
+    return lines
 
 
 def _as_box(box: Any) -> Box:

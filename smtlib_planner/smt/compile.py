@@ -34,14 +34,29 @@ def _fleet() -> ModuleType:
     return fleet
 
 
+def _whole(scene: Scene) -> Problem:
+    """The formula of a scene with robots or with poses, built whole."""
+    if scene.robots:
+        return _fleet().encode_fleet(scene)
+    from .turning import encode_turning
+
+    return encode_turning(scene)
+
+
 def build(scene: Scene, options: EncodeOptions = SHARED) -> Problem:
-    """The formula of `scene` (one robot: `encode.encode`; robots: `fleet.encode_fleet`)."""
+    """The formula of `scene` (one robot: `encode.encode`; robots: `fleet.encode_fleet`; a
+    robot that turns: `turning.encode_turning`)."""
     with no_gc():
-        return _fleet().encode_fleet(scene) if scene.robots else encode(scene, options)
+        return _whole(scene) if scene.robots or scene.poses else encode(scene, options)
 
 
 def header(scene: Scene, options: EncodeOptions = SHARED) -> list[str]:
-    """The script's header comment lines (`encode.describe`, `fleet.describe_fleet`)."""
+    """The script's header comment lines (`encode.describe`, `fleet.describe_fleet`,
+    `turning.describe_turning`)."""
+    if scene.poses:
+        from .turning import describe_turning
+
+        return describe_turning(scene)
     return _fleet().describe_fleet(scene) if scene.robots else describe(scene, options)
 
 
@@ -49,10 +64,10 @@ def stream(
     scene: Scene, options: EncodeOptions = SHARED, keep: bool = True
 ) -> tuple[Problem, Iterator[tuple[str, Node]]]:
     """`encode.encode_stream`; a scene with robots is built whole (its pairs of two robots'
-    pieces outnumber its obstacles), then handed out the same way."""
-    if not scene.robots:
+    pieces outnumber its obstacles), and so is one with poses, then handed out the same way."""
+    if not scene.robots and not scene.poses:
         return encode_stream(scene, options, keep)
-    problem = _fleet().encode_fleet(scene)
+    problem = _whole(scene)
     items = problem.assertions
     if not keep:
         return problem, iter(items)

@@ -444,11 +444,13 @@ def _assert_lines(
         if lab != label:
             chunk.append(f"; formula ({lab})")
             label = lab
-        if node[0] in ("clears", "clears1"):  # a line per zone, `chunk_size` lines a write
+        guard = guarded(printer, node)
+        if guard is not None:  # a line per zone, `chunk_size` lines a write
             if chunk:
                 write("\n".join(chunk) + "\n")
                 chunk = []
-            for piece, _ in printer.clear_pieces(node, "(assert ", ")", chunk_size):
+            table, prefix, suffix = guard
+            for piece, _ in printer.clear_pieces(table, "(assert " + prefix, suffix + ")", chunk_size):
                 write(piece + "\n")
             printer.trim()
             continue
@@ -521,6 +523,19 @@ def incremental_checks(
     return "\n".join(lines) + "\n"
 
 
+def guarded(printer: Printer, node: Node) -> tuple[Node, str, str] | None:
+    """A zone table's node as (table, prefix, suffix) of its lines: a `clears` or
+    `clears1` node as it is, or ``(or g1 ... gk TABLE)`` (a zone table under the
+    literals of a turning robot's pose, `smt.turning`) with each line ``(or g1 ... gk
+    LINE)``, which is the same formula; None for any other node."""
+    tag = node[0]
+    if tag in ("clears", "clears1"):
+        return node, "", ""
+    if tag == "or" and len(node) > 2 and node[-1][0] in ("clears", "clears1"):
+        return node[-1], "(or " + " ".join([printer(g) for g in node[1:-1]]) + " ", ")"
+    return None
+
+
 def conjunction(problem: Problem, per: int | None = None) -> list[str]:
     """Every assertion as terms that solvers reading terms parse: one (and ...) when
     `per` is None, else terms of at most `per` assertions or zones' formula (5) each, so
@@ -531,8 +546,10 @@ def conjunction(problem: Problem, per: int | None = None) -> list[str]:
     parts: list[str] = []
     small: list[str] = []
     for _, node in problem.assertions:
-        if node[0] in ("clears", "clears1"):  # a zone table: `per` zones a term
-            parts += ["(and " + text + ")" for text, _ in printer.clear_pieces(node, "", "", per)]
+        guard = guarded(printer, node)
+        if guard is not None:  # a zone table: `per` zones a term
+            table, prefix, suffix = guard
+            parts += ["(and " + text + ")" for text, _ in printer.clear_pieces(table, prefix, suffix, per)]
         else:
             small.append(printer(node))
     parts += ["(and " + " ".join(small[i : i + per]) + ")" for i in range(0, len(small), per)]

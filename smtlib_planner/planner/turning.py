@@ -1,0 +1,206 @@
+"""Plans for a robot that turns (`poses:`): `core.solve` hands such scenes here.
+
+1. The presolve: the start in pose 0's zones, or the goal in the zones of every pose it
+   may end in, is unsat with the reason.
+2. One question to the solver: the formula of `smt.turning` (every pose's obstacles,
+   every turn) at the scene's N.
+3. The plan (waypoints and a pose per segment) is tidied (segments of length 0 that turn
+   nowhere dropped, runs in one pose and direction joined) and checked by
+   `turning_violations`, which shares nothing with the encoder: each segment against its
+   pose's boxes, each turn against its list and its boxes, by `path.hits`.
+"""
+
+from __future__ import annotations
+
+import itertools
+import time
+from fractions import Fraction
+from typing import Any
+
+from ..errors import OptionError, SolverError
+from ..numbers import Num, exact, show_point
+from ..progress import say
+from ..scene.model import Box, Point, Scene
+from ..smt.encode import EncodeOptions, declared_logic
+from ..smt.turning import encode_turning
+from ..solvers.base import Adapter, Job
+from .options import PlanOptions
+from .path import hits, length
+from .runner import PRESOLVE, Result
+from .timings import Timings
+
+Plan = tuple[list[Point], list[int]]  # waypoints, and one pose per segment
+
+
+def _zones(scene: Scene, boxes: tuple[Box, ...]) -> list[tuple[Point, Point]]:
+    return [box.zone(scene.clearance) for box in boxes]
+
+
+def pose_boxes(scene: Scene, pose: int) -> tuple[Box, ...]:
+    """The obstacles of `pose` (pose 0's are the scene's)."""
+    return scene.obstacles if pose == 0 else scene.poses[pose].obstacles
+
+
+def turn_boxes(scene: Scene) -> dict[tuple[int, int], tuple[Box, ...]]:
+    """Each turn's obstacles, both ways round."""
+    out = {}
+    for turn in scene.turns:
+        a, b = turn.between
+        out[(a, b)] = out[(b, a)] = turn.obstacles
+    return out
+
+
+def presolve(scene: Scene) -> str | None:
+    """Why no plan can exist before any solving, or None."""
+    if hits(scene.start, scene.start, _zones(scene, scene.obstacles)):
+        return f"the start {show_point(scene.start)} lies in a clearance zone of pose 0 (the start's)"
+    ends = range(len(scene.poses)) if scene.goal_pose is None else [scene.goal_pose]
+    if all(hits(scene.goal, scene.goal, _zones(scene, pose_boxes(scene, p))) for p in ends):
+        which = "of every pose" if scene.goal_pose is None else f"of pose {scene.goal_pose} (the goal's)"
+        return f"the goal {show_point(scene.goal)} lies in a clearance zone {which}"
+    return None
+
+
+def decoded(problem: Any, values: Any, count: int) -> Plan:
+    """The waypoints and each segment's pose of a model."""
+    origin, k = values[problem.origin], problem.scale
+    points = [tuple(exact(Fraction(values[v] - origin) / k) for v in vertex) for vertex in problem.vertices]
+    poses = []
+    for name in problem.poses:
+        value = Fraction(values[name] - origin)
+        if value.denominator != 1 or not 0 <= value < count:
+            raise SolverError(f"the model gives segment {name[1:]} the pose {value}, not one of 0..{count - 1}")
+        poses.append(int(value))
+    return points, poses
+
+
+def tidied(plan: Plan) -> Plan:
+    """The same motion in fewer segments: a segment of length 0 in the pose before it (or,
+    first, in pose 0) or after it is dropped; two segments in one pose that run on in one
+    direction are joined."""
+    points, poses = plan
+    segs = [(p, q, r) for (p, q), r in zip(itertools.pairwise(points), poses, strict=True)]
+    kept: list[tuple[Point, Point, int]] = []
+    for i, (p, q, r) in enumerate(segs):
+        before = kept[-1][2] if kept else 0
+        after = segs[i + 1][2] if i + 1 < len(segs) else None
+        if tuple(p) == tuple(q) and (r == before or r == after):
+            continue
+        if kept and kept[-1][2] == r and _on(kept[-1][0], kept[-1][1], q):
+            kept[-1] = (kept[-1][0], q, r)
+            continue
+        kept.append((p, q, r))
+    if not kept:  # start = goal in pose 0
+        return [points[0]], []
+    return [kept[0][0], *(q for _, q, _ in kept)], [r for _, _, r in kept]
+
+
+def _on(a: Point, b: Point, c: Point) -> bool:
+    """Whether a -> b -> c runs along one axis in one direction (a != b)."""
+    if tuple(a) == tuple(b):
+        return False
+    moved = [i for i in range(len(a)) if a[i] != b[i] or b[i] != c[i]]
+    return len(moved) == 1 and (b[moved[0]] - a[moved[0]]) * (c[moved[0]] - b[moved[0]]) >= 0
+
+
+def turning_violations(scene: Scene, plan: Plan) -> list[str]:
+    """Every way a plan breaks the scene (empty when it is a valid plan)."""
+    points, poses = plan
+    problems = []
+    if not points or tuple(points[0]) != tuple(scene.start) or tuple(points[-1]) != tuple(scene.goal):
+        return ["the plan does not run from the start to the goal"]
+    if len(poses) != len(points) - 1:
+        return [f"{len(poses)} poses for {len(points) - 1} segments"]
+    if len(poses) > scene.segments:
+        problems.append(f"{len(poses)} segments, more than N = {scene.segments}")
+    for p in points:
+        if any(not 0 <= v <= w for v, w in zip(p, scene.space, strict=True)):
+            problems.append(f"vertex {list(p)} lies outside the space")
+        if scene.domain == "int" and any(Fraction(v).denominator != 1 for v in p):
+            problems.append(f"vertex {list(p)} is not on the integer grid")
+    turns = turn_boxes(scene)
+    zones = {r: _zones(scene, pose_boxes(scene, r)) for r in set(poses) | {0}}
+    for i, ((p, q), r) in enumerate(zip(itertools.pairwise(points), poses, strict=True), 1):
+        if sum(a != b for a, b in zip(p, q, strict=True)) > 1:
+            problems.append(f"segment {i} {list(p)} -> {list(q)} is not axis-parallel")
+            continue
+        for j in hits(p, q, zones[r]):
+            label = pose_boxes(scene, r)[j].label(j)
+            problems.append(f"segment {i} {list(p)} -> {list(q)} in pose {r} enters the clearance of {label}")
+    if not poses and hits(scene.start, scene.start, zones[0]):
+        problems.append("the start lies in a clearance zone of pose 0")
+    ends = [0, *poses, *([] if scene.goal_pose is None else [scene.goal_pose])]
+    for i, (a, b) in enumerate(itertools.pairwise(ends)):  # turn i is at waypoint i
+        if a == b:
+            continue
+        point = points[i]
+        if (a, b) not in turns:
+            problems.append(f"the turn at {list(point)} from pose {a} to {b} is not one of the scene's turns")
+        elif hits(point, point, _zones(scene, turns[(a, b)])):
+            problems.append(f"the turn at {list(point)} from pose {a} to {b} meets its turn's obstacles")
+    if scene.max_length is not None and length(points) > scene.max_length:
+        problems.append(f"length {length(points)} exceeds L = {scene.max_length}")
+    return problems
+
+
+def _refuse(options: PlanOptions, adapter: Adapter | None) -> None:
+    """What a robot that turns does not take (yet), said before any work."""
+    if adapter is None:
+        raise OptionError("{} all is not there yet for a robot that turns: name one solver", "solver")
+    if not adapter.uses_smt:
+        raise OptionError(f"{{}} {adapter.name} plans translations only; a robot that turns takes an SMT solver", "solver")
+    for flag, given in (("minimize", options.minimize), ("explain", options.explain), ("smooth", options.smooth)):
+        if given:
+            raise OptionError(f"{{}} is not there yet for a robot that turns (poses:)", flag)
+    if options.strategy not in ("auto", "full"):
+        raise OptionError(f"{{}} {options.strategy}: a robot that turns is planned with the full formula", "strategy")
+
+
+def solve_turning(
+    scene: Scene, options: PlanOptions, adapter: Adapter | None, started: float | None = None
+) -> Result:
+    """The plan of a robot that turns, checked (module doc)."""
+    timings = Timings(started)
+    _refuse(options, adapter)
+    assert adapter is not None
+    logic = declared_logic(scene)
+    reason = presolve(scene) if options.presolve else None
+    if reason is not None:
+        result = Result("unsat", PRESOLVE, logic, reason=reason, presolve="blocked", domain=scene.domain)
+        return result._replace(scene=scene, rotation_set=scene.rotation_set).timed(
+            compile=0.0, solve=0.0, total=timings.since()
+        )
+    job = Job(scene, EncodeOptions("shared"))
+    t0 = time.perf_counter()
+    job._problem = encode_turning(scene)
+    job.compile_seconds = time.perf_counter() - t0
+    adapter.prepare(job)
+    say(f"asking {adapter.name}: N = {scene.segments}, {len(scene.poses)} poses, {len(scene.turns)} turns")
+    t1 = time.perf_counter()
+    answer = adapter.check(job, options.timeout)
+    solve = time.perf_counter() - t1
+    if answer.status not in ("sat", "unsat", "unknown"):
+        raise SolverError(f"solver {adapter.name} answered {answer.status!r}")
+    fields: dict[str, Any] = {}
+    if answer.status == "sat":
+        plan = decoded(job.problem, answer.values, len(scene.poses))
+        problems = turning_violations(scene, plan)
+        if problems:
+            adapter.discard()
+            raise SolverError(f"solver {adapter.name} returned a plan that fails the check: {problems[0]}")
+        plan = tidied(plan)
+        problems = turning_violations(scene, plan)
+        if problems:  # pragma: no cover - tidying keeps every check
+            raise AssertionError(f"tidying broke a valid plan: {problems[0]}")
+        fields["path"] = plan[0]
+        fields["poses"] = tuple(plan[1])
+        rotations = [scene.poses[r].rotation for r in plan[1]]
+        if all(q is not None for q in rotations):
+            fields["rotations"] = tuple(q for q in rotations if q is not None)
+    result = Result(
+        answer.status, adapter.name, logic, times={"compile": job.compile_seconds, "solve": solve},
+        domain=scene.domain, strategy="full", encoding="shared", scene=scene,
+        rotation_set=scene.rotation_set, **fields,
+    )  # fmt: skip
+    return result.timed(total=timings.since())
+
