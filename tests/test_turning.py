@@ -58,7 +58,7 @@ def shut(n: int) -> str:
 
 
 def inside(point: tuple[Fraction, ...], zones: list[tuple[tuple, tuple]]) -> bool:
-    return any(all(lo < v < hi for v, lo, hi in zip(point, zl, zh)) for zl, zh in zones)
+    return any(all(lo < v < hi for v, lo, hi in zip(point, zl, zh, strict=True)) for zl, zh in zones)
 
 
 def zones_of(boxes, d) -> list[tuple[tuple, tuple]]:
@@ -261,7 +261,9 @@ def test_the_scene_round_trips_and_bad_fields_are_located() -> None:
         assert x.rotation == y.rotation
     assert again.goal_pose == 1 and len(again.turns) == 1
     cases = {
-        "between: [0, 1]": ("between: [0, 2]", r"gate\.yaml:\d+:\d+: turns\[0\]\.between: must name two poses"),
+        "between: [0, 1]": (
+            "between: [0, 2]", r"gate\.yaml:\d+:\d+: turns\[0\]\.between: must name two poses"
+        ),
         "  - {rotation: [1, 0, 0, 0]}": (
             "  - {rotation: [1, 0, 0, 0], obstacles: []}", r"poses\[0\]\.obstacles: pose 0 is the start's"
         ),

@@ -76,6 +76,17 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         "--robot-size", metavar="SX,SY,SZ", help="a 3D world's robot: a box of these sides, centred"
     )
     p.add_argument("--bounds", metavar="X0,Y0,Z0,X1,Y1,Z1", help="where the robot's reference point may go")
+    p.add_argument(
+        "--rotations",
+        type=_rotation_set,
+        metavar="SET",
+        help="a 3D robot's turns: none (the start orientation throughout, the default), yaw:K "
+        "(K equal turns about the up axis), cube (the 24 rotations mapping axes onto axes) or auto "
+        "(none, yaw:4, yaw:8, cube in turn, until a path is found)",
+    )
+    p.add_argument(
+        "--up", choices=("x", "y", "z"), help="the up axis of yaw:K (Y for an OMPL.app problem, else Z)"
+    )
 
 
 _INTEGER = r"-?[0-9]{1,18}"  # ASCII digits only: not '²', not '0_4', not '--1'
@@ -320,6 +331,17 @@ class WorldProblem(NamedTuple):
     above: Any
     robot_note: str
     orientation: tuple[float, ...] | None = None  # an OMPL.app problem's start orientation [w, x, y, z]
+    robot: Any = None  # the robot mesh (`rotations.Robot`), for --rotations
+    goal_orientation: tuple[float, ...] | None = None  # an OMPL.app problem's, [w, x, y, z]
+
+
+def _rotation_set(text: str) -> str:
+    from ..scene.rotations import parse_set
+
+    try:
+        return parse_set(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
 
 
 def run_world(args: argparse.Namespace, steps: Steps) -> int:
@@ -331,8 +353,14 @@ def run_world(args: argparse.Namespace, steps: Steps) -> int:
     if args.segments is not None and args.segments < 1:
         raise UsageError("--segments must be >= 1")
     steps("reading the world")
-    problem = _cfg_problem(args) if args.map.lower().endswith(".cfg") else _mesh_problem(args)
-    world, start, goal, bounds, name, below, above, robot_note, orientation = problem
+    turning = getattr(args, "rotations", None) not in (None, "none")
+    cfg = args.map.lower().endswith(".cfg")
+    if not turning and getattr(args, "up", None) is not None:
+        raise UsageError("--up is the axis of --rotations yaw:K")
+    problem = _cfg_problem(args, turning) if cfg else _mesh_problem(args)
+    if turning:
+        return _run_turning(args, steps, problem, cfg)
+    world, start, goal, bounds, name, below, above, robot_note, orientation = problem[:9]
     resolution = args.resolution if args.resolution is not None else _default_resolution(world, bounds)
     import time
 
@@ -399,19 +427,21 @@ def _refined(
     return covered, segments, how, resolution
 
 
-def _cfg_problem(args: argparse.Namespace) -> WorldProblem:
+def _cfg_problem(args: argparse.Namespace, turning: bool = False) -> WorldProblem:
     """An OMPL.app problem: everything from its .cfg (the flags that would give it refused)."""
     from ..scene.ompl_cfg import read_cfg
+    from ..scene.rotations import Robot
 
     for flag in ("start", "goal", "robot", "robot_size", "bounds"):
         if getattr(args, flag) is not None:
             raise UsageError(f"--{flag.replace('_', '-')}: an OMPL.app problem gives it in its .cfg")
-    problem = read_cfg(args.map)
+    problem = read_cfg(args.map, turning)
     below, above = -problem.robot.min(axis=0), problem.robot.max(axis=0)
     note = f"the robot of {args.map}, about its vertices' mean, at the start orientation"
+    robot = Robot(problem.robot.reshape(-1, 3, 3), problem.robot_closed, problem.orientation)
     return WorldProblem(
         problem.world, problem.start, problem.goal, problem.bounds, problem.name, below, above, note,
-        problem.orientation,
+        problem.orientation, robot, problem.goal_orientation,
     )  # fmt: skip
 
 
@@ -430,11 +460,15 @@ def _mesh_problem(args: argparse.Namespace) -> WorldProblem:
     assert start is not None and goal is not None
     corners = _numbers(args.bounds, "--bounds", 6)
     bounds = None if corners is None else (corners[:3], corners[3:])
+    from ..scene.rotations import Robot, box_robot
+
     if args.robot is not None:
-        robot = mesh.read_world(args.robot).triangles.reshape(-1, 3)
+        read = mesh.read_world(args.robot)
+        robot = read.triangles.reshape(-1, 3)
         robot = robot - mesh.vertex_mean(robot)
         below, above = -robot.min(axis=0), robot.max(axis=0)
         note = f"the robot {args.robot}, about its vertices' mean"
+        body = Robot(robot.reshape(-1, 3, 3), read.closed, (1.0, 0.0, 0.0, 0.0))
     else:
         size = _numbers(args.robot_size, "--robot-size", 3)
         assert size is not None
@@ -442,8 +476,9 @@ def _mesh_problem(args: argparse.Namespace) -> WorldProblem:
             raise UsageError("--robot-size: every side must be >= 0")
         below = above = np.asarray(size) / 2
         note = f"a robot box of {args.robot_size}, centred"
+        body = box_robot(size)
     name = os.path.splitext(os.path.basename(args.map))[0]
-    return WorldProblem(world, start, goal, bounds, name, below, above, note)
+    return WorldProblem(world, start, goal, bounds, name, below, above, note, None, body)
 
 
 def _default_resolution(world: Any, bounds: tuple[tuple[float, ...], tuple[float, ...]] | None) -> float:
@@ -455,3 +490,93 @@ def _default_resolution(world: Any, bounds: tuple[tuple[float, ...], tuple[float
         (np.asarray(bounds[0]), np.asarray(bounds[1])) if bounds else (points.min(axis=0), points.max(axis=0))
     )
     return float((hi - lo).max()) / 64
+
+
+TURNING_MOST = 64  # the import's search for N with turns stops here
+
+
+def _run_turning(args: argparse.Namespace, steps: Steps, problem: WorldProblem, cfg: bool) -> int:
+    """`planc import ... --rotations SET`: the scene of a robot that turns, its N the
+    fewest segments the SMT search finds (`_turning_segments`); `auto` takes the sets of
+    `rotations.AUTO` in turn until one has a path."""
+    import time
+
+    from ..scene.rotations import AUTO, AXIS, cover_poses
+
+    up = AXIS[args.up] if args.up else 1 if cfg else 2
+    resolution = args.resolution
+    if resolution is None:
+        resolution = _default_resolution(problem.world, problem.bounds)
+    sets = AUTO if args.rotations == "auto" else (args.rotations,)
+    t0 = time.perf_counter()
+    tried = []
+    for name in sets:
+        steps(f"covering the world for the rotation set {name}")
+        scene = cover_poses(
+            problem.world, problem.robot, resolution, name, up, (problem.start, problem.goal), problem.bounds,
+            problem.name, report=steps,
+        )  # fmt: skip
+        scene = _goal_pose(scene, problem.goal_orientation, name)
+        steps(f"finding the fewest segments with {name}")
+        segments, how, found = _turning_segments(scene, args.segments)
+        tried.append(f"{name}: {how}")
+        if found:
+            break
+    scene = scene._replace(segments=segments)
+    seconds = time.perf_counter() - t0
+    steps.close()
+    counts = ", ".join(f"{len(p.obstacles):,}" for p in scene.poses)
+    notes = [
+        f"planc import {args.map}: start {list(problem.start)}, goal {list(problem.goal)}, "
+        f"{problem.robot_note}",
+        f"rotations {scene.rotation_set} about the {'xyz'[up]} axis: {len(scene.poses)} poses "
+        f"(boxes per pose: {counts}), {len(scene.turns)} turns; cells of side {resolution:g}",
+        "world = origin + coordinate; every pose of the robot (its boxes) and every turn's sweep that meets "
+        "the world is blocked (cover: conservative)",
+        f"segments {segments}: " + "; ".join(tried),
+    ]
+    _emit("".join(f"# {printable(line)}\n" for line in notes) + scene.to_yaml(), args.output)
+    print(printable(f"planc import: {notes[1]}; {seconds:.2f} s; {notes[3]}"), file=sys.stderr)
+    return 0
+
+
+def _goal_pose(scene: Scene, goal: tuple[float, ...] | None, name: str) -> Scene:
+    """An OMPL.app goal orientation as the pose the plan must end in (exit 2 when the set
+    has no such pose)."""
+    if goal is None:
+        return scene
+    for k, pose in enumerate(scene.poses):
+        assert pose.rotation is not None
+        if abs(abs(sum(float(a) * b for a, b in zip(pose.rotation, goal, strict=True))) - 1) < 1e-6:
+            return scene._replace(goal_pose=k)
+    from ..scene.mesh import fail
+
+    raise fail(scene.source, "goal.theta", f"the goal's orientation is not one of the rotation set {name}'s")
+
+
+def _turning_segments(scene: Scene, given: int | None) -> tuple[int, str, bool]:
+    """N as given, or the fewest segments with which yices finds a plan (1, 2, 4, ... up to
+    `TURNING_MOST`, then halving the gap to the last N without one): (N, how, found)."""
+    from ..api import plan
+
+    if given is not None:
+        return given, "as given", True
+
+    def sat(n: int) -> bool:
+        return plan(scene._replace(segments=n), solver="yices").status == "sat"
+
+    low, n = 0, 1  # no plan with `low` segments
+    while not sat(n):
+        low = n
+        if n >= TURNING_MOST:
+            return TURNING_MOST, f"no plan within {TURNING_MOST} segments (yices: unsat)", False
+        n = min(2 * n, TURNING_MOST)
+    while n - low > 1:
+        mid = (low + n) // 2
+        if sat(mid):
+            n = mid
+        else:
+            low = mid
+    if n == 1:
+        return 1, "the fewest with a plan, 1", True
+    return n, f"the fewest with a plan, {n} (yices: unsat at {n - 1})", True

@@ -149,18 +149,31 @@ def _solve_arguments(group: argparse._ArgumentGroup) -> list[argparse.Action]:
     ]
 
 
-def ompl_path_text(scene: Scene, path: Any) -> str:
+def ompl_path_text(scene: Scene, path: Any, poses: Any = None) -> str:
     """`path` as OMPL's `PathGeometric::printAsMatrix` prints it: one state a line, in world
     coordinates (the scene's frame); SE(3) `x y z qx qy qz qw` with the scene's orientation
-    (the identity without one), SE(2) `x y yaw` with yaw 0."""
+    (the identity without one), SE(2) `x y yaw` with yaw 0.  With `poses` (a robot that
+    turns: each segment's pose), each state takes its segment's rotation, and a turn at a
+    waypoint is two states there, before and after it (the start's pose 0 first, the goal
+    pose last)."""
     from ..numbers import json_number
 
-    quaternion = scene.orientation or (1, 0, 0, 0)
-    turn = [quaternion[1], quaternion[2], quaternion[3], quaternion[0]] if scene.dim == 3 else [0]
+    def turn(quaternion: Any) -> list[Any]:
+        quaternion = quaternion or (1, 0, 0, 0)
+        return [quaternion[1], quaternion[2], quaternion[3], quaternion[0]] if scene.dim == 3 else [0]
+
+    states = [(point, scene.orientation) for point in path]
+    if poses is not None and scene.poses:
+        rotation = [pose.rotation for pose in scene.poses]
+        order = [0, *poses, *([] if scene.goal_pose is None else [scene.goal_pose])]
+        states = []
+        for i, point in enumerate(path):  # waypoint i: in the pose of segment i, then of segment i + 1
+            for r in dict.fromkeys(order[i : i + 2]) if i + 1 < len(order) else [order[i]]:
+                states.append((point, rotation[r]))
     lines = []
-    for point in path:
+    for point, quaternion in states:
         world = scene.frame.world(point) if scene.frame is not None else point
-        lines.append(" ".join(str(json_number(v)) for v in (*world, *turn)))
+        lines.append(" ".join(str(json_number(v)) for v in (*world, *turn(quaternion))))
     return "\n".join(lines) + "\n"
 
 
@@ -173,7 +186,7 @@ def _write_ompl_path(target: str, result: Any) -> None:
         print(f"no path: {target} not written", file=sys.stderr)
         return
     with output(target, encoding="ascii", newline="\n") as out:
-        out.write(ompl_path_text(scene, result.path))
+        out.write(ompl_path_text(scene, result.path, result.poses))
     print(f"wrote {target}", file=sys.stderr)
 
 

@@ -199,7 +199,8 @@ class Result(_Fields):
         if data.get("poses") is not None:
             reports["poses"] = tuple(int(p) for p in data["poses"])
             if data.get("rotations") is not None:
-                reports["rotations"] = tuple(tuple(exact(Fraction(str(v))) for v in q) for q in data["rotations"])
+                quaternions = data["rotations"]
+                reports["rotations"] = tuple(tuple(exact(Fraction(str(v))) for v in q) for q in quaternions)
             if data.get("rotation_set") is not None:
                 reports["rotation_set"] = str(data["rotation_set"])
         exact_given = "path_exact" in data or any("path_exact" in p for p in data.get("robots") or ())

@@ -18,7 +18,7 @@ from fractions import Fraction
 from typing import Any
 
 from ..errors import OptionError, SolverError
-from ..numbers import Num, exact, show_point
+from ..numbers import exact, show_point
 from ..progress import say
 from ..scene.model import Box, Point, Scene
 from ..smt.encode import EncodeOptions, declared_logic
@@ -69,7 +69,9 @@ def decoded(problem: Any, values: Any, count: int) -> Plan:
     for name in problem.poses:
         value = Fraction(values[name] - origin)
         if value.denominator != 1 or not 0 <= value < count:
-            raise SolverError(f"the model gives segment {name[1:]} the pose {value}, not one of 0..{count - 1}")
+            raise SolverError(
+                f"the model gives segment {name[1:]} the pose {value}, not one of 0..{count - 1}"
+            )
         poses.append(int(value))
     return points, poses
 
@@ -84,7 +86,7 @@ def tidied(plan: Plan) -> Plan:
     for i, (p, q, r) in enumerate(segs):
         before = kept[-1][2] if kept else 0
         after = segs[i + 1][2] if i + 1 < len(segs) else None
-        if tuple(p) == tuple(q) and (r == before or r == after):
+        if tuple(p) == tuple(q) and r in (before, after):
             continue
         if kept and kept[-1][2] == r and _on(kept[-1][0], kept[-1][1], q):
             kept[-1] = (kept[-1][0], q, r)
@@ -148,12 +150,17 @@ def _refuse(options: PlanOptions, adapter: Adapter | None) -> None:
     if adapter is None:
         raise OptionError("{} all is not there yet for a robot that turns: name one solver", "solver")
     if not adapter.uses_smt:
-        raise OptionError(f"{{}} {adapter.name} plans translations only; a robot that turns takes an SMT solver", "solver")
-    for flag, given in (("minimize", options.minimize), ("explain", options.explain), ("smooth", options.smooth)):
+        raise OptionError(
+            f"{{}} {adapter.name} plans translations only; a robot that turns takes an SMT solver", "solver"
+        )
+    asked = (("minimize", options.minimize), ("explain", options.explain), ("smooth", options.smooth))
+    for flag, given in asked:
         if given:
-            raise OptionError(f"{{}} is not there yet for a robot that turns (poses:)", flag)
+            raise OptionError("{} is not there yet for a robot that turns (poses:)", flag)
     if options.strategy not in ("auto", "full"):
-        raise OptionError(f"{{}} {options.strategy}: a robot that turns is planned with the full formula", "strategy")
+        raise OptionError(
+            f"{{}} {options.strategy}: a robot that turns is planned with the full formula", "strategy"
+        )
 
 
 def solve_turning(
@@ -203,4 +210,3 @@ def solve_turning(
         rotation_set=scene.rotation_set, **fields,
     )  # fmt: skip
     return result.timed(total=timings.since())
-

@@ -203,7 +203,8 @@ def _turning(
         rotation = _orientation(r, own["rotation"], space, f"{field}.rotation") if "rotation" in own else None
         boxes = obstacles
         if i == 0 and "obstacles" in own:
-            r.fail(own["obstacles"], f"{field}.obstacles", "pose 0 is the start's: its obstacles are the scene's")
+            said = "pose 0 is the start's: its obstacles are the scene's"
+            r.fail(own["obstacles"], f"{field}.obstacles", said)
         elif i:
             boxes = tuple(_obstacles(r, own.get("obstacles"), integer, dim, f"{field}.obstacles"))
         poses.append(Pose(rotation, boxes, item.line))
@@ -212,7 +213,8 @@ def _turning(
     if "goal_pose" in fields:
         value = r.number(fields["goal_pose"], "goal_pose", True)
         if value is not None and not 0 <= value < len(node.value):
-            r.fail(fields["goal_pose"], "goal_pose", f"must name a pose, 0 to {len(node.value) - 1}, got {value}")
+            said = f"must name a pose, 0 to {len(node.value) - 1}, got {value}"
+            r.fail(fields["goal_pose"], "goal_pose", said)
         goal_pose = None if value is None else int(value)
     name = r.text(fields["rotation_set"], "rotation_set") if "rotation_set" in fields else None
     return tuple(poses), turns, goal_pose, name
@@ -242,7 +244,8 @@ def _turns(r: Reader, node: YNode | None, integer: bool, dim: int | None, count:
             continue
         a, b = int(pair[0]), int(pair[1])
         if a == b or not (0 <= a < count and 0 <= b < count):
-            r.fail(own["between"], f"{field}.between", f"must name two poses, 0 to {count - 1}, got [{a}, {b}]")
+            said = f"must name two poses, 0 to {count - 1}, got [{a}, {b}]"
+            r.fail(own["between"], f"{field}.between", said)
             continue
         key = frozenset((a, b))
         if key in seen:

@@ -517,9 +517,12 @@ def _obstacles(
     space: tuple[Fraction, ...],
     a: Any,
     b: Any,
+    tight: list[tuple[Any, Any]] | None = None,
 ) -> list[Box]:
-    """The obstacles: each merged box of blocked cells, tightened to what it holds, grown
-    by the robot, rounded outward to lattice units and cut to the space."""
+    """The obstacles: each merged box of blocked cells, tightened to what it holds
+    (`tight`, when made already), grown by the robot (a below, b above: negative where
+    the robot box does not reach its reference point), rounded outward to lattice units
+    and cut to the space."""
     import numpy as np
 
     unit = resolution / SUB
@@ -527,8 +530,7 @@ def _obstacles(
     lo_w = np.array([float(v) for v in origin])
     size = np.array([float(w) for w in space])
     boxes = []
-    for first, last in merge(blocked.cells):
-        t_lo, t_hi = _tight(blocked, lattice, first, last)
+    for t_lo, t_hi in tight if tight is not None else tight_boxes(blocked, lattice):
         lo = np.ceil((t_lo - b - lo_w) / unit - EPS_S).astype(np.int64)  # zone (lo - 1, hi + 1) holds
         hi = np.floor((t_hi + a - lo_w) / unit + EPS_S).astype(np.int64)  # [t_lo - b, t_hi + a] (units)
         # thinner than a unit between two lattice points (a flat face, a point robot): lo is
@@ -540,6 +542,11 @@ def _obstacles(
             box_hi = tuple(min(int(v) * exact_unit, w) for v, w in zip(hi, space, strict=True))
             boxes.append(Box(box_lo, box_hi))
     return boxes
+
+
+def tight_boxes(blocked: Blocked, lattice: Lattice) -> list[tuple[Any, Any]]:
+    """Each merged box of blocked cells, cut down to what blocks it (`_tight`)."""
+    return [_tight(blocked, lattice, first, last) for first, last in merge(blocked.cells)]
 
 
 def _end(

@@ -7,7 +7,7 @@ the volume the robot's reference point may take, read with OMPL.app's convention
 - the robot's reference point is the mean of its vertices, each once (`mesh.vertex_mean`,
   as `RigidBodyGeometry::getRobotCenter` takes it); the robot keeps the start orientation
   (`start.theta` about `start.axis.*`), and a goal with another orientation is refused
-  (planc plans translations).
+  (planc plans translations) unless the import lets the robot turn (`--rotations`).
 """
 
 from __future__ import annotations
@@ -31,6 +31,8 @@ class Problem(NamedTuple):
     bounds: tuple[Vector, Vector] | None
     name: str
     orientation: tuple[float, float, float, float] = (1.0, 0.0, 0.0, 0.0)  # the start's, [w, x, y, z]
+    robot_closed: Any = None  # per robot triangle: part of a closed part (`mesh.closed_triangles`)
+    goal_orientation: tuple[float, float, float, float] = (1.0, 0.0, 0.0, 0.0)  # the goal's
 
 
 MAX_COORDINATE = 1e12  # a .cfg's numbers past this are refused (1e300 overflowed the lattice)
@@ -74,7 +76,9 @@ def _parser(path: str) -> configparser.ConfigParser:
     return parser
 
 
-def read_cfg(path: str) -> Problem:
+def read_cfg(path: str, turning: bool = False) -> Problem:
+    """The problem of an OMPL.app `.cfg`; without `turning`, a goal whose orientation is
+    not the start's is refused (the robot keeps the start orientation)."""
     parser = _parser(path)
     if not parser.has_section("problem"):
         raise fail(path, "problem", "an OMPL.app problem file has a [problem] section")
@@ -115,11 +119,11 @@ def read_cfg(path: str) -> Problem:
         meshes[key] = _y_up(read_world(os.path.join(folder, name)))
     start, theta, axis = pose("start")
     goal, goal_theta, goal_axis = pose("goal")
-    if not _same_rotation(theta, axis, goal_theta, goal_axis):
+    if not turning and not _same_rotation(theta, axis, goal_theta, goal_axis):
         raise fail(
             path, "goal.theta",
             "the goal's orientation differs from the start's: planc plans translations of the robot, "
-            "which keeps the start orientation",
+            "which keeps the start orientation, unless --rotations lets it turn",
         )  # fmt: skip
     robot = meshes["robot"].triangles.reshape(-1, 3)
     if not len(robot):
@@ -132,7 +136,10 @@ def read_cfg(path: str) -> Problem:
         hi = (number("volume.max.x"), number("volume.max.y"), number("volume.max.z"))
         bounds = (lo, hi)
     name = os.path.splitext(os.path.basename(path))[0]
-    return Problem(meshes["world"], robot, start, goal, bounds, name, quaternion(theta, axis))
+    return Problem(
+        meshes["world"], robot, start, goal, bounds, name, quaternion(theta, axis), meshes["robot"].closed,
+        quaternion(goal_theta, goal_axis),
+    )  # fmt: skip
 
 
 def quaternion(theta: float, axis: Vector) -> tuple[float, float, float, float]:

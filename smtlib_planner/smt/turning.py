@@ -38,7 +38,8 @@ class TurningProblem(Problem):
     __slots__ = ("poses",)
 
     def __init__(self, base: Problem, poses: Sequence[str]) -> None:
-        super().__init__(base.sort, base.origin, [*base.variables, *poses], base.vertices, base.lengths, base.scale)
+        variables = [*base.variables, *poses]
+        super().__init__(base.sort, base.origin, variables, base.vertices, base.lengths, base.scale)
         self.poses = tuple(poses)
         self.assertions = list(base.assertions)
 
@@ -46,7 +47,10 @@ class TurningProblem(Problem):
         return [*super().names(), *self.poses]
 
 
-def pose_zones(scene: Scene, k: int) -> tuple[list[tuple[Zone, ...]], dict[tuple[int, int], tuple[Zone, ...]]]:
+Table = tuple[Zone, ...]
+
+
+def pose_zones(scene: Scene, k: int) -> tuple[list[Table], dict[tuple[int, int], Table]]:
     """Each pose's zones and each turn's (both ways round), scaled by `k`; pose 0's
     obstacles are the scene's."""
 
@@ -111,7 +115,8 @@ def _assertions(scene: Scene, problem: Problem, k: int) -> Iterator[tuple[str, N
                 node = ("clears", a, b, ORIGIN, table)
             yield "5", node if count == 1 else ("or", _isnt(q[i - 1], p), node)
     # the robot stands at the start in pose 0, and at the goal in the goal pose
-    if _inside(start, per_pose[0]) or (scene.goal_pose is not None and _inside(goal, per_pose[scene.goal_pose])):
+    ends_in = scene.goal_pose is not None and _inside(goal, per_pose[scene.goal_pose])
+    if _inside(start, per_pose[0]) or ends_in:
         yield "turn", FALSE
     # turns at the start: from pose 0 to segment 1's
     for p in range(1, count):

@@ -1,0 +1,291 @@
+"""A 3D robot that turns: rotation sets, the robot covered by a few boxes per orientation,
+and the boxes that cover a turn's sweep (`planc import --rotations`).
+
+- **Sets** (`rotation_set`): `none`, `yaw:K` (K equal turns about the up axis), `cube`
+  (the 24 rotations that map axes onto axes).  Each rotation is composed with the start
+  orientation: the robot's vertices are given at the start orientation, and pose k's are
+  ``M_k @ v``.
+- **Neighbours** (`neighbours`): two orientations are joined by a turn when one is the
+  other turned by the set's least angle about one axis (yaw:K: 360/K about up; cube: 90
+  degrees about x, y or z).  Larger turns are made of these, at one waypoint, with
+  segments of length 0 between them.
+- **The robot's boxes** (`robot_boxes`): its triangles at the orientation are cut into
+  cells (the world's own `mesh.blocked_cells`, `ROBOT_CELLS` along its longest side,
+  solid inside its closed parts), merged, tightened, then joined pairwise, the join that
+  adds the least volume first, down to `ROBOT_BOXES` boxes.  A table stays a top and its
+  legs' block, not one box.  Every point of the robot lies in a box.
+- **A turn's sweep** (`turn_boxes`): the orientations along the shortest arc, at most
+  `TURN_STEP` apart, each robot's boxes grown by ``2 r sin(step / 4)`` per axis, where r is
+  the robot's largest distance from its reference point: a point at distance r from the
+  axis moves along an arc, and is at most that far from where it is at the nearest sample.
+  So the turn's swept volume lies in the union of those boxes.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from fractions import Fraction
+from typing import Any, NamedTuple
+
+from ..numbers import Num
+from .mesh import Lattice, World, _tight, blocked_cells, merge
+from .model import Box, Frame, Pose, Scene, Turn
+
+ROBOT_CELLS = 8  # cells along the robot's longest side when it is covered by boxes
+ROBOT_BOXES = 4  # boxes per orientation
+TURN_BOXES = 2  # boxes per sampled orientation of a turn
+TURN_STEP = math.radians(15)  # the largest angle between two sampled orientations of a turn
+SETS = ("none", "yaw:K", "cube", "auto")
+AUTO = ("none", "yaw:4", "yaw:8", "cube")  # `auto`: the sets in turn, cheapest first
+AXIS = {"x": 0, "y": 1, "z": 2}
+
+
+def parse_set(text: str) -> str:
+    """A `--rotations` value checked: none, yaw:K (2 <= K <= 64), cube or auto (ValueError)."""
+    if text in ("none", "cube", "auto"):
+        return text
+    if text.startswith("yaw:"):
+        count = text[4:]
+        if count.isdigit() and 2 <= int(count) <= 64:
+            return f"yaw:{int(count)}"
+        raise ValueError(f"yaw:K takes K from 2 to 64, got {count!r}")
+    raise ValueError(f"choose none, yaw:K, cube or auto, got {text!r}")
+
+
+def matrices(name: str, up: int) -> list[Any]:
+    """The set's rotations (3 x 3), the identity first."""
+    import numpy as np
+
+    if name == "none":
+        return [np.eye(3)]
+    if name == "cube":
+        out = []
+        for perm in itertools.permutations(range(3)):
+            for signs in itertools.product((1, -1), repeat=3):
+                m = np.zeros((3, 3))
+                for row, (col, sign) in enumerate(zip(perm, signs, strict=True)):
+                    m[row, col] = sign
+                if round(np.linalg.det(m)) == 1:
+                    out.append(m)
+        out.sort(key=lambda m: (not np.allclose(m, np.eye(3)),))
+        return out
+    count = int(name[4:])
+    axis = np.eye(3)[up]
+    return [axis_angle(axis, 2 * math.pi * k / count) for k in range(count)]
+
+
+def axis_angle(axis: Any, angle: float) -> Any:
+    """The rotation by `angle` about the unit `axis` (Rodrigues)."""
+    import numpy as np
+
+    x, y, z = axis
+    k = np.array([[0, -z, y], [z, 0, -x], [-y, x, 0]])
+    return np.eye(3) + math.sin(angle) * k + (1 - math.cos(angle)) * (k @ k)
+
+
+def neighbours(mats: list[Any]) -> list[tuple[int, int, Any, float]]:
+    """The turns: pairs (a, b) of orientations one least turn apart, with its axis and
+    angle (from a to b; a half turn is swept both ways, `turn_boxes`)."""
+    import numpy as np
+
+    found = []
+    for a, b in itertools.combinations(range(len(mats)), 2):
+        d = mats[b] @ mats[a].T
+        angle = math.acos(max(-1.0, min(1.0, (np.trace(d) - 1) / 2)))
+        found.append((a, b, d, angle))
+    if not found:
+        return []
+    least = min(angle for *_, angle in found)
+    out = []
+    for a, b, d, angle in found:
+        if angle > least + 1e-9:
+            continue
+        if angle < math.pi - 1e-9:
+            axis = np.array([d[2, 1] - d[1, 2], d[0, 2] - d[2, 0], d[1, 0] - d[0, 1]]) / (2 * math.sin(angle))
+        else:  # a half turn: the axis from (d + I) / 2, its largest column
+            sym = (d + np.eye(3)) / 2
+            column = sym[:, int(np.argmax(np.diag(sym)))]
+            axis = column / np.linalg.norm(column)
+        out.append((a, b, axis / np.linalg.norm(axis), angle))
+    return out
+
+
+def quaternion(m: Any) -> tuple[float, float, float, float]:
+    """The unit quaternion [w, x, y, z] of a rotation matrix (w >= 0)."""
+    import numpy as np
+
+    w = math.sqrt(max(0.0, 1 + m[0, 0] + m[1, 1] + m[2, 2])) / 2
+    x = math.copysign(math.sqrt(max(0.0, 1 + m[0, 0] - m[1, 1] - m[2, 2])) / 2, m[2, 1] - m[1, 2])
+    y = math.copysign(math.sqrt(max(0.0, 1 - m[0, 0] + m[1, 1] - m[2, 2])) / 2, m[0, 2] - m[2, 0])
+    z = math.copysign(math.sqrt(max(0.0, 1 - m[0, 0] - m[1, 1] + m[2, 2])) / 2, m[1, 0] - m[0, 1])
+    q = np.array([w, x, y, z])
+    return tuple(float(v) for v in q / np.linalg.norm(q))  # type: ignore[return-value]
+
+
+def compose(q: tuple[float, ...], r: tuple[float, ...]) -> tuple[float, float, float, float]:
+    """The quaternion product q r (r first, then q)."""
+    w1, x1, y1, z1 = q
+    w2, x2, y2, z2 = r
+    return (
+        w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
+        w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+        w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+        w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
+    )
+
+
+def robot_boxes(triangles: Any, closed: Any, most: int = ROBOT_BOXES) -> list[tuple[Any, Any]]:
+    """Boxes (low, high corners about the reference point) whose union holds the robot
+    mesh `triangles` (T x 3 x 3, about its reference point), at most `most` of them."""
+    import numpy as np
+
+    lo, hi = triangles.reshape(-1, 3).min(axis=0), triangles.reshape(-1, 3).max(axis=0)
+    side = float((hi - lo).max()) / ROBOT_CELLS or 1.0
+    shape = tuple(int(v) for v in np.ceil((hi - lo) / side).astype(np.int64) + 3)
+    lattice = Lattice(lo - side, side, shape)  # a cell of margin all round
+    blocked = blocked_cells(World(triangles, np.zeros((0, 2, 3)), closed, "robot"), lattice)
+    boxes = []
+    for first, last in merge(blocked.cells):
+        t_lo, t_hi = _tight(blocked, lattice, first, last)
+        boxes.append((np.maximum(t_lo, lo), np.minimum(t_hi, hi)))
+    if not boxes:
+        return [(lo, hi)]
+    while len(boxes) > most:  # join the two whose join adds the least volume
+        best = None
+        for i, j in itertools.combinations(range(len(boxes)), 2):
+            j_lo, j_hi = np.minimum(boxes[i][0], boxes[j][0]), np.maximum(boxes[i][1], boxes[j][1])
+            own = np.prod(boxes[i][1] - boxes[i][0]) + np.prod(boxes[j][1] - boxes[j][0])
+            added = np.prod(j_hi - j_lo) - own
+            if best is None or added < best[0]:
+                best = (added, i, j, j_lo, j_hi)
+        assert best is not None
+        _, i, j, j_lo, j_hi = best
+        boxes = [b for k, b in enumerate(boxes) if k not in (i, j)] + [(j_lo, j_hi)]
+    return boxes
+
+
+def turn_boxes(
+    triangles: Any, closed: Any, axis: Any, angle: float, most: int = TURN_BOXES
+) -> list[tuple[Any, Any]]:
+    """Boxes whose union holds every pose of the robot (given by its `triangles` at the
+    turn's first orientation) as it turns by `angle` about `axis` (both ways for a half
+    turn), each grown by the chord bound of the module doc."""
+    import numpy as np
+
+    radius = float(np.linalg.norm(triangles.reshape(-1, 3), axis=1).max())
+    steps = max(1, math.ceil(angle / TURN_STEP - 1e-9))
+    step = angle / steps
+    grow = 2 * radius * math.sin(step / 4)
+    signs = (1, -1) if angle > math.pi - 1e-9 else (1,)
+    out = []
+    for sign in signs:
+        for j in range(steps + 1):
+            m = axis_angle(axis, sign * step * j)
+            for lo, hi in robot_boxes(triangles @ m.T, closed, most):
+                out.append((lo - grow, hi + grow))
+    return out
+
+
+class Robot(NamedTuple):
+    """A robot mesh about its reference point, at the start orientation."""
+
+    triangles: Any  # T x 3 x 3
+    closed: Any  # bool per triangle (`mesh.closed_triangles`)
+    start: tuple[float, float, float, float]  # the start orientation, [w, x, y, z]
+
+
+def box_robot(size: Any) -> Robot:
+    """A box of sides `size`, centred, as a closed mesh of 12 triangles."""
+    import numpy as np
+
+    h = np.asarray(size, dtype=float) / 2
+    corners = np.array(list(itertools.product(*((-v, v) for v in h))))
+    faces = []
+    for axis in range(3):
+        for side in (0, 1):
+            quad = [i for i, c in enumerate(itertools.product((0, 1), repeat=3)) if c[axis] == side]
+            a, b, c, d = quad
+            faces += [(a, b, d), (a, d, c)]
+    return Robot(corners[np.array(faces)], np.ones(12, dtype=bool), (1.0, 0.0, 0.0, 0.0))
+
+
+def cover_poses(
+    world: World,
+    robot: Robot,
+    resolution: float,
+    name: str,
+    up: int,
+    ends: tuple[tuple[float, ...], tuple[float, ...]],
+    bounds: tuple[tuple[float, ...], tuple[float, ...]] | None,
+    title: str,
+    report: Any = None,
+) -> Scene:
+    """The scene of `world` for `robot` turning through the set `name` (module doc): pose
+    k's obstacles the world grown by each of the robot's boxes at rotation k, each turn's
+    the world grown by the boxes of its sweep; at most `mesh.MAX_CELLS` cells."""
+    import numpy as np
+
+    from . import mesh
+
+    say = report or (lambda step, done: None)
+    source = world.source
+    radius = float(np.linalg.norm(robot.triangles.reshape(-1, 3), axis=1).max())
+    reach = np.full(3, radius)
+    mesh._robot(source, resolution, reach, reach)
+    origin, space = mesh._space(world, resolution, reach, reach, bounds)
+    lattice = mesh._lattice(source, resolution, origin, space, reach, reach)
+    say("covering the world", 0.0)
+    blocked = mesh.blocked_cells(world, lattice, say)
+    say("merging the blocked cells into boxes", None)
+    tight = mesh.tight_boxes(blocked, lattice)
+    mats = matrices(name, up)
+
+    def grown(boxes: list[tuple[Any, Any]]) -> tuple[Box, ...]:
+        out: list[Box] = []
+        for lo, hi in boxes:
+            out += mesh._obstacles(blocked, lattice, resolution, origin, space, -lo, hi, tight)
+        return tuple(dict.fromkeys(out))
+
+    poses = []
+    for k, m in enumerate(mats):
+        say(f"covering pose {k + 1} of {len(mats)}", None)
+        turned = robot.triangles @ m.T
+        rotation = compose(quaternion(m), robot.start)
+        exact_rotation = tuple(mesh.frac(round(v, 12)) for v in rotation)
+        poses.append(Pose(exact_rotation, grown(robot_boxes(turned, robot.closed))))
+    turns = []
+    for a, b, axis, angle in neighbours(mats):
+        say(f"covering the turn between poses {a} and {b}", None)
+        turned = robot.triangles @ mats[a].T
+        turns.append(Turn((a, b), grown(turn_boxes(turned, robot.closed, axis, angle))))
+    start = mesh._end(source, "start", ends[0], origin, space)
+    goal = mesh._end(source, "goal", ends[1], origin, space)
+    numbers = [*space, *start, *goal] + [v for p in poses for box in p.obstacles for v in (*box.lo, *box.hi)]
+    numbers += [v for t in turns for box in t.obstacles for v in (*box.lo, *box.hi)]
+    integral = all(v.denominator == 1 for v in numbers)
+
+    def num(v: Num) -> Num:
+        return int(v) if Fraction(v).denominator == 1 else v
+
+    def boxes_of(items: tuple[Box, ...]) -> tuple[Box, ...]:
+        return tuple(Box(tuple(map(num, box.lo)), tuple(map(num, box.hi))) for box in items)
+
+    poses = [Pose(p.rotation, boxes_of(p.obstacles)) for p in poses]
+    return Scene(
+        space=tuple(num(v) for v in space),
+        start=tuple(num(v) for v in start),
+        goal=tuple(num(v) for v in goal),
+        obstacles=poses[0].obstacles,
+        segments=1,
+        clearance=num(mesh.frac(resolution) / mesh.SUB),
+        domain="int" if integral else "real",
+        name=title,
+        source=source,
+        frame=Frame(origin, (1, 1, 1)),
+        cover="conservative",
+        orientation=poses[0].rotation,
+        poses=tuple(poses),
+        turns=tuple(Turn(t.between, boxes_of(t.obstacles)) for t in turns),
+        rotation_set=name,
+    )

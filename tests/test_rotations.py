@@ -1,0 +1,198 @@
+"""A 3D robot that turns (`planc import --rotations`, `scene/rotations.py`): the robot's
+boxes hold the robot at every orientation, a turn's boxes hold every pose along it, and an
+imported plan is free for the robot mesh, checked by the tests' own means: the robot's
+body (its mesh about its vertex mean, never the importer's turned copy) turned by each
+quaternion of the result, each segment's swept box (exact for a box robot turned by
+quarter turns) and each turn sampled every half degree, against the world's triangles by
+`test_mesh.clip_meets`."""
+
+from __future__ import annotations
+
+import itertools
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import trimesh
+from helpers import planc
+from test_mesh import CFG, clip_meets, slot_world, swept_is_free
+
+from smtlib_planner.scene import mesh, rotations
+from smtlib_planner.scene.load import read_scene
+
+QUARTER = 1.5707963267948966
+
+
+def matrix(q: list[float]) -> np.ndarray:
+    """The rotation of the unit quaternion [w, x, y, z]."""
+    w, x, y, z = q
+    return np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+    ])  # fmt: skip
+
+
+def slerp(a: list[float], b: list[float], t: float) -> np.ndarray:
+    qa, qb = np.array(a), np.array(b)
+    if qa @ qb < 0:
+        qb = -qb
+    angle = math.acos(min(1.0, float(qa @ qb)))
+    if angle < 1e-12:
+        return qa
+    return (math.sin((1 - t) * angle) * qa + math.sin(t * angle) * qb) / math.sin(angle)
+
+
+def body(folder: Path) -> np.ndarray:
+    tri = np.asarray(trimesh.load(str(folder / "robot.stl")).triangles, dtype=float)
+    return tri - mesh.vertex_mean(tri)
+
+
+def plan_is_free(world: np.ndarray, robot: np.ndarray, result: dict, start_q: list[float]) -> bool:
+    """Every segment's swept robot and every turn's sampled poses meet no world triangle."""
+    path, quats = result["path_world"], result["rotations"]
+    for (p, q), rot in zip(itertools.pairwise(path), quats, strict=True):
+        turned = robot.reshape(-1, 3) @ matrix(rot).T
+        if not swept_is_free(world, [p, q], -turned.min(axis=0), turned.max(axis=0)):
+            return False
+    order = [start_q, *quats]
+    for i, (a, b) in enumerate(itertools.pairwise(order)):  # the turn before segment i + 1
+        if np.allclose(np.abs(np.dot(a, b)), 1):
+            continue
+        at = np.array(path[i])
+        for t in np.linspace(0, 1, 181):
+            placed = robot @ matrix(list(slerp(a, b, t))).T + at
+            lo, hi = placed.reshape(-1, 3).min(axis=0), placed.reshape(-1, 3).max(axis=0)
+            near = [w for w in world if (w.min(axis=0) <= hi).all() and (w.max(axis=0) >= lo).all()]
+            for w in near:  # the robot's triangles against the world's: a shared point, sampled
+                box_lo, box_hi = w.min(axis=0), w.max(axis=0)
+                if any(clip_meets(r, box_lo, box_hi) for r in placed):
+                    return False
+    return True
+
+
+def test_a_robot_that_cannot_pass_as_it_starts_turns_through_the_slot(tmp_path: Path) -> None:
+    slot_world(tmp_path)  # the robot turned a quarter about z does not fit the slot
+    cfg = tmp_path / "turned.cfg"
+    cfg.write_text(CFG.format(theta=QUARTER, goal_theta=QUARTER))
+    plain = tmp_path / "plain.yaml"
+    done = planc("import", str(cfg), "--resolution", "0.1", "--segments", "3", "-o", str(plain))
+    assert done.returncode == 0, done.stderr
+    assert planc("--solve", str(plain), "--solver", "yices").returncode == 1  # walled in without turns
+    out = tmp_path / "yaw4.yaml"
+    turning = ["--resolution", "0.1", "--rotations", "yaw:4", "--up", "z"]
+    done = planc("import", str(cfg), *turning, "-o", str(out))
+    assert done.returncode == 0, done.stderr
+    scene = read_scene(str(out))
+    assert len(scene.poses) == 4 and len(scene.turns) == 4 and scene.goal_pose == 0
+    solved = planc("--solve", str(out), "--format", "json", "--ompl-path", str(tmp_path / "p.txt"))
+    assert solved.returncode == 0, solved.stderr
+    result = json.loads(solved.stdout)
+    assert result["rotation_set"] == "yaw:4" and result["cover"] == "conservative"
+    start_q = [math.cos(QUARTER / 2), 0, 0, math.sin(QUARTER / 2)]
+    assert any(not np.allclose(np.abs(np.dot(q, start_q)), 1) for q in result["rotations"])  # it turned
+    world = mesh.read_world(str(tmp_path / "slot.stl")).triangles
+    assert plan_is_free(world, body(tmp_path), result, start_q)
+    kept = {"path_world": [result["path_world"][0], result["path_world"][-1]], "rotations": [start_q]}
+    assert not plan_is_free(world, body(tmp_path), kept, start_q)  # the check sees the wall
+    # OMPL's form: a state per waypoint and pose, the goal in the goal's orientation
+    states = [[float(v) for v in line.split()] for line in (tmp_path / "p.txt").read_text().splitlines()]
+    assert states[0][:3] == result["path_world"][0] and states[-1][:3] == result["path_world"][-1]
+    assert np.allclose(states[-1][3:], [0, 0, start_q[3], start_q[0]])
+
+
+def test_auto_takes_the_first_set_with_a_path_and_says_so(tmp_path: Path) -> None:
+    slot_world(tmp_path)
+    cfg = tmp_path / "turned.cfg"
+    cfg.write_text(CFG.format(theta=QUARTER, goal_theta=QUARTER))
+    out = tmp_path / "auto.yaml"
+    turning = ["--resolution", "0.1", "--rotations", "auto", "--up", "z"]
+    done = planc("import", str(cfg), *turning, "-o", str(out))
+    assert done.returncode == 0, done.stderr
+    assert "none: no plan within" in done.stderr and "yaw:4: the fewest" in done.stderr
+    assert read_scene(str(out)).rotation_set == "yaw:4"
+
+
+def test_a_goal_orientation_outside_the_set_is_exit_2_and_no_file(tmp_path: Path) -> None:
+    slot_world(tmp_path)
+    cfg = tmp_path / "odd.cfg"
+    cfg.write_text(CFG.format(theta=0, goal_theta=1.0))
+    out = tmp_path / "odd.yaml"
+    done = planc("import", str(cfg), "--resolution", "0.1", "--rotations", "yaw:4", "-o", str(out))
+    assert done.returncode == 2 and "not one of the rotation set yaw:4" in done.stderr
+    assert not out.exists()
+    bad = planc("import", str(cfg), "--rotations", "yaw:1")
+    assert bad.returncode == 2 and "yaw:K takes K from 2 to 64" in bad.stderr
+
+
+def table() -> tuple[np.ndarray, np.ndarray]:
+    """A table: a top and four legs (closed boxes), about its vertex mean."""
+    at = trimesh.transformations.translation_matrix
+    parts = [trimesh.creation.box((4, 4, 0.5), transform=at((0, 0, 2)))]
+    for x, y in itertools.product((-1.8, 1.8), repeat=2):
+        parts.append(trimesh.creation.box((0.4, 0.4, 2), transform=at((x, y, 1))))
+    m = trimesh.util.concatenate(parts)
+    tri = np.asarray(m.triangles, dtype=float)
+    tri = tri - mesh.vertex_mean(tri)
+    return tri, mesh.closed_triangles(np.asarray(m.faces), tri)
+
+
+def held(points: np.ndarray, boxes: list[tuple[np.ndarray, np.ndarray]]) -> bool:
+    inside = np.zeros(len(points), dtype=bool)
+    for lo, hi in boxes:
+        inside |= ((points >= lo - 1e-9) & (points <= hi + 1e-9)).all(axis=1)
+    return bool(inside.all())
+
+
+def surface_points(tri: np.ndarray, count: int, rng: np.random.Generator) -> np.ndarray:
+    """Points spread over the triangles' surfaces."""
+    pick = rng.integers(0, len(tri), count)
+    u, v = rng.random(count), rng.random(count)
+    flip = u + v > 1
+    u[flip], v[flip] = 1 - u[flip], 1 - v[flip]
+    t = tri[pick]
+    return t[:, 0] + u[:, None] * (t[:, 1] - t[:, 0]) + v[:, None] * (t[:, 2] - t[:, 0])
+
+
+def test_a_table_is_a_top_and_legs_and_its_boxes_hold_it_at_every_orientation() -> None:
+    tri, closed = table()
+    rng = np.random.default_rng(0)
+    boxes = rotations.robot_boxes(tri, closed, 5)
+    assert len(boxes) == 5  # the top and four legs, not one bounding box
+    volume = sum(float(np.prod(hi - lo)) for lo, hi in boxes)
+    assert volume < 0.5 * float(np.prod(tri.reshape(-1, 3).max(axis=0) - tri.reshape(-1, 3).min(axis=0)))
+    for m in rotations.matrices("cube", 2):
+        turned = tri @ m.T
+        assert held(surface_points(turned, 3000, rng), rotations.robot_boxes(turned, closed))
+
+
+@pytest.mark.parametrize("name", ["yaw:4", "yaw:3", "yaw:2", "cube"])
+def test_a_turn_s_boxes_hold_every_pose_along_it(name: str) -> None:
+    tri, closed = table()
+    rng = np.random.default_rng(1)
+    mats = rotations.matrices(name, 2)
+    turns = rotations.neighbours(mats)
+    assert turns and all(abs(angle - turns[0][3]) < 1e-9 for *_, angle in turns)
+    for a, b, axis, angle in turns[:4]:
+        first = tri @ mats[a].T
+        boxes = rotations.turn_boxes(first, closed, axis, angle)
+        signs = (1, -1) if angle > math.pi - 1e-9 else (1,)
+        for sign in signs:
+            for t in rng.random(12):
+                m = rotations.axis_angle(axis, sign * angle * t)
+                assert held(surface_points(first @ m.T, 600, rng), boxes), (a, b, t)
+        end = rotations.axis_angle(axis, angle) @ mats[a]
+        assert np.allclose(end, mats[b])  # the turn ends in pose b
+
+
+def test_quaternions_compose_as_rotations_do() -> None:
+    rng = np.random.default_rng(2)
+    for _ in range(20):
+        q1, q2 = rng.normal(size=4), rng.normal(size=4)
+        q1, q2 = q1 / np.linalg.norm(q1), q2 / np.linalg.norm(q2)
+        both = rotations.compose(tuple(q1), tuple(q2))
+        assert np.allclose(matrix(list(both)), matrix(list(q1)) @ matrix(list(q2)))
+        back = np.array(rotations.quaternion(matrix(list(q1))))
+        assert np.allclose(back, q1) or np.allclose(back, -q1)
