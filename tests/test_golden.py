@@ -15,6 +15,7 @@ ROOT = Path(__file__).resolve().parent.parent
 SCENES = sorted((ROOT / "scenes").glob("*.yaml"))
 EXPECTED = {
     "corridor-swap": "sat",  # two robots (robots:), QF_LIA
+    "turning-gate": "sat",  # a robot that turns (poses:), QF_IDL
     "drone-building": "sat",
     "gridless": "sat",
     "length-limited": "unsat",
