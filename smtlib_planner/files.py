@@ -164,8 +164,17 @@ def _replacing(target: str, old: os.stat_result | None) -> Iterator[int]:
 
     folder = os.path.dirname(target)
     name = os.path.basename(target)
-    fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=".planc-tmp", dir=folder)
+    # the signals that unwind planc wait while the file is made and its name is not yet
+    # held: one that came just after mkstemp made the file would leave it behind (seen in
+    # CI: SIGTERM on a loaded machine, `test_sigterm_during_a_large_compile_leaves_nothing`)
+    previous = _block_signals()
     try:
+        fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=".planc-tmp", dir=folder)
+    except BaseException:
+        _restore_signals(previous)
+        raise
+    try:
+        _restore_signals(previous)  # a signal held meanwhile is handled here, inside the try
         os.fchmod(fd, stat.S_IMODE(old.st_mode) if old is not None else 0o666 & ~umask())
         yield fd
         os.replace(tmp, target)
@@ -173,6 +182,23 @@ def _replacing(target: str, old: os.stat_result | None) -> Iterator[int]:
         with contextlib.suppress(OSError):
             os.unlink(tmp)
         raise
+
+
+def _block_signals() -> Any:
+    """Hold SIGTERM, SIGHUP and SIGINT (this thread); the mask before, or None where signal
+    masks do not exist."""
+    import signal
+
+    if not hasattr(signal, "pthread_sigmask"):  # pragma: no cover - POSIX has it
+        return None
+    return signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGTERM, signal.SIGHUP, signal.SIGINT})
+
+
+def _restore_signals(previous: Any) -> None:
+    import signal
+
+    if previous is not None:
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
 
 
 LEDGER = ".planc-files.jsonl"  # OUT's record of the files planc wrote there, with their hashes
