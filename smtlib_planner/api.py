@@ -193,6 +193,10 @@ def decode(scene: SceneLike, answer: str, *, encoding: str | None = None, source
         from .planner.fleet import decode_fleet
 
         return decode_fleet(chosen, answer, source)
+    if chosen.poses:
+        from .planner.turning import decode_turning
+
+        return decode_turning(chosen, answer, source)
     tried = (
         [encoding]
         if encoding is not None

@@ -14,6 +14,7 @@ from __future__ import annotations
 import itertools
 import json
 import random
+import re
 from fractions import Fraction
 
 import pytest
@@ -283,3 +284,21 @@ def test_what_a_turning_robot_does_not_take_yet_is_said() -> None:
     for kwargs, word in (({"minimize": "segments"}, "minimize"), ({"strategy": "lazy"}, "strategy")):
         with pytest.raises(PlancError, match=word):
             api.plan(scene, solver="yices", **kwargs)
+
+
+def test_decode_reads_a_solver_s_answer_to_the_text_and_checks_its_plan() -> None:
+    scene = load_scene(gate(4), "gate.yaml")
+    answer = run_solver(SOLVER_CMDS["z3"], api.compile_scene(scene))
+    result = api.decode(scene, answer)
+    assert result.status == "sat" and 1 in result.poses  # it passes the gap turned
+    assert turning_violations(scene, (result.path, list(result.poses))) == []
+    # the same values with every pose read as 0: the plan through the wall is caught
+    number = r"(\(- \d+\)|\d+)"  # a value as the solver prints it; a pose is its q minus o
+    origin = re.search(rf"\(o {number}\)", answer)
+    assert origin is not None
+    lying = re.sub(rf"\((q\d+) {number}\)", lambda m: f"({m.group(1)} {origin.group(1)})", answer)
+    assert lying != answer
+    with pytest.raises(PlancError, match="fails the check"):
+        api.decode(scene, lying)
+    closed = api.decode(load_scene(shut(4), "shut.yaml"), "unsat\n")
+    assert closed.status == "unsat" and closed.unsat_checked == "none"

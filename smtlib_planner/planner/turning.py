@@ -145,6 +145,44 @@ def turning_violations(scene: Scene, plan: Plan) -> list[str]:
     return problems
 
 
+def _plan_fields(scene: Scene, name: str, problem: Any, values: Any, discard: Any = None) -> dict[str, Any]:
+    """A sat answer's plan, checked, tidied and checked again, as the result's fields; a
+    plan that fails the check is a `SolverError` from solver `name` (`discard()` called)."""
+    plan = decoded(problem, values, len(scene.poses))
+    problems = turning_violations(scene, plan)
+    if problems:
+        if discard is not None:
+            discard()
+        raise SolverError(f"solver {name} returned a plan that fails the check: {problems[0]}")
+    plan = tidied(plan)
+    problems = turning_violations(scene, plan)
+    if problems:  # pragma: no cover - tidying keeps every check
+        raise AssertionError(f"tidying broke a valid plan: {problems[0]}")
+    fields: dict[str, Any] = {"path": plan[0], "poses": tuple(plan[1])}
+    rotations = [scene.poses[r].rotation for r in plan[1]]
+    if all(q is not None for q in rotations):
+        fields["rotations"] = tuple(q for q in rotations if q is not None)
+    return fields
+
+
+def decode_turning(scene: Scene, answer: str, source: str = "answer") -> Result:
+    """What a solver printed for `planc SCENE` of a robot that turns, its plan checked
+    (`api.decode`); an unsat is the solver's word (`unsat_checked: none`)."""
+    from ..solvers.answer import parse_answer
+
+    t0 = time.perf_counter()
+    problem = encode_turning(scene)
+    found = parse_answer(source, answer, "", 0, problem.names())
+    fields = _plan_fields(scene, source, problem, found.values) if found.status == "sat" else {}
+    if found.status == "unsat":
+        fields["unsat_checked"] = "none"
+    times = {"compile": time.perf_counter() - t0, "total": time.perf_counter() - t0}
+    return Result(
+        found.status, "decode", declared_logic(scene), times=times, domain=scene.domain, encoding="shared",
+        scene=scene, rotation_set=scene.rotation_set, **fields,
+    )  # fmt: skip
+
+
 def _refuse(options: PlanOptions, adapter: Adapter | None) -> None:
     """What a robot that turns does not take (yet), said before any work."""
     if adapter is None:
@@ -188,22 +226,13 @@ def solve_turning(
     solve = time.perf_counter() - t1
     if answer.status not in ("sat", "unsat", "unknown"):
         raise SolverError(f"solver {adapter.name} answered {answer.status!r}")
-    fields: dict[str, Any] = {}
-    if answer.status == "sat":
-        plan = decoded(job.problem, answer.values, len(scene.poses))
-        problems = turning_violations(scene, plan)
-        if problems:
-            adapter.discard()
-            raise SolverError(f"solver {adapter.name} returned a plan that fails the check: {problems[0]}")
-        plan = tidied(plan)
-        problems = turning_violations(scene, plan)
-        if problems:  # pragma: no cover - tidying keeps every check
-            raise AssertionError(f"tidying broke a valid plan: {problems[0]}")
-        fields["path"] = plan[0]
-        fields["poses"] = tuple(plan[1])
-        rotations = [scene.poses[r].rotation for r in plan[1]]
-        if all(q is not None for q in rotations):
-            fields["rotations"] = tuple(q for q in rotations if q is not None)
+    fields = (
+        _plan_fields(scene, adapter.name, job.problem, answer.values, adapter.discard)
+        if answer.status == "sat"
+        else {}
+    )
+    if answer.status == "unsat" and adapter.foreign:  # no second method plans turns yet
+        fields["unsat_checked"] = "none"
     result = Result(
         answer.status, adapter.name, logic, times={"compile": job.compile_seconds, "solve": solve},
         domain=scene.domain, strategy="full", encoding="shared", scene=scene,
