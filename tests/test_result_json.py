@@ -21,7 +21,7 @@ ROOT = Path(__file__).resolve().parent.parent
 RECORD = ROOT / "tests" / "data" / "results.json"
 SCENES = sorted((ROOT / "scenes").glob("*.yaml"))
 UNSAT = {"length-limited", "sealed-room", "start-blocked", "walled-in"}
-PATHLIKE = ("path", "path_exact", "path_world", "segments", "length", "smooth")
+PATHLIKE = ("path", "path_exact", "path_world", "segments", "length", "smooth", "poses", "rotations")
 
 
 def cases() -> list[tuple[str, str, dict[str, Any]]]:
@@ -33,6 +33,10 @@ def cases() -> list[tuple[str, str, dict[str, Any]]]:
             out.append((f"{stem}", stem, {}))
             out.append((f"{stem}-full", stem, {"strategy": "full", "presolve": False}))
             out.append((f"{stem}-min", stem, {"minimize": "makespan"}))
+            continue
+        if "poses:" in scene.read_text():  # a robot that turns: the full formula, one solver
+            out.append((f"{stem}", stem, {}))
+            out.append((f"{stem}-full", stem, {"strategy": "full", "presolve": False}))
             continue
         out.append((f"{stem}", stem, {}))
         out.append((f"{stem}-full", stem, {"strategy": "full", "presolve": False}))

@@ -196,3 +196,42 @@ def test_quaternions_compose_as_rotations_do() -> None:
         assert np.allclose(matrix(list(both)), matrix(list(q1)) @ matrix(list(q2)))
         back = np.array(rotations.quaternion(matrix(list(q1))))
         assert np.allclose(back, q1) or np.allclose(back, -q1)
+
+
+def test_fcl_finds_the_imported_plan_free_and_a_plan_that_keeps_its_pose_blocked(tmp_path: Path) -> None:
+    """FCL (OMPL.app's collision library) on the robot mesh and the world mesh, the pose
+    check that shares nothing with planc's cover, agrees with the tests' own check."""
+    se3 = pytest.importorskip("smtlib_planner.experiments.se3")
+    pytest.importorskip("fcl")
+    slot_world(tmp_path)
+    cfg = tmp_path / "turned.cfg"
+    cfg.write_text(CFG.format(theta=QUARTER, goal_theta=QUARTER))
+    out = tmp_path / "yaw4.yaml"
+    turning = ["--resolution", "0.1", "--rotations", "yaw:4", "--up", "z"]
+    assert planc("import", str(cfg), *turning, "-o", str(out)).returncode == 0
+    result = json.loads(planc("--solve", str(out), "--format", "json").stdout)
+    start_q = [math.cos(QUARTER / 2), 0, 0, math.sin(QUARTER / 2)]
+    checker = se3.Checker(mesh.read_world(str(tmp_path / "slot.stl")).triangles, body(tmp_path))
+    assert (
+        se3.plan_is_free(checker, result["path_world"], result["rotations"], start_q, start_q, 0.01) is None
+    )
+    ends = [result["path_world"][0], result["path_world"][-1]]
+    blocked = se3.plan_is_free(checker, ends, [start_q], start_q, start_q, 0.01)
+    assert blocked is not None and blocked.startswith("segment 1 meets the world")
+
+
+def test_bench_peers_of_an_ompl_problem_puts_planc_beside_rrt_connect(tmp_path: Path) -> None:
+    pytest.importorskip("fcl")
+    pytest.importorskip("ompl")
+    slot_world(tmp_path)
+    cfg = tmp_path / "turned.cfg"
+    cfg.write_text(CFG.format(theta=QUARTER, goal_theta=QUARTER))
+    args = ["bench", "peers", str(cfg), "--rotations", "cube", "--resolution", "0.1", "--budget", "1"]
+    done = planc(*args, "--out", str(tmp_path / "out"))
+    assert done.returncode == 0, done.stderr
+    assert "nanobind" not in done.stderr  # OMPL's objects are released before planc exits
+    table = (tmp_path / "out" / "peers-se3.md").read_text()
+    rows = [line for line in table.splitlines() if line.startswith("| turned.cfg")]
+    assert len(rows) == 2
+    assert "| planc | sat |" in rows[0] and "| free |" in rows[0]  # FCL finds planc's plan free
+    assert "RRTConnect seed 1" in rows[1] and "COLLIDES" not in rows[1]

@@ -25,7 +25,23 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         "sweep-length (Figs 9-10: L = 10..480); peers (planc, the grid planner and OMPL's "
         "RRTConnect on Table I rows: OUT/peers.csv and .md)",
     )
-    p.add_argument("--budget", type=seconds, help="peers: RRTConnect's time per scene (1 s)")
+    p.add_argument(
+        "problems",
+        nargs="*",
+        metavar="PROBLEM.cfg",
+        help="peers: OMPL.app problems, planned by planc (imported with --rotations) and by OMPL's "
+        "RRTConnect in SE(3) with FCL, each path checked by FCL: OUT/peers-se3.csv and .md",
+    )
+    p.add_argument("--budget", type=seconds, help="peers: RRTConnect's time per scene (1 s; 30 s a .cfg)")
+    p.add_argument(
+        "--rotations", default="auto", metavar="SET", help="peers of a .cfg: planc's rotation set (auto)"
+    )
+    p.add_argument(
+        "--resolution",
+        type=float,
+        metavar="R",
+        help="peers of a .cfg: planc's cell side (the longest side / 64)",
+    )
     p.add_argument("--rows", metavar="W:M:N,...", help="rows to run (default: all 42 of Table I)")
     p.add_argument("--seeds", type=int, default=100, help="scenes per row (100, as the paper)")
     p.add_argument("--solver", metavar="NAME", help="solver (default: the fastest installed)")
@@ -63,6 +79,8 @@ def _run(args: argparse.Namespace) -> int:
         raise UsageError("--budget is for peers")
     if args.rows and args.what not in ("table1", "peers"):
         raise UsageError("--rows is for table1 and peers; each sweep has the paper's rows")
+    if args.problems:
+        return _se3_peers(args)
     solver = get_solver(args.solver).name if args.solver else default_solver().name
     if args.what == "table1":
         return _table1(args, parse_rows(args.rows), solver)
@@ -92,6 +110,24 @@ def _run(args: argparse.Namespace) -> int:
         ompl_log=args.ompl_log,
     )
     print(f"wrote {csv_path} and {csv_path[:-4]}.png")
+    return 0
+
+
+def _se3_peers(args: argparse.Namespace) -> int:
+    """`planc bench peers PROBLEM.cfg ...`: planc beside OMPL's RRTConnect in SE(3)."""
+    from ..experiments import se3
+    from ..scene.rotations import parse_set
+
+    if args.what != "peers" or args.rows:
+        raise UsageError("PROBLEM.cfg files are for peers, without --rows")
+    try:
+        rotations = parse_set(args.rotations)
+    except ValueError as exc:
+        raise UsageError(f"--rotations: {exc}") from None
+    seeds = 1 if args.seeds == 100 else args.seeds  # the paper's 100 scenes a row are not RRT runs
+    rows = se3.compare(args.problems, args.budget or 30.0, rotations, args.resolution, seeds=seeds)
+    csv_path, md_path = se3.write(rows, args.out)
+    print(f"wrote {csv_path} and {md_path}")
     return 0
 
 

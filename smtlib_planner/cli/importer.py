@@ -10,13 +10,14 @@ import math
 import os
 import sys
 from fractions import Fraction
-from typing import TYPE_CHECKING, Any, NamedTuple
+from typing import TYPE_CHECKING, Any
 
 from ..errors import InternalError, SceneError, SceneProblem, UsageError
 from ..text import printable, shown
 from .common import Steps, stdout_guard
 
 if TYPE_CHECKING:
+    from ..scene.mesh import WorldProblem
     from ..scene.model import Scene
 
 DESCRIPTION = (
@@ -318,23 +319,6 @@ def _write(path: str, text: str) -> None:
         out.write(text)
 
 
-class WorldProblem(NamedTuple):
-    """What `planc import` of a 3D world covers: the world, the robot's ends and extents
-    about its reference point, the bounds, the name, and the robot in words."""
-
-    world: Any
-    start: tuple[float, ...]
-    goal: tuple[float, ...]
-    bounds: tuple[tuple[float, ...], tuple[float, ...]] | None
-    name: str
-    below: Any
-    above: Any
-    robot_note: str
-    orientation: tuple[float, ...] | None = None  # an OMPL.app problem's start orientation [w, x, y, z]
-    robot: Any = None  # the robot mesh (`rotations.Robot`), for --rotations
-    goal_orientation: tuple[float, ...] | None = None  # an OMPL.app problem's, [w, x, y, z]
-
-
 def _rotation_set(text: str) -> str:
     from ..scene.rotations import parse_set
 
@@ -361,7 +345,7 @@ def run_world(args: argparse.Namespace, steps: Steps) -> int:
     if turning:
         return _run_turning(args, steps, problem, cfg)
     world, start, goal, bounds, name, below, above, robot_note, orientation = problem[:9]
-    resolution = args.resolution if args.resolution is not None else _default_resolution(world, bounds)
+    resolution = args.resolution if args.resolution is not None else mesh.default_resolution(world, bounds)
     import time
 
     t0 = time.perf_counter()
@@ -427,22 +411,17 @@ def _refined(
     return covered, segments, how, resolution
 
 
+CFG_FLAGS = ("start", "goal", "robot", "robot_size", "bounds")  # what a .cfg gives itself
+
+
 def _cfg_problem(args: argparse.Namespace, turning: bool = False) -> WorldProblem:
     """An OMPL.app problem: everything from its .cfg (the flags that would give it refused)."""
-    from ..scene.ompl_cfg import read_cfg
-    from ..scene.rotations import Robot
+    from ..scene.ompl_cfg import world_problem
 
-    for flag in ("start", "goal", "robot", "robot_size", "bounds"):
+    for flag in CFG_FLAGS:
         if getattr(args, flag) is not None:
             raise UsageError(f"--{flag.replace('_', '-')}: an OMPL.app problem gives it in its .cfg")
-    problem = read_cfg(args.map, turning)
-    below, above = -problem.robot.min(axis=0), problem.robot.max(axis=0)
-    note = f"the robot of {args.map}, about its vertices' mean, at the start orientation"
-    robot = Robot(problem.robot.reshape(-1, 3, 3), problem.robot_closed, problem.orientation)
-    return WorldProblem(
-        problem.world, problem.start, problem.goal, problem.bounds, problem.name, below, above, note,
-        problem.orientation, robot, problem.goal_orientation,
-    )  # fmt: skip
+    return world_problem(args.map, turning)
 
 
 def _mesh_problem(args: argparse.Namespace) -> WorldProblem:
@@ -460,6 +439,7 @@ def _mesh_problem(args: argparse.Namespace) -> WorldProblem:
     assert start is not None and goal is not None
     corners = _numbers(args.bounds, "--bounds", 6)
     bounds = None if corners is None else (corners[:3], corners[3:])
+    from ..scene.mesh import WorldProblem
     from ..scene.rotations import Robot, box_robot
 
     if args.robot is not None:
@@ -481,48 +461,18 @@ def _mesh_problem(args: argparse.Namespace) -> WorldProblem:
     return WorldProblem(world, start, goal, bounds, name, below, above, note, None, body)
 
 
-def _default_resolution(world: Any, bounds: tuple[tuple[float, ...], tuple[float, ...]] | None) -> float:
-    """An OMPL.app problem without --resolution: 64 cells along the longest side."""
-    import numpy as np
-
-    points = world.triangles.reshape(-1, 3) if len(world.triangles) else world.voxels.reshape(-1, 3)
-    lo, hi = (
-        (np.asarray(bounds[0]), np.asarray(bounds[1])) if bounds else (points.min(axis=0), points.max(axis=0))
-    )
-    return float((hi - lo).max()) / 64
-
-
-TURNING_MOST = 64  # the import's search for N with turns stops here
-
-
 def _run_turning(args: argparse.Namespace, steps: Steps, problem: WorldProblem, cfg: bool) -> int:
-    """`planc import ... --rotations SET`: the scene of a robot that turns, its N the
-    fewest segments the SMT search finds (`_turning_segments`); `auto` takes the sets of
-    `rotations.AUTO` in turn until one has a path."""
+    """`planc import ... --rotations SET`: the scene of a robot that turns (`turning_scene`)."""
     import time
 
-    from ..scene.rotations import AUTO, AXIS, cover_poses
+    from ..planner.turning import turning_scene
+    from ..scene.rotations import AXIS
 
     up = AXIS[args.up] if args.up else 1 if cfg else 2
-    resolution = args.resolution
-    if resolution is None:
-        resolution = _default_resolution(problem.world, problem.bounds)
-    sets = AUTO if args.rotations == "auto" else (args.rotations,)
     t0 = time.perf_counter()
-    tried = []
-    for name in sets:
-        steps(f"covering the world for the rotation set {name}")
-        scene = cover_poses(
-            problem.world, problem.robot, resolution, name, up, (problem.start, problem.goal), problem.bounds,
-            problem.name, report=steps,
-        )  # fmt: skip
-        scene = _goal_pose(scene, problem.goal_orientation, name)
-        steps(f"finding the fewest segments with {name}")
-        segments, how, found = _turning_segments(scene, args.segments)
-        tried.append(f"{name}: {how}")
-        if found:
-            break
-    scene = scene._replace(segments=segments)
+    scene, tried, resolution = turning_scene(
+        problem, args.rotations, args.resolution, up, args.segments, steps
+    )
     seconds = time.perf_counter() - t0
     steps.close()
     counts = ", ".join(f"{len(p.obstacles):,}" for p in scene.poses)
@@ -533,50 +483,8 @@ def _run_turning(args: argparse.Namespace, steps: Steps, problem: WorldProblem, 
         f"(boxes per pose: {counts}), {len(scene.turns)} turns; cells of side {resolution:g}",
         "world = origin + coordinate; every pose of the robot (its boxes) and every turn's sweep that meets "
         "the world is blocked (cover: conservative)",
-        f"segments {segments}: " + "; ".join(tried),
+        f"segments {scene.segments}: " + "; ".join(tried),
     ]
     _emit("".join(f"# {printable(line)}\n" for line in notes) + scene.to_yaml(), args.output)
     print(printable(f"planc import: {notes[1]}; {seconds:.2f} s; {notes[3]}"), file=sys.stderr)
     return 0
-
-
-def _goal_pose(scene: Scene, goal: tuple[float, ...] | None, name: str) -> Scene:
-    """An OMPL.app goal orientation as the pose the plan must end in (exit 2 when the set
-    has no such pose)."""
-    if goal is None:
-        return scene
-    for k, pose in enumerate(scene.poses):
-        assert pose.rotation is not None
-        if abs(abs(sum(float(a) * b for a, b in zip(pose.rotation, goal, strict=True))) - 1) < 1e-6:
-            return scene._replace(goal_pose=k)
-    from ..scene.mesh import fail
-
-    raise fail(scene.source, "goal.theta", f"the goal's orientation is not one of the rotation set {name}'s")
-
-
-def _turning_segments(scene: Scene, given: int | None) -> tuple[int, str, bool]:
-    """N as given, or the fewest segments with which yices finds a plan (1, 2, 4, ... up to
-    `TURNING_MOST`, then halving the gap to the last N without one): (N, how, found)."""
-    from ..api import plan
-
-    if given is not None:
-        return given, "as given", True
-
-    def sat(n: int) -> bool:
-        return plan(scene._replace(segments=n), solver="yices").status == "sat"
-
-    low, n = 0, 1  # no plan with `low` segments
-    while not sat(n):
-        low = n
-        if n >= TURNING_MOST:
-            return TURNING_MOST, f"no plan within {TURNING_MOST} segments (yices: unsat)", False
-        n = min(2 * n, TURNING_MOST)
-    while n - low > 1:
-        mid = (low + n) // 2
-        if sat(mid):
-            n = mid
-        else:
-            low = mid
-    if n == 1:
-        return 1, "the fewest with a plan, 1", True
-    return n, f"the fewest with a plan, {n} (yices: unsat at {n - 1})", True

@@ -226,7 +226,8 @@ def entry() -> NoReturn:
     code = main()
     import gc
 
-    gc.freeze()
+    if "ompl" not in sys.modules:  # nanobind's OMPL counts its frozen objects as leaks at exit, and says so
+        gc.freeze()
     raise SystemExit(code)
 
 

@@ -15,7 +15,7 @@ from __future__ import annotations
 import itertools
 import time
 from fractions import Fraction
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from ..errors import OptionError, SolverError
 from ..numbers import exact, show_point
@@ -28,6 +28,9 @@ from .options import PlanOptions
 from .path import hits, length
 from .runner import PRESOLVE, Result
 from .timings import Timings
+
+if TYPE_CHECKING:
+    from ..scene.mesh import WorldProblem
 
 Plan = tuple[list[Point], list[int]]  # waypoints, and one pose per segment
 
@@ -239,3 +242,85 @@ def solve_turning(
         rotation_set=scene.rotation_set, **fields,
     )  # fmt: skip
     return result.timed(total=timings.since())
+
+
+TURNING_MOST = 64  # `fewest_segments` stops here
+
+
+def turning_scene(
+    problem: WorldProblem,
+    rotations: str,
+    resolution: float | None,
+    up: int,
+    segments: int | None = None,
+    steps: Any = None,
+) -> tuple[Scene, list[str], float]:
+    """The scene of a robot that turns through the set `rotations` (`auto`: the sets of
+    `rotations.AUTO` in turn until one has a plan), its N the fewest segments the SMT search
+    finds (`fewest_segments`), what each set tried gave, and the cell side."""
+    from ..scene.mesh import default_resolution
+    from ..scene.rotations import AUTO, cover_poses
+
+    say = steps or (lambda step, done=None: None)
+    if resolution is None:
+        resolution = default_resolution(problem.world, problem.bounds)
+    tried = []
+    for name in AUTO if rotations == "auto" else (rotations,):
+        say(f"covering the world for the rotation set {name}")
+        scene = cover_poses(
+            problem.world, problem.robot, resolution, name, up, (problem.start, problem.goal), problem.bounds,
+            problem.name, report=steps,
+        )  # fmt: skip
+        scene = goal_pose(scene, problem.goal_orientation, name)
+        say(f"finding the fewest segments with {name}")
+        n, how, found = fewest_segments(scene, segments)
+        tried.append(f"{name}: {how}")
+        if found:
+            break
+    return scene._replace(segments=n), tried, resolution
+
+
+def goal_pose(scene: Scene, goal: tuple[float, ...] | None, name: str) -> Scene:
+    """An OMPL.app goal orientation as the pose the plan must end in (exit 2 when the set
+    has no such pose)."""
+    if goal is None:
+        return scene
+    for k, pose in enumerate(scene.poses):
+        assert pose.rotation is not None
+        if abs(abs(sum(float(a) * b for a, b in zip(pose.rotation, goal, strict=True))) - 1) < 1e-6:
+            return scene._replace(goal_pose=k)
+    from ..scene.mesh import fail
+
+    raise fail(scene.source, "goal.theta", f"the goal's orientation is not one of the rotation set {name}'s")
+
+
+def fewest_segments(scene: Scene, given: int | None) -> tuple[int, str, bool]:
+    """N as given, or the fewest segments with which yices finds a plan (1, 2, 4, ... up to
+    `TURNING_MOST`, then halving the gap to the last N without one): (N, how, found)."""
+    from ..solvers.registry import get_solver
+
+    if given is not None:
+        return given, "as given", True
+    adapter = get_solver("yices")
+
+    def sat(n: int) -> bool:
+        return (
+            solve_turning(scene._replace(segments=n), PlanOptions.make(solver="yices"), adapter).status
+            == "sat"
+        )
+
+    low, n = 0, 1  # no plan with `low` segments
+    while not sat(n):
+        low = n
+        if n >= TURNING_MOST:
+            return TURNING_MOST, f"no plan within {TURNING_MOST} segments (yices: unsat)", False
+        n = min(2 * n, TURNING_MOST)
+    while n - low > 1:
+        mid = (low + n) // 2
+        if sat(mid):
+            n = mid
+        else:
+            low = mid
+    if n == 1:
+        return 1, "the fewest with a plan, 1", True
+    return n, f"the fewest with a plan, {n} (yices: unsat at {n - 1})", True

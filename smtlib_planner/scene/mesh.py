@@ -670,3 +670,31 @@ def looseness(
     for lo, hi in scene.zones():
         blocked |= ((coords > np.array(lo, dtype=float)) & (coords < np.array(hi, dtype=float))).all(axis=1)
     return float((free & blocked).sum() / max(int(free.sum()), 1))
+
+
+class WorldProblem(NamedTuple):
+    """What `planc import` of a 3D world covers: the world, the robot's ends and extents
+    about its reference point, the bounds, the name, and the robot in words."""
+
+    world: Any
+    start: tuple[float, ...]
+    goal: tuple[float, ...]
+    bounds: tuple[tuple[float, ...], tuple[float, ...]] | None
+    name: str
+    below: Any
+    above: Any
+    robot_note: str
+    orientation: tuple[float, ...] | None = None  # an OMPL.app problem's start orientation [w, x, y, z]
+    robot: Any = None  # the robot mesh (`rotations.Robot`), for --rotations
+    goal_orientation: tuple[float, ...] | None = None  # an OMPL.app problem's, [w, x, y, z]
+
+
+def default_resolution(world: Any, bounds: tuple[tuple[float, ...], tuple[float, ...]] | None) -> float:
+    """An OMPL.app problem without --resolution: 64 cells along the longest side."""
+    import numpy as np
+
+    points = world.triangles.reshape(-1, 3) if len(world.triangles) else world.voxels.reshape(-1, 3)
+    lo, hi = (
+        (np.asarray(bounds[0]), np.asarray(bounds[1])) if bounds else (points.min(axis=0), points.max(axis=0))
+    )
+    return float((hi - lo).max()) / 64

@@ -158,8 +158,8 @@ class Scene(NamedTuple):
                 numbers += robot.size
         for box in self.obstacles:
             numbers += [*box.lo, *box.hi]
-        for part in (*self.poses[1:], *self.turns):
-            for box in part.obstacles:
+        for boxes in [pose.obstacles for pose in self.poses[1:]] + [turn.obstacles for turn in self.turns]:
+            for box in boxes:
                 numbers += [*box.lo, *box.hi]
         # ints need no Fraction (which costs a second on 100,000 boxes)
         return math.lcm(1, *{v.denominator for v in numbers if not isinstance(v, int)})

@@ -18,7 +18,7 @@ import os
 import re
 from typing import Any, NamedTuple
 
-from .mesh import World, fail, read_world, vertex_mean
+from .mesh import World, WorldProblem, fail, read_world, vertex_mean
 
 Vector = tuple[float, float, float]
 
@@ -195,3 +195,17 @@ def _same_rotation(t1: float, a1: Vector, t2: float, a2: Vector) -> bool:
     import numpy as np
 
     return bool(np.allclose(_rotation(t1, a1), _rotation(t2, a2), atol=1e-9))
+
+
+def world_problem(path: str, turning: bool = False) -> WorldProblem:
+    """The problem of `path` as `planc import PROBLEM.cfg` covers it (`read_cfg`)."""
+    from .rotations import Robot
+
+    problem = read_cfg(path, turning)
+    below, above = -problem.robot.min(axis=0), problem.robot.max(axis=0)
+    note = f"the robot of {path}, about its vertices' mean, at the start orientation"
+    robot = Robot(problem.robot.reshape(-1, 3, 3), problem.robot_closed, problem.orientation)
+    return WorldProblem(
+        problem.world, problem.start, problem.goal, problem.bounds, problem.name, below, above, note,
+        problem.orientation, robot, problem.goal_orientation,
+    )  # fmt: skip

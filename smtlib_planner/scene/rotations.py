@@ -142,8 +142,8 @@ def robot_boxes(triangles: Any, closed: Any, most: int = ROBOT_BOXES) -> list[tu
 
     lo, hi = triangles.reshape(-1, 3).min(axis=0), triangles.reshape(-1, 3).max(axis=0)
     side = float((hi - lo).max()) / ROBOT_CELLS or 1.0
-    shape = tuple(int(v) for v in np.ceil((hi - lo) / side).astype(np.int64) + 3)
-    lattice = Lattice(lo - side, side, shape)  # a cell of margin all round
+    nx, ny, nz = (int(v) for v in np.ceil((hi - lo) / side).astype(np.int64) + 3)
+    lattice = Lattice(lo - side, side, (nx, ny, nz))  # a cell of margin all round
     blocked = blocked_cells(World(triangles, np.zeros((0, 2, 3)), closed, "robot"), lattice)
     boxes = []
     for first, last in merge(blocked.cells):
@@ -232,7 +232,7 @@ def cover_poses(
     source = world.source
     radius = float(np.linalg.norm(robot.triangles.reshape(-1, 3), axis=1).max())
     reach = np.full(3, radius)
-    mesh._robot(source, resolution, reach, reach)
+    mesh._robot(source, resolution, (radius,) * 3, (radius,) * 3)
     origin, space = mesh._space(world, resolution, reach, reach, bounds)
     lattice = mesh._lattice(source, resolution, origin, space, reach, reach)
     say("covering the world", 0.0)

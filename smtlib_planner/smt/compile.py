@@ -37,7 +37,8 @@ def _fleet() -> ModuleType:
 def _whole(scene: Scene) -> Problem:
     """The formula of a scene with robots or with poses, built whole."""
     if scene.robots:
-        return _fleet().encode_fleet(scene)
+        problem: Problem = _fleet().encode_fleet(scene)
+        return problem
     from .turning import encode_turning
 
     return encode_turning(scene)

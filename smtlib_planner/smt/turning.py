@@ -24,7 +24,7 @@ from collections.abc import Iterator, Sequence
 from fractions import Fraction
 
 from ..numbers import Num, exact, show_point
-from ..scene.model import Scene, Zone
+from ..scene.model import Box, Scene, Zone
 from .encode import ORIGIN, EncodeOptions, encode, scale_of, scaled
 from .formula import FALSE, TRUE, Node, Problem, diff, disj
 from .zones import zones
@@ -54,7 +54,7 @@ def pose_zones(scene: Scene, k: int) -> tuple[list[Table], dict[tuple[int, int],
     """Each pose's zones and each turn's (both ways round), scaled by `k`; pose 0's
     obstacles are the scene's."""
 
-    def of(boxes: tuple) -> tuple[Zone, ...]:
+    def of(boxes: tuple[Box, ...]) -> tuple[Zone, ...]:
         return tuple(zones(scaled(scene._replace(obstacles=boxes, max_length=None, poses=(), turns=()), k)))
 
     per_pose = [of(scene.obstacles if p == 0 else pose.obstacles) for p, pose in enumerate(scene.poses)]
@@ -104,15 +104,15 @@ def _assertions(scene: Scene, problem: Problem, k: int) -> Iterator[tuple[str, N
     for name in q:
         yield "pose", disj([_is(name, p) for p in range(count)])
     for i in range(1, n + 1):
-        a, b = verts[i - 1], verts[i]
+        first, last = verts[i - 1], verts[i]
         for p, table in enumerate(per_pose):
             if not table:
                 continue
             if (i - 1 in known) != (i in known):  # one end is the start or the goal: folded
-                end, free = (known[i - 1], b) if i - 1 in known else (known[i], a)
+                end, free = (known[i - 1], last) if i - 1 in known else (known[i], first)
                 node: Node = ("clears1", free, ORIGIN, table, end)
             else:
-                node = ("clears", a, b, ORIGIN, table)
+                node = ("clears", first, last, ORIGIN, table)
             yield "5", node if count == 1 else ("or", _isnt(q[i - 1], p), node)
     # the robot stands at the start in pose 0, and at the goal in the goal pose
     ends_in = scene.goal_pose is not None and _inside(goal, per_pose[scene.goal_pose])
