@@ -19,30 +19,11 @@ import trimesh
 from helpers import planc
 from test_mesh import CFG, clip_meets, slot_world, swept_is_free
 
+from smtlib_planner.experiments.se3 import matrix, slerp  # the lab's, apart from the importer's
 from smtlib_planner.scene import mesh, rotations
 from smtlib_planner.scene.load import read_scene
 
 QUARTER = 1.5707963267948966
-
-
-def matrix(q: list[float]) -> np.ndarray:
-    """The rotation of the unit quaternion [w, x, y, z]."""
-    w, x, y, z = q
-    return np.array([
-        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-    ])  # fmt: skip
-
-
-def slerp(a: list[float], b: list[float], t: float) -> np.ndarray:
-    qa, qb = np.array(a), np.array(b)
-    if qa @ qb < 0:
-        qb = -qb
-    angle = math.acos(min(1.0, float(qa @ qb)))
-    if angle < 1e-12:
-        return qa
-    return (math.sin((1 - t) * angle) * qa + math.sin(t * angle) * qb) / math.sin(angle)
 
 
 def body(folder: Path) -> np.ndarray:
