@@ -181,16 +181,16 @@ def test_a_turn_at_the_goal_to_the_goal_pose() -> None:
 @pytest.mark.parametrize("seed", range(6))
 def test_random_scenes_agree_with_the_exact_search(seed: int) -> None:
     rng = random.Random(seed)
-    solvers = ["yices", "z3"]
+    asked = [("yices", "full"), ("z3", "full"), ("yices", "lazy"), ("z3", "lazy")]
     statuses = []
     for case in range(25):
         text = random_scene(rng)
         scene = load_scene(text, f"random-{seed}-{case}.yaml")
         least = fewest(scene)
         expected = "sat" if least is not None and least <= scene.segments else "unsat"
-        for solver in solvers:
-            result = api.plan(scene, solver=solver)
-            assert result.status == expected, (solver, text, least)
+        for solver, strategy in asked:
+            result = api.plan(scene, solver=solver, strategy=strategy)
+            assert result.status == expected, (solver, strategy, text, least)
             statuses.append(expected)
             if result.status == "sat":
                 assert turning_violations(scene, (result.path, list(result.poses))) == []
@@ -281,7 +281,7 @@ def test_the_scene_round_trips_and_bad_fields_are_located() -> None:
 
 def test_what_a_turning_robot_does_not_take_yet_is_said() -> None:
     scene = load_scene(gate(4), "gate.yaml")
-    for kwargs, word in (({"minimize": "segments"}, "minimize"), ({"strategy": "lazy"}, "strategy")):
+    for kwargs, word in (({"minimize": "segments"}, "minimize"), ({"smooth": True}, "smooth")):
         with pytest.raises(PlancError, match=word):
             api.plan(scene, solver="yices", **kwargs)
 

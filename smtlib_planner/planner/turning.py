@@ -22,10 +22,13 @@ from ..numbers import exact, show_point
 from ..progress import say
 from ..scene.model import Box, Point, Scene
 from ..smt.encode import EncodeOptions, declared_logic
-from ..smt.turning import encode_turning
-from ..solvers.base import Adapter, Job
+from ..smt.formula import Node
+from ..smt.turning import Parts, all_parts, encode_turning, obstacle_nodes
+from ..solvers.base import Adapter, IncrementalForm, Job
+from .forms import incremental_for
 from .options import PlanOptions
 from .path import hits, length
+from .reports import Lazy
 from .runner import PRESOLVE, Result
 from .timings import Timings
 
@@ -198,10 +201,10 @@ def _refuse(options: PlanOptions, adapter: Adapter | None) -> None:
     for flag, given in asked:
         if given:
             raise OptionError("{} is not there yet for a robot that turns (poses:)", flag)
-    if options.strategy not in ("auto", "full"):
-        raise OptionError(
-            f"{{}} {options.strategy}: a robot that turns is planned with the full formula", "strategy"
-        )
+    if options.strategy not in ("auto", "full", "lazy"):
+        raise OptionError(f"{{}} {options.strategy}: a robot that turns is planned full or lazy", "strategy")
+    if options.strategy == "lazy" and incremental_for(adapter) is None:
+        raise OptionError("{} lazy needs a solver with an incremental form", "strategy")
 
 
 def solve_turning(
@@ -218,6 +221,9 @@ def solve_turning(
         return result._replace(scene=scene, rotation_set=scene.rotation_set).timed(
             compile=0.0, solve=0.0, total=timings.since()
         )
+    lazy = _lazy_chosen(scene, options, adapter)
+    if lazy is not None:
+        return _solve_lazy(scene, lazy, options, logic).timed(total=timings.since())
     job = Job(scene, EncodeOptions("shared"))
     t0 = time.perf_counter()
     job._problem = encode_turning(scene)
@@ -242,6 +248,117 @@ def solve_turning(
         rotation_set=scene.rotation_set, **fields,
     )  # fmt: skip
     return result.timed(total=timings.since())
+
+
+# `auto` takes the lazy strategy from this many boxes in all (every pose's and turn's), where
+# the solver has an incremental form: benchmarks/records/turning.md
+LAZY_FROM = 200
+
+
+def _lazy_chosen(scene: Scene, options: PlanOptions, adapter: Adapter) -> IncrementalForm | None:
+    """The incremental form to plan lazily with, or None for the full formula."""
+    if options.strategy == "full":
+        return None
+    form = incremental_for(adapter)
+    if options.strategy == "lazy":
+        return form
+    boxes = sum(len(b) for b in all_parts(scene)[0].values()) + sum(len(t.obstacles) for t in scene.turns)
+    return form if boxes >= LAZY_FROM else None
+
+
+def hit_parts(
+    scene: Scene, plan: Plan, loaded: Parts, known: dict[Any, list[tuple[Point, Point]]] | None = None
+) -> Parts:
+    """The boxes not yet `loaded` that the plan's segments (in their poses), its turns, or
+    its standing at the start (pose 0) and goal (the goal pose) meet (`known`: each pose's
+    and turn's zones, kept across calls)."""
+    known = {} if known is None else known
+    points, poses = plan
+    found_poses: dict[int, set[int]] = {}
+    found_turns: dict[tuple[int, int], set[int]] = {}
+    own = {turn.between: turn.obstacles for turn in scene.turns}
+
+    def zones_of(key: Any, boxes: tuple[Box, ...]) -> list[tuple[Point, Point]]:
+        if key not in known:
+            known[key] = _zones(scene, boxes)
+        return known[key]
+
+    def hit(p: Point, q: Point, pose: int) -> None:
+        zones = zones_of(pose, pose_boxes(scene, pose))
+        found_poses.setdefault(pose, set()).update(hits(p, q, zones))
+
+    for (p, q), r in zip(itertools.pairwise(points), poses, strict=True):
+        hit(p, q, r)
+    hit(points[0], points[0], 0)
+    if scene.goal_pose is not None:
+        hit(points[-1], points[-1], scene.goal_pose)
+    order = [0, *poses, *([] if scene.goal_pose is None else [scene.goal_pose])]
+    for i, (a, b) in enumerate(itertools.pairwise(order)):
+        key = (a, b) if (a, b) in own else (b, a)
+        if a != b and key in own:
+            zones = zones_of(key, own[key])
+            found_turns.setdefault(key, set()).update(hits(points[i], points[i], zones))
+
+    def new(boxes: tuple[Box, ...], found: set[int], held: tuple[Box, ...]) -> tuple[Box, ...]:
+        kept = set(held)
+        return tuple(box for j, box in enumerate(boxes) if j in found and box not in kept)
+
+    poses_new = {
+        r: new(pose_boxes(scene, r), found, loaded[0].get(r, ())) for r, found in found_poses.items()
+    }
+    turns_new = {t: new(own[t], found, loaded[1].get(t, ())) for t, found in found_turns.items()}
+    return {r: b for r, b in poses_new.items() if b}, {t: b for t, b in turns_new.items() if b}
+
+
+def _solve_lazy(scene: Scene, form: IncrementalForm, options: PlanOptions, logic: str) -> Result:
+    """The lazy strategy: the formula without obstacles, then, round by round, the boxes
+    that the last candidate plan meets (each pose's, each turn's) added to the same
+    incremental solver, until a plan meets none (it is then checked in full) or unsat (a
+    subset of the obstacles already leaves no plan)."""
+    loaded: Parts = ({}, {})
+    job = Job(scene, EncodeOptions("shared"))
+    t0 = time.perf_counter()
+    problem = encode_turning(scene, loaded)
+    job._problem = problem
+    job.compile_seconds = time.perf_counter() - t0
+    solver = form(job, options.timeout)
+    rounds, nodes = 0, list[Node]()
+    known: dict[Any, list[tuple[Point, Point]]] = {}  # each pose's and turn's zones
+    solve = 0.0
+    fields: dict[str, Any] = {}
+    try:
+        while True:
+            rounds += 1
+            t1 = time.perf_counter()
+            answer = solver.ask([], nodes, [], options.timeout)
+            solve += time.perf_counter() - t1
+            if answer.status != "sat":
+                break
+            plan = decoded(problem, answer.values, len(scene.poses))
+            new = hit_parts(scene, plan, loaded, known)
+            if not new[0] and not new[1]:
+                fields = _plan_fields(scene, form.name, problem, answer.values)
+                break
+            for r, boxes in new[0].items():
+                loaded[0][r] = (*loaded[0].get(r, ()), *boxes)
+            for t, boxes in new[1].items():
+                loaded[1][t] = (*loaded[1].get(t, ()), *boxes)
+            added = sum(map(len, new[0].values())) + sum(map(len, new[1].values()))
+            say(f"lazy round {rounds}: {added} boxes more")
+            t2 = time.perf_counter()
+            nodes = [node for _, node in obstacle_nodes(scene, problem, new)]
+            job.compile_seconds += time.perf_counter() - t2
+    finally:
+        solver.close()
+    if answer.status not in ("sat", "unsat", "unknown"):
+        raise SolverError(f"solver {form.name} answered {answer.status!r}")
+    total = sum(map(len, all_parts(scene)[0].values())) + sum(len(t.obstacles) for t in scene.turns)
+    held = sum(map(len, loaded[0].values())) + sum(map(len, loaded[1].values()))
+    return Result(
+        answer.status, form.name, logic, times={"compile": job.compile_seconds, "solve": solve},
+        domain=scene.domain, strategy="lazy", encoding="shared", scene=scene, rotation_set=scene.rotation_set,
+        lazy=Lazy(rounds, held, total, "hits"), **fields,
+    )  # fmt: skip
 
 
 TURNING_MOST = 64  # `fewest_segments` stops here
@@ -272,12 +389,24 @@ def turning_scene(
             problem.name, report=steps,
         )  # fmt: skip
         scene = goal_pose(scene, problem.goal_orientation, name)
+        _ends_clear(scene)
         say(f"finding the fewest segments with {name}")
         n, how, found = fewest_segments(scene, segments)
         tried.append(f"{name}: {how}")
         if found:
             break
     return scene._replace(segments=n), tried, resolution
+
+
+def _ends_clear(scene: Scene) -> None:
+    """Refuse an import whose start lies in pose 0's cover, or whose goal lies in the cover
+    of every pose it may end in (exit 2, as for a robot that does not turn)."""
+    from ..scene.mesh import fail
+
+    reason = presolve(scene)
+    if reason is not None:
+        key = "--start" if reason.startswith("the start") else "--goal"
+        raise fail(scene.source, key, f"{reason}: the robot there meets the world, or nearly")
 
 
 def goal_pose(scene: Scene, goal: tuple[float, ...] | None, name: str) -> Scene:

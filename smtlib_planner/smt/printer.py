@@ -488,8 +488,10 @@ def assert_lines(printer: Printer, nodes: Sequence[Node]) -> list[str]:
     a whole script prints them: a solver searches as it would on the script."""
     lines: list[str] = []
     for node in nodes:
-        if node[0] in ("clears", "clears1"):
-            lines += printer.clear_lines(node, "(assert ", ")")
+        guard = guarded(printer, node)
+        if guard is not None:
+            table, prefix, suffix = guard
+            lines += printer.clear_lines(table, "(assert " + prefix, suffix + ")")
         else:
             lines.append(f"(assert {printer(node)})")
     return lines

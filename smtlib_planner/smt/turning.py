@@ -48,21 +48,28 @@ class TurningProblem(Problem):
 
 
 Table = tuple[Zone, ...]
+# which obstacles a formula holds: per pose (by index), per turn (by its `between`)
+Parts = tuple[dict[int, tuple[Box, ...]], dict[tuple[int, int], tuple[Box, ...]]]
 
 
-def pose_zones(scene: Scene, k: int) -> tuple[list[Table], dict[tuple[int, int], Table]]:
-    """Each pose's zones and each turn's (both ways round), scaled by `k`; pose 0's
-    obstacles are the scene's."""
+def all_parts(scene: Scene) -> Parts:
+    """Every pose's obstacles (pose 0's are the scene's) and every turn's."""
+    poses = {p: scene.obstacles if p == 0 else pose.obstacles for p, pose in enumerate(scene.poses)}
+    return poses, {turn.between: turn.obstacles for turn in scene.turns}
 
-    def of(boxes: tuple[Box, ...]) -> tuple[Zone, ...]:
-        return tuple(zones(scaled(scene._replace(obstacles=boxes, max_length=None, poses=(), turns=()), k)))
 
-    per_pose = [of(scene.obstacles if p == 0 else pose.obstacles) for p, pose in enumerate(scene.poses)]
-    per_turn: dict[tuple[int, int], tuple[Zone, ...]] = {}
+def _table(scene: Scene, boxes: tuple[Box, ...], k: int) -> Table:
+    return tuple(zones(scaled(scene._replace(obstacles=boxes, max_length=None, poses=(), turns=()), k)))
+
+
+def neighbours(scene: Scene) -> dict[int, list[int]]:
+    """Per pose, the poses a turn of the scene joins it to."""
+    out: dict[int, list[int]] = {p: [] for p in range(len(scene.poses))}
     for turn in scene.turns:
         a, b = turn.between
-        per_turn[(a, b)] = per_turn[(b, a)] = of(turn.obstacles)
-    return per_pose, per_turn
+        out[a].append(b)
+        out[b].append(a)
+    return {p: sorted(others) for p, others in out.items()}
 
 
 def _is(name: str, pose: int) -> Node:
@@ -78,66 +85,84 @@ def _inside(point: Sequence[Num], zone_list: Sequence[Zone]) -> bool:
     return any(all(lo < v < hi for v, lo, hi in zip(point, zl, zh, strict=True)) for zl, zh in zone_list)
 
 
-def encode_turning(scene: Scene) -> TurningProblem:
-    """The formula of a scene with `poses:` (see the module doc)."""
+def encode_turning(scene: Scene, parts: Parts | None = None) -> TurningProblem:
+    """The formula of a scene with `poses:` (see the module doc), with the obstacles of
+    `parts` (default: all of them; `planner.turning`'s lazy strategy starts with none)."""
     k = scale_of(scene)
     base = encode(
         scene._replace(obstacles=(), poses=(), turns=()), EncodeOptions("shared", turns=False, scale=k)
     )
-    n = scene.segments
-    names = [f"{POSE}{i}" for i in range(1, n + 1)]
+    names = [f"{POSE}{i}" for i in range(1, scene.segments + 1)]
     problem = TurningProblem(base, names)
-    problem.assertions += [(label, node) for label, node in _assertions(scene, problem, k) if node != TRUE]
+    items = [
+        *_structure(scene, problem),
+        *obstacle_nodes(scene, problem, all_parts(scene) if parts is None else parts),
+    ]
+    problem.assertions += [(label, node) for label, node in items if node != TRUE]
     return problem
 
 
-def _assertions(scene: Scene, problem: Problem, k: int) -> Iterator[tuple[str, Node]]:
+def _structure(scene: Scene, problem: TurningProblem) -> Iterator[tuple[str, Node]]:
+    """What holds whatever the obstacles: each segment in a pose, turns along the list."""
     count = len(scene.poses)
-    n = scene.segments
-    q = [f"{POSE}{i}" for i in range(1, n + 1)]
+    q = problem.poses
+    near = neighbours(scene)
+    for name in q:
+        yield "pose", disj([_is(name, p) for p in range(count)])
+    for p in range(1, count):  # the turn at the start, from pose 0 to segment 1's
+        if p not in near[0]:
+            yield "turn", _isnt(q[0], p)
+    for i in range(1, len(q) if count > 1 else 1):  # at waypoints 1..N-1
+        for a in range(count):
+            if len(near[a]) + 1 < count:
+                yield "turn", disj([_isnt(q[i - 1], a), _is(q[i], a), *(_is(q[i], b) for b in near[a])])
+    g = scene.goal_pose
+    if g is not None:  # the turn at the goal, from segment N's pose to the goal pose
+        for a in range(count):
+            if a != g and a not in near[g]:
+                yield "turn", _isnt(q[-1], a)
+
+
+def obstacle_nodes(scene: Scene, problem: TurningProblem, parts: Parts) -> list[tuple[str, Node]]:
+    """Formula (5) per pose for the poses' obstacles of `parts`, and the turns' obstacles
+    of `parts` at the waypoints (the module doc); what the lazy strategy adds."""
+    k = problem.scale
+    count = len(scene.poses)
+    q = problem.poses
+    n = len(q)
     verts = problem.vertices
     start = tuple(exact(Fraction(v) * k) for v in scene.start)
     goal = tuple(exact(Fraction(v) * k) for v in scene.goal)
     known = {0: start, n: goal}
-    per_pose, per_turn = pose_zones(scene, k)
-    neighbours = {a: sorted(b for (x, b) in per_turn if x == a) for a in range(count)}
-    for name in q:
-        yield "pose", disj([_is(name, p) for p in range(count)])
-    for i in range(1, n + 1):
-        first, last = verts[i - 1], verts[i]
-        for p, table in enumerate(per_pose):
-            if not table:
-                continue
+    out: list[tuple[str, Node]] = []
+    for p, boxes in parts[0].items():
+        table = _table(scene, boxes, k)
+        if not table:
+            continue
+        # the robot stands at the start in pose 0, and at the goal in the goal pose
+        if (p == 0 and _inside(start, table)) or (p == scene.goal_pose and _inside(goal, table)):
+            out.append(("turn", FALSE))
+        for i in range(1, n + 1):
+            first, last = verts[i - 1], verts[i]
             if (i - 1 in known) != (i in known):  # one end is the start or the goal: folded
                 end, free = (known[i - 1], last) if i - 1 in known else (known[i], first)
                 node: Node = ("clears1", free, ORIGIN, table, end)
             else:
                 node = ("clears", first, last, ORIGIN, table)
-            yield "5", node if count == 1 else ("or", _isnt(q[i - 1], p), node)
-    # the robot stands at the start in pose 0, and at the goal in the goal pose
-    ends_in = scene.goal_pose is not None and _inside(goal, per_pose[scene.goal_pose])
-    if _inside(start, per_pose[0]) or ends_in:
-        yield "turn", FALSE
-    # turns at the start: from pose 0 to segment 1's
-    for p in range(1, count):
-        if p not in neighbours[0] or _inside(start, per_turn[(0, p)]):
-            yield "turn", _isnt(q[0], p)
-    # turns at waypoints 1..N-1, between segment i's pose and segment i+1's
-    for i in range(1, n if count > 1 else 1):
-        before, after = q[i - 1], q[i]
-        for a in range(count):
-            yield "turn", disj([_isnt(before, a), _is(after, a), *(_is(after, b) for b in neighbours[a])])
-            for b in neighbours[a]:
-                table = per_turn[(a, b)]
-                if table:
-                    point = ("clears", verts[i], verts[i], ORIGIN, table)
-                    yield "turn", ("or", _isnt(before, a), _isnt(after, b), point)
-    # a turn at the goal: from segment N's pose to the goal pose
-    if scene.goal_pose is not None:
-        g = scene.goal_pose
-        for a in range(count):
-            if a != g and (a not in neighbours[g] or _inside(goal, per_turn[(a, g)])):
-                yield "turn", _isnt(q[-1], a)
+            out.append(("5", node if count == 1 else ("or", _isnt(q[i - 1], p), node)))
+    for (a, b), boxes in parts[1].items():
+        table = _table(scene, boxes, k)
+        if not table:
+            continue
+        for x, y in ((a, b), (b, a)):
+            if x == 0 and _inside(start, table):  # at the start, from pose 0
+                out.append(("turn", _isnt(q[0], y)))
+            for i in range(1, n):
+                point = ("clears", verts[i], verts[i], ORIGIN, table)
+                out.append(("turn", ("or", _isnt(q[i - 1], x), _isnt(q[i], y), point)))
+            if y == scene.goal_pose and _inside(goal, table):  # at the goal, to the goal pose
+                out.append(("turn", _isnt(q[-1], x)))
+    return out
 
 
 def describe_turning(scene: Scene) -> list[str]:

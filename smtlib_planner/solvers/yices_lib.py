@@ -26,7 +26,7 @@ from typing import Any
 
 from ..errors import SolverError, SolverUnavailable
 from ..smt.formula import Node
-from ..smt.printer import Printer
+from ..smt.printer import Printer, guarded
 from .base import Answer, IncrementalForm, Job, StopTimer
 from .process import YICES_LOCK, find_yices_library
 
@@ -375,7 +375,8 @@ class YicesLibIncremental:
         printer = Printer()
         texts = []
         for node in nodes:  # a zone table a zone at a time, as the script asserts them
-            texts += printer.clear_lines(node) if node[0] in ("clears", "clears1") else [printer(node)]
+            guard = guarded(printer, node)
+            texts += [printer(node)] if guard is None else printer.clear_lines(*guard)
         deadline = None if timeout is None else time.monotonic() + timeout
         with YICES_LOCK:
             context = self.context
