@@ -18,7 +18,7 @@ from fractions import Fraction
 from typing import TYPE_CHECKING, Any
 
 from ..errors import OptionError, SolverError
-from ..numbers import exact, show_point
+from ..numbers import Num, exact, show_point
 from ..progress import say
 from ..scene.model import Box, Point, Scene
 from ..smt.encode import EncodeOptions, declared_logic
@@ -27,7 +27,7 @@ from ..smt.turning import Parts, all_parts, encode_turning, obstacle_nodes
 from ..solvers.base import Adapter, IncrementalForm, Job
 from .forms import incremental_for
 from .options import PlanOptions
-from .path import hits, length
+from .path import FloatIndex, hits, length
 from .reports import Lazy
 from .runner import PRESOLVE, Result
 from .timings import Timings
@@ -40,6 +40,28 @@ Plan = tuple[list[Point], list[int]]  # waypoints, and one pose per segment
 
 def _zones(scene: Scene, boxes: tuple[Box, ...]) -> list[tuple[Point, Point]]:
     return [box.zone(scene.clearance) for box in boxes]
+
+
+# the zones (and their float index) of the boxes last asked for, by the boxes' identity:
+# the import's search for N asks one scene's thousands of boxes at every N
+_KNOWN: dict[int, tuple[tuple[Box, ...], Num, list[tuple[Point, Point]], FloatIndex | None]] = {}
+KEEP = 256  # sets of boxes kept
+
+
+def _indexed(scene: Scene, boxes: tuple[Box, ...]) -> tuple[list[tuple[Point, Point]], FloatIndex | None]:
+    """`boxes`' zones at the scene's clearance, and a float index of them when they are many."""
+    kept = _KNOWN.get(id(boxes))
+    if kept is not None and kept[0] is boxes and kept[1] == scene.clearance:
+        return kept[2], kept[3]
+    zones = _zones(scene, boxes)
+    index = FloatIndex(zones) if len(zones) >= INDEX_FROM else None
+    if len(_KNOWN) >= KEEP:
+        _KNOWN.clear()
+    _KNOWN[id(boxes)] = (boxes, scene.clearance, zones, index)
+    return zones, index
+
+
+INDEX_FROM = 256  # zones from which the lazy strategy's checks pick candidates by floats
 
 
 def pose_boxes(scene: Scene, pose: int) -> tuple[Box, ...]:
@@ -266,26 +288,17 @@ def _lazy_chosen(scene: Scene, options: PlanOptions, adapter: Adapter) -> Increm
     return form if boxes >= LAZY_FROM else None
 
 
-def hit_parts(
-    scene: Scene, plan: Plan, loaded: Parts, known: dict[Any, list[tuple[Point, Point]]] | None = None
-) -> Parts:
+def hit_parts(scene: Scene, plan: Plan, loaded: Parts) -> Parts:
     """The boxes not yet `loaded` that the plan's segments (in their poses), its turns, or
-    its standing at the start (pose 0) and goal (the goal pose) meet (`known`: each pose's
-    and turn's zones, kept across calls)."""
-    known = {} if known is None else known
+    its standing at the start (pose 0) and goal (the goal pose) meet."""
     points, poses = plan
     found_poses: dict[int, set[int]] = {}
     found_turns: dict[tuple[int, int], set[int]] = {}
     own = {turn.between: turn.obstacles for turn in scene.turns}
 
-    def zones_of(key: Any, boxes: tuple[Box, ...]) -> list[tuple[Point, Point]]:
-        if key not in known:
-            known[key] = _zones(scene, boxes)
-        return known[key]
-
     def hit(p: Point, q: Point, pose: int) -> None:
-        zones = zones_of(pose, pose_boxes(scene, pose))
-        found_poses.setdefault(pose, set()).update(hits(p, q, zones))
+        zones, index = _indexed(scene, pose_boxes(scene, pose))
+        found_poses.setdefault(pose, set()).update(hits(p, q, zones, index))
 
     for (p, q), r in zip(itertools.pairwise(points), poses, strict=True):
         hit(p, q, r)
@@ -296,8 +309,8 @@ def hit_parts(
     for i, (a, b) in enumerate(itertools.pairwise(order)):
         key = (a, b) if (a, b) in own else (b, a)
         if a != b and key in own:
-            zones = zones_of(key, own[key])
-            found_turns.setdefault(key, set()).update(hits(points[i], points[i], zones))
+            zones, index = _indexed(scene, own[key])
+            found_turns.setdefault(key, set()).update(hits(points[i], points[i], zones, index))
 
     def new(boxes: tuple[Box, ...], found: set[int], held: tuple[Box, ...]) -> tuple[Box, ...]:
         kept = set(held)
@@ -323,7 +336,6 @@ def _solve_lazy(scene: Scene, form: IncrementalForm, options: PlanOptions, logic
     job.compile_seconds = time.perf_counter() - t0
     solver = form(job, options.timeout)
     rounds, nodes = 0, list[Node]()
-    known: dict[Any, list[tuple[Point, Point]]] = {}  # each pose's and turn's zones
     solve = 0.0
     fields: dict[str, Any] = {}
     try:
@@ -335,7 +347,7 @@ def _solve_lazy(scene: Scene, form: IncrementalForm, options: PlanOptions, logic
             if answer.status != "sat":
                 break
             plan = decoded(problem, answer.values, len(scene.poses))
-            new = hit_parts(scene, plan, loaded, known)
+            new = hit_parts(scene, plan, loaded)
             if not new[0] and not new[1]:
                 fields = _plan_fields(scene, form.name, problem, answer.values)
                 break
