@@ -92,7 +92,8 @@ def test_auto_takes_the_first_set_with_a_path_and_says_so(tmp_path: Path) -> Non
     turning = ["--resolution", "0.1", "--rotations", "auto", "--up", "z"]
     done = planc("import", str(cfg), *turning, "-o", str(out))
     assert done.returncode == 0, done.stderr
-    assert "none: no plan within" in done.stderr and "yaw:4: the fewest" in done.stderr
+    assert "none at cell side 0.1: no plan within" in done.stderr
+    assert "yaw:4 at cell side 0.1: the fewest" in done.stderr
     assert read_scene(str(out)).rotation_set == "yaw:4"
 
 
@@ -156,9 +157,11 @@ def test_a_turn_s_boxes_hold_every_pose_along_it(name: str) -> None:
     mats = rotations.matrices(name, 2)
     turns = rotations.neighbours(mats)
     assert turns and all(abs(angle - turns[0][3]) < 1e-9 for *_, angle in turns)
+    radius = float(np.linalg.norm(tri.reshape(-1, 3), axis=1).max())
     for a, b, axis, angle in turns[:4]:
         first = tri @ mats[a].T
-        boxes = rotations.turn_boxes(first, closed, axis, angle)
+        boxes = rotations.turn_boxes(rotations.robot_boxes(first, closed), radius, axis, angle)
+        assert len(boxes) <= rotations.TURN_BOXES
         signs = (1, -1) if angle > math.pi - 1e-9 else (1,)
         for sign in signs:
             for t in rng.random(12):

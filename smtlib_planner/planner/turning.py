@@ -376,6 +376,9 @@ def _solve_lazy(scene: Scene, form: IncrementalForm, options: PlanOptions, logic
 TURNING_MOST = 64  # `fewest_segments` stops here
 
 
+REFINE = 2  # halvings of the cell side while no set has a plan (as the import without turns)
+
+
 def turning_scene(
     problem: WorldProblem,
     rotations: str,
@@ -385,28 +388,37 @@ def turning_scene(
     steps: Any = None,
 ) -> tuple[Scene, list[str], float]:
     """The scene of a robot that turns through the set `rotations` (`auto`: the sets of
-    `rotations.AUTO` in turn until one has a plan), its N the fewest segments the SMT search
-    finds (`fewest_segments`), what each set tried gave, and the cell side."""
-    from ..scene.mesh import default_resolution
+    `rotations.AUTO` in turn), its N the fewest segments the SMT search finds
+    (`fewest_segments`); while no set has a plan, the cell side is halved, `REFINE` times at
+    most (and never past `mesh.MAX_CELLS`).  Returns the scene, what each set tried gave,
+    and the cell side."""
+    import math
+
+    from ..scene.mesh import MAX_CELLS, default_resolution
     from ..scene.rotations import AUTO, cover_poses
 
     say = steps or (lambda step, done=None: None)
     if resolution is None:
         resolution = default_resolution(problem.world, problem.bounds)
     tried = []
-    for name in AUTO if rotations == "auto" else (rotations,):
-        say(f"covering the world for the rotation set {name}")
-        scene = cover_poses(
-            problem.world, problem.robot, resolution, name, up, (problem.start, problem.goal), problem.bounds,
-            problem.name, report=steps,
-        )  # fmt: skip
-        scene = goal_pose(scene, problem.goal_orientation, name)
-        _ends_clear(scene)
-        say(f"finding the fewest segments with {name}")
-        n, how, found = fewest_segments(scene, segments)
-        tried.append(f"{name}: {how}")
-        if found:
+    for halving in range(REFINE + 1):
+        for name in AUTO if rotations == "auto" else (rotations,):
+            say(f"covering the world for the rotation set {name} at cell side {resolution:g}")
+            scene = cover_poses(
+                problem.world, problem.robot, resolution, name, up, (problem.start, problem.goal),
+                problem.bounds, problem.name, report=steps,
+            )  # fmt: skip
+            scene = goal_pose(scene, problem.goal_orientation, name)
+            _ends_clear(scene)
+            say(f"finding the fewest segments with {name}")
+            n, how, found = fewest_segments(scene, segments)
+            tried.append(f"{name} at cell side {resolution:g}: {how}")
+            if found:
+                return scene._replace(segments=n), tried, resolution
+        cells = math.prod(math.ceil(float(w) / resolution) for w in scene.space) * 8
+        if halving == REFINE or cells > MAX_CELLS:
             break
+        resolution /= 2
     return scene._replace(segments=n), tried, resolution
 
 
@@ -436,8 +448,9 @@ def goal_pose(scene: Scene, goal: tuple[float, ...] | None, name: str) -> Scene:
 
 
 def fewest_segments(scene: Scene, given: int | None) -> tuple[int, str, bool]:
-    """N as given, or the fewest segments with which yices finds a plan (1, 2, 4, ... up to
-    `TURNING_MOST`, then halving the gap to the last N without one): (N, how, found)."""
+    """N as given, or the fewest segments with which yices finds a plan: first at
+    `TURNING_MOST` (one question settles a set without a plan: unsat there is unsat below),
+    then 1, 2, 4, ..., then halving the gap to the last N without one: (N, how, found)."""
     from ..solvers.registry import get_solver
 
     if given is not None:
@@ -450,11 +463,11 @@ def fewest_segments(scene: Scene, given: int | None) -> tuple[int, str, bool]:
             == "sat"
         )
 
+    if not sat(TURNING_MOST):
+        return TURNING_MOST, f"no plan within {TURNING_MOST} segments (yices: unsat)", False
     low, n = 0, 1  # no plan with `low` segments
-    while not sat(n):
+    while n < TURNING_MOST and not sat(n):
         low = n
-        if n >= TURNING_MOST:
-            return TURNING_MOST, f"no plan within {TURNING_MOST} segments (yices: unsat)", False
         n = min(2 * n, TURNING_MOST)
     while n - low > 1:
         mid = (low + n) // 2

@@ -15,10 +15,13 @@ and the boxes that cover a turn's sweep (`planc import --rotations`).
   adds the least volume first, down to `ROBOT_BOXES` boxes.  A table stays a top and its
   legs' block, not one box.  Every point of the robot lies in a box.
 - **A turn's sweep** (`turn_boxes`): the orientations along the shortest arc, at most
-  `TURN_STEP` apart, each robot's boxes grown by ``2 r sin(step / 4)`` per axis, where r is
-  the robot's largest distance from its reference point: a point at distance r from the
-  axis moves along an arc, and is at most that far from where it is at the nearest sample.
-  So the turn's swept volume lies in the union of those boxes.
+  `TURN_STEP` apart; at each, the first pose's boxes turned (a turned box lies in the box
+  of its turned corners), grown by ``2 r sin(step / 4)`` per axis, where r is the robot's
+  largest distance from its reference point: a point at distance r from the axis moves
+  along an arc, and is at most that far from where it is at the nearest sample.  So the
+  turn's swept volume lies in the union of those boxes, which are then joined down to
+  `TURN_BOXES`.  (The robot's mesh is cut into cells once per pose, not once per sample:
+  on cube's 72 turns that was 20 s of a 21 s cover.)
 """
 
 from __future__ import annotations
@@ -34,7 +37,7 @@ from .model import Box, Frame, Pose, Scene, Turn
 
 ROBOT_CELLS = 8  # cells along the robot's longest side when it is covered by boxes
 ROBOT_BOXES = 4  # boxes per orientation
-TURN_BOXES = 2  # boxes per sampled orientation of a turn
+TURN_BOXES = 8  # boxes per turn (its sampled orientations' boxes, joined)
 TURN_STEP = math.radians(15)  # the largest angle between two sampled orientations of a turn
 SETS = ("none", "yaw:K", "cube", "auto")
 AUTO = ("none", "yaw:4", "yaw:8", "cube")  # `auto`: the sets in turn, cheapest first
@@ -151,6 +154,14 @@ def robot_boxes(triangles: Any, closed: Any, most: int = ROBOT_BOXES) -> list[tu
         boxes.append((np.maximum(t_lo, lo), np.minimum(t_hi, hi)))
     if not boxes:
         return [(lo, hi)]
+    return joined(boxes, most)
+
+
+def joined(boxes: list[tuple[Any, Any]], most: int) -> list[tuple[Any, Any]]:
+    """`boxes` joined pairwise, the join that adds the least volume first, down to `most`."""
+    import numpy as np
+
+    boxes = list(boxes)
     while len(boxes) > most:  # join the two whose join adds the least volume
         best = None
         for i, j in itertools.combinations(range(len(boxes)), 2):
@@ -166,25 +177,27 @@ def robot_boxes(triangles: Any, closed: Any, most: int = ROBOT_BOXES) -> list[tu
 
 
 def turn_boxes(
-    triangles: Any, closed: Any, axis: Any, angle: float, most: int = TURN_BOXES
+    boxes: list[tuple[Any, Any]], radius: float, axis: Any, angle: float, most: int = TURN_BOXES
 ) -> list[tuple[Any, Any]]:
-    """Boxes whose union holds every pose of the robot (given by its `triangles` at the
-    turn's first orientation) as it turns by `angle` about `axis` (both ways for a half
-    turn), each grown by the chord bound of the module doc."""
+    """Boxes whose union holds every pose of the robot as it turns by `angle` about `axis`
+    (both ways for a half turn), from `boxes`, which hold it at the turn's first orientation,
+    and `radius`, its largest distance from its reference point: at each sampled orientation
+    each box turned and boxed again (it holds the turned box), grown by the chord bound of
+    the module doc; then joined down to `most`."""
     import numpy as np
 
-    radius = float(np.linalg.norm(triangles.reshape(-1, 3), axis=1).max())
     steps = max(1, math.ceil(angle / TURN_STEP - 1e-9))
     step = angle / steps
     grow = 2 * radius * math.sin(step / 4)
     signs = (1, -1) if angle > math.pi - 1e-9 else (1,)
     out = []
-    for sign in signs:
-        for j in range(steps + 1):
-            m = axis_angle(axis, sign * step * j)
-            for lo, hi in robot_boxes(triangles @ m.T, closed, most):
-                out.append((lo - grow, hi + grow))
-    return out
+    for lo, hi in boxes:
+        corners = np.array(list(itertools.product(*zip(lo, hi, strict=True))))
+        for sign in signs:
+            for j in range(steps + 1):
+                turned = corners @ axis_angle(axis, sign * step * j).T
+                out.append((turned.min(axis=0) - grow, turned.max(axis=0) + grow))
+    return joined(out, most)
 
 
 class Robot(NamedTuple):
@@ -247,18 +260,17 @@ def cover_poses(
             out += mesh._obstacles(blocked, lattice, resolution, origin, space, -lo, hi, tight)
         return tuple(dict.fromkeys(out))
 
-    poses = []
+    poses, covers = [], []
     for k, m in enumerate(mats):
         say(f"covering pose {k + 1} of {len(mats)}", None)
-        turned = robot.triangles @ m.T
+        covers.append(robot_boxes(robot.triangles @ m.T, robot.closed))
         rotation = compose(quaternion(m), robot.start)
         exact_rotation = tuple(mesh.frac(round(v, 12)) for v in rotation)
-        poses.append(Pose(exact_rotation, grown(robot_boxes(turned, robot.closed))))
+        poses.append(Pose(exact_rotation, grown(covers[-1])))
     turns = []
     for a, b, axis, angle in neighbours(mats):
         say(f"covering the turn between poses {a} and {b}", None)
-        turned = robot.triangles @ mats[a].T
-        turns.append(Turn((a, b), grown(turn_boxes(turned, robot.closed, axis, angle))))
+        turns.append(Turn((a, b), grown(turn_boxes(covers[a], radius, axis, angle))))
     start = mesh._end(source, "start", ends[0], origin, space)
     goal = mesh._end(source, "goal", ends[1], origin, space)
     numbers = [*space, *start, *goal] + [v for p in poses for box in p.obstacles for v in (*box.lo, *box.hi)]
