@@ -21,10 +21,15 @@ N (sat) and at N - 1 (unsat), `--strategy full` and `lazy`, each the best of 2 t
 turn; FCL's check of the plan against the meshes (`experiments.se3.plan_is_free`, every
 R/16 along segments, every half degree of turns); RRTConnect in SE(3) with FCL (BUDGET s,
 default 30, seed 1), its path re-checked at ten times as many states.
+
+Then the whole `planc import PROBLEM.cfg [--rotations SET --up z]` as a user runs it (one
+process, wall clock, its N search included) on apartment-3400 seed 0, per set: the speed
+goal of issue 35 is 10 s without turns and 60 s with cube.
 """
 
 from __future__ import annotations
 
+import subprocess
 import sys
 import tempfile
 import time
@@ -176,5 +181,37 @@ def main() -> None:
             )
 
 
+def imports() -> None:
+    print("\n| apartment-3400 seed 0: `planc import PROBLEM.cfg` | seconds | what it says |")
+    print("|---|---:|---|")
+    with tempfile.TemporaryDirectory() as tmp:
+        cfg = apartment(Path(tmp), 0, 3400)
+        for flags in (
+            [],
+            ["--rotations", "yaw:4", "--up", "z"],
+            ["--rotations", "cube"],
+            ["--rotations", "auto", "--up", "z"],
+        ):
+            argv = [
+                sys.executable,
+                "-m",
+                "smtlib_planner",
+                "import",
+                str(cfg),
+                *flags,
+                "-o",
+                f"{tmp}/out.yaml",
+            ]
+            t0 = time.perf_counter()
+            done = subprocess.run(argv, capture_output=True, text=True)
+            seconds = time.perf_counter() - t0
+            said = done.stderr.strip().splitlines()[-1].replace("|", "/") if done.stderr.strip() else ""
+            print(
+                f"| {' '.join(flags) or '(translation)'} | {seconds:.1f} | exit {done.returncode}: {said} |",
+                flush=True,
+            )
+
+
 if __name__ == "__main__":
     main()
+    imports()

@@ -302,3 +302,12 @@ def test_decode_reads_a_solver_s_answer_to_the_text_and_checks_its_plan() -> Non
         api.decode(scene, lying)
     closed = api.decode(load_scene(shut(4), "shut.yaml"), "unsat\n")
     assert closed.status == "unsat" and closed.unsat_checked == "none"
+
+
+def test_an_unsat_says_what_it_proves() -> None:
+    for strategy in ("full", "lazy"):
+        result = api.plan(
+            load_scene(gate(1, 'rotation_set: "yaw:4"\n'), "gate.yaml"), solver="yices", strategy=strategy
+        )
+        assert result.status == "unsat"
+        assert result.reason == "no plan within 1 segment with 2 poses of the rotation set yaw:4 and 1 turn"

@@ -18,7 +18,7 @@ from fractions import Fraction
 from typing import TYPE_CHECKING, Any
 
 from ..errors import OptionError, SolverError
-from ..numbers import Num, exact, show_point
+from ..numbers import Num, count, exact, show_point
 from ..progress import say
 from ..scene.model import Box, Point, Scene
 from ..smt.encode import EncodeOptions, declared_logic
@@ -204,11 +204,23 @@ def decode_turning(scene: Scene, answer: str, source: str = "answer") -> Result:
     fields = _plan_fields(scene, source, problem, found.values) if found.status == "sat" else {}
     if found.status == "unsat":
         fields["unsat_checked"] = "none"
+        fields["reason"] = unsat_reason(scene)
     times = {"compile": time.perf_counter() - t0, "total": time.perf_counter() - t0}
     return Result(
         found.status, "decode", declared_logic(scene), times=times, domain=scene.domain, encoding="shared",
         scene=scene, rotation_set=scene.rotation_set, **fields,
     )  # fmt: skip
+
+
+def unsat_reason(scene: Scene) -> str:
+    """What an unsat answer proves for a robot that turns: no plan in N segments with these
+    poses and turns (and, for an imported scene, about its cover)."""
+    poses = count(len(scene.poses), "pose")
+    if scene.rotation_set:
+        poses += f" of the rotation set {scene.rotation_set}"
+    about = "; a proof about the cover (conservative)" if scene.cover else ""
+    within = count(scene.segments, "segment")
+    return f"no plan within {within} with {poses} and {count(len(scene.turns), 'turn')}{about}"
 
 
 def _refuse(options: PlanOptions, adapter: Adapter | None) -> None:
@@ -262,8 +274,10 @@ def solve_turning(
         if answer.status == "sat"
         else {}
     )
-    if answer.status == "unsat" and adapter.foreign:  # no second method plans turns yet
-        fields["unsat_checked"] = "none"
+    if answer.status == "unsat":
+        fields["reason"] = unsat_reason(scene)
+        if adapter.foreign:  # no second method plans turns yet
+            fields["unsat_checked"] = "none"
     result = Result(
         answer.status, adapter.name, logic, times={"compile": job.compile_seconds, "solve": solve},
         domain=scene.domain, strategy="full", encoding="shared", scene=scene,
@@ -364,6 +378,8 @@ def _solve_lazy(scene: Scene, form: IncrementalForm, options: PlanOptions, logic
         solver.close()
     if answer.status not in ("sat", "unsat", "unknown"):
         raise SolverError(f"solver {form.name} answered {answer.status!r}")
+    if answer.status == "unsat":
+        fields["reason"] = unsat_reason(scene)
     total = sum(map(len, all_parts(scene)[0].values())) + sum(len(t.obstacles) for t in scene.turns)
     held = sum(map(len, loaded[0].values())) + sum(map(len, loaded[1].values()))
     return Result(
