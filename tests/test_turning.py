@@ -281,9 +281,16 @@ def test_the_scene_round_trips_and_bad_fields_are_located() -> None:
 
 def test_what_a_turning_robot_does_not_take_yet_is_said() -> None:
     scene = load_scene(gate(4), "gate.yaml")
-    for kwargs, word in (({"minimize": "segments"}, "minimize"), ({"smooth": True}, "smooth")):
+    asked = (
+        ({"minimize": "length"}, "minimize"),
+        ({"smooth": True}, "smooth"),
+        ({"explain": True}, "explain"),
+    )
+    for kwargs, word in asked:
         with pytest.raises(PlancError, match=word):
             api.plan(scene, solver="yices", **kwargs)
+    with pytest.raises(PlancError, match="grid plans translations only"):
+        api.plan(scene, solver="grid")
 
 
 def test_decode_reads_a_solver_s_answer_to_the_text_and_checks_its_plan() -> None:
@@ -311,3 +318,15 @@ def test_an_unsat_says_what_it_proves() -> None:
         )
         assert result.status == "unsat"
         assert result.reason == "no plan within 1 segment with 2 poses of the rotation set yaw:4 and 1 turn"
+
+
+def test_the_fewest_segments_are_proved_and_every_solver_agrees() -> None:
+    scene = load_scene(gate(6), "gate.yaml")
+    least = fewest(scene)
+    result = api.plan(scene, solver="yices", minimize="segments")
+    assert result.segments == least and result.minimize.segments.value == least
+    assert result.minimize.segments.proof == f"unsat with at most {least - 1} segment"
+    every = api.plan(scene, solver="all")
+    assert every.status == "sat" and set(every.agreement.values()) == {"sat"} and len(every.agreement) >= 2
+    closed = api.plan(load_scene(shut(4), "shut.yaml"), solver="all")
+    assert closed.status == "unsat" and set(closed.agreement.values()) == {"unsat"}

@@ -225,19 +225,20 @@ def unsat_reason(scene: Scene) -> str:
 
 def _refuse(options: PlanOptions, adapter: Adapter | None) -> None:
     """What a robot that turns does not take (yet), said before any work."""
-    if adapter is None:
-        raise OptionError("{} all is not there yet for a robot that turns: name one solver", "solver")
-    if not adapter.uses_smt:
+    if adapter is not None and not adapter.uses_smt:
         raise OptionError(
             f"{{}} {adapter.name} plans translations only; a robot that turns takes an SMT solver", "solver"
         )
-    asked = (("minimize", options.minimize), ("explain", options.explain), ("smooth", options.smooth))
-    for flag, given in asked:
+    if options.minimize not in ((), ("segments",)):
+        raise OptionError("{} segments is what a robot that turns takes (poses:), for now", "minimize")
+    if adapter is None and options.minimize:
+        raise OptionError("{} takes one solver", "minimize")
+    for flag, given in (("explain", options.explain), ("smooth", options.smooth)):
         if given:
             raise OptionError("{} is not there yet for a robot that turns (poses:)", flag)
     if options.strategy not in ("auto", "full", "lazy"):
         raise OptionError(f"{{}} {options.strategy}: a robot that turns is planned full or lazy", "strategy")
-    if options.strategy == "lazy" and incremental_for(adapter) is None:
+    if options.strategy == "lazy" and adapter is not None and incremental_for(adapter) is None:
         raise OptionError("{} lazy needs a solver with an incremental form", "strategy")
 
 
@@ -247,7 +248,10 @@ def solve_turning(
     """The plan of a robot that turns, checked (module doc)."""
     timings = Timings(started)
     _refuse(options, adapter)
-    assert adapter is not None
+    if adapter is None:
+        return _every_solver(scene, options).timed(total=timings.since())
+    if options.minimize:
+        return _fewest(scene, options, adapter).timed(total=timings.since())
     logic = declared_logic(scene)
     reason = presolve(scene) if options.presolve else None
     if reason is not None:
@@ -284,6 +288,40 @@ def solve_turning(
         rotation_set=scene.rotation_set, **fields,
     )  # fmt: skip
     return result.timed(total=timings.since())
+
+
+def _every_solver(scene: Scene, options: PlanOptions) -> Result:
+    """`--solver all`: each installed SMT solver plans the scene on its own (every plan
+    checked); their statuses must agree, or it is a solver failure.  The first solver's
+    plan is the result, with `agreement`."""
+    from types import MappingProxyType
+
+    from ..solvers.registry import installed
+
+    results = {a.name: solve_turning(scene, options, a) for a in installed() if a.uses_smt}
+    if not results:
+        raise SolverError("no SMT solver is installed")
+    statuses = {name: r.status for name, r in results.items()}
+    if len(set(statuses.values())) > 1:
+        raise SolverError("solvers disagree: " + ", ".join(f"{n} {s}" for n, s in statuses.items()))
+    return next(iter(results.values()))._replace(agreement=MappingProxyType(statuses))
+
+
+def _fewest(scene: Scene, options: PlanOptions, adapter: Adapter) -> Result:
+    """`--minimize segments`: a plan at the scene's N, then the fewest segments below its
+    count by bisection (`optimize.fewest_segments`), each question a fresh solve; the least
+    is proved by an unsat just below it."""
+    from .optimize import fewest_segments as least
+    from .reports import Minimized
+
+    once = options._replace(minimize=())
+    t0 = time.perf_counter()
+    first = solve_turning(scene, once, adapter)
+    if first.status != "sat":
+        return first
+    best, goal = least(scene, first, lambda asked: solve_turning(asked, once, adapter))
+    goal = goal._replace(solves=goal.solves + 1)
+    return best._replace(minimize=Minimized((("segments", goal),), time.perf_counter() - t0, "fresh"))
 
 
 # `auto` takes the lazy strategy from this many boxes in all (every pose's and turn's), where
