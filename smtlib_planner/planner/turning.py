@@ -502,9 +502,11 @@ def goal_pose(scene: Scene, goal: tuple[float, ...] | None, name: str) -> Scene:
 
 
 def fewest_segments(scene: Scene, given: int | None) -> tuple[int, str, bool]:
-    """N as given, or the fewest segments with which yices finds a plan: first at
-    `TURNING_MOST` (one question settles a set without a plan: unsat there is unsat below),
-    then 1, 2, 4, ..., then halving the gap to the last N without one: (N, how, found)."""
+    """N as given, or the fewest segments with which yices finds a plan (1, 2, 4, ... up to
+    `TURNING_MOST`, then halving the gap to the last N without one): (N, how, found).
+    Asking `TURNING_MOST` first settles a set without a plan in one question, but where
+    there is a plan the solver's at 64 wanders: cube's 204,752 boxes took 35 s there
+    against 9 s for the doubling's questions (benchmarks/records/turning.md)."""
     from ..solvers.registry import get_solver
 
     if given is not None:
@@ -517,11 +519,11 @@ def fewest_segments(scene: Scene, given: int | None) -> tuple[int, str, bool]:
             == "sat"
         )
 
-    if not sat(TURNING_MOST):
-        return TURNING_MOST, f"no plan within {TURNING_MOST} segments (yices: unsat)", False
     low, n = 0, 1  # no plan with `low` segments
-    while n < TURNING_MOST and not sat(n):
+    while not sat(n):
         low = n
+        if n >= TURNING_MOST:
+            return TURNING_MOST, f"no plan within {TURNING_MOST} segments (yices: unsat)", False
         n = min(2 * n, TURNING_MOST)
     while n - low > 1:
         mid = (low + n) // 2
