@@ -261,7 +261,7 @@ def solve_turning(
         )
     lazy = _lazy_chosen(scene, options, adapter)
     if lazy is not None:
-        return _solve_lazy(scene, lazy, options, logic).timed(total=timings.since())
+        return _solve_lazy(scene, lazy, options, logic)[0].timed(total=timings.since())
     job = Job(scene, EncodeOptions("shared"))
     t0 = time.perf_counter()
     job._problem = encode_turning(scene)
@@ -375,12 +375,15 @@ def hit_parts(scene: Scene, plan: Plan, loaded: Parts) -> Parts:
     return {r: b for r, b in poses_new.items() if b}, {t: b for t, b in turns_new.items() if b}
 
 
-def _solve_lazy(scene: Scene, form: IncrementalForm, options: PlanOptions, logic: str) -> Result:
-    """The lazy strategy: the formula without obstacles, then, round by round, the boxes
-    that the last candidate plan meets (each pose's, each turn's) added to the same
-    incremental solver, until a plan meets none (it is then checked in full) or unsat (a
-    subset of the obstacles already leaves no plan)."""
-    loaded: Parts = ({}, {})
+def _solve_lazy(
+    scene: Scene, form: IncrementalForm, options: PlanOptions, logic: str, start: Parts | None = None
+) -> tuple[Result, Parts]:
+    """The lazy strategy: the formula with the boxes of `start` (default: none), then, round
+    by round, the boxes that the last candidate plan meets (each pose's, each turn's) added
+    to the same incremental solver, until a plan meets none (it is then checked in full) or
+    unsat (a subset of the obstacles already leaves no plan).  Also returns the boxes it
+    loaded, for the next question on the same obstacles (`fewest_segments`)."""
+    loaded: Parts = ({}, {}) if start is None else (dict(start[0]), dict(start[1]))
     job = Job(scene, EncodeOptions("shared"))
     t0 = time.perf_counter()
     problem = encode_turning(scene, loaded)
@@ -420,11 +423,12 @@ def _solve_lazy(scene: Scene, form: IncrementalForm, options: PlanOptions, logic
         fields["reason"] = unsat_reason(scene)
     total = sum(map(len, all_parts(scene)[0].values())) + sum(len(t.obstacles) for t in scene.turns)
     held = sum(map(len, loaded[0].values())) + sum(map(len, loaded[1].values()))
-    return Result(
+    result = Result(
         answer.status, form.name, logic, times={"compile": job.compile_seconds, "solve": solve},
         domain=scene.domain, strategy="lazy", encoding="shared", scene=scene, rotation_set=scene.rotation_set,
         lazy=Lazy(rounds, held, total, "hits"), **fields,
     )  # fmt: skip
+    return result, loaded
 
 
 TURNING_MOST = 64  # `fewest_segments` stops here
@@ -512,12 +516,18 @@ def fewest_segments(scene: Scene, given: int | None) -> tuple[int, str, bool]:
     if given is not None:
         return given, "as given", True
     adapter = get_solver("yices")
+    options = PlanOptions.make(solver="yices")
+    form = _lazy_chosen(scene, options, adapter)
+    carried: Parts = ({}, {})  # what the lazy questions loaded, for the next one
 
     def sat(n: int) -> bool:
-        return (
-            solve_turning(scene._replace(segments=n), PlanOptions.make(solver="yices"), adapter).status
-            == "sat"
-        )
+        asked = scene._replace(segments=n)
+        if form is None:
+            return solve_turning(asked, options, adapter).status == "sat"
+        result, loaded = _solve_lazy(asked, form, options, declared_logic(asked), carried)
+        carried[0].update(loaded[0])
+        carried[1].update(loaded[1])
+        return result.status == "sat"
 
     low, n = 0, 1  # no plan with `low` segments
     while not sat(n):
