@@ -347,6 +347,23 @@ FAST_CASES = {
     "a string block": "name: |\n  obstacles:\n" + HEAD + "obstacles:\n" + _lines(250) + "\n",
     "duplicate key": HEAD + "obstacles:\n" + _lines(250) + "\nobstacles: []\n",
     "tabs": HEAD + "obstacles:\n" + _lines(250) + "\n  - {lo: [1, 2],\thi: [3, 4]}\n",
+    # a robot that turns: its poses' and turns' blocks, nested
+    "a pose's and a turn's blocks": HEAD
+    + "obstacles:\n"
+    + _lines(250)
+    + "\nposes:\n  - {}\n  - rotation: [1, 0, 0, 0]\n    obstacles:\n"
+    + _lines(250, "      - {lo: [5, 6], hi: [7, 8]}")
+    + "\nturns:\n  - between: [0, 1]\n    obstacles:\n"
+    + _lines(220, "      - {lo: [1.5, 2], hi: [3, 4]}")
+    + "\ngoal_pose: 1\n",
+    "lo above hi in a pose": HEAD
+    + "poses:\n  - {}\n  - rotation: [1, 0, 0, 0]\n    obstacles:\n"
+    + _lines(250, "      - {lo: [5, 6], hi: [7, 8]}")
+    + "\n      - {lo: [9, 6], hi: [7, 8]}\n",
+    "a pose's block, then a deeper line": HEAD
+    + "poses:\n  - {}\n  - rotation: [1, 0, 0, 0]\n    obstacles:\n"
+    + _lines(250, "      - {lo: [5, 6], hi: [7, 8]}")
+    + "\n        - {lo: [5, 6], hi: [7, 8]}\n",
 }
 
 
@@ -375,8 +392,10 @@ def test_a_long_flow_style_obstacle_list_reads_as_yaml_reads_it(
     tried = compose._fast_obstacles(text) is not None  # (a comment at column 0 ends the block:
     # the items after it give `obstacles` a value, and the whole file is read by YAML)
     declined = ("a comment", "a blank line", "two indentations", "tabs", "an escaped name",
-                "a separator in a name")  # fmt: skip
+                "a separator in a name", "a pose's block, then a deeper line")  # fmt: skip
     assert tried == (case not in declined)
+    if case == "a pose's and a turn's blocks":  # all three blocks, the nested ones too
+        assert len(compose._fast_obstacles(text)[1]) == 3
 
 
 def test_a_frame_reads_back_and_gives_the_path_in_world_units() -> None:

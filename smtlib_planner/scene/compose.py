@@ -125,42 +125,62 @@ def _odd_name(match: re.Match[str]) -> bool:
     return (quoted is not None and not quoted.isprintable()) or (plain is not None and plain in NULL)
 
 
-_BLOCK = re.compile(r"^obstacles:[ \t]*\n", re.MULTILINE)
-_BLOCK_END = re.compile(r"\n(?! )")  # the end of the last line that starts with a space
+_BLOCK = re.compile(r"^( *)obstacles:[ \t]*\n", re.MULTILINE)
 _BLANK_INSIDE = re.compile(r"[ \t]*\n ")
 FAST_FROM = 200  # obstacle lines from which the patterns read them (the YAML parser: ~5 us per number)
 
 
-def _fast_obstacles(text: str) -> tuple[str, int, YNode] | None:
-    """When `text` has a top-level `obstacles:` whose block is FAST_FROM or more lines all
-    of the form `  - {lo: [numbers], hi: [numbers]}` (one indentation), the text with those
-    lines blanked (so every other line keeps its number), the line of `obstacles:`, and
-    the block as the nodes YAML would compose for it (values, positions, plain scalars)."""
-    found = _BLOCK.search(text)
-    if found is None:
+def _fast_obstacles(text: str) -> tuple[str, list[tuple[int, YNode]]] | None:
+    """Every `obstacles:` key (at the top, or nested: a turning robot's poses and turns)
+    whose block is FAST_FROM or more lines all of the form `- {lo: [numbers], hi:
+    [numbers]}` (one indentation, deeper than the key's): the text with those lines blanked
+    (so every other line keeps its number), and per block the 0-based line of its key and
+    the nodes YAML would compose for it (values, positions, plain scalars); None when
+    there is none."""
+    out: list[tuple[int, YNode]] = []
+    pieces: list[str] = []
+    done = 0
+    for found in _BLOCK.finditer(text):
+        if found.start() < done:
+            continue
+        read = _block(text, found)
+        if read is None:
+            continue
+        at, count, line, block = read
+        pieces += [text[done : found.end()], "\n" * count]
+        done = at
+        out.append((line, block))
+    if not out:
         return None
+    return "".join(pieces) + text[done:], out
+
+
+def _block(text: str, found: re.Match[str]) -> tuple[int, int, int, YNode] | None:
+    """The block of the `obstacles:` key `found`: where it ends, its line count, the key's
+    0-based line and the block's node; None where the patterns may not read it as YAML."""
+    key_indent = len(found.group(1))
     first = text.count("\n", 0, found.start()) + 1  # 0-based line of the first item
     start = found.end()
     items: list[YNode] = []
     indent = None
-    # only the block is split, not what follows it (200 MB of comments)
-    if not text.startswith(" ", start):
-        return None
-    after = _BLOCK_END.search(text, start)
-    at = len(text) if after is None else after.start() + 1
-    lines = text[start:at].split("\n")
-    if lines[-1] == "":
-        lines.pop()
-    for k, line in enumerate(lines):
-        item = obstacle_line(line, first + k, indent)
+    at = start
+    while at < len(text):  # the lines indented deeper than the key
+        end = text.find("\n", at)
+        end = len(text) if end < 0 else end
+        line = text[at:end]
+        if len(line) - len(line.lstrip(" ")) <= key_indent:
+            break
+        item = obstacle_line(line, first + len(items), indent)
         if item is None:
             return None
         indent = item[1]
         items.append(item[0])
+        at = end + 1
     if len(items) < FAST_FROM or _BLANK_INSIDE.match(text, at):
         return None  # a blank line inside the block: YAML's reading is not ours
+    at = min(at, len(text))
     block = _node("seq", items, first + 1, len(indent or "") + 1)
-    return text[:start] + "\n" * len(lines) + text[at:], first - 1, block
+    return at, len(items), first - 1, block
 
 
 class BoxLine(YNode):
@@ -353,14 +373,27 @@ def compose(text: str, source: str) -> YNode:
     fast = _fast_obstacles(text)
     root = _compose(fast[0] if fast else text, source)
     if fast is not None:
-        _, line, block = fast
-        for k, (key, value) in enumerate(root.value):
-            if key.kind == "scalar" and key.value == "obstacles" and key.line == line + 1 and value.is_null:
-                root.value[k] = (key, block)
-                break
-        else:  # the block did not end where YAML's does (a comment at column 0, then items)
+        blocks = dict(fast[1])
+        _graft(root, blocks)
+        if blocks:  # a block did not end where YAML's does (a comment at column 0, then items)
             root = _compose(text, source)
     return root
+
+
+def _graft(node: YNode, blocks: dict[int, YNode]) -> None:
+    """Each block read by the patterns in place of the empty value of its `obstacles:` key
+    (by the key's line); the blocks grafted are taken out of `blocks`."""
+    if node.kind == "map":
+        for k, (key, value) in enumerate(node.value):
+            line = key.line - 1
+            if key.kind == "scalar" and key.value == "obstacles" and line in blocks and value.is_null:
+                node.value[k] = (key, blocks.pop(line))
+            else:
+                _graft(value, blocks)
+    elif node.kind == "seq":
+        for item in node.value:
+            if not isinstance(item, (IntLine, BoxLine)):
+                _graft(item, blocks)
 
 
 def _compose(text: str, source: str) -> YNode:
