@@ -2,12 +2,17 @@
 
 1. The presolve: the start in pose 0's zones, or the goal in the zones of every pose it
    may end in, is unsat with the reason.
-2. One question to the solver: the formula of `smt.turning` (every pose's obstacles,
-   every turn) at the scene's N.
+2. The strategy: `full` asks the formula of `smt.turning` (every pose's obstacles, every
+   turn) at the scene's N; `lazy` (`auto` from `LAZY_FROM` boxes) starts without
+   obstacles and adds the boxes each candidate plan meets (`_solve_lazy`).  `--minimize
+   segments` bisects below the first plan's count; `--solver all` compares every solver.
 3. The plan (waypoints and a pose per segment) is tidied (segments of length 0 that turn
    nowhere dropped, runs in one pose and direction joined) and checked by
    `turning_violations`, which shares nothing with the encoder: each segment against its
    pose's boxes, each turn against its list and its boxes, by `path.hits`.
+4. The import of a 3D robot that turns (`turning_scene`): the cover of each rotation set
+   (`scene.rotations`), its N the fewest segments found (`fewest_segments`), the cell side
+   halved while no set has a plan.
 """
 
 from __future__ import annotations
@@ -149,15 +154,15 @@ def turning_violations(scene: Scene, plan: Plan) -> list[str]:
         if scene.domain == "int" and any(Fraction(v).denominator != 1 for v in p):
             problems.append(f"vertex {list(p)} is not on the integer grid")
     turns = turn_boxes(scene)
-    zones = {r: _zones(scene, pose_boxes(scene, r)) for r in set(poses) | {0}}
+    zones = {r: _indexed(scene, pose_boxes(scene, r)) for r in set(poses) | {0}}
     for i, ((p, q), r) in enumerate(zip(itertools.pairwise(points), poses, strict=True), 1):
         if sum(a != b for a, b in zip(p, q, strict=True)) > 1:
             problems.append(f"segment {i} {list(p)} -> {list(q)} is not axis-parallel")
             continue
-        for j in hits(p, q, zones[r]):
+        for j in hits(p, q, *zones[r]):
             label = pose_boxes(scene, r)[j].label(j)
             problems.append(f"segment {i} {list(p)} -> {list(q)} in pose {r} enters the clearance of {label}")
-    if not poses and hits(scene.start, scene.start, zones[0]):
+    if not poses and hits(scene.start, scene.start, *zones[0]):
         problems.append("the start lies in a clearance zone of pose 0")
     ends = [0, *poses, *([] if scene.goal_pose is None else [scene.goal_pose])]
     for i, (a, b) in enumerate(itertools.pairwise(ends)):  # turn i is at waypoint i
@@ -166,7 +171,7 @@ def turning_violations(scene: Scene, plan: Plan) -> list[str]:
         point = points[i]
         if (a, b) not in turns:
             problems.append(f"the turn at {list(point)} from pose {a} to {b} is not one of the scene's turns")
-        elif hits(point, point, _zones(scene, turns[(a, b)])):
+        elif hits(point, point, *_indexed(scene, turns[(a, b)])):
             problems.append(f"the turn at {list(point)} from pose {a} to {b} meets its turn's obstacles")
     if scene.max_length is not None and length(points) > scene.max_length:
         problems.append(f"length {length(points)} exceeds L = {scene.max_length}")
