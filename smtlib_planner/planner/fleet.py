@@ -34,7 +34,7 @@ from .fleet_check import plan_violations
 from .options import PlanOptions, incremental_for
 from .path import blocked_reason, hits, length
 from .reports import Goal, Minimized, Pairs, RobotPlan
-from .runner import PRESOLVE, Result
+from .runner import PRESOLVE, Result, every_smt_solver
 from .timings import Timings
 
 # lazy: every pair of pieces of two robots that met joins at once (False: only the pieces that
@@ -343,19 +343,9 @@ def solve_fleet(
 
 def _every_solver(scene: Scene, options: PlanOptions) -> Result:
     """`--solver all`: each installed SMT solver plans the scene on its own (every plan
-    checked); their statuses must agree, or it is a solver failure.  The first solver's
-    plan is the result, with `agreement`.  (`--minimize` takes one solver.)"""
-    from types import MappingProxyType
-
-    from ..solvers.registry import installed
-
-    results = {a.name: solve_fleet(scene, options, a) for a in installed() if a.uses_smt}
-    if not results:
-        raise SolverError("no SMT solver is installed")
-    statuses = {name: r.status for name, r in results.items()}
-    if len(set(statuses.values())) > 1:
-        raise SolverError("solvers disagree: " + ", ".join(f"{n} {s}" for n, s in statuses.items()))
-    return next(iter(results.values()))._replace(agreement=MappingProxyType(statuses))
+    checked), their statuses compared (`runner.every_smt_solver`).  (`--minimize` takes
+    one solver.)"""
+    return every_smt_solver(lambda adapter: solve_fleet(scene, options, adapter))
 
 
 def _refuse(options: PlanOptions, adapter: Adapter | None) -> None:

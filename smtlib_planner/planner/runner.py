@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import time
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from fractions import Fraction
 from types import MappingProxyType
 from typing import TYPE_CHECKING, Any, NamedTuple
@@ -372,3 +372,19 @@ def run_all(
     return first._replace(
         agreement=MappingProxyType(statuses), skipped=MappingProxyType(skipped) if skipped else None
     )
+
+
+def every_smt_solver(plan: Callable[[Adapter], Result]) -> Result:
+    """`--solver all` for a planner that takes one adapter (several robots, a robot that
+    turns): each installed SMT solver plans the scene on its own (`plan` checks its plan);
+    their statuses must agree, or it is a solver failure.  The first solver's result, with
+    `agreement`."""
+    from ..solvers.registry import installed
+
+    results = {adapter.name: plan(adapter) for adapter in installed() if adapter.uses_smt}
+    if not results:
+        raise SolverError("no SMT solver is installed")
+    statuses = {name: r.status for name, r in results.items()}
+    if len(set(statuses.values())) > 1:
+        raise SolverError("solvers disagree: " + ", ".join(f"{n} {s}" for n, s in statuses.items()))
+    return next(iter(results.values()))._replace(agreement=MappingProxyType(statuses))

@@ -34,7 +34,7 @@ from .forms import incremental_for
 from .options import PlanOptions
 from .path import FloatIndex, hits, length
 from .reports import Lazy
-from .runner import PRESOLVE, Result
+from .runner import PRESOLVE, Result, every_smt_solver
 from .timings import Timings
 
 if TYPE_CHECKING:
@@ -297,19 +297,8 @@ def solve_turning(
 
 def _every_solver(scene: Scene, options: PlanOptions) -> Result:
     """`--solver all`: each installed SMT solver plans the scene on its own (every plan
-    checked); their statuses must agree, or it is a solver failure.  The first solver's
-    plan is the result, with `agreement`."""
-    from types import MappingProxyType
-
-    from ..solvers.registry import installed
-
-    results = {a.name: solve_turning(scene, options, a) for a in installed() if a.uses_smt}
-    if not results:
-        raise SolverError("no SMT solver is installed")
-    statuses = {name: r.status for name, r in results.items()}
-    if len(set(statuses.values())) > 1:
-        raise SolverError("solvers disagree: " + ", ".join(f"{n} {s}" for n, s in statuses.items()))
-    return next(iter(results.values()))._replace(agreement=MappingProxyType(statuses))
+    checked), their statuses compared (`runner.every_smt_solver`)."""
+    return every_smt_solver(lambda adapter: solve_turning(scene, options, adapter))
 
 
 def _fewest(scene: Scene, options: PlanOptions, adapter: Adapter) -> Result:
