@@ -347,6 +347,20 @@ FAST_CASES = {
     "a string block": "name: |\n  obstacles:\n" + HEAD + "obstacles:\n" + _lines(250) + "\n",
     "duplicate key": HEAD + "obstacles:\n" + _lines(250) + "\nobstacles: []\n",
     "tabs": HEAD + "obstacles:\n" + _lines(250) + "\n  - {lo: [1, 2],\thi: [3, 4]}\n",
+    "plain decimals": "domain: real\n"
+    + HEAD
+    + "obstacles:\n"
+    + _lines(250, "  - {lo: [-0.5, 2.0], hi: [3.125, 4.75]}")
+    + "\n  - {lo: [0.0, -0.0], hi: [10.5, 7]}\n",
+    "plain decimals in an int scene": HEAD
+    + "obstacles:\n"
+    + _lines(250, "  - {lo: [1.5, 2], hi: [3, 4]}")
+    + "\n",
+    "plain decimals, lo above hi": "domain: real\n"
+    + HEAD
+    + "obstacles:\n"
+    + _lines(250, "  - {lo: [1.5, 2.25], hi: [3.5, 4]}")
+    + "\n  - {lo: [9.5, 2.25], hi: [3.5, 4]}\n",
     # a robot that turns: its poses' and turns' blocks, nested
     "a pose's and a turn's blocks": HEAD
     + "obstacles:\n"
@@ -396,6 +410,9 @@ def test_a_long_flow_style_obstacle_list_reads_as_yaml_reads_it(
     assert tried == (case not in declined)
     if case == "a pose's and a turn's blocks":  # all three blocks, the nested ones too
         assert len(compose._fast_obstacles(text)[1]) == 3
+    if case == "plain decimals":  # read from the line's own numbers, not through nodes
+        first = compose._fast_obstacles(text)[1][0][1].value[0]
+        assert first.decimals == ((Fraction(-1, 2), 2), (Fraction(25, 8), Fraction(19, 4)))
 
 
 def test_a_frame_reads_back_and_gives_the_path_in_world_units() -> None:

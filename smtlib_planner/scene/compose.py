@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Mapping
+from fractions import Fraction
 from typing import Any
 
 from ..errors import SceneError, SceneProblem
@@ -188,7 +189,7 @@ class BoxLine(YNode):
     integer (the loader reads them from there); its `value`, the nodes YAML would
     compose for the line, is built only when something asks for it."""
 
-    __slots__ = ("_match", "ints")
+    __slots__ = ("_match", "decimals", "ints")
 
     def __init__(self, match: re.Match[str], line: int) -> None:  # line: 0-based
         self.kind, self.tag, self.plain, self.line, self.col = "map", None, True, line + 1, match.start(2) + 1
@@ -196,6 +197,11 @@ class BoxLine(YNode):
         lo, hi = match.group(4)[1:-1].split(", "), match.group(6)[1:-1].split(", ")
         whole = all(_INT.fullmatch(v) for v in (*lo, *hi))
         self.ints = (tuple(map(int, lo)), tuple(map(int, hi))) if whole else None
+        # every number an integer or a plain decimal (as `Scene.to_yaml` writes a real
+        # scene's): their exact values, which a real scene reads from here (`load._obstacle`)
+        self.decimals = None
+        if not whole and all(_INT.fullmatch(v) or _PLAIN_DECIMAL.fullmatch(v) for v in (*lo, *hi)):
+            self.decimals = (tuple(map(decimal_value, lo)), tuple(map(decimal_value, hi)))
 
     @property
     def value(self) -> list[tuple[YNode, YNode]]:
@@ -212,6 +218,21 @@ class BoxLine(YNode):
 
 
 _INT = re.compile(r"[-+]?(?:0|[1-9][0-9]{0,29})")  # no leading zero: YAML 1.1 reads 010 as octal
+# a decimal as planc writes one: a sign, at most 30 digits before the point, at least one after
+_PLAIN_DECIMAL = re.compile(r"(-?)(0|[1-9][0-9]{0,29})\.([0-9]{1,30})")
+
+
+def decimal_value(text: str) -> int | Fraction:
+    """The exact value of an integer or a decimal that `_INT` or `_PLAIN_DECIMAL` matched, as the
+    reader's `parse_number` gives it (an int when whole)."""
+    match = _PLAIN_DECIMAL.fullmatch(text)
+    if match is None:
+        return int(text)
+    sign, whole, digits = match.groups()
+    value = Fraction(int(whole + digits), 10 ** len(digits))
+    if value.denominator == 1:
+        return int(value) * (-1 if sign else 1)
+    return -value if sign else value
 
 
 class IntLine(YNode):

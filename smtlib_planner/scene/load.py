@@ -451,6 +451,8 @@ def _obstacle(r: Reader, node: YNode, field: str, integer: bool, dim: int) -> Bo
         return None
     name = None
     ints = getattr(node, "ints", None)  # an obstacle line read without YAML (`compose.IntLine`)
+    if ints is None and not integer:  # its decimals, in a real scene (`compose.BoxLine`)
+        ints = getattr(node, "decimals", None)
     if ints is not None and len(ints[0]) == len(ints[1]) == dim:
         lo, hi = ints
         name = getattr(node, "name", None)
