@@ -219,3 +219,24 @@ def test_bench_peers_of_an_ompl_problem_puts_planc_beside_rrt_connect(tmp_path: 
     assert len(rows) == 2
     assert "| planc | sat |" in rows[0] and "| free |" in rows[0]  # FCL finds planc's plan free
     assert "RRTConnect seed 1" in rows[1] and "COLLIDES" not in rows[1]
+
+
+def test_a_mesh_world_with_a_robot_box_turns_about_z(tmp_path: Path) -> None:
+    """`planc import MESH --robot-size ... --rotations yaw:4`: a bar 6 long in y cannot pass
+    a slot 2 wide, turned a quarter about z (up for a mesh) it can; without turns, walled."""
+    at = trimesh.transformations.translation_matrix
+    wall = [trimesh.creation.box((1, 9, 4), transform=at((10.5, 4.5, 2))),
+            trimesh.creation.box((1, 9, 4), transform=at((10.5, 15.5, 2)))]  # fmt: skip
+    trimesh.util.concatenate(wall).export(str(tmp_path / "slot.stl"))
+    common = ["import", str(tmp_path / "slot.stl"), "--resolution", "0.5", "--start", "5,10,2"]
+    common += ["--goal", "16,10,2", "--robot-size", "1,6,1", "--bounds", "0,0,0.5,21,20,3.5"]
+    plain = planc(*common, "-o", str(tmp_path / "plain.yaml"))
+    assert plain.returncode == 0 and "walled off" in plain.stderr
+    done = planc(*common, "--rotations", "yaw:4", "-o", str(tmp_path / "yaw4.yaml"))
+    assert done.returncode == 0, done.stderr
+    assert "rotations yaw:4 about the z axis" in done.stderr
+    result = json.loads(planc("--solve", str(tmp_path / "yaw4.yaml"), "--format", "json").stdout)
+    assert result["status"] == "sat" and any(p != 0 for p in result["poses"])
+    bar = rotations.box_robot((1, 6, 1)).triangles
+    world = mesh.read_world(str(tmp_path / "slot.stl")).triangles
+    assert plan_is_free(world, bar, result, [1, 0, 0, 0])
