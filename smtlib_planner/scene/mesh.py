@@ -31,13 +31,13 @@ from __future__ import annotations
 
 import math
 import os
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from fractions import Fraction
 from typing import Any, NamedTuple
 
 from ..errors import SceneError, SceneProblem
-from ..numbers import Num
-from .model import Box, Frame, Scene
+from ..numbers import Num, exact
+from .model import Box, Domain, Frame, Scene
 
 MAX_CELLS = 20_000_000  # cells of the lattice an import may cut the world into (a bool each)
 EPS = 1e-9  # the cell's half-side grows by EPS x R in the overlap tests (rounding, outward)
@@ -416,20 +416,15 @@ def cover_world(
     say("merging the blocked cells into boxes", None)
     boxes = _obstacles(blocked, lattice, resolution, origin, space, a, b)
     ends = {key: _end(source, key, point, origin, space) for key, point in (("start", start), ("goal", goal))}
-    numbers = [*space, *ends["start"], *ends["goal"], *(v for box in boxes for v in (*box.lo, *box.hi))]
-    integral = all(v.denominator == 1 for v in numbers)
-
-    def num(v: Num) -> Num:
-        return int(v) if v.denominator == 1 else v
-
+    obstacles = exact_boxes(boxes)
     scene = Scene(
-        space=tuple(num(v) for v in space),
-        start=tuple(num(v) for v in ends["start"]),
-        goal=tuple(num(v) for v in ends["goal"]),
-        obstacles=tuple(Box(tuple(map(num, box.lo)), tuple(map(num, box.hi))) for box in boxes),
+        space=tuple(map(exact, space)),
+        start=tuple(map(exact, ends["start"])),
+        goal=tuple(map(exact, ends["goal"])),
+        obstacles=obstacles,
         segments=segments,
-        clearance=num(frac(resolution) / SUB),
-        domain="int" if integral else "real",
+        clearance=exact(frac(resolution) / SUB),
+        domain=domain_of([*space, *ends["start"], *ends["goal"]], obstacles),
         name=name,
         source=source,
         frame=Frame(origin, (1, 1, 1)),
@@ -437,6 +432,17 @@ def cover_world(
     )
     _ends_clear(scene, {"start": start, "goal": goal})
     return Cover(scene, lattice.shape, int(np.asarray(blocked.cells).sum()), len(boxes))
+
+
+def exact_boxes(boxes: Sequence[Box]) -> tuple[Box, ...]:
+    """`boxes` with every whole number an int (`numbers.exact`), names and lines dropped."""
+    return tuple(Box(tuple(map(exact, box.lo)), tuple(map(exact, box.hi))) for box in boxes)
+
+
+def domain_of(points: Sequence[Num], *boxes: Sequence[Box]) -> Domain:
+    """ "int" when every number of an import (the space, the ends, the boxes) is whole."""
+    numbers = [*points, *(v for part in boxes for box in part for v in (*box.lo, *box.hi))]
+    return "int" if all(Fraction(v).denominator == 1 for v in numbers) else "real"
 
 
 def _robot(

@@ -28,10 +28,9 @@ from __future__ import annotations
 
 import itertools
 import math
-from fractions import Fraction
 from typing import Any, NamedTuple
 
-from ..numbers import Num
+from ..numbers import exact
 from .mesh import Lattice, World, _tight, blocked_cells, merge
 from .model import Box, Frame, Pose, Scene, Turn
 
@@ -258,7 +257,7 @@ def cover_poses(
         out: list[Box] = []
         for lo, hi in boxes:
             out += mesh._obstacles(blocked, lattice, resolution, origin, space, -lo, hi, tight)
-        return tuple(dict.fromkeys(out))
+        return tuple(dict.fromkeys(mesh.exact_boxes(out)))
 
     poses, covers = [], []
     for k, m in enumerate(mats):
@@ -273,31 +272,21 @@ def cover_poses(
         turns.append(Turn((a, b), grown(turn_boxes(covers[a], radius, axis, angle))))
     start = mesh._end(source, "start", ends[0], origin, space)
     goal = mesh._end(source, "goal", ends[1], origin, space)
-    numbers = [*space, *start, *goal] + [v for p in poses for box in p.obstacles for v in (*box.lo, *box.hi)]
-    numbers += [v for t in turns for box in t.obstacles for v in (*box.lo, *box.hi)]
-    integral = all(v.denominator == 1 for v in numbers)
-
-    def num(v: Num) -> Num:
-        return int(v) if Fraction(v).denominator == 1 else v
-
-    def boxes_of(items: tuple[Box, ...]) -> tuple[Box, ...]:
-        return tuple(Box(tuple(map(num, box.lo)), tuple(map(num, box.hi))) for box in items)
-
-    poses = [Pose(p.rotation, boxes_of(p.obstacles)) for p in poses]
+    parts = [p.obstacles for p in poses] + [t.obstacles for t in turns]
     return Scene(
-        space=tuple(num(v) for v in space),
-        start=tuple(num(v) for v in start),
-        goal=tuple(num(v) for v in goal),
+        space=tuple(map(exact, space)),
+        start=tuple(map(exact, start)),
+        goal=tuple(map(exact, goal)),
         obstacles=poses[0].obstacles,
         segments=1,
-        clearance=num(mesh.frac(resolution) / mesh.SUB),
-        domain="int" if integral else "real",
+        clearance=exact(mesh.frac(resolution) / mesh.SUB),
+        domain=mesh.domain_of([*space, *start, *goal], *parts),
         name=title,
         source=source,
         frame=Frame(origin, (1, 1, 1)),
         cover="conservative",
         orientation=poses[0].rotation,
         poses=tuple(poses),
-        turns=tuple(Turn(t.between, boxes_of(t.obstacles)) for t in turns),
+        turns=tuple(turns),
         rotation_set=name,
     )
