@@ -591,3 +591,72 @@ def test_a_cover_that_walls_the_goal_off_is_cut_again_finer(tmp_path: Path) -> N
     _, text = imported(closed, "closed")
     assert REFINE == 2 and "cells of side 0.2," in text
     assert "walled off, at cell side 0.2, the finest tried (at most 2 halvings; at side 0.8, 0.4 too)" in text
+
+
+def _grown_one_by_one(tight, extents, resolution, origin, space):
+    """The obstacles of `mesh.grown_boxes` as the tests reckon them: box by box, exactly in
+    Fractions (the zone (lo - u, hi + u) holds [t_lo - b, t_hi + a]), repeats dropped."""
+    from fractions import Fraction
+
+    unit = Fraction(repr(resolution)) / mesh.SUB
+    out = []
+    for a, b in extents:
+        for t_lo, t_hi in tight:
+            lo = [
+                math.ceil((Fraction(float(t) - float(e)) - o) / unit - Fraction(1, 10**6))
+                for t, e, o in zip(t_lo, b, origin, strict=True)
+            ]
+            hi = [
+                math.floor((Fraction(float(t) + float(e)) - o) / unit + Fraction(1, 10**6))
+                for t, e, o in zip(t_hi, a, origin, strict=True)
+            ]
+            lo = [min(v, w) for v, w in zip(lo, hi, strict=True)]
+            if all(h + 1 > 0 for h in hi) and all((v - 1) * unit < w for v, w in zip(lo, space, strict=True)):
+                box = (
+                    tuple(min(max(v, 0) * unit, w) for v, w in zip(lo, space, strict=True)),
+                    tuple(min(v * unit, w) for v, w in zip(hi, space, strict=True)),
+                )
+                if box not in out:
+                    out.append(box)
+    return out
+
+
+@given(st.integers(0, 10**6))
+def test_grown_boxes_are_each_box_grown_and_rounded_out(seed):
+    """The importer's obstacles, made at once over the boxes and the robot's boxes, with
+    each value's number shared: the same boxes, in the same order, as one by one."""
+    from fractions import Fraction
+
+    rng = np.random.default_rng(seed)
+    resolution = float(rng.choice([0.25, 0.5, 1.1, 0.9375]))
+    origin = tuple(Fraction(int(v)) for v in rng.integers(-3, 3, 3))
+    space = tuple(Fraction(int(v)) * Fraction(repr(resolution)) for v in rng.integers(2, 9, 3))
+    tight = []
+    for _ in range(int(rng.integers(1, 12))):
+        lo = np.array([float(o) for o in origin]) + rng.uniform(-1, float(max(space)) + 1, 3)
+        tight.append((lo, lo + rng.uniform(0, 2, 3) * rng.integers(0, 2, 3)))
+    if rng.random() < 0.3:
+        tight.append(tight[0])  # a repeat
+    extents = [(rng.uniform(-0.5, 1, 3), rng.uniform(-0.5, 1, 3)) for _ in range(int(rng.integers(1, 4)))]
+    made = mesh.grown_boxes(tight, extents, resolution, origin, space)
+    assert [(b.lo, b.hi) for b in made] == _grown_one_by_one(tight, extents, resolution, origin, space)
+    assert all(type(v) is int for b in made for v in (*b.lo, *b.hi) if Fraction(v).denominator == 1)
+
+
+def test_zones_of_and_the_kept_denominator():
+    """`model.zones_of` is each box's zone (numbers shared or not); `Scene.denominator`,
+    kept for the same boxes, is made again when a number changes."""
+    from fractions import Fraction
+
+    from smtlib_planner.scene.model import Box, Scene, zones_of
+
+    third, half = Fraction(1, 3), Fraction(1, 2)
+    boxes = (Box((third, 1, half), (1, 2, 2)), Box((Fraction(1, 3), third, 0), (half, 2, Fraction(5, 2))))
+    for d in (Fraction(1, 7), 1, 0):
+        assert zones_of(boxes, d) == [box.zone(d) for box in boxes]
+    scene = Scene((4, 4, 4), (0, 0, 0), (4, 4, 4), boxes, 3, clearance=Fraction(1, 4), domain="real")
+    assert scene.denominator() == 12
+    assert scene._replace(segments=5).denominator() == 12
+    assert scene._replace(clearance=Fraction(1, 5)).denominator() == 30
+    assert scene._replace(obstacles=(Box((0, 0, 0), (1, 1, Fraction(1, 11))),)).denominator() == 44
+    assert scene.denominator() == 12

@@ -240,3 +240,35 @@ def test_a_mesh_world_with_a_robot_box_turns_about_z(tmp_path: Path) -> None:
     bar = rotations.box_robot((1, 6, 1)).triangles
     world = mesh.read_world(str(tmp_path / "slot.stl")).triangles
     assert plan_is_free(world, bar, result, [1, 0, 0, 0])
+
+
+def _joined_pair_by_pair(boxes, most):
+    """`rotations.joined` as the tests reckon it: every pair tried in turn, the first that adds
+    the least volume joined, until `most` are left."""
+    boxes = [(np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)) for lo, hi in boxes]
+    while len(boxes) > most:
+        best = None
+        for i, j in itertools.combinations(range(len(boxes)), 2):
+            lo, hi = np.minimum(boxes[i][0], boxes[j][0]), np.maximum(boxes[i][1], boxes[j][1])
+            added = np.prod(hi - lo) - (
+                np.prod(boxes[i][1] - boxes[i][0]) + np.prod(boxes[j][1] - boxes[j][0])
+            )
+            if best is None or added < best[0]:
+                best = (added, i, j, lo, hi)
+        _, i, j, lo, hi = best
+        boxes = [b for k, b in enumerate(boxes) if k not in (i, j)] + [(lo, hi)]
+    return boxes
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_joined_joins_the_cheapest_pair_first(seed):
+    rng = np.random.default_rng(seed)
+    boxes = []
+    for _ in range(int(rng.integers(1, 30))):
+        lo = rng.integers(-5, 5, 3) * 0.5  # on a lattice: ties happen, the first pair wins
+        boxes.append((lo, lo + rng.integers(0, 4, 3) * 0.5))
+    most = int(rng.integers(1, 9))
+    made, want = rotations.joined(boxes, most), _joined_pair_by_pair(boxes, most)
+    assert len(made) == len(want) == min(len(boxes), most)
+    for (a_lo, a_hi), (b_lo, b_hi) in zip(made, want, strict=True):
+        assert (a_lo == b_lo).all() and (a_hi == b_hi).all()

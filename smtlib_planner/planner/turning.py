@@ -25,7 +25,7 @@ from typing import TYPE_CHECKING, Any
 from ..errors import OptionError, SolverError
 from ..numbers import Num, count, exact, show_point
 from ..progress import say
-from ..scene.model import Box, Point, Scene
+from ..scene.model import Box, Point, Scene, zones_of
 from ..smt.encode import EncodeOptions, declared_logic
 from ..smt.formula import Node
 from ..smt.turning import Parts, all_parts, encode_turning, obstacle_nodes
@@ -44,7 +44,7 @@ Plan = tuple[list[Point], list[int]]  # waypoints, and one pose per segment
 
 
 def _zones(scene: Scene, boxes: tuple[Box, ...]) -> list[tuple[Point, Point]]:
-    return [box.zone(scene.clearance) for box in boxes]
+    return zones_of(boxes, scene.clearance)
 
 
 # the zones (and their float index) of the boxes last asked for, by the boxes' identity:

@@ -414,9 +414,9 @@ def cover_world(
     say("covering the world", 0.0)
     blocked = blocked_cells(world, lattice, say)
     say("merging the blocked cells into boxes", None)
-    boxes = _obstacles(blocked, lattice, resolution, origin, space, a, b)
+    obstacles = tuple(_obstacles(blocked, lattice, resolution, origin, space, a, b))
+    boxes = obstacles
     ends = {key: _end(source, key, point, origin, space) for key, point in (("start", start), ("goal", goal))}
-    obstacles = exact_boxes(boxes)
     scene = Scene(
         space=tuple(map(exact, space)),
         start=tuple(map(exact, ends["start"])),
@@ -432,11 +432,6 @@ def cover_world(
     )
     _ends_clear(scene, {"start": start, "goal": goal})
     return Cover(scene, lattice.shape, int(np.asarray(blocked.cells).sum()), len(boxes))
-
-
-def exact_boxes(boxes: Sequence[Box]) -> tuple[Box, ...]:
-    """`boxes` with every whole number an int (`numbers.exact`), names and lines dropped."""
-    return tuple(Box(tuple(map(exact, box.lo)), tuple(map(exact, box.hi))) for box in boxes)
 
 
 def domain_of(points: Sequence[Num], *boxes: Sequence[Box]) -> Domain:
@@ -528,26 +523,61 @@ def _obstacles(
     """The obstacles: each merged box of blocked cells, tightened to what it holds
     (`tight`, when made already), grown by the robot (a below, b above: negative where
     the robot box does not reach its reference point), rounded outward to lattice units
-    and cut to the space."""
+    and cut to the space; exact (ints where whole)."""
+    pairs = tight if tight is not None else tight_boxes(blocked, lattice)
+    return grown_boxes(pairs, [(a, b)], resolution, origin, space, unique=False)
+
+
+def grown_boxes(
+    tight: list[tuple[Any, Any]],
+    extents: list[tuple[Any, Any]],
+    resolution: float,
+    origin: tuple[Fraction, ...],
+    space: tuple[Fraction, ...],
+    unique: bool = True,
+) -> list[Box]:
+    """`_obstacles` for each (a, b) of `extents` in turn, at once (numpy over the boxes), the
+    repeats dropped when `unique` (the first kept)."""
     import numpy as np
 
+    if not tight or not extents:
+        return []
     unit = resolution / SUB
     exact_unit = frac(resolution) / SUB
     lo_w = np.array([float(v) for v in origin])
     size = np.array([float(w) for w in space])
-    boxes = []
-    for t_lo, t_hi in tight if tight is not None else tight_boxes(blocked, lattice):
-        lo = np.ceil((t_lo - b - lo_w) / unit - EPS_S).astype(np.int64)  # zone (lo - 1, hi + 1) holds
-        hi = np.floor((t_hi + a - lo_w) / unit + EPS_S).astype(np.int64)  # [t_lo - b, t_hi + a] (units)
-        # thinner than a unit between two lattice points (a flat face, a point robot): lo is
-        # hi + 1, and the flat box on hi holds it, its zone reaching a unit either side
+    t_lo = np.array([t[0] for t in tight], dtype=float)
+    t_hi = np.array([t[1] for t in tight], dtype=float)
+    los, his = [], []
+    for a, b in extents:
+        lo = np.ceil((t_lo - np.asarray(b, dtype=float) - lo_w) / unit - EPS_S).astype(np.int64)
+        hi = np.floor((t_hi + np.asarray(a, dtype=float) - lo_w) / unit + EPS_S).astype(np.int64)
+        # the zone (lo - 1, hi + 1) (units) holds [t_lo - b, t_hi + a]; thinner than a unit
+        # between two lattice points (a flat face, a point robot): lo is hi + 1, and the flat
+        # box on hi holds it, its zone reaching a unit either side
         lo = np.minimum(lo, hi)
-        if (hi + 1 > 0).all() and ((lo - 1) * unit < size).all():  # its zone meets the space
-            # cut to the space (hi >= 0 here, so lo <= hi stays): the zone still holds its part
-            box_lo = tuple(min(max(int(v), 0) * exact_unit, w) for v, w in zip(lo, space, strict=True))
-            box_hi = tuple(min(int(v) * exact_unit, w) for v, w in zip(hi, space, strict=True))
-            boxes.append(Box(box_lo, box_hi))
-    return boxes
+        meets = (hi + 1 > 0).all(axis=1) & ((lo - 1) * unit < size).all(axis=1)  # its zone meets the space
+        # cut to the space (hi >= 0 here, so lo <= hi stays): the zone still holds its part
+        los.append(np.maximum(lo[meets], 0))
+        his.append(hi[meets])
+    # a value at or past the space's side is the side: clipped to the first such, the
+    # values and the numbers they stand for are one to one (so are repeats)
+    cap = np.array([math.ceil(w / exact_unit) for w in space], dtype=np.int64)
+    lo, hi = np.minimum(np.concatenate(los), cap), np.minimum(np.concatenate(his), cap)
+    if unique and len(lo):
+        _, first = np.unique(np.concatenate([lo, hi], axis=1), axis=0, return_index=True)
+        keep = np.sort(first)
+        lo, hi = lo[keep], hi[keep]
+    n = len(lo)
+    columns = []
+    for k in range(len(space)):  # each value once per axis: its number, shared by the boxes
+        values, where = np.unique(np.concatenate([lo[:, k], hi[:, k]]), return_inverse=True)
+        numbers = np.empty(len(values), dtype=object)
+        numbers[:] = [exact(min(int(v) * exact_unit, space[k])) for v in values.tolist()]
+        columns.append(numbers[where].tolist())
+    lows = zip(*(column[:n] for column in columns), strict=True)
+    highs = zip(*(column[n:] for column in columns), strict=True)
+    return [Box(box_lo, box_hi) for box_lo, box_hi in zip(lows, highs, strict=True)]
 
 
 def tight_boxes(blocked: Blocked, lattice: Lattice) -> list[tuple[Any, Any]]:

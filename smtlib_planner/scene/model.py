@@ -35,6 +35,30 @@ class Box(NamedTuple):
         return tuple(v - clearance for v in self.lo), tuple(v + clearance for v in self.hi)
 
 
+def zones_of(boxes: Sequence[Box], clearance: Num) -> list[Zone]:
+    """`box.zone(clearance)` for each of `boxes`, each number object's v - d and v + d made
+    once (an import's boxes share their numbers: 200,000 boxes, a few thousand values)."""
+    below: dict[int, Num] = {}
+    above: dict[int, Num] = {}
+    keep = []  # the numbers keyed by id, alive until the end (they are, in `boxes`)
+
+    def down(v: Num) -> Num:
+        found = below.get(id(v))
+        if found is None:
+            found = below[id(v)] = v - clearance
+            keep.append(v)
+        return found
+
+    def up(v: Num) -> Num:
+        found = above.get(id(v))
+        if found is None:
+            found = above[id(v)] = v + clearance
+            keep.append(v)
+        return found
+
+    return [(tuple(map(down, box.lo)), tuple(map(up, box.hi))) for box in boxes]
+
+
 class Robot(NamedTuple):
     """One robot of a scene with `robots:` (`../shared/CONTRACT.md`, "Several robots"): its
     point keeps `clearance` from every obstacle, and the open box of half-extent `size`
@@ -101,6 +125,7 @@ def drawing() -> Drawing:
 
 
 _LAST_ZONES: tuple[tuple[Box, ...], Num, list[Zone]] | None = None
+_LAST_DENOMINATOR: tuple[tuple[Any, ...], int] | None = None  # (what it was of, the denominator)
 
 
 class Scene(NamedTuple):
@@ -143,14 +168,29 @@ class Scene(NamedTuple):
         last = _LAST_ZONES  # one read: another thread may replace it
         if last is not None and last[0] is self.obstacles and last[1] == d and type(last[1]) is type(d):
             return list(last[2])
-        zones = [box.zone(d) for box in self.obstacles]
+        zones = zones_of(self.obstacles, d)
         if len(zones) < 64:
             return zones
         _LAST_ZONES = (self.obstacles, d, zones)
         return list(zones)  # the kept list stays the callers' to change
 
     def denominator(self) -> int:
-        """The common denominator of every number of the scene (1 for int scenes)."""
+        """The common denominator of every number of the scene (1 for int scenes).  The
+        last one made is kept for the same boxes (by identity: they are tuples, and kept
+        alive by the key) and equal small fields: a turning scene's 200,000 boxes are asked
+        for at every question of the search for N, each scene a `_replace` of the last."""
+        global _LAST_DENOMINATOR
+        heavy = (self.obstacles, self.poses, self.turns, self.robots)
+        small = (self.space, self.start, self.goal, self.clearance, self.domain)
+        last = _LAST_DENOMINATOR  # one read: another thread may replace it
+        same = last is not None and all(a is b for a, b in zip(last[0][:4], heavy, strict=True))
+        if same and last is not None and last[0][4:] == small:  # equal numbers: equal denominators
+            return last[1]
+        value = self._denominator()
+        _LAST_DENOMINATOR = (heavy + small, value)
+        return value
+
+    def _denominator(self) -> int:
         numbers: list[Num] = [*self.space, *self.start, *self.goal, self.clearance]
         for robot in self.robots:
             numbers += [*robot.start, *robot.goal, robot.clearance]

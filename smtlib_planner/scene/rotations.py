@@ -157,22 +157,25 @@ def robot_boxes(triangles: Any, closed: Any, most: int = ROBOT_BOXES) -> list[tu
 
 
 def joined(boxes: list[tuple[Any, Any]], most: int) -> list[tuple[Any, Any]]:
-    """`boxes` joined pairwise, the join that adds the least volume first, down to `most`."""
+    """`boxes` joined pairwise, the join that adds the least volume first (the first such
+    pair, in the order of `itertools.combinations`), down to `most`."""
     import numpy as np
 
-    boxes = list(boxes)
-    while len(boxes) > most:  # join the two whose join adds the least volume
-        best = None
-        for i, j in itertools.combinations(range(len(boxes)), 2):
-            j_lo, j_hi = np.minimum(boxes[i][0], boxes[j][0]), np.maximum(boxes[i][1], boxes[j][1])
-            own = np.prod(boxes[i][1] - boxes[i][0]) + np.prod(boxes[j][1] - boxes[j][0])
-            added = np.prod(j_hi - j_lo) - own
-            if best is None or added < best[0]:
-                best = (added, i, j, j_lo, j_hi)
-        assert best is not None
-        _, i, j, j_lo, j_hi = best
-        boxes = [b for k, b in enumerate(boxes) if k not in (i, j)] + [(j_lo, j_hi)]
-    return boxes
+    if len(boxes) <= most:
+        return list(boxes)
+    lo = np.array([b[0] for b in boxes], dtype=float)
+    hi = np.array([b[1] for b in boxes], dtype=float)
+    while len(lo) > most:  # every pair at once
+        i, j = np.triu_indices(len(lo), 1)
+        j_lo, j_hi = np.minimum(lo[i], lo[j]), np.maximum(hi[i], hi[j])
+        own = np.prod(hi - lo, axis=1)
+        added = np.prod(j_hi - j_lo, axis=1) - (own[i] + own[j])
+        best = int(np.argmin(added))
+        rest = np.ones(len(lo), dtype=bool)
+        rest[[i[best], j[best]]] = False
+        lo = np.concatenate([lo[rest], j_lo[best : best + 1]])
+        hi = np.concatenate([hi[rest], j_hi[best : best + 1]])
+    return list(zip(lo, hi, strict=True))
 
 
 def turn_boxes(
@@ -254,10 +257,7 @@ def cover_poses(
     mats = matrices(name, up)
 
     def grown(boxes: list[tuple[Any, Any]]) -> tuple[Box, ...]:
-        out: list[Box] = []
-        for lo, hi in boxes:
-            out += mesh._obstacles(blocked, lattice, resolution, origin, space, -lo, hi, tight)
-        return tuple(dict.fromkeys(mesh.exact_boxes(out)))
+        return tuple(mesh.grown_boxes(tight, [(-lo, hi) for lo, hi in boxes], resolution, origin, space))
 
     poses, covers = [], []
     for k, m in enumerate(mats):
