@@ -660,3 +660,53 @@ def test_zones_of_and_the_kept_denominator():
     assert scene._replace(clearance=Fraction(1, 5)).denominator() == 30
     assert scene._replace(obstacles=(Box((0, 0, 0), (1, 1, Fraction(1, 11))),)).denominator() == 44
     assert scene.denominator() == 12
+
+
+@given(st.integers(0, 10**6))
+def test_pieces_cut_finer_still_hold_the_world_and_only_shrink(seed):
+    """`scene.pieces`: after rounds of cutting random pieces finer, every sampled point of
+    the world's surface (its triangles: a closed box's and loose ones) still lies in some
+    piece's tight box; each new piece lies in the tight box of a piece it was cut from, and
+    the pieces not cut stay as they were; no piece is finer than the floor."""
+    from smtlib_planner.scene.pieces import FLOOR, Pieces
+
+    rng = np.random.default_rng(seed)
+    closed = trimesh.creation.box(
+        extents=rng.uniform(0.2, 2, 3),
+        transform=trimesh.transformations.translation_matrix(rng.uniform(1, 3, 3)),
+    )
+    loose = rng.uniform(0, 4, (int(rng.integers(1, 6)), 3, 3))
+    tri = np.concatenate([np.asarray(closed.triangles, dtype=float), loose])
+    world = mesh.World(tri, np.zeros((0, 2, 3)), np.arange(len(tri)) < len(closed.triangles), "random")
+    step = float(rng.choice([0.5, 0.7, 1.0]))
+    low = tri.reshape(-1, 3).min(axis=0) - step
+    shape = tuple(int(v) for v in np.ceil((tri.reshape(-1, 3).max(axis=0) + step - low) / step))
+    lattice = mesh.Lattice(low, step, shape)
+    pieces = Pieces(world, mesh.blocked_cells(world, lattice), lattice)
+    u, v = rng.random((2, 400, 1))
+    flip = (u + v) > 1
+    u, v = np.where(flip, 1 - u, u), np.where(flip, 1 - v, v)
+    which = rng.integers(0, len(tri), 400)
+    points = tri[which, 0] + u * (tri[which, 1] - tri[which, 0]) + v * (tri[which, 2] - tri[which, 0])
+    tol = 1e-9 * step
+    cut_any = False
+    for _ in range(4):
+        held = ((points[:, None] >= pieces.lo[None] - tol) & (points[:, None] <= pieces.hi[None] + tol)).all(
+            axis=2
+        )
+        assert held.any(axis=1).all()
+        chosen = np.unique(rng.choice(len(pieces), size=max(1, len(pieces) // 2)))
+        cut = chosen[~pieces.final(chosen)]
+        rest = np.setdiff1d(np.arange(len(pieces)), cut)
+        before = (pieces.lo.copy(), pieces.hi.copy())
+        assert pieces.refine(chosen) == len(cut)
+        cut_any |= len(cut) > 0
+        kept = len(rest)
+        assert (pieces.lo[:kept] == before[0][rest]).all() and (pieces.hi[:kept] == before[1][rest]).all()
+        new_lo, new_hi = pieces.lo[kept:], pieces.hi[kept:]
+        inside = (new_lo[:, None] >= before[0][cut][None] - tol) & (
+            new_hi[:, None] <= before[1][cut][None] + tol
+        )
+        assert inside.all(axis=2).any(axis=1).all()
+        assert (pieces.level <= FLOOR).all()
+    assert cut_any

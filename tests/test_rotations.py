@@ -272,3 +272,46 @@ def test_joined_joins_the_cheapest_pair_first(seed):
     assert len(made) == len(want) == min(len(boxes), most)
     for (a_lo, a_hi), (b_lo, b_hi) in zip(made, want, strict=True):
         assert (a_lo == b_lo).all() and (a_hi == b_hi).all()
+
+
+def test_a_cover_too_coarse_for_the_slot_is_cut_finer_where_the_proof_rests(tmp_path: Path) -> None:
+    """At cells of side 2 the slot (0.6 wide, 0.1 either side of the turned robot) is closed
+    by the cells on both its sides; the pieces under the boxes that the search's "no plan"
+    rested on are cut finer, round by round, until the plan is found, free for the robot."""
+    slot_world(tmp_path)
+    cfg = tmp_path / "turned.cfg"
+    cfg.write_text(CFG.format(theta=QUARTER, goal_theta=QUARTER))
+    out = tmp_path / "coarse.yaml"
+    done = planc("import", str(cfg), "--resolution", "2", "--rotations", "yaw:4", "--up", "z", "-o", str(out))
+    assert done.returncode == 0, done.stderr
+    assert "yaw:4 at cell side 2, " in done.stderr and " pieces of the cover cut finer in " in done.stderr
+    assert "the fewest with a plan" in done.stderr
+    solved = planc("--solve", str(out), "--format", "json")
+    assert solved.returncode == 0, solved.stderr
+    result = json.loads(solved.stdout)
+    start_q = [math.cos(QUARTER / 2), 0, 0, math.sin(QUARTER / 2)]
+    world = mesh.read_world(str(tmp_path / "slot.stl")).triangles
+    assert plan_is_free(world, body(tmp_path), result, start_q)
+
+
+def test_no_plan_through_a_slot_too_narrow_is_said_of_pieces_cut_to_the_floor(tmp_path: Path) -> None:
+    """A slot 0.3 wide passes the robot (0.4 thick) in no orientation of yaw:4: the import's
+    "no plan" rests on pieces of the world each cut to R / 16 (or too large to cut)."""
+    from test_mesh import slab
+
+    parts = [
+        slab((0.2, 4.85, 6), (5, 2.425, 3)), slab((0.2, 4.85, 6), (5, 7.575, 3)),
+        slab((0.2, 0.3, 1.8), (5, 5, 0.9)), slab((0.2, 0.3, 1.8), (5, 5, 5.1)),
+    ]  # fmt: skip
+    trimesh.util.concatenate(parts).export(str(tmp_path / "slot.stl"))
+    trimesh.creation.box(extents=(2, 0.4, 0.4)).export(str(tmp_path / "robot.stl"))
+    cfg = tmp_path / "turned.cfg"
+    cfg.write_text(CFG.format(theta=QUARTER, goal_theta=QUARTER))
+    out = tmp_path / "narrow.yaml"
+    done = planc("import", str(cfg), "--resolution", "2", "--rotations", "yaw:4", "--up", "z", "-o", str(out))
+    assert done.returncode == 0, done.stderr
+    said = done.stderr.strip().splitlines()[-1]
+    assert "no plan within 64 segments" in said and "the proof rests on " in said
+    sides = said.split("the proof rests on ")[1]
+    assert "at side 0.125" in sides  # R / 16
+    assert not any(f"at side {s}," in sides or f"at side {s})" in sides for s in ("2", "1", "0.5", "0.25"))

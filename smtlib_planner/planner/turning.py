@@ -428,9 +428,6 @@ def _solve_lazy(
 TURNING_MOST = 64  # `fewest_segments` stops here
 
 
-REFINE = 2  # halvings of the cell side while no set has a plan (as the import without turns)
-
-
 def turning_scene(
     problem: WorldProblem,
     rotations: str,
@@ -440,38 +437,66 @@ def turning_scene(
     steps: Any = None,
 ) -> tuple[Scene, list[str], float]:
     """The scene of a robot that turns through the set `rotations` (`auto`: the sets of
-    `rotations.AUTO` in turn), its N the fewest segments the SMT search finds
-    (`fewest_segments`); while no set has a plan, the cell side is halved, `REFINE` times at
-    most (and never past `mesh.MAX_CELLS`).  Returns the scene, what each set tried gave,
-    and the cell side."""
-    import math
+    `rotations.AUTO`), its N the fewest segments the SMT search finds (`fewest_segments`).
 
-    from ..scene.mesh import MAX_CELLS, default_resolution
-    from ..scene.rotations import AUTO, cover_poses
+    Round by round, each set still open is asked on the cover as it is, in order; the first
+    with a plan is taken.  A set's "no plan" rests on the boxes its search loaded last (the
+    lazy strategy's; every box without it): the pieces of the world under them
+    (`scene.pieces`, one set of pieces shared by all the sets) are cut finer after the
+    round, and a set whose proof rests on final pieces only (R / 16, or too large to cut)
+    is closed: no plan, proved of a cover fine where the proof rests.  Returns the scene,
+    what each set gave, and the cell side R."""
+    import numpy as np
+
+    from ..scene.mesh import default_resolution
+    from ..scene.rotations import AUTO, TurningCover
 
     say = steps or (lambda step, done=None: None)
     if resolution is None:
         resolution = default_resolution(problem.world, problem.bounds)
-    tried = []
-    for halving in range(REFINE + 1):
-        for name in AUTO if rotations == "auto" else (rotations,):
-            say(f"covering the world for the rotation set {name} at cell side {resolution:g}")
-            scene = cover_poses(
-                problem.world, problem.robot, resolution, name, up, (problem.start, problem.goal),
-                problem.bounds, problem.name, report=steps,
-            )  # fmt: skip
+    names = list(AUTO if rotations == "auto" else (rotations,))
+    covers: dict[str, TurningCover] = {}
+    said: dict[str, str] = {}  # a closed set's last word
+    words: dict[str, str] = {}  # every set's last word
+    cut = 0
+    for rounds in itertools.count():
+        under = []
+        for name in [n for n in names if n not in said]:
+            if name not in covers:
+                say(f"covering the world for the rotation set {name} at cell side {resolution:g}")
+                shared = next(iter(covers.values())).pieces if covers else None
+                covers[name] = TurningCover(
+                    problem.world, problem.robot, resolution, name, up, (problem.start, problem.goal),
+                    problem.bounds, problem.name, report=steps, pieces=shared,
+                )  # fmt: skip
+            cover = covers[name]
+            scene, sources = cover.scene()
             scene = goal_pose(scene, problem.goal_orientation, name)
-            _ends_clear(scene)
+            if rounds == 0:
+                _ends_clear(scene)  # a finer cover only shrinks
             say(f"finding the fewest segments with {name}")
-            n, how, found = fewest_segments(scene, segments)
-            tried.append(f"{name} at cell side {resolution:g}: {how}")
+            carried: Parts = ({}, {})
+            n, how, found = fewest_segments(scene, segments, carried)
+            finer = f", {cut} pieces of the cover cut finer in {rounds} rounds" if rounds else ""
             if found:
+                before = [words.get(other, "") for other in names[: names.index(name)]]
+                tried = [*filter(None, before), f"{name} at cell side {resolution:g}{finer}: {how}"]
                 return scene._replace(segments=n), tried, resolution
-        cells = math.prod(math.ceil(float(w) / resolution) for w in scene.space) * 8
-        if halving == REFINE or cells > MAX_CELLS:
+            which = cover.under(scene, sources, carried)
+            if cover.pieces.final(which).all():
+                said[name] = f"{name} at cell side {resolution:g}{finer}: {how}; {cover.tightness(which)}"
+                words[name] = said[name]
+            else:
+                under.append(which)
+                words[name] = f"{name} at cell side {resolution:g}{finer}: {how} (on pieces not all final)"
+            last = (scene, n)
+        if len(said) == len(names):
             break
-        resolution /= 2
-    return scene._replace(segments=n), tried, resolution
+        done = covers[names[0]].refine(np.concatenate(under))
+        cut += done
+        say(f"no plan yet: {done} pieces of the cover cut finer")
+    scene, n = last
+    return scene._replace(segments=n), [said[name] for name in names], resolution
 
 
 def _ends_clear(scene: Scene) -> None:
@@ -499,7 +524,7 @@ def goal_pose(scene: Scene, goal: tuple[float, ...] | None, name: str) -> Scene:
     raise fail(scene.source, "goal.theta", f"the goal's orientation is not one of the rotation set {name}'s")
 
 
-def fewest_segments(scene: Scene, given: int | None) -> tuple[int, str, bool]:
+def fewest_segments(scene: Scene, given: int | None, carried: Parts | None = None) -> tuple[int, str, bool]:
     """N as given, or the fewest segments with which yices finds a plan (1, 2, 4, ... up to
     `TURNING_MOST`, then halving the gap to the last N without one): (N, how, found).
     Asking `TURNING_MOST` first settles a set without a plan in one question, but where
@@ -512,11 +537,15 @@ def fewest_segments(scene: Scene, given: int | None) -> tuple[int, str, bool]:
     adapter = get_solver("yices")
     options = PlanOptions.make(solver="yices")
     form = _lazy_chosen(scene, options, adapter)
-    carried: Parts = ({}, {})  # what the lazy questions loaded, for the next one
+    if carried is None:  # what the lazy questions loaded, for the next one (and the caller)
+        carried = ({}, {})
 
     def sat(n: int) -> bool:
         asked = scene._replace(segments=n)
-        if form is None:
+        if form is None:  # the whole formula: an unsat rests on every box
+            everything = all_parts(asked)
+            carried[0].update(everything[0])
+            carried[1].update(everything[1])
             return solve_turning(asked, options, adapter).status == "sat"
         result, loaded = _solve_lazy(asked, form, options, declared_logic(asked), carried)
         carried[0].update(loaded[0])

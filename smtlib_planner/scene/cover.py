@@ -23,6 +23,8 @@ def cover(blocked: Any) -> list[Rect]:
     import numpy as np
 
     blocked = np.asarray(blocked, dtype=bool)
+    if blocked.size and blocked.all():  # one rectangle (a cut of a solid piece: most of them)
+        return [(0, 0, blocked.shape[1] - 1, blocked.shape[0] - 1)]
     across = _greedy(blocked)
     down = [(c0, r0, c1, r1) for r0, c0, r1, c1 in _greedy(blocked.T)]
     return min(across, down, key=len)

@@ -415,7 +415,6 @@ def cover_world(
     blocked = blocked_cells(world, lattice, say)
     say("merging the blocked cells into boxes", None)
     obstacles = tuple(_obstacles(blocked, lattice, resolution, origin, space, a, b))
-    boxes = obstacles
     ends = {key: _end(source, key, point, origin, space) for key, point in (("start", start), ("goal", goal))}
     scene = Scene(
         space=tuple(map(exact, space)),
@@ -431,7 +430,7 @@ def cover_world(
         cover="conservative",
     )
     _ends_clear(scene, {"start": start, "goal": goal})
-    return Cover(scene, lattice.shape, int(np.asarray(blocked.cells).sum()), len(boxes))
+    return Cover(scene, lattice.shape, int(np.asarray(blocked.cells).sum()), len(obstacles))
 
 
 def domain_of(points: Sequence[Num], *boxes: Sequence[Box]) -> Domain:
@@ -525,7 +524,8 @@ def _obstacles(
     the robot box does not reach its reference point), rounded outward to lattice units
     and cut to the space; exact (ints where whole)."""
     pairs = tight if tight is not None else tight_boxes(blocked, lattice)
-    return grown_boxes(pairs, [(a, b)], resolution, origin, space, unique=False)
+    boxes: list[Box] = grown_boxes(pairs, [(a, b)], resolution, origin, space, unique=False)
+    return boxes
 
 
 def grown_boxes(
@@ -535,20 +535,22 @@ def grown_boxes(
     origin: tuple[Fraction, ...],
     space: tuple[Fraction, ...],
     unique: bool = True,
-) -> list[Box]:
+    sources: bool = False,
+) -> Any:
     """`_obstacles` for each (a, b) of `extents` in turn, at once (numpy over the boxes), the
-    repeats dropped when `unique` (the first kept)."""
+    repeats dropped when `unique` (the first kept); with `sources`, also which of `tight`
+    each grew from: (boxes, indices)."""
     import numpy as np
 
     if not tight or not extents:
-        return []
+        return ([], np.zeros(0, dtype=np.int64)) if sources else []
     unit = resolution / SUB
     exact_unit = frac(resolution) / SUB
     lo_w = np.array([float(v) for v in origin])
     size = np.array([float(w) for w in space])
     t_lo = np.array([t[0] for t in tight], dtype=float)
     t_hi = np.array([t[1] for t in tight], dtype=float)
-    los, his = [], []
+    los, his, whence = [], [], []
     for a, b in extents:
         lo = np.ceil((t_lo - np.asarray(b, dtype=float) - lo_w) / unit - EPS_S).astype(np.int64)
         hi = np.floor((t_hi + np.asarray(a, dtype=float) - lo_w) / unit + EPS_S).astype(np.int64)
@@ -560,14 +562,16 @@ def grown_boxes(
         # cut to the space (hi >= 0 here, so lo <= hi stays): the zone still holds its part
         los.append(np.maximum(lo[meets], 0))
         his.append(hi[meets])
+        whence.append(np.flatnonzero(meets))
     # a value at or past the space's side is the side: clipped to the first such, the
     # values and the numbers they stand for are one to one (so are repeats)
     cap = np.array([math.ceil(w / exact_unit) for w in space], dtype=np.int64)
     lo, hi = np.minimum(np.concatenate(los), cap), np.minimum(np.concatenate(his), cap)
+    source = np.concatenate(whence)
     if unique and len(lo):
         _, first = np.unique(np.concatenate([lo, hi], axis=1), axis=0, return_index=True)
         keep = np.sort(first)
-        lo, hi = lo[keep], hi[keep]
+        lo, hi, source = lo[keep], hi[keep], source[keep]
     n = len(lo)
     columns = []
     for k in range(len(space)):  # each value once per axis: its number, shared by the boxes
@@ -577,7 +581,8 @@ def grown_boxes(
         columns.append(numbers[where].tolist())
     lows = zip(*(column[:n] for column in columns), strict=True)
     highs = zip(*(column[n:] for column in columns), strict=True)
-    return [Box(box_lo, box_hi) for box_lo, box_hi in zip(lows, highs, strict=True)]
+    boxes = [Box(box_lo, box_hi) for box_lo, box_hi in zip(lows, highs, strict=True)]
+    return (boxes, source) if sources else boxes
 
 
 def tight_boxes(blocked: Blocked, lattice: Lattice) -> list[tuple[Any, Any]]:

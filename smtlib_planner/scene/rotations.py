@@ -32,7 +32,7 @@ from typing import Any, NamedTuple
 
 from ..numbers import exact
 from .mesh import Lattice, World, _tight, blocked_cells, merge
-from .model import Box, Frame, Pose, Scene, Turn
+from .model import Frame, Pose, Scene, Turn
 
 ROBOT_CELLS = 8  # cells along the robot's longest side when it is covered by boxes
 ROBOT_BOXES = 4  # boxes per orientation
@@ -236,57 +236,125 @@ def cover_poses(
     title: str,
     report: Any = None,
 ) -> Scene:
-    """The scene of `world` for `robot` turning through the set `name` (module doc): pose
+    """The scene of `world` for `robot` turning through the set `name` (`TurningCover`)."""
+    return TurningCover(world, robot, resolution, name, up, ends, bounds, title, report).scene()[0]
+
+
+class TurningCover:
+    """The cover of `world` for `robot` turning through the set `name` (module doc): pose
     k's obstacles the world grown by each of the robot's boxes at rotation k, each turn's
-    the world grown by the boxes of its sweep; at most `mesh.MAX_CELLS` cells."""
-    import numpy as np
+    the world grown by the boxes of its sweep; at most `mesh.MAX_CELLS` cells.  The world's
+    part is kept as `pieces.Pieces`, to be cut finer where a proof rests on it (`refine`)."""
 
-    from . import mesh
+    def __init__(
+        self,
+        world: World,
+        robot: Robot,
+        resolution: float,
+        name: str,
+        up: int,
+        ends: tuple[tuple[float, ...], tuple[float, ...]],
+        bounds: tuple[tuple[float, ...], tuple[float, ...]] | None,
+        title: str,
+        report: Any = None,
+        pieces: Any = None,
+    ) -> None:
+        """`pieces`, when given, are another set's of the same world and robot (shared: a
+        piece cut for one set's proof is cut for all)."""
+        import numpy as np
 
-    say = report or (lambda step, done: None)
-    source = world.source
-    radius = float(np.linalg.norm(robot.triangles.reshape(-1, 3), axis=1).max())
-    reach = np.full(3, radius)
-    mesh._robot(source, resolution, (radius,) * 3, (radius,) * 3)
-    origin, space = mesh._space(world, resolution, reach, reach, bounds)
-    lattice = mesh._lattice(source, resolution, origin, space, reach, reach)
-    say("covering the world", 0.0)
-    blocked = mesh.blocked_cells(world, lattice, say)
-    say("merging the blocked cells into boxes", None)
-    tight = mesh.tight_boxes(blocked, lattice)
-    mats = matrices(name, up)
+        from . import mesh
+        from .pieces import Pieces
 
-    def grown(boxes: list[tuple[Any, Any]]) -> tuple[Box, ...]:
-        return tuple(mesh.grown_boxes(tight, [(-lo, hi) for lo, hi in boxes], resolution, origin, space))
+        say = report or (lambda step, done: None)
+        self.say = say
+        source = world.source
+        radius = float(np.linalg.norm(robot.triangles.reshape(-1, 3), axis=1).max())
+        reach = np.full(3, radius)
+        mesh._robot(source, resolution, (radius,) * 3, (radius,) * 3)
+        origin, space = mesh._space(world, resolution, reach, reach, bounds)
+        lattice = mesh._lattice(source, resolution, origin, space, reach, reach)
+        if pieces is None:
+            say("covering the world", 0.0)
+            blocked = mesh.blocked_cells(world, lattice, say)
+            say("merging the blocked cells into boxes", None)
+            pieces = Pieces(world, blocked, lattice)
+        self.pieces = pieces
+        self.resolution, self.origin, self.space = resolution, origin, space
+        self.name, self.title, self.source = name, title, source
+        mats = matrices(name, up)
+        covers, self.rotations = [], []
+        for k, m in enumerate(mats):
+            say(f"covering pose {k + 1} of {len(mats)}", None)
+            covers.append(robot_boxes(robot.triangles @ m.T, robot.closed))
+            rotation = compose(quaternion(m), robot.start)
+            self.rotations.append(tuple(mesh.frac(round(v, 12)) for v in rotation))
+        self.extents = [[(-lo, hi) for lo, hi in boxes] for boxes in covers]  # per pose, then per turn
+        self.between = []
+        for a, b, axis, angle in neighbours(mats):
+            say(f"covering the turn between poses {a} and {b}", None)
+            self.between.append((a, b))
+            self.extents.append([(-lo, hi) for lo, hi in turn_boxes(covers[a], radius, axis, angle)])
+        self.ends = (
+            mesh._end(source, "start", ends[0], origin, space),
+            mesh._end(source, "goal", ends[1], origin, space),
+        )
 
-    poses, covers = [], []
-    for k, m in enumerate(mats):
-        say(f"covering pose {k + 1} of {len(mats)}", None)
-        covers.append(robot_boxes(robot.triangles @ m.T, robot.closed))
-        rotation = compose(quaternion(m), robot.start)
-        exact_rotation = tuple(mesh.frac(round(v, 12)) for v in rotation)
-        poses.append(Pose(exact_rotation, grown(covers[-1])))
-    turns = []
-    for a, b, axis, angle in neighbours(mats):
-        say(f"covering the turn between poses {a} and {b}", None)
-        turns.append(Turn((a, b), grown(turn_boxes(covers[a], radius, axis, angle))))
-    start = mesh._end(source, "start", ends[0], origin, space)
-    goal = mesh._end(source, "goal", ends[1], origin, space)
-    parts = [p.obstacles for p in poses] + [t.obstacles for t in turns]
-    return Scene(
-        space=tuple(map(exact, space)),
-        start=tuple(map(exact, start)),
-        goal=tuple(map(exact, goal)),
-        obstacles=poses[0].obstacles,
-        segments=1,
-        clearance=exact(mesh.frac(resolution) / mesh.SUB),
-        domain=mesh.domain_of([*space, *start, *goal], *parts),
-        name=title,
-        source=source,
-        frame=Frame(origin, (1, 1, 1)),
-        cover="conservative",
-        orientation=poses[0].rotation,
-        poses=tuple(poses),
-        turns=tuple(turns),
-        rotation_set=name,
-    )
+    def scene(self) -> tuple[Scene, list[Any]]:
+        """The scene of the pieces as they are, and per part (the poses, then the turns)
+        which piece each of its boxes grew from."""
+        from . import mesh
+
+        tight = self.pieces.boxes()
+        parts, sources = [], []
+        for extents in self.extents:
+            boxes, source = mesh.grown_boxes(
+                tight, extents, self.resolution, self.origin, self.space, sources=True
+            )
+            parts.append(tuple(boxes))
+            sources.append(source)
+        poses = [Pose(rotation, part) for rotation, part in zip(self.rotations, parts, strict=False)]
+        turns = [Turn(pair, part) for pair, part in zip(self.between, parts[len(poses) :], strict=True)]
+        space, (start, goal) = self.space, self.ends
+        scene = Scene(
+            space=tuple(map(exact, space)),
+            start=tuple(map(exact, start)),
+            goal=tuple(map(exact, goal)),
+            obstacles=poses[0].obstacles,
+            segments=1,
+            clearance=exact(mesh.frac(self.resolution) / mesh.SUB),
+            domain=mesh.domain_of([*space, *start, *goal], *parts),
+            name=self.title,
+            source=self.source,
+            frame=Frame(self.origin, (1, 1, 1)),
+            cover="conservative",
+            orientation=poses[0].rotation,
+            poses=tuple(poses),
+            turns=tuple(turns),
+            rotation_set=self.name,
+        )
+        return scene, sources
+
+    def under(self, scene: Scene, sources: list[Any], loaded: tuple[dict[int, Any], dict[Any, Any]]) -> Any:
+        """The pieces that the `loaded` boxes of `scene` (per pose, per turn) grew from."""
+        import numpy as np
+
+        which = []
+        turn_at = {pair: len(scene.poses) + i for i, pair in enumerate(self.between)}
+        for key, boxes in [*loaded[0].items(), *loaded[1].items()]:
+            part = key if isinstance(key, int) else turn_at.get(key, turn_at.get((key[1], key[0])))
+            if part is None or not boxes:
+                continue
+            n = len(scene.poses)
+            own = scene.poses[part].obstacles if part < n else scene.turns[part - n].obstacles
+            at = {id(box): i for i, box in enumerate(own)}
+            which += [int(sources[part][at[id(box)]]) for box in boxes if id(box) in at]
+        return np.unique(np.array(which, dtype=np.int64))
+
+    def refine(self, which: Any) -> int:
+        """Cut the pieces `which` finer (`Pieces.refine`); how many were cut (0: all final)."""
+        return int(self.pieces.refine(which, self.say))
+
+    def tightness(self, which: Any) -> str:
+        """What the proof of no plan rests on, in words (`Pieces.words`)."""
+        return f"the proof rests on {self.pieces.words(which)}"

@@ -354,8 +354,16 @@ def scaled(scene: Scene, k: int) -> Scene:
     if k == 1:
         return scene
 
+    made: dict[int, tuple[Num, Num]] = {}  # id -> (the number, scaled): an import's boxes share numbers
+
+    def one(v: Num) -> Num:
+        known = made.get(id(v))
+        if known is None or known[0] is not v:
+            known = made[id(v)] = (v, exact(Fraction(v) * k))
+        return known[1]
+
     def up(point: tuple[Num, ...]) -> tuple[Num, ...]:
-        return tuple(exact(Fraction(v) * k) for v in point)
+        return tuple(map(one, point))
 
     boxes = tuple(box._replace(lo=up(box.lo), hi=up(box.hi)) for box in scene.obstacles)
     limit = None if scene.max_length is None else exact(Fraction(scene.max_length) * k)
