@@ -15,7 +15,7 @@ Problems (built here, as in `benchmarks/turning.py`):
 Each is one `planc import PROBLEM.cfg --rotations SET` process, wall clock, every checkout
 in turn ROUNDS times, the best kept.  A CHECKOUT is a folder with planc's sources
 (`git worktree add /tmp/old REV`), run with this Python, an editable install's finder set
-aside.  The last column is what the import says of N (the newest checkout's).
+aside.  The last columns are what each import says of N.
 """
 
 from __future__ import annotations
@@ -60,8 +60,9 @@ def main(argv: list[str]) -> None:
     print(f"# python benchmarks/turning_cuts.py {' '.join(argv)}: best of {rounds}, taken in turn")
     print()
     names = list(checkouts)
-    print(f"| problem | set | {' | '.join(f'{n} s' for n in names)} | {names[-1]} says |")
-    print("|---|---|" + "---:|" * len(names) + "---|")
+    seconds, says = " | ".join(f"{n} s" for n in names), " | ".join(f"{n} says" for n in names)
+    print(f"| problem | set | {seconds} | {says} |")
+    print("|---|---|" + "---:|" * len(names) + "---|" * len(names))
     with tempfile.TemporaryDirectory() as tmp:
         folders = {key: Path(tmp) / key for key in ("slot", "narrow", "apartment")}
         for folder in folders.values():
@@ -74,7 +75,7 @@ def main(argv: list[str]) -> None:
         problems += [("apartment-3400", cfg, ["--rotations", name]) for name in ("yaw:4", "auto", "cube")]
         for label, cfg, flags in problems:
             best = {n: float("inf") for n in names}
-            said = ""
+            said = dict.fromkeys(names, "")
             for _ in range(rounds):
                 for n, path in checkouts.items():
                     argv_ = [sys.executable, "-c", RUN, path, "import", str(cfg), *flags, "--up", "z"]
@@ -84,9 +85,11 @@ def main(argv: list[str]) -> None:
                     if done.returncode != 0:
                         raise SystemExit(f"{n} {label}: exit {done.returncode}: {done.stderr[-300:]}")
                     best[n] = min(best[n], seconds)
-                    said = done.stderr.strip().splitlines()[-1].split("; segments ", 1)[-1].replace("|", "/")
+                    last = done.stderr.strip().splitlines()[-1]
+                    said[n] = "segments " + last.split("; segments ", 1)[-1].replace("|", "/")
             cells = " | ".join(f"{best[n]:.1f}" for n in names)
-            print(f"| {label} | {flags[-1]} | {cells} | segments {said} |", flush=True)
+            words = " | ".join(said[n] for n in names)
+            print(f"| {label} | {flags[-1]} | {cells} | {words} |", flush=True)
 
 
 if __name__ == "__main__":
