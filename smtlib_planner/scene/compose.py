@@ -200,8 +200,10 @@ class BoxLine(YNode):
         # every number an integer or a plain decimal (as `Scene.to_yaml` writes a real
         # scene's): their exact values, which a real scene reads from here (`load._obstacle`)
         self.decimals = None
-        if not whole and all(_INT.fullmatch(v) or _PLAIN_DECIMAL.fullmatch(v) for v in (*lo, *hi)):
-            self.decimals = (tuple(map(decimal_value, lo)), tuple(map(decimal_value, hi)))
+        if not whole:
+            values = [_plain(v) for v in (*lo, *hi)]
+            if all(v is not None for v in values):  # by identity: `in` would ask Fraction.__eq__
+                self.decimals = (tuple(values[: len(lo)]), tuple(values[len(lo) :]))
 
     @property
     def value(self) -> list[tuple[YNode, YNode]]:
@@ -220,6 +222,23 @@ class BoxLine(YNode):
 _INT = re.compile(r"[-+]?(?:0|[1-9][0-9]{0,29})")  # no leading zero: YAML 1.1 reads 010 as octal
 # a decimal as planc writes one: a sign, at most 30 digits before the point, at least one after
 _PLAIN_DECIMAL = re.compile(r"(-?)(0|[1-9][0-9]{0,29})\.([0-9]{1,30})")
+
+
+_PLAIN: dict[str, int | Fraction] = {}  # the values of plain numbers read (an import's repeat)
+PLAIN_KEPT = 1 << 16
+
+
+def _plain(text: str) -> int | Fraction | None:
+    """`decimal_value(text)` when `_INT` or `_PLAIN_DECIMAL` matches it, else None; the values
+    kept by text (a real scene's 200,000 boxes have a few thousand numbers)."""
+    value = _PLAIN.get(text)
+    if value is None:
+        if not (_INT.fullmatch(text) or _PLAIN_DECIMAL.fullmatch(text)):
+            return None
+        value = decimal_value(text)
+        if len(_PLAIN) < PLAIN_KEPT:
+            _PLAIN[text] = value
+    return value
 
 
 def decimal_value(text: str) -> int | Fraction:

@@ -219,8 +219,16 @@ class Scene(NamedTuple):
         (`--segments N`, `segments=N`)."""
         scene = self._replace(obstacles=tuple(_as_box(b) for b in self.obstacles))
 
+        written: dict[int, tuple[Num, str]] = {}  # by id: an import's boxes share their numbers
+
+        def text(v: Num) -> str:
+            known = written.get(id(v))
+            if known is None or known[0] is not v:
+                known = written[id(v)] = (v, decimal(v))
+            return known[1]
+
         def vec(p: Sequence[Num]) -> str:
-            return "[" + ", ".join(decimal(v) for v in p) + "]"
+            return "[" + ", ".join(map(text, p)) + "]"
 
         lines = []
         if scene.name:
