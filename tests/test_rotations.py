@@ -292,6 +292,11 @@ def test_a_cover_too_coarse_for_the_slot_is_cut_finer_where_the_proof_rests(tmp_
     start_q = [math.cos(QUARTER / 2), 0, 0, math.sin(QUARTER / 2)]
     world = mesh.read_world(str(tmp_path / "slot.stl")).triangles
     assert plan_is_free(world, body(tmp_path), result, start_q)
+    se3 = pytest.importorskip("smtlib_planner.experiments.se3")
+    pytest.importorskip("fcl")
+    checker = se3.Checker(world, body(tmp_path))  # FCL, OMPL.app's collision library, on the meshes
+    path, turns = result["path_world"], result["rotations"]
+    assert se3.plan_is_free(checker, path, turns, start_q, start_q, 0.005) is None  # < 0.05% of the diagonal
 
 
 def test_no_plan_through_a_slot_too_narrow_is_said_of_pieces_cut_to_the_floor(tmp_path: Path) -> None:

@@ -49,17 +49,7 @@ class Pieces:
         self.tri_lo = tri.min(axis=1) if len(tri) else np.zeros((0, 3))
         self.tri_hi = tri.max(axis=1) if len(tri) else np.zeros((0, 3))
         self.closed = tri[world.closed] if len(tri) else tri
-        lo, hi, corner, cells = [], [], [], []
-        for first, last in merge(blocked.cells):
-            t_lo, t_hi = _tight(blocked, lattice, first, last)
-            lo.append(t_lo)
-            hi.append(t_hi)
-            corner.append(lattice.low + np.array(first) * lattice.step)
-            cells.append(np.array(last) - np.array(first) + 1)
-        self.lo = np.array(lo, dtype=float).reshape(-1, 3)
-        self.hi = np.array(hi, dtype=float).reshape(-1, 3)
-        self.corner = np.array(corner, dtype=float).reshape(-1, 3)
-        self.cells = np.array(cells, dtype=np.int64).reshape(-1, 3)
+        self.lo, self.hi, self.corner, self.cells = _merged(blocked, lattice)
         self.level = np.zeros(len(self.lo), dtype=np.int64)
         self.large = np.zeros(len(self.lo), dtype=bool)  # its cut would pass MOST_CELLS
 
@@ -139,19 +129,29 @@ class Pieces:
             solid = np.zeros(shape, dtype=bool)
             _fill_inside(solid, self.closed, lattice)
             blocked = blocked._replace(cells=blocked.cells | solid, solid=solid)
-        lo, hi, corner, cells = [], [], [], []
-        for first, last in merge(blocked.cells):
-            t_lo, t_hi = _tight(blocked, lattice, first, last)
-            # inside the old tight box too: it holds the region's surface; a cell whose centre
-            # is inside a closed part, outside the old box, held nothing the old box held
-            t_lo, t_hi = np.maximum(t_lo, self.lo[p]), np.minimum(t_hi, self.hi[p])
+        # inside the old tight box too: it holds the region's surface; a cell whose centre is
+        # inside a closed part, outside the old box, held nothing the old box held
+        return _merged(blocked, lattice, (self.lo[p], self.hi[p]))
+
+
+def _merged(blocked: Blocked, lattice: Lattice, within: Any = None) -> tuple[Any, Any, Any, Any]:
+    """The pieces of a lattice's blocked cells (`mesh.merge`, `mesh._tight`): their tight
+    boxes (cut to `within`, (low, high), when given; a piece left empty dropped), corners
+    and cells per axis."""
+    import numpy as np
+
+    lo, hi, corner, cells = [], [], [], []
+    for first, last in merge(blocked.cells):
+        t_lo, t_hi = _tight(blocked, lattice, first, last)
+        if within is not None:
+            t_lo, t_hi = np.maximum(t_lo, within[0]), np.minimum(t_hi, within[1])
             if not (t_lo <= t_hi).all():
                 continue
-            lo.append(t_lo)
-            hi.append(t_hi)
-            corner.append(lattice.low + np.array(first) * step)
-            cells.append(np.array(last) - np.array(first) + 1)
-        return _rows(lo, float), _rows(hi, float), _rows(corner, float), _rows(cells, "int64")
+        lo.append(t_lo)
+        hi.append(t_hi)
+        corner.append(lattice.low + np.array(first) * lattice.step)
+        cells.append(np.array(last) - np.array(first) + 1)
+    return _rows(lo, float), _rows(hi, float), _rows(corner, float), _rows(cells, "int64")
 
 
 def _rows(rows: list[Any], kind: Any) -> Any:
