@@ -225,21 +225,6 @@ def box_robot(size: Any) -> Robot:
     return Robot(corners[np.array(faces)], np.ones(12, dtype=bool), (1.0, 0.0, 0.0, 0.0))
 
 
-def cover_poses(
-    world: World,
-    robot: Robot,
-    resolution: float,
-    name: str,
-    up: int,
-    ends: tuple[tuple[float, ...], tuple[float, ...]],
-    bounds: tuple[tuple[float, ...], tuple[float, ...]] | None,
-    title: str,
-    report: Any = None,
-) -> Scene:
-    """The scene of `world` for `robot` turning through the set `name` (`TurningCover`)."""
-    return TurningCover(world, robot, resolution, name, up, ends, bounds, title, report).scene()[0]
-
-
 class TurningCover:
     """The cover of `world` for `robot` turning through the set `name` (module doc): pose
     k's obstacles the world grown by each of the robot's boxes at rotation k, each turn's
