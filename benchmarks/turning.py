@@ -99,10 +99,11 @@ def apartment(folder: Path, seed: int, triangles: int) -> Path:
     return cfg
 
 
-def slot(folder: Path) -> Path:
+def slot(folder: Path, width: float = 0.6) -> Path:
+    half = (10 - width) / 2  # the wall on either side of the slot
     parts = [
-        slab((0.2, 4.7, 6), (5, 2.35, 3)), slab((0.2, 4.7, 6), (5, 7.65, 3)),
-        slab((0.2, 0.6, 1.8), (5, 5, 0.9)), slab((0.2, 0.6, 1.8), (5, 5, 5.1)),
+        slab((0.2, half, 6), (5, half / 2, 3)), slab((0.2, half, 6), (5, 10 - half / 2, 3)),
+        slab((0.2, width, 1.8), (5, 5, 0.9)), slab((0.2, width, 1.8), (5, 5, 5.1)),
     ]  # fmt: skip
     trimesh.util.concatenate(parts).export(str(folder / "world.stl"))
     trimesh.creation.box(extents=(2, 0.4, 0.4)).export(str(folder / "robot.stl"))

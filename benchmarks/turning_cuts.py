@@ -26,9 +26,7 @@ import tempfile
 import time
 from pathlib import Path
 
-import numpy as np
-import trimesh
-from turning import CFG, apartment, slab
+from turning import apartment, slot
 
 RUN = (
     "import sys\n"
@@ -38,20 +36,6 @@ RUN = (
     "from smtlib_planner.cli.main import entry\n"
     "entry()\n"
 )
-
-
-def slot(folder: Path, width: float) -> Path:
-    half = (10 - width) / 2
-    parts = [
-        slab((0.2, half, 6), (5, half / 2, 3)), slab((0.2, half, 6), (5, 10 - half / 2, 3)),
-        slab((0.2, width, 1.8), (5, 5, 0.9)), slab((0.2, width, 1.8), (5, 5, 5.1)),
-    ]  # fmt: skip
-    trimesh.util.concatenate(parts).export(str(folder / "world.stl"))
-    trimesh.creation.box(extents=(2, 0.4, 0.4)).export(str(folder / "robot.stl"))
-    values = dict(sx=2, sy=5, sz=3, gx=8, gy=5, gz=3, theta=np.pi / 2, lx=0, ly=0, lz=0, hx=10, hy=10, hz=6)
-    cfg = folder / "problem.cfg"
-    cfg.write_text(CFG.format(world="world.stl", robot="robot.stl", **values))
-    return cfg
 
 
 def main(argv: list[str]) -> None:
