@@ -83,7 +83,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         metavar="SET",
         help="a 3D robot's turns: none (the start orientation throughout, the default), yaw:K "
         "(K equal turns about the up axis), cube (the 24 rotations mapping axes onto axes) or auto "
-        "(none, yaw:4, yaw:8, cube in turn, until a path is found)",
+        "(none, yaw:4, yaw:8, cube in order, asked again as the cover is cut finer where their "
+        "proofs of no path rest, down to R/16, until one has a path)",
     )
     p.add_argument(
         "--up", choices=("x", "y", "z"), help="the up axis of yaw:K (Y for an OMPL.app problem, else Z)"
