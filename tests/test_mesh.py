@@ -194,12 +194,14 @@ def office_walls() -> list[trimesh.Trimesh]:
     ]  # fmt: skip
 
 
-def slot_world(folder: Path) -> Path:
-    """A wall x = 5 with a slot 0.6 wide (y) and 2.4 high (z): a robot 2 x 0.4 x 0.4 long
-    along x passes it as it is; turned 90 degrees about z (0.4 x 2 x 0.4) it does not."""
+def slot_world(folder: Path, width: float = 0.6) -> Path:
+    """A wall x = 5 with a slot `width` wide (y, 0.6 unless given) and 2.4 high (z): a robot
+    2 x 0.4 x 0.4 long along x passes it as it is; turned 90 degrees about z (0.4 x 2 x 0.4)
+    it does not."""
+    side = (10 - width) / 2  # the wall on either side of the slot
     parts = [
-        slab((0.2, 4.7, 6), (5, 2.35, 3)), slab((0.2, 4.7, 6), (5, 7.65, 3)),
-        slab((0.2, 0.6, 1.8), (5, 5, 0.9)), slab((0.2, 0.6, 1.8), (5, 5, 5.1)),
+        slab((0.2, side, 6), (5, side / 2, 3)), slab((0.2, side, 6), (5, 10 - side / 2, 3)),
+        slab((0.2, width, 1.8), (5, 5, 0.9)), slab((0.2, width, 1.8), (5, 5, 5.1)),
     ]  # fmt: skip
     trimesh.util.concatenate(parts).export(str(folder / "slot.stl"))
     trimesh.creation.box(extents=(2, 0.4, 0.4)).export(str(folder / "robot.stl"))

@@ -302,14 +302,7 @@ def test_a_cover_too_coarse_for_the_slot_is_cut_finer_where_the_proof_rests(tmp_
 def test_no_plan_through_a_slot_too_narrow_is_said_of_pieces_cut_to_the_floor(tmp_path: Path) -> None:
     """A slot 0.3 wide passes the robot (0.4 thick) in no orientation of yaw:4: the import's
     "no plan" rests on pieces of the world each cut to R / 16 (or too large to cut)."""
-    from test_mesh import slab
-
-    parts = [
-        slab((0.2, 4.85, 6), (5, 2.425, 3)), slab((0.2, 4.85, 6), (5, 7.575, 3)),
-        slab((0.2, 0.3, 1.8), (5, 5, 0.9)), slab((0.2, 0.3, 1.8), (5, 5, 5.1)),
-    ]  # fmt: skip
-    trimesh.util.concatenate(parts).export(str(tmp_path / "slot.stl"))
-    trimesh.creation.box(extents=(2, 0.4, 0.4)).export(str(tmp_path / "robot.stl"))
+    slot_world(tmp_path, 0.3)
     cfg = tmp_path / "turned.cfg"
     cfg.write_text(CFG.format(theta=QUARTER, goal_theta=QUARTER))
     out = tmp_path / "narrow.yaml"

@@ -456,12 +456,12 @@ def turning_scene(
         resolution = default_resolution(problem.world, problem.bounds)
     names = list(AUTO if rotations == "auto" else (rotations,))
     covers: dict[str, TurningCover] = {}
-    said: dict[str, str] = {}  # a closed set's last word
+    closed: set[str] = set()  # the sets whose "no plan" rests on final pieces only
     words: dict[str, str] = {}  # every set's last word
     cut = 0
     for rounds in itertools.count():
         under = []
-        for name in [n for n in names if n not in said]:
+        for name in [n for n in names if n not in closed]:
             if name not in covers:
                 say(f"covering the world for the rotation set {name} at cell side {resolution:g}")
                 shared = next(iter(covers.values())).pieces if covers else None
@@ -484,19 +484,19 @@ def turning_scene(
                 return scene._replace(segments=n), tried, resolution
             which = cover.under(scene, sources, carried)
             if cover.pieces.final(which).all():
-                said[name] = f"{name} at cell side {resolution:g}{finer}: {how}; {cover.tightness(which)}"
-                words[name] = said[name]
+                closed.add(name)
+                words[name] = f"{name} at cell side {resolution:g}{finer}: {how}; {cover.tightness(which)}"
             else:
                 under.append(which)
                 words[name] = f"{name} at cell side {resolution:g}{finer}: {how} (on pieces not all final)"
             last = (scene, n)
-        if len(said) == len(names):
+        if len(closed) == len(names):
             break
         done = covers[names[0]].refine(np.concatenate(under))
         cut += done
         say(f"no plan yet: {done} pieces of the cover cut finer")
     scene, n = last
-    return scene._replace(segments=n), [said[name] for name in names], resolution
+    return scene._replace(segments=n), [words[name] for name in names], resolution
 
 
 def _ends_clear(scene: Scene) -> None:
