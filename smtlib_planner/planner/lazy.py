@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import operator
 import time
 from collections.abc import Callable
 from contextlib import closing
@@ -96,41 +97,57 @@ class Zones:
 
 
 class ListZones(Zones):
-    """The zones as tuples of Python ints; each question tests the zones whose low x lies
-    in a slab found by bisection (zones no wider along x than `width`), and the wide ones."""
+    """The zones as tuples of Python ints in a grid of buckets: each bucket, a cube of side
+    `cell` (twice the zones' median width along x), lists the real zones that reach into
+    it, and a question tests only the zones listed in the buckets its box reaches (and
+    the `wide` ones, which would fill more than WIDE_BUCKETS buckets)."""
+
+    WIDE_BUCKETS = 64
 
     def __init__(self, scene: Scene, k: int) -> None:
-        import bisect
-
-        self.bisect = bisect
         self.k = k
         self.lo: list[tuple[int, ...]] = []
         self.hi: list[tuple[int, ...]] = []
         for zl, zh in scene.zones():
             self.lo.append(tuple(_up(v, k) for v in zl))
             self.hi.append(tuple(_up(v, k) for v in zh))
-        self.real = [
-            all(a < b for a, b in zip(zl, zh, strict=True)) for zl, zh in zip(self.lo, self.hi, strict=True)
-        ]
-        widths = sorted(zh[0] - zl[0] for zl, zh in zip(self.lo, self.hi, strict=True))
-        self.width = max(4 * widths[len(widths) // 2], 1) if widths else 1
-        narrow = [
-            i for i, (zl, zh) in enumerate(zip(self.lo, self.hi, strict=True)) if zh[0] - zl[0] <= self.width
-        ]
-        self.order = sorted(narrow, key=lambda i: self.lo[i][0])
-        self.starts = [self.lo[i][0] for i in self.order]
-        self.wide = [i for i in range(len(self.lo)) if self.hi[i][0] - self.lo[i][0] > self.width]
+        self.real = [all(map(operator.lt, zl, zh)) for zl, zh in zip(self.lo, self.hi, strict=True)]
+        real = [i for i, r in enumerate(self.real) if r]
+        widths = sorted(self.hi[i][0] - self.lo[i][0] for i in real)
+        self.cell = max(2 * widths[len(widths) // 2], 1) if widths else 1
+        self.buckets: dict[tuple[int, ...], list[int]] = {}
+        self.wide: list[int] = []
+        for i in real:
+            ranges = self._ranges(self.lo[i], self.hi[i])
+            if math.prod(len(r) for r in ranges) > self.WIDE_BUCKETS:
+                self.wide.append(i)
+                continue
+            for key in itertools.product(*ranges):
+                self.buckets.setdefault(key, []).append(i)
+
+    def _ranges(self, low: list[int] | tuple[int, ...], high: list[int] | tuple[int, ...]) -> list[range]:
+        """Per axis, the buckets that the box from `low` to `high` reaches (ends included)."""
+        c = self.cell
+        return [range(a // c, b // c + 1) for a, b in zip(low, high, strict=True)]
 
     def _meeting(self, low: list[int], high: list[int]) -> list[int]:
         """The real zones (lo, hi) with lo < high and hi > low on every axis."""
-        first = self.bisect.bisect_right(self.starts, low[0] - self.width)
-        last = self.bisect.bisect_left(self.starts, high[0])
-        lo, hi, real = self.lo, self.hi, self.real
-        dim = len(low)
-        return [
-            i for i in itertools.chain(self.order[first:last], self.wide)
-            if real[i] and all(hi[i][x] > low[x] and lo[i][x] < high[x] for x in range(dim))
-        ]  # fmt: skip
+        ranges = self._ranges(low, high)
+        seen: set[int] = set(self.wide)
+        if math.prod(len(r) for r in ranges) > len(self.buckets):
+            for listed in self.buckets.values():
+                seen.update(listed)
+        else:
+            empty: list[int] = []
+            get = self.buckets.get
+            for key in itertools.product(*ranges):
+                seen.update(get(key, empty))
+        lo, hi = self.lo, self.hi
+        if len(low) == 2:
+            a0, a1 = low
+            b0, b1 = high
+            return [i for i in seen if hi[i][0] > a0 and lo[i][0] < b0 and hi[i][1] > a1 and lo[i][1] < b1]
+        return [i for i in seen if all(map(operator.lt, low, hi[i])) and all(map(operator.lt, lo[i], high))]
 
     def hit(self, path: list[Point]) -> set[int]:
         found: set[int] = set()
