@@ -106,24 +106,31 @@ class ListZones(Zones):
 
     def __init__(self, scene: Scene, k: int) -> None:
         self.k = k
-        self.lo: list[tuple[int, ...]] = []
-        self.hi: list[tuple[int, ...]] = []
-        for zl, zh in scene.zones():
-            self.lo.append(tuple(_up(v, k) for v in zl))
-            self.hi.append(tuple(_up(v, k) for v in zh))
+        zones = scene.zones()
+        if k == 1 and scene.domain == "int":  # ints already: no number to scale
+            self.lo: list[tuple[int, ...]] = cast("list[tuple[int, ...]]", [tuple(zl) for zl, _ in zones])
+            self.hi: list[tuple[int, ...]] = cast("list[tuple[int, ...]]", [tuple(zh) for _, zh in zones])
+        else:
+            self.lo = [tuple(_up(v, k) for v in zl) for zl, _ in zones]
+            self.hi = [tuple(_up(v, k) for v in zh) for _, zh in zones]
         self.real = [all(map(operator.lt, zl, zh)) for zl, zh in zip(self.lo, self.hi, strict=True)]
         real = [i for i, r in enumerate(self.real) if r]
         widths = sorted(self.hi[i][0] - self.lo[i][0] for i in real)
-        self.cell = max(2 * widths[len(widths) // 2], 1) if widths else 1
+        c = self.cell = max(2 * widths[len(widths) // 2], 1) if widths else 1
         self.buckets: dict[tuple[int, ...], list[int]] = {}
         self.wide: list[int] = []
+        buckets = self.buckets
         for i in real:
-            ranges = self._ranges(self.lo[i], self.hi[i])
-            if math.prod(len(r) for r in ranges) > self.WIDE_BUCKETS:
+            ranges = [range(a // c, b // c + 1) for a, b in zip(self.lo[i], self.hi[i], strict=True)]
+            if math.prod(map(len, ranges)) > self.WIDE_BUCKETS:
                 self.wide.append(i)
                 continue
             for key in itertools.product(*ranges):
-                self.buckets.setdefault(key, []).append(i)
+                listed = buckets.get(key)
+                if listed is None:
+                    buckets[key] = [i]
+                else:
+                    listed.append(i)
 
     def _ranges(self, low: list[int] | tuple[int, ...], high: list[int] | tuple[int, ...]) -> list[range]:
         """Per axis, the buckets that the box from `low` to `high` reaches (ends included)."""
