@@ -48,3 +48,18 @@ def decimal(v: Num) -> str:
 def count(n: int, noun: str) -> str:
     """`n` and `noun`, plural unless n is 1: "1 segment", "16,384 obstacles"."""
     return f"{n:,} {noun}{'s' * (n != 1)}"
+
+
+def simplest_between(low: Num, high: Num | None, low_open: bool, high_open: bool) -> Fraction:
+    """The fraction of least denominator (then least value) between `low` and `high`
+    (None: no upper end), each end open or closed; 0 <= low, and the interval not empty.
+    By continued fractions: an integer if one lies inside, else n + 1/r for the simplest r
+    between the reciprocals of the ends' fractional parts (whose ends swap)."""
+    low = Fraction(low)
+    n = low.numerator // low.denominator
+    first = n if (n == low and not low_open) else n + 1  # the least integer inside from below
+    if high is None or first < high or (first == high and not high_open):
+        return Fraction(first)
+    high = Fraction(high)
+    far = None if low == n else 1 / (low - n)  # low == n (open): the reciprocals reach infinity
+    return n + 1 / simplest_between(1 / (high - n), far, high_open, low_open)

@@ -146,6 +146,96 @@ def _plan(scene, strategy, bound):
     return type("R", (), {"status": status})
 
 
+def walled_pair(rng: random.Random) -> dict:
+    """A real scene split by a full-height wall: robot a left of it, robot b right of it,
+    each crossing bars (with a gap at the top or the bottom) from its start to its goal,
+    sizes small enough that the wall keeps them apart (coordinates multiples of 1/4 or
+    1/10; starts and goals clear)."""
+    q = rng.choice([Fraction(1, 4), Fraction(1, 10)])
+    w, h = rng.randint(10, 16), rng.randint(5, 10)  # each half's width and the height, in q
+    c = q * rng.randint(0, 1)  # clearance
+    wall = (w * q, (w + 2) * q)
+    boxes = [{"lo": [wall[0], 0], "hi": [wall[1], h * q], "name": "wall"}]
+    for x0 in (0, w + 2):
+        for x in rng.sample(range(x0 + 3, x0 + w - 3), rng.randint(1, 3)):
+            gap = rng.randint(2, 4)
+            y0, y1 = (0, h - gap) if rng.random() < 0.5 else (gap, h)
+            boxes.append({"lo": [x * q, y0 * q], "hi": [(x + 1) * q, y1 * q]})
+
+    def clear(p: list[Fraction]) -> bool:
+        return not any(all(b["lo"][i] - c < p[i] < b["hi"][i] + c for i in (0, 1)) for b in boxes)
+
+    def point(x0: int, x1: int) -> list[Fraction]:
+        while True:
+            p = [rng.randint(x0, x1) * q, rng.randint(0, h) * q]
+            if clear(p):
+                return p
+
+    gap = wall[1] - wall[0] + 2 * c  # how far apart the two robots' points always are
+    robots = [
+        {"name": name, "start": point(x0, x0 + 2), "goal": point(x0 + w - 2, x0 + w),
+         "size": gap / 2 * rng.choice([Fraction(1, 2), 1])}
+        for name, x0 in (("a", 0), ("b", w + 2))
+    ]  # fmt: skip
+    if rng.random() < 0.5:  # b the other way
+        robots[1]["start"], robots[1]["goal"] = robots[1]["goal"], robots[1]["start"]
+    space = [(2 * w + 2) * q, h * q]
+    return {"space": space, "robots": robots, "obstacles": boxes, "clearance": c,
+            "segments": rng.randint(3, 7), "domain": "real"}  # fmt: skip
+
+
+@examples(30)
+@given(st.integers(0, 10**6))
+def test_the_least_makespan_of_a_real_scene_is_the_grid_planners_shortest_path(seed: int) -> None:
+    """Two robots a wall keeps apart: in a real scene the least makespan is any rational,
+    and it must be the longer of the two robots' shortest paths within N segments, by the
+    exact grid planner (`solvers.grid`), which shares nothing with the encoder."""
+    from smtlib_planner.solvers.grid import solve_grid
+
+    scene = api.load_scene(walled_pair(random.Random(seed)))
+    shortest = []
+    for robot in scene.robots:
+        alone = robot_scene(scene, robot)._replace(max_length=10**6)
+        answer = solve_grid(alone)
+        shortest.append(answer.length if answer.status == "sat" else None)
+    result = api.plan(scene, minimize="makespan")
+    if None in shortest:
+        assert result.status == "unsat"
+        return
+    assert result.status == "sat"
+    assert Fraction(result.makespan) == max(shortest), (seed, shortest)
+    assert not plan_violations(scene, [(p.path, p.times) for p in result.robots])
+    proof = result.minimize.makespan.proof
+    assert proof == f"unsat with makespan < {result.makespan}" or proof.startswith("lower bound")
+
+
+def swap_with_bay(f: Fraction) -> dict:
+    """The swap with a bay of `SWAP` as a real scene, every length times `f`."""
+    return {
+        "space": [6 * f, f],
+        "robots": [
+            {"name": "east", "start": [0, 0], "goal": [6 * f, 0], "size": f / 2},
+            {"name": "west", "start": [6 * f, 0], "goal": [0, 0], "size": f / 2},
+        ],
+        "obstacles": [{"lo": [0, f], "hi": [2 * f, f]}, {"lo": [4 * f, f], "hi": [6 * f, f]}],
+        "clearance": f, "segments": 6, "domain": "real",
+    }  # fmt: skip
+
+
+def test_a_real_swap_takes_its_least_makespan_at_any_scale() -> None:
+    """The swap with a bay as a real scene: its least makespan and then its least total
+    length are proved with strict bounds ("< 10": any rational below is refuted); the
+    scene at a third of the size takes a third of each."""
+    for f, makespan, total in ((Fraction(1), 10, 14), (Fraction(1, 3), Fraction(10, 3), Fraction(14, 3))):
+        scene = api.load_scene(swap_with_bay(f))
+        result = api.plan(scene, minimize="makespan,length")
+        assert result.status == "sat"
+        assert (Fraction(result.makespan), Fraction(result.minimize.length.value)) == (makespan, total)
+        assert result.minimize.makespan.proof == f"unsat with makespan < {makespan}"
+        assert result.minimize.length.proof == f"unsat with total length < {total}, makespan {makespan}"
+        assert not plan_violations(scene, [(p.path, p.times) for p in result.robots])
+
+
 def test_a_swap_in_a_corridor_needs_the_bay() -> None:
     with_bay = load_scene(SWAP.format(name="bay", right=4), "<bay>")
     result = api.plan(with_bay, minimize="makespan")

@@ -10,7 +10,9 @@
 3. `--minimize makespan`: a bisection between the longest robot's own least time (its
    L1 distance) and the first plan's makespan, each question under an assumption on one
    incremental solver (fresh solves without one); the optimum is proved by an unsat one
-   below it, or by the lower bound itself.
+   below it, or by the lower bound itself.  In a real scene the optimum is any rational:
+   "strictly below the best plan's?" until unsat proves it exactly, with halvings and
+   the simplest fraction of the gap asked between (`_real_least`).
 4. Every plan is checked by `fleet_check`, which shares nothing with the encoder.
 """
 
@@ -23,7 +25,7 @@ from fractions import Fraction
 from typing import Any
 
 from ..errors import OptionError, SolverError
-from ..numbers import Num, exact, show_point
+from ..numbers import Num, exact, show_point, simplest_between
 from ..progress import say
 from ..scene.model import Point, Scene
 from ..smt import fleet as encoding
@@ -46,13 +48,18 @@ Raw = list[tuple[list[Point], list[Num]]]  # per robot: its N+1 waypoints and ti
 
 
 def fleet_job(
-    scene: Scene, together: bool, bound: Num | None = None, counts: bool = False, obstacles: bool = True
+    scene: Scene,
+    together: bool,
+    bound: Num | None = None,
+    counts: bool = False,
+    obstacles: bool = True,
+    strict: bool = False,
 ) -> Job:
     """A job whose formula is the scene's with robots (`smt.fleet.encode_fleet`)."""
     job = Job(scene, EncodeOptions("shared"))
     t0 = time.perf_counter()
     job._problem = encoding.encode_fleet(
-        scene, together=together, bound=bound, counts=counts, obstacles=obstacles
+        scene, together=together, bound=bound, counts=counts, obstacles=obstacles, strict=strict
     )
     job.compile_seconds = time.perf_counter() - t0
     return job
@@ -174,21 +181,21 @@ class Asker:
             self.solver = None
 
     def __call__(
-        self, bound: Num | None, total: Num | None = None, segments: int | None = None
+        self, bound: Num | None, total: Num | None = None, segments: int | None = None, below: str = ""
     ) -> tuple[str, Raw | None]:
         """A plan with makespan <= `bound` (and, with `total`, the robots' lengths summed
         at most it: the scene needs length variables, a `max_length`; with `segments`, at
         most that many segments that move or wait, all robots': made with `counts`), or
-        unsat."""
+        unsat.  `below` "makespan" or "length": that limit is strict (< `bound`, < `total`)."""
         if self.form is None:
             if total is not None or segments is not None:
                 raise OptionError(
                     "{} length or segments of several robots needs a solver with an incremental form",
                     "minimize",
                 )
-            return self._fresh(bound)
+            return self._fresh(bound, below == "makespan")
         job = self._started()
-        limits = self._limits(job, bound, total, segments)
+        limits = self._limits(job, bound, total, segments, below)
         new = {name: node for name, node in limits.items() if name not in self.limits}
         self.limits.update(new)  # a limit asked again (a later goal's) is assumed, not declared again
         bools, nodes, assume = list(new), list(new.values()), list(limits)
@@ -246,15 +253,19 @@ class Asker:
         return self.job
 
     def _limits(
-        self, job: Job, bound: Num | None, total: Num | None, segments: int | None
+        self, job: Job, bound: Num | None, total: Num | None, segments: int | None, below: str = ""
     ) -> dict[str, Node]:
-        """Each limit of a question as an activation literal and what it implies."""
+        """Each limit of a question as an activation literal and what it implies (`below`:
+        the goal whose limit is strict, its literal ``mklt...`` or ``lnlt...``)."""
         out: dict[str, Node] = {}
         if bound is not None:
-            out[f"mk{self._tag(bound)}"] = encoding.makespan_bound(self.scene, bound, self.scale)
+            strict = below == "makespan"
+            name = f"mk{'lt' if strict else ''}{self._tag(bound)}"
+            out[name] = encoding.makespan_bound(self.scene, bound, self.scale, strict)
         if total is not None:
             terms = tuple((1, name) for name in job.problem.lengths)
-            out[f"ln{self._tag(total)}"] = lin("<=", terms, exact(Fraction(total) * self.scale))
+            op, lt = ("<", "lt") if below == "length" else ("<=", "")
+            out[f"ln{lt}{self._tag(total)}"] = lin(op, terms, exact(Fraction(total) * self.scale))
         if segments is not None:
             names = [u for r, move in enumerate(encoding.motions(self.scene)) for u in encoding.used(move, r)]
             terms = (*((1, u) for u in names), (-len(names), ORIGIN))
@@ -273,8 +284,8 @@ class Asker:
         value = Fraction(bound) * self.scale
         return str(value.numerator) if value.denominator == 1 else f"{value.numerator}_{value.denominator}"
 
-    def _fresh(self, bound: Num | None) -> tuple[str, Raw | None]:
-        job = fleet_job(self.scene, together=True, bound=bound)
+    def _fresh(self, bound: Num | None, strict: bool = False) -> tuple[str, Raw | None]:
+        job = fleet_job(self.scene, together=True, bound=bound, strict=strict)
         self.adapter.prepare(job)
         t0 = time.perf_counter()
         answer = self.adapter.check(job, self.timeout)
@@ -381,15 +392,17 @@ def lower_bound(scene: Scene) -> Num:
     return max(length([robot.start, robot.goal]) for robot in scene.robots)
 
 
+REAL_ROUNDS = 64  # a real scene's makespan or length: rounds of its search at most (`_real_least`)
+
+
 def _least(
     scene: Scene, ask: Asker, goals: tuple[str, ...], bound: Num | None
 ) -> tuple[str, Raw | None, Minimized | None]:
     """The least makespan, the least sum of the robots' lengths, or the fewest segments in
     all (within the makespan `bound`), each by bisection on integers between a lower bound
-    and the best plan's (module doc); with several goals, in their order, each kept at its
-    least while the next is minimised (lexicographic)."""
-    if scene.domain != "int":
-        raise OptionError(f"{{}} {goals[0]} needs a scene with domain int (integer times)", "minimize")
+    and the best plan's, or in a real scene for makespan and length by `_real_least`; with
+    several goals, in their order, each kept at its least while the next is minimised
+    (lexicographic)."""
     t0 = time.perf_counter()
     status, best = ask(bound)
     if best is None:
@@ -398,51 +411,131 @@ def _least(
     entries: list[tuple[str, Goal]] = []
     kept = ""  # the goals already at their least, for the proofs of the next
     for goal in goals:
-        solves = 1 if not entries else 0
-        low, what = _lower(scene, goal)
-        high = _measure(goal, best)
         named = {"makespan": "makespan", "length": "total length", "segments": "segments in all"}[goal]
-        while low < high:
-            middle = (low + high) // 2
-            say(f"the least {named}: at least {low}, at most {high}; asking {middle}")
-            asked = {**limits, goal: middle}
-            segments = asked["segments"]
-            status, raw = ask(
-                asked["makespan"], total=asked["length"], segments=None if segments is None else int(segments)
-            )
-            solves += 1
-            if status == "sat" and raw is not None:
-                best, high = raw, _measure(goal, raw)
-            elif status == "unsat":
-                low, what = middle + 1, f"unsat with {named} <= {middle}{kept}"
-            else:
-                raise SolverError(f"solver {ask.name} answered {status!r}")
+        search = _real_least if scene.domain != "int" and goal != "segments" else _whole_least
+        best, high, what, solves = search(scene, _Question(ask, limits, goal), named, best, kept)
         limits[goal] = high
         kept += f", {named} {high}"
-        entries.append((goal, Goal(high, solves, what)))
+        entries.append((goal, Goal(high, solves + (0 if entries else 1), what)))
     seconds = round(time.perf_counter() - t0, 6)
     return "sat", best, Minimized(tuple(entries), seconds, "incremental" if ask.form else "fresh")
 
 
-def _lower(scene: Scene, goal: str) -> tuple[int, str]:
-    """A bound no plan beats, and why."""
+class _Question:
+    """ "A plan with `goal` at most `value` (below it, `strict`), the goals before it kept
+    at their least (`limits`)?", put to `ask`; raises on an answer that is neither."""
+
+    def __init__(self, ask: Asker, limits: dict[str, Num | None], goal: str) -> None:
+        self.ask, self.limits, self.goal = ask, limits, goal
+
+    def __call__(self, value: Num, strict: bool = False) -> Raw | None:
+        asked = {**self.limits, self.goal: value}
+        segments = asked["segments"]
+        status, raw = self.ask(
+            asked["makespan"],
+            total=asked["length"],
+            segments=None if segments is None else int(segments),
+            below=self.goal if strict else "",
+        )
+        if status == "sat" and raw is not None:
+            return raw
+        if status != "unsat":
+            raise SolverError(f"solver {self.ask.name} answered {status!r}")
+        return None
+
+
+def _whole_least(
+    scene: Scene, question: _Question, named: str, best: Raw, kept: str
+) -> tuple[Raw, Num, str, int]:
+    """The least value of an integer goal by bisection: the best plan, the value, its proof
+    and the solves."""
+    goal = question.goal
+    low, what = _lower(scene, goal)
+    high = _measure(goal, best)
+    solves = 0
+    while low < high:
+        middle = (low + high) // 2
+        say(f"the least {named}: at least {low}, at most {high}; asking {middle}")
+        raw = question(middle)
+        solves += 1
+        if raw is not None:
+            best, high = raw, _measure(goal, raw)
+        else:
+            low, what = middle + 1, f"unsat with {named} <= {middle}{kept}"
+    return best, high, what, solves
+
+
+def _real_least(
+    scene: Scene, question: _Question, named: str, best: Raw, kept: str
+) -> tuple[Raw, Num, str, int]:
+    """The least makespan or total length of a real scene, exactly (any rational).  The
+    least lies in the bracket (low, high]: high the best plan's value, low the lower bound
+    (closed until a question below it is unsat).  Each round asks "below high?" (unsat:
+    high is the least, proved), then "at most the simplest fraction inside?" and "at most
+    the middle?", each answer narrowing the bracket.  Asked only "below high?", a solver
+    answers with plans that approach the least and never reach it (a model of a strict
+    bound lies inside the gap); the halvings narrow the bracket until the least, a
+    fraction of bounded denominator, is its simplest fraction, which is then asked
+    (`numbers.simplest_between`).  REAL_ROUNDS bounds the rounds."""
+    goal = question.goal
+    low, what = _lower(scene, goal)
+    low_open = False  # True once "at most low" was unsat
+    high = _measure(goal, best)
+    solves = 0
+
+    def at_most(value: Num) -> None:
+        nonlocal best, high, low, low_open, what, solves
+        say(f"the least {named}: above {low}, at most {high}; asking {value}")
+        raw = question(value)
+        solves += 1
+        if raw is not None:
+            best, high = raw, _measure(goal, raw)
+        else:
+            low, low_open, what = value, True, f"unsat with {named} <= {value}{kept}"
+
+    for _ in range(REAL_ROUNDS):
+        if high == low and not low_open:
+            return best, high, what, solves  # the lower bound itself
+        say(f"the least {named}: above {low}, at most {high}; asking below {high}")
+        raw = question(high, strict=True)
+        solves += 1
+        if raw is None:
+            return best, high, f"unsat with {named} < {high}{kept}", solves
+        better = _measure(goal, raw)
+        if better >= high:
+            raise SolverError(
+                f"solver {question.ask.name} gave a plan of {named} {better} when asked below {high}"
+            )
+        best, high = raw, better
+        if high != low or low_open:
+            at_most(exact(simplest_between(low, high, low_open, True)))
+        if high != low or low_open:
+            at_most(exact((Fraction(low) + Fraction(high)) / 2))
+    raise SolverError(
+        f"solver {question.ask.name}: the least {named} not found in {REAL_ROUNDS} rounds "
+        f"(above {low}, at most {high}): stopped"
+    )
+
+
+def _lower(scene: Scene, goal: str) -> tuple[Num, str]:
+    """A bound no plan beats (a plan may reach it), and why."""
     if goal == "makespan":
-        return int(lower_bound(scene)), "lower bound: the longest robot's own distance"
+        return lower_bound(scene), "lower bound: the longest robot's own distance"
     if goal == "length":
-        return int(
-            sum(length([r.start, r.goal]) for r in scene.robots)
+        return exact(
+            sum((Fraction(length([r.start, r.goal])) for r in scene.robots), Fraction(0))
         ), "lower bound: the robots' own distances"
     moves = sum(sum(a != b for a, b in zip(r.start, r.goal, strict=True)) for r in scene.robots)
     return moves, "lower bound: a segment per axis each robot must move along"
 
 
-def _measure(goal: str, raw: Raw) -> int:
+def _measure(goal: str, raw: Raw) -> Num:
     """A plan's makespan, its robots' lengths summed, or its segments in all (as tidied:
-    the plan that is reported)."""
+    the plan that is reported), exact."""
     if goal == "makespan":
-        return int(max(times[-1] for _, times in raw))
+        return exact(Fraction(max(times[-1] for _, times in raw)))
     if goal == "length":
-        return int(sum(length(path) for path, _ in raw))
+        return exact(sum((Fraction(length(path)) for path, _ in raw), Fraction(0)))
     return sum(len(path) - 1 for path, _ in tidied(raw))
 
 

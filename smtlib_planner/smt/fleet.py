@@ -137,10 +137,11 @@ def separations(scene: Scene, scale: int, chosen: Iterable[tuple[int, int, int, 
     return [separation(scene, moves, ORIGIN, scale, a, j, b, k) for a, j, b, k in chosen]
 
 
-def makespan_bound(scene: Scene, bound: Num, scale: int) -> Node:
-    """Every robot at its goal by time `bound` (in the scene's units)."""
+def makespan_bound(scene: Scene, bound: Num, scale: int, strict: bool = False) -> Node:
+    """Every robot at its goal by time `bound` (in the scene's units); `strict`: before it."""
     limit = exact(Fraction(bound) * scale)
-    return conj(diff("<=", m.times[-1], ORIGIN, limit) for m in motions(scene))
+    op = "<" if strict else "<="
+    return conj(diff(op, m.times[-1], ORIGIN, limit) for m in motions(scene))
 
 
 def encode_fleet(
@@ -150,12 +151,14 @@ def encode_fleet(
     bound: Num | None = None,
     counts: bool = False,
     obstacles: bool = True,
+    strict: bool = False,
 ) -> Problem:
     """The formula of a scene with robots (module doc): with `together`, every pair of
     pieces of every two robots kept apart; without, none (`planner.fleet` adds them as
     plans need them); `bound`: the makespan's (default: the scene's `max_makespan`);
     `counts`: a 0/1 variable per segment, 1 when the segment moves or waits (`used`);
-    without `obstacles`, none of them (`obstacle_nodes` adds them as plans hit them)."""
+    without `obstacles`, none of them (`obstacle_nodes` adds them as plans hit them);
+    `strict`: every robot at its goal before `bound`, not by it."""
     k = scale_of(scene)
     bound = scene.max_makespan if bound is None else bound
     own = EncodeOptions("shared", turns=False, scale=k)
@@ -180,7 +183,7 @@ def encode_fleet(
     if together:
         assertions += (("7", node) for node in separations(scene, k, pairs(scene)))
     if bound is not None:
-        assertions.append(("8", makespan_bound(scene, bound, k)))
+        assertions.append(("8", makespan_bound(scene, bound, k, strict)))
     problem = Problem("Int" if scene.domain == "int" else "Real", ORIGIN, variables, vertices, lengths, k)
     problem.assertions = [(label, node) for label, node in assertions if node != TRUE]
     return problem
