@@ -11,6 +11,7 @@ as steps (`smt.fleet`'s module doc), so the least makespans must agree.
 from __future__ import annotations
 
 import itertools
+import math
 import random
 import re
 from collections import deque
@@ -207,6 +208,39 @@ def test_the_least_makespan_of_a_real_scene_is_the_grid_planners_shortest_path(s
     assert not plan_violations(scene, [(p.path, p.times) for p in result.robots])
     proof = result.minimize.makespan.proof
     assert proof == f"unsat with makespan < {result.makespan}" or proof.startswith("lower bound")
+
+
+@examples(300)
+@given(
+    st.fractions(min_value=0, max_value=50, max_denominator=12),
+    st.fractions(min_value=Fraction(1, 40), max_value=30, max_denominator=40),
+    st.booleans(),
+    st.booleans(),
+)
+def test_the_simplest_fraction_between_two_ends_is_the_first_one_a_count_of_denominators_finds(
+    low: Fraction, width: Fraction, low_open: bool, high_open: bool
+) -> None:
+    """`numbers.simplest_between` (the real search's question) against a plain search: the
+    least denominator with a fraction inside, and the least such fraction."""
+    from smtlib_planner.numbers import simplest_between
+
+    high = low + width
+
+    def inside(x: Fraction) -> bool:
+        return (x > low if low_open else x >= low) and (x < high if high_open else x <= high)
+
+    got = simplest_between(low, high, low_open, high_open)
+    assert inside(got)
+    for d in range(1, got.denominator + 1):
+        found = [
+            Fraction(n, d)
+            for n in range(math.floor(low * d), math.ceil(high * d) + 1)
+            if inside(Fraction(n, d))
+        ]
+        if found:
+            assert found[0] == got, (low, high, low_open, high_open)
+            return
+    raise AssertionError("no fraction inside up to the answer's denominator")
 
 
 def swap_with_bay(f: Fraction) -> dict:
