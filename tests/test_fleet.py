@@ -135,6 +135,39 @@ def _agrees(seed: int, strategy: str) -> None:
     assert not plan_violations(scene, [(p.path, p.times) for p in result.robots])
 
 
+@examples(25)
+@given(st.integers(0, 10**6))
+def test_explain_finds_the_robots_and_obstacles_that_block_as_the_joint_search_says(seed: int) -> None:
+    """`--explain` on a grid with no joint plan (HORIZON segments, makespan HORIZON): the
+    joint search finds no walk with only the blocking robots and cells, and finds one
+    without any one of them (irreducible), sharing nothing with planc."""
+    rng = random.Random(seed)
+    rows, robots = random_grid(rng)
+    while joint_search(rows, robots, HORIZON) is not None:
+        rows, robots = random_grid(rng)
+    scene = load_scene(grid_scene(rows, robots, HORIZON) + f"max_makespan: {HORIZON}\n", "<grid>")
+    result = api.plan(scene, explain=True)
+    assert result.status == "unsat" and result.blocking is not None and result.explain is not None
+    cells = [(c, r) for r, row in enumerate(rows) for c, ch in enumerate(row) if ch == "#"]
+    names = [robot.name for robot in scene.robots]
+    kept = [names.index(name) for name in result.explain.limits["robots"]]
+    blocking = {entry.index for entry in result.blocking}
+    assert all(scene.obstacles[i].lo == cells[i] for i in blocking)
+
+    def search(robot_set: list[int], obstacle_set: set[int]) -> int | None:
+        closed = {cells[i] for i in obstacle_set}
+        grid = [
+            "".join("#" if (c, r) in closed else "." for c in range(len(rows[0]))) for r in range(len(rows))
+        ]
+        return joint_search(grid, [robots[k] for k in robot_set], HORIZON)
+
+    assert search(kept, blocking) is None, (rows, robots, kept, blocking)
+    for k in kept:
+        assert search([j for j in kept if j != k], blocking) is not None, (rows, robots, kept, k)
+    for i in blocking:
+        assert search(kept, blocking - {i}) is not None, (rows, robots, blocking, i)
+
+
 def _plan(scene, strategy, bound):
     from smtlib_planner.planner.fleet import Asker
     from smtlib_planner.solvers.registry import get_solver
@@ -380,10 +413,27 @@ def test_a_start_in_a_zone_names_the_robot() -> None:
     assert result.status == "unsat" and result.reason.startswith("r1: the goal [2, 0]")
 
 
+def test_explain_names_both_robots_and_both_walls_of_a_corridor_without_a_bay() -> None:
+    without = load_scene(SWAP.format(name="no bay", right=3), "<no bay>")
+    result = api.plan(without, explain=True)
+    assert result.status == "unsat" and result.explain is not None and result.blocking is not None
+    assert result.explain.limits["robots"] == ["east", "west"]
+    assert [(b.index, b.lo, b.hi) for b in result.blocking] == [(0, (0, 1), (2, 1)), (1, (3, 1), (6, 1))]
+    assert "no joint plan of the 2 robots and 2 obstacles alone; 4 plans checked" in result.explain.checked
+    data = result.to_dict()
+    assert data["explain"]["robots"] == ["east", "west"] and len(data["blocking"]) == 2
+    walled = grid_scene([".#.", "##.", "..."], [((0, 0), (2, 2)), ((2, 0), (0, 2))], 6)
+    lone = load_scene(walled, "<walled in>")
+    found = api.plan(lone, explain=True)  # r0 is walled in at its start: it alone, with the two cells
+    assert found.explain.limits["robots"] == ["r0"] and {b.lo for b in found.blocking} == {(1, 0), (0, 1)}
+    with pytest.raises(PlancError, match="needs a solver with an incremental form"):
+        api.plan(without, explain=True, solver_cmd="yices-smt2")
+
+
 def test_what_a_scene_with_robots_does_not_take() -> None:
     scene = load_scene(SWAP.format(name="bay", right=4), "<bay>")
     for option in (
-        {"explain": True},
+        {"smooth": True},
         {"solver": "grid"},
         {"encoding": "stair"},
     ):

@@ -128,7 +128,8 @@ def _solve_arguments(group: argparse._ArgumentGroup) -> list[argparse.Action]:
             action="store_true",
             default=None,
             help="on unsat, name an irreducible set of blocking obstacles (no path with them alone, "
-            "a path without any one of them), checked by a second method; and say whether N is the limit",
+            "a path without any one of them), checked by a second method; and say whether N is the limit; "
+            "with robots, the blocking robots too",
         ),
         add(
             "--no-presolve",

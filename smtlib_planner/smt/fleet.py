@@ -137,6 +137,16 @@ def separations(scene: Scene, scale: int, chosen: Iterable[tuple[int, int, int, 
     return [separation(scene, moves, ORIGIN, scale, a, j, b, k) for a, j, b, k in chosen]
 
 
+def own_nodes(scene: Scene, r: int) -> list[Node]:
+    """Robot r's own formula without obstacles, as `encode_fleet` asserts it: its path's
+    formulas (1)-(4) on its variables, and its times (for `planner.fleet_explain`, which
+    asks it under an assumption)."""
+    own = EncodeOptions("shared", turns=False, scale=scale_of(scene))
+    alone = robot_scene(scene, scene.robots[r])._replace(obstacles=())
+    one = encode(alone, own, prefix=f"r{r}")
+    return [node for _, node in one.assertions] + _times(motions(scene)[r])
+
+
 def makespan_bound(scene: Scene, bound: Num, scale: int, strict: bool = False) -> Node:
     """Every robot at its goal by time `bound` (in the scene's units); `strict`: before it."""
     limit = exact(Fraction(bound) * scale)
