@@ -7,8 +7,10 @@ as the text arrives (`records/pipe_overhead.md`).
 the process started) at each step: `cli.main` imported, the scene about to be read and
 read, the solver started, the text written, the answer in, the result printed; the solver
 replays yices' answer at once (`--solver-cmd`), so the CPU is planc's.  Best of ROUNDS per
-step.  `feed`: planc's text fed to `yices-smt2` in 20 pieces 20 ms apart; the time from the
-last byte to the answer, against yices on the whole file.
+step.  `timeline`: the same steps in wall time since the process was started, with yices
+itself behind the pipe, beside yices alone on the file.  `feed`: planc's text fed to
+`yices-smt2` in 20 pieces 20 ms apart; the time from the last byte to the answer, against
+yices on the whole file.
 """
 
 from __future__ import annotations
@@ -25,9 +27,11 @@ from _common import ROOT, planc_env
 
 CHILD = r"""
 import importlib, sys, time
+clock = sys.argv.pop(1)  # "cpu": CPU since the process began; else the parent's monotonic time at the start
+began = None if clock == "cpu" else float(clock)
 marks = []
 def mark(name):
-    marks.append((name, time.process_time()))
+    marks.append((name, time.process_time() if began is None else time.monotonic() - began))
 main = importlib.import_module("smtlib_planner.cli.main")
 mark("the interpreter, cli.main imported")
 planc = importlib.import_module("smtlib_planner.cli.planc")
@@ -40,10 +44,18 @@ def timed_load(args):
     return scene
 def timed_start(*a, **k):
     mark("the solver about to start")
-    return start(*a, **k)
+    proc = start(*a, **k)
+    write = proc.stdin.write
+    def first(text):
+        mark("the first byte written")
+        proc.stdin.write = write
+        return write(text)
+    proc.stdin.write = first
+    return proc
 def timed_settle(*a):
     mark("the text encoded and written into the pipe")
     settle(*a)
+    mark("the answer in")
 def timed_show(*a):
     mark("the answer decoded, the path checked and tidied")
     show(*a)
@@ -58,7 +70,7 @@ print("\n".join(f"{name}\t{1000 * t:.1f}" for name, t in marks), file=sys.stderr
 def steps(scene: Path, replay: Path, rounds: int) -> None:
     best: dict[str, float] = {}
     order: list[str] = []
-    argv = [sys.executable, "-c", CHILD, "--solve", "--no-presolve", "--strategy", "full",
+    argv = [sys.executable, "-c", CHILD, "cpu", "--solve", "--no-presolve", "--strategy", "full",
             "--solver-cmd", str(replay), str(scene)]  # fmt: skip
     for _ in range(rounds):
         done = subprocess.run(argv, capture_output=True, text=True, env=planc_env(), check=True)
@@ -73,6 +85,35 @@ def steps(scene: Path, replay: Path, rounds: int) -> None:
     for name in order:
         print(f"| {name} | {best[name]:.1f} | {best[name] - last:.1f} |")
         last = best[name]
+
+
+def timeline(yices: str, scene: Path, smt2: Path, rounds: int) -> None:
+    """The same steps in wall time since the process was started, with yices itself behind
+    the pipe, beside yices alone on the file; best of ROUNDS each, taken in turn."""
+    best: dict[str, float] = {}
+    order: list[str] = []
+    for _ in range(rounds):
+        t0 = time.monotonic()
+        argv = [sys.executable, "-c", CHILD, repr(t0), "--solve", "--no-presolve", "--strategy", "full",
+                "--solver", "yices", str(scene)]  # fmt: skip
+        done = subprocess.run(argv, capture_output=True, text=True, env=planc_env(), check=True)
+        ended = time.monotonic() - t0
+        t1 = time.monotonic()
+        subprocess.run([yices, str(smt2)], capture_output=True, check=True)
+        alone = time.monotonic() - t1
+        for line in [
+            *done.stderr.splitlines(),
+            f"the process ended\t{1000 * ended}",
+            f"yices-smt2 FILE alone\t{1000 * alone}",
+        ]:
+            name, ms = line.split("\t")
+            if name not in best:
+                order.append(name)
+            best[name] = min(best.get(name, float("inf")), float(ms))
+    print(f"\n| step, with yices behind the pipe | wall ms since the process was started, best of {rounds} |")
+    print("|---|---:|")
+    for name in order:
+        print(f"| {name} | {best[name]:.1f} |")
 
 
 def feed(yices: str, smt2: Path, rounds: int) -> None:
@@ -126,6 +167,7 @@ def main() -> None:
         replay.chmod(0o755)
         print(f"# python benchmarks/pipe_steps.py {rounds}: small_boxes_scene(640, 512, 18, 0)\n")
         steps(scene, replay, rounds)
+        timeline(yices, scene, smt2, rounds)
         feed(yices, smt2, max(3, rounds // 3))
 
 

@@ -30,7 +30,12 @@ def solve(
     if scene.robots:
         from .fleet import solve_fleet
 
-        return solve_fleet(scene, options, adapter, started)
+        result = solve_fleet(scene, options, adapter, started)
+        if options.explain and result.status == "unsat" and result.presolve is None and adapter is not None:
+            from .fleet_explain import explained
+
+            result = explained(result, scene, adapter, options.timeout)
+        return result
     if scene.poses:
         from .turning import solve_turning
 

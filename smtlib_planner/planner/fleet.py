@@ -349,23 +349,7 @@ def solve_fleet(
         minimize=report, robots=plans, scene=scene,
         pairs=Pairs(ask.rounds, len(ask.added), _pair_count(scene)) if lazy else None,
     )  # fmt: skip
-    if options.explain and status == "unsat":
-        result = _explained(result, scene, adapter, options.timeout)
     return result.timed(total=timings.since())
-
-
-def _explained(result: Result, scene: Scene, adapter: Adapter, timeout: float | None) -> Result:
-    """An unsat result with `blocking` and `explain` (`planner.fleet_explain`)."""
-    from .fleet_explain import explain_fleet
-
-    t0 = time.perf_counter()
-    found = explain_fleet(scene, adapter, timeout)
-    if found is None:
-        raise SolverError(
-            f"{result.solver} found no joint plan, but the search for why found one with every robot"
-        )
-    blocking, explained = found
-    return result._replace(blocking=blocking, explain=explained).timed(explain=time.perf_counter() - t0)
 
 
 def _every_solver(scene: Scene, options: PlanOptions) -> Result:

@@ -28,6 +28,7 @@ B, must say unsat.
 from __future__ import annotations
 
 import itertools
+import time
 from collections.abc import Collection
 from contextlib import closing
 from fractions import Fraction
@@ -46,6 +47,7 @@ from .fleet import Raw, decoded, meetings, tidied
 from .fleet_check import plan_violations
 from .path import hits
 from .reports import Blocking, Explained
+from .runner import Result
 
 
 def robot_literal(r: int) -> str:
@@ -238,3 +240,19 @@ def _second_opinion(sub: Scene, name: str, timeout: float | None) -> tuple[str, 
                 status, _ = ask(sub.max_makespan)
             return status, f"{other}, the whole formula"
     raise SolverUnavailable("no SMT solver is installed to check the blocking set")
+
+
+def explained(result: Result, scene: Scene, adapter: Adapter, timeout: float | None) -> Result:
+    """An unsat joint result with `blocking` and `explain` (`explain_fleet`), its time
+    counted in `explain` and `total`."""
+    t0 = time.perf_counter()
+    found = explain_fleet(scene, adapter, timeout)
+    if found is None:
+        raise SolverError(
+            f"{result.solver} found no joint plan, but the search for why found one with every robot"
+        )
+    blocking, report = found
+    spent = time.perf_counter() - t0
+    return result._replace(blocking=blocking, explain=report).timed(
+        explain=spent, total=result.time["total"] + spent
+    )
