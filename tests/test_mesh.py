@@ -645,6 +645,52 @@ def test_grown_boxes_are_each_box_grown_and_rounded_out(seed):
     assert all(type(v) is int for b in made for v in (*b.lo, *b.hi) if Fraction(v).denominator == 1)
 
 
+@examples(50)
+@given(st.integers(0, 10**6))
+def test_joined_boxes_keep_the_union_of_the_zones(seed):
+    """`mesh.joined_boxes`: every point at a multiple of half the numbers' least step lies in
+    some zone of the joined boxes exactly when it lies in some zone of the boxes given (the
+    zones' ends are multiples of that step, so this is the whole union, boundaries too);
+    never more boxes; rows of boxes that share their faces become one."""
+    import random
+    from fractions import Fraction
+
+    from smtlib_planner.scene.model import Box
+
+    rng = random.Random(seed)
+    dim = rng.choice([2, 3])
+    step = rng.choice([Fraction(1), Fraction(1, 2), Fraction(1, 3)])
+    d = step * rng.randint(0, 2)
+    boxes = []
+    for _ in range(rng.randint(1, 10)):
+        lo = [step * rng.randint(0, 4) for _ in range(dim)]
+        if boxes and rng.random() < 0.5:  # a neighbour along one axis: the same cross-section
+            other = rng.choice(boxes)
+            axis = rng.randrange(dim)
+            lo = list(other.lo)
+            lo[axis] = other.hi[axis] + step * rng.randint(-1, 2)
+            hi = list(other.hi)
+            hi[axis] = lo[axis] + step * rng.randint(0, 2)
+        else:
+            hi = [v + step * rng.randint(0, 2) for v in lo]
+        boxes.append(Box(tuple(lo), tuple(hi)))
+    joined = mesh.joined_boxes(boxes, d)
+    assert len(joined) <= len(boxes)
+
+    def covered(given, p):
+        return any(all(a - d < x < b + d for a, x, b in zip(box.lo, p, box.hi, strict=True)) for box in given)
+
+    half = step / 2
+    low = min(v for box in boxes for v in box.lo) - d - step
+    high = max(v for box in boxes for v in box.hi) + d + step
+    axis_points = [low + half * i for i in range(int((high - low) / half) + 1)]
+    for p in itertools.product(axis_points, repeat=dim):
+        assert covered(boxes, p) == covered(joined, p), (boxes, d, p)
+    row = [Box((i, 0), (i + 1, 1)) for i in range(5)]  # five unit squares in a row: one box when d > 0
+    assert mesh.joined_boxes(row, 1) == [Box((0, 0), (5, 1))]
+    assert mesh.joined_boxes(row, 0) == row  # d = 0: the open zones leave the lines between them free
+
+
 def test_zones_of_and_the_kept_denominator():
     """`model.zones_of` is each box's zone (numbers shared or not); `Scene.denominator`,
     kept for the same boxes, is made again when a number changes."""

@@ -481,7 +481,7 @@ def turning_scene(
             if found:
                 before = [words.get(other, "") for other in names[: names.index(name)]]
                 tried = [*filter(None, before), f"{name} at cell side {resolution:g}{finer}: {how}"]
-                return scene._replace(segments=n), tried, resolution
+                return joined(scene._replace(segments=n)), tried, resolution
             which = cover.under(scene, sources, carried)
             if cover.pieces.final(which).all():
                 closed.add(name)
@@ -496,7 +496,24 @@ def turning_scene(
         cut += done
         say(f"no plan yet: {done} pieces of the cover cut finer")
     scene, n = last
-    return scene._replace(segments=n), [words[name] for name in names], resolution
+    return joined(scene._replace(segments=n)), [words[name] for name in names], resolution
+
+
+def joined(scene: Scene) -> Scene:
+    """The scene with each pose's and each turn's boxes joined where their zones make one
+    box (`mesh.joined_boxes`: the same zones, so the same plans and proofs; about half as
+    many boxes where pieces cut to different sides meet)."""
+    from ..scene.mesh import joined_boxes
+
+    poses = tuple(
+        p._replace(obstacles=tuple(joined_boxes(p.obstacles, scene.clearance))) for p in scene.poses
+    )
+    turns = tuple(
+        t._replace(obstacles=tuple(joined_boxes(t.obstacles, scene.clearance))) for t in scene.turns
+    )
+    return scene._replace(
+        poses=poses, turns=turns, obstacles=poses[0].obstacles if poses else scene.obstacles
+    )
 
 
 def _ends_clear(scene: Scene) -> None:

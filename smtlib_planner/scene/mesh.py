@@ -414,7 +414,8 @@ def cover_world(
     say("covering the world", 0.0)
     blocked = blocked_cells(world, lattice, say)
     say("merging the blocked cells into boxes", None)
-    obstacles = tuple(_obstacles(blocked, lattice, resolution, origin, space, a, b))
+    grown = _obstacles(blocked, lattice, resolution, origin, space, a, b)
+    obstacles = tuple(joined_boxes(grown, exact(frac(resolution) / SUB)))
     ends = {key: _end(source, key, point, origin, space) for key, point in (("start", start), ("goal", goal))}
     scene = Scene(
         space=tuple(map(exact, space)),
@@ -739,3 +740,66 @@ def default_resolution(world: Any, bounds: tuple[tuple[float, ...], tuple[float,
         (np.asarray(bounds[0]), np.asarray(bounds[1])) if bounds else (points.min(axis=0), points.max(axis=0))
     )
     return float((hi - lo).max()) / 64
+
+
+def joined_boxes(boxes: Sequence[Box], clearance: Num) -> list[Box]:
+    """`boxes` with every two that agree on all axes but one, and whose zones (the boxes
+    grown by `clearance`, open) overlap on that one, made one box, until no two do.  The
+    union of the zones is the same, so every path is clear of the same (the formula and
+    the validator see zones only); the boxes themselves may fill gaps narrower than twice
+    the clearance.  Exact: the numbers are read as integers over their common denominator
+    (numpy's int64 while they fit, Python's integers beyond)."""
+    import numpy as np
+
+    if len(boxes) < 2:
+        return list(boxes)
+    # each number object once (a cover's boxes share them): by identity, as hashing a
+    # Fraction costs more than the rest of the join
+    objects = {id(v): v for box in boxes for v in (*box.lo, *box.hi)}
+    den = math.lcm(Fraction(clearance).denominator, *(Fraction(v).denominator for v in objects.values()))
+    scaled = {key: int(Fraction(v) * den) for key, v in objects.items()}
+    rows = [[scaled[id(v)] for v in (*box.lo, *box.hi)] for box in boxes]
+    reach = 2 * int(
+        Fraction(clearance) * den
+    )  # zones overlap when the next box starts less than this past the run
+    dim = len(boxes[0].lo)
+    wide = max(abs(v) for v in scaled.values()) * 4 * (len(boxes) + 1) + reach >= 1 << 62
+    table = np.array(rows, dtype=object if wide else np.int64)
+    while True:
+        before = len(table)
+        for axis in range(dim):
+            table = _joined_along(np, table, dim, axis, reach)
+        if len(table) == before:
+            break
+    back = {scaled[key]: v for key, v in objects.items()}  # each number as it was given
+    out = []
+    for row in table.tolist():
+        ends = [back[v] if v in back else exact(Fraction(int(v), den)) for v in row]
+        out.append(Box(tuple(ends[:dim]), tuple(ends[dim:])))
+    return out
+
+
+def _joined_along(np: Any, table: Any, dim: int, axis: int, reach: int) -> Any:
+    """One pass of `joined_boxes` along `axis` over rows (lo..., hi...): sorted by the other
+    axes' ends, then by the low end on this one, each run of rows whose zones overlap (the
+    next low end less than `reach` past the run's highest high end) made one row."""
+    others = [c for c in range(2 * dim) if c % dim != axis]
+    order = np.lexsort([table[:, axis], *(table[:, c] for c in reversed(others))])
+    table = table[order]
+    n = len(table)
+    same = np.ones(n, dtype=bool)
+    same[0] = False
+    for c in others:
+        same[1:] &= table[1:, c] == table[:-1, c]
+    group = np.cumsum(~same)  # the rows of one group agree on every other axis
+    low, high = table[:, axis], table[:, dim + axis]
+    base = min(low.min(), high.min())
+    span = max(low.max(), high.max()) - base + reach + 1
+    shifted = (high - base) + group * span  # a running max that never crosses into the next group
+    running = np.maximum.accumulate(shifted) - group * span + base
+    starts = ~same
+    starts[1:] |= low[1:] - running[:-1] >= reach
+    first = np.flatnonzero(starts)
+    joined = table[first].copy()
+    joined[:, dim + axis] = np.maximum.reduceat(high, first)
+    return joined
