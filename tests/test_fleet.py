@@ -428,6 +428,10 @@ def test_explain_names_both_robots_and_both_walls_of_a_corridor_without_a_bay() 
     assert found.explain.limits["robots"] == ["r0"] and {b.lo for b in found.blocking} == {(1, 0), (0, 1)}
     with pytest.raises(PlancError, match="needs a solver with an incremental form"):
         api.plan(without, explain=True, solver_cmd="yices-smt2")
+    bay = load_scene(SWAP.format(name="bay", right=4), "<bay>")  # least makespan 10; each alone takes 6
+    late = api.plan(bay, explain=True, max_makespan=9)  # the bound given as a flag is explained too
+    assert late.status == "unsat" and late.explain.limits["robots"] == ["east", "west"]
+    assert found.explain.checked.startswith("robot r0 alone: grid planner")  # found alone, by the grid
 
 
 def test_what_a_scene_with_robots_does_not_take() -> None:

@@ -34,7 +34,8 @@ def solve(
         if options.explain and result.status == "unsat" and result.presolve is None and adapter is not None:
             from .fleet_explain import explained
 
-            result = explained(result, scene, adapter, options.timeout)
+            asked = result.scene or scene  # the scene as solved: `--max-makespan` in it
+            result = explained(result, asked, adapter, options.timeout)
         return result
     if scene.poses:
         from .turning import solve_turning

@@ -168,6 +168,9 @@ def explain_fleet(
     form = incremental_form(adapter)
     if form is None:
         raise OptionError("{} of a scene with robots needs a solver with an incremental form", "explain")
+    lone = _alone(scene, adapter, form, timeout)
+    if lone is not None:
+        return lone
     with closing(Oracle(scene, form, timeout)) as ask:
         robots, obstacles = set(range(len(scene.robots))), set(range(len(scene.obstacles)))
         plan, robots, obstacles = ask(robots, obstacles)
@@ -193,6 +196,44 @@ def explain_fleet(
     names = [scene.robots[r].name for r in sorted(robots)]
     report = Explained("deletion", checked, checks, candidates, MappingProxyType({"robots": names}))
     return tuple(entry(scene, i) for i in sorted(obstacles)), report
+
+
+def _alone(
+    scene: Scene, adapter: Adapter, form: IncrementalForm, timeout: float | None
+) -> tuple[tuple[Blocking, ...], Explained] | None:
+    """The first robot that has no plan even alone, by the exact grid planner, explained as
+    one robot's scene (`planner.explain`): at unit speed, "at its goal by the makespan
+    bound T" is "a path at most T long".  Proofs of such a bound take the joint formula
+    seconds a question (the maze of 4 agents: 6-14 s), the grid planner milliseconds.
+    None when every robot has a plan alone (or the grid is too large to say)."""
+    from ..errors import GridTooLarge
+    from ..solvers.grid import solve_grid
+    from .explain import explain
+
+    for robot in scene.robots:
+        alone = encoding.robot_scene(scene, robot)
+        if scene.max_makespan is not None:
+            bounds = [v for v in (alone.max_length, scene.max_makespan) if v is not None]
+            alone = alone._replace(max_length=min(bounds))
+        try:
+            if solve_grid(alone, timeout=timeout).status != "unsat":
+                continue
+        except GridTooLarge:
+            return None
+        found = explain(alone, adapter, form=form, timeout=timeout)
+        if found is None:
+            raise SolverError(
+                f"the grid planner found no path for robot {robot.name} alone, but {adapter.name} did"
+            )
+        blocking, report = found
+        said = dict(report.limits)
+        if str(said.get("note", "")).startswith("L = ") and scene.max_makespan is not None:
+            said["note"] = (
+                f"robot {robot.name}: the makespan bound is the limit: {said['note'].split(': ', 1)[1]}"
+            )
+        limits = MappingProxyType({**said, "robots": [robot.name]})
+        return blocking, report._replace(checked=f"robot {robot.name} alone: {report.checked}", limits=limits)
+    return None
 
 
 def _verify(
