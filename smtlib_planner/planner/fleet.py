@@ -443,25 +443,42 @@ class _Question:
         return None
 
 
+class _Bracket:
+    """One goal's search: the best plan and its value (`high`), the bound below which every
+    value is refuted (`low`) and what refuted it (`what`), the solves asked."""
+
+    def __init__(self, scene: Scene, question: _Question, named: str, best: Raw, kept: str) -> None:
+        self.question, self.named, self.kept = question, named, kept
+        self.low, self.what = _lower(scene, question.goal)
+        self.best, self.high = best, _measure(question.goal, best)
+        self.solves = 0
+
+    def at_most(self, value: Num, refuted: Num, low_word: str = "at least") -> bool:
+        """Ask for a plan of at most `value`: sat makes it the best (True); unsat makes
+        `refuted` the low end (False)."""
+        say(f"the least {self.named}: {low_word} {self.low}, at most {self.high}; asking {value}")
+        raw = self.question(value)
+        self.solves += 1
+        if raw is not None:
+            self.best, self.high = raw, _measure(self.question.goal, raw)
+            return True
+        self.low, self.what = refuted, f"unsat with {self.named} <= {value}{self.kept}"
+        return False
+
+    def found(self) -> tuple[Raw, Num, str, int]:
+        return self.best, self.high, self.what, self.solves
+
+
 def _whole_least(
     scene: Scene, question: _Question, named: str, best: Raw, kept: str
 ) -> tuple[Raw, Num, str, int]:
     """The least value of an integer goal by bisection: the best plan, the value, its proof
     and the solves."""
-    goal = question.goal
-    low, what = _lower(scene, goal)
-    high = _measure(goal, best)
-    solves = 0
-    while low < high:
-        middle = (low + high) // 2
-        say(f"the least {named}: at least {low}, at most {high}; asking {middle}")
-        raw = question(middle)
-        solves += 1
-        if raw is not None:
-            best, high = raw, _measure(goal, raw)
-        else:
-            low, what = middle + 1, f"unsat with {named} <= {middle}{kept}"
-    return best, high, what, solves
+    bracket = _Bracket(scene, question, named, best, kept)
+    while bracket.low < bracket.high:
+        middle = (bracket.low + bracket.high) // 2
+        bracket.at_most(middle, middle + 1)
+    return bracket.found()
 
 
 def _real_least(
@@ -476,43 +493,32 @@ def _real_least(
     bound lies inside the gap); the halvings narrow the bracket until the least, a
     fraction of bounded denominator, is its simplest fraction, which is then asked
     (`numbers.simplest_between`).  REAL_ROUNDS bounds the rounds."""
-    goal = question.goal
-    low, what = _lower(scene, goal)
+    bracket = _Bracket(scene, question, named, best, kept)
     low_open = False  # True once "at most low" was unsat
-    high = _measure(goal, best)
-    solves = 0
-
-    def at_most(value: Num) -> None:
-        nonlocal best, high, low, low_open, what, solves
-        say(f"the least {named}: above {low}, at most {high}; asking {value}")
-        raw = question(value)
-        solves += 1
-        if raw is not None:
-            best, high = raw, _measure(goal, raw)
-        else:
-            low, low_open, what = value, True, f"unsat with {named} <= {value}{kept}"
-
     for _ in range(REAL_ROUNDS):
-        if high == low and not low_open:
-            return best, high, what, solves  # the lower bound itself
-        say(f"the least {named}: above {low}, at most {high}; asking below {high}")
+        if bracket.high == bracket.low and not low_open:
+            return bracket.found()  # the lower bound itself
+        high = bracket.high
+        say(f"the least {named}: above {bracket.low}, at most {high}; asking below {high}")
         raw = question(high, strict=True)
-        solves += 1
+        bracket.solves += 1
         if raw is None:
-            return best, high, f"unsat with {named} < {high}{kept}", solves
-        better = _measure(goal, raw)
+            bracket.what = f"unsat with {named} < {high}{kept}"
+            return bracket.found()
+        better = _measure(question.goal, raw)
         if better >= high:
             raise SolverError(
                 f"solver {question.ask.name} gave a plan of {named} {better} when asked below {high}"
             )
-        best, high = raw, better
-        if high != low or low_open:
-            at_most(exact(simplest_between(low, high, low_open, True)))
-        if high != low or low_open:
-            at_most(exact((Fraction(low) + Fraction(high)) / 2))
+        bracket.best, bracket.high = raw, better
+        for pick in (simplest_between, None):
+            if bracket.high != bracket.low or low_open:
+                low, high = Fraction(bracket.low), Fraction(bracket.high)
+                value = exact(pick(low, high, low_open, True) if pick else (low + high) / 2)
+                low_open |= not bracket.at_most(value, value, "above" if low_open else "at least")
     raise SolverError(
         f"solver {question.ask.name}: the least {named} not found in {REAL_ROUNDS} rounds "
-        f"(above {low}, at most {high}): stopped"
+        f"(above {bracket.low}, at most {bracket.high}): stopped"
     )
 
 

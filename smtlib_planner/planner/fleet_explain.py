@@ -188,10 +188,10 @@ def explain_fleet(
                     witnesses[kind, x] = plan
         checks = ask.checks
         name = ask.name
-    for key in [k for k in witnesses if k[1] not in (robots if k[0] == "robot" else obstacles)]:
-        raise SolverError(
-            f"solver {name}: an unsat core dropped {key[0]} {key[1]}, which a plan showed needed"
-        )
+    dropped = [key for key in witnesses if key[1] not in (robots if key[0] == "robot" else obstacles)]
+    if dropped:
+        kind, x = dropped[0]
+        raise SolverError(f"solver {name}: an unsat core dropped {kind} {x}, which a plan showed needed")
     checked = _verify(scene, robots, obstacles, witnesses, name, timeout)
     names = [scene.robots[r].name for r in sorted(robots)]
     report = Explained("deletion", checked, checks, candidates, MappingProxyType({"robots": names}))
