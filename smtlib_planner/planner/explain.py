@@ -337,15 +337,23 @@ def second_opinion(part: Scene, name: str, clock: Clock) -> tuple[str, str]:
             return solve_grid(part, timeout=clock.left()).status, "grid planner"
         except GridTooLarge:
             pass
-    from ..solvers.registry import default_names, get_solver
     from .runner import run
+
+    adapter = second_solver(name)
+    result = run(part, adapter, Job(part), clock.left(), presolve=False)
+    return result.status, f"{adapter.name}, the whole formula"
+
+
+def second_solver(name: str) -> Adapter:
+    """The installed SMT solver to check `name`'s blocking set: another one, fastest first,
+    else `name` itself (a default solver)."""
+    from ..solvers.registry import default_names, get_solver
 
     others = [n for n in default_names() if n != name] + ([name] if name in default_names() else [])
     for other in others:
         adapter = get_solver(other)
         if adapter.available():
-            result = run(part, adapter, Job(part), clock.left(), presolve=False)
-            return result.status, f"{other}, the whole formula"
+            return adapter
     raise SolverUnavailable("no SMT solver is installed to check the blocking set")
 
 

@@ -31,18 +31,17 @@ import itertools
 import time
 from collections.abc import Collection
 from contextlib import closing
-from fractions import Fraction
 from types import MappingProxyType
 from typing import Any
 
-from ..errors import OptionError, SolverError, SolverUnavailable
-from ..numbers import count, exact
+from ..errors import OptionError, SolverError
+from ..numbers import count
 from ..scene.model import Scene
 from ..smt import fleet as encoding
-from ..smt.encode import ORIGIN, EncodeOptions, scale_of
-from ..smt.formula import Node, boolean, conj, diff, implies
+from ..smt.encode import EncodeOptions, scale_of
+from ..smt.formula import Node, boolean, conj, implies
 from ..solvers.base import Adapter, IncrementalForm, Job, incremental_form
-from .explain import entry
+from .explain import entry, second_solver
 from .fleet import Raw, decoded, meetings, tidied
 from .fleet_check import plan_violations
 from .path import hits
@@ -93,13 +92,12 @@ class Oracle:
     def _start(self) -> tuple[list[str], list[Node]]:
         """Every literal, and each robot's own formula under its own."""
         bound = self.scene.max_makespan
-        moves = encoding.motions(self.scene)
         bools = [obstacle_literal(i) for i in range(len(self.scene.obstacles))]
         nodes = []
         for r in range(len(self.scene.robots)):
             own = encoding.own_nodes(self.scene, r)
             if bound is not None:
-                own.append(diff("<=", moves[r].times[-1], ORIGIN, exact(Fraction(bound) * self.scale)))
+                own.append(encoding.arrival_bound(self.scene, r, bound, self.scale))
             bools.append(robot_literal(r))
             nodes.append(implies(boolean(robot_literal(r)), conj(own)))
         return bools, nodes
@@ -227,9 +225,11 @@ def _alone(
             )
         blocking, report = found
         said = dict(report.limits)
-        if str(said.get("note", "")).startswith("L = ") and scene.max_makespan is not None:
+        shortest = said.get("shortest_length")
+        if scene.max_makespan is not None and shortest is not None and shortest > scene.max_makespan:
             said["note"] = (
-                f"robot {robot.name}: the makespan bound is the limit: {said['note'].split(': ', 1)[1]}"
+                f"robot {robot.name}: the makespan bound {scene.max_makespan} is the limit: "
+                f"its shortest path within N is {shortest} long"
             )
         limits = MappingProxyType({**said, "robots": [robot.name]})
         return blocking, report._replace(checked=f"robot {robot.name} alone: {report.checked}", limits=limits)
@@ -270,17 +270,12 @@ def _verify(
 def _second_opinion(sub: Scene, name: str, timeout: float | None) -> tuple[str, str]:
     """The status of `sub` (the whole formula, every pair kept apart) by an SMT solver other
     than `name`, else by `name` itself; and who said it."""
-    from ..solvers.registry import default_names, get_solver
     from .fleet import Asker
 
-    others = [n for n in default_names() if n != name] + [name]
-    for other in others:
-        adapter = get_solver(other)
-        if adapter.available():
-            with closing(Asker(sub, adapter, False, timeout)) as ask:
-                status, _ = ask(sub.max_makespan)
-            return status, f"{other}, the whole formula"
-    raise SolverUnavailable("no SMT solver is installed to check the blocking set")
+    adapter = second_solver(name)
+    with closing(Asker(sub, adapter, False, timeout)) as ask:
+        status, _ = ask(sub.max_makespan)
+    return status, f"{adapter.name}, the whole formula"
 
 
 def explained(result: Result, scene: Scene, adapter: Adapter, timeout: float | None) -> Result:

@@ -116,12 +116,12 @@ class ListZones(Zones):
         self.real = [all(map(operator.lt, zl, zh)) for zl, zh in zip(self.lo, self.hi, strict=True)]
         real = [i for i, r in enumerate(self.real) if r]
         widths = sorted(self.hi[i][0] - self.lo[i][0] for i in real)
-        c = self.cell = max(2 * widths[len(widths) // 2], 1) if widths else 1
+        self.cell = max(2 * widths[len(widths) // 2], 1) if widths else 1
         self.buckets: dict[tuple[int, ...], list[int]] = {}
         self.wide: list[int] = []
         buckets = self.buckets
         for i in real:
-            ranges = [range(a // c, b // c + 1) for a, b in zip(self.lo[i], self.hi[i], strict=True)]
+            ranges = self._ranges(self.lo[i], self.hi[i])
             if math.prod(map(len, ranges)) > self.WIDE_BUCKETS:
                 self.wide.append(i)
                 continue

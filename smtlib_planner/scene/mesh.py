@@ -759,9 +759,8 @@ def joined_boxes(boxes: Sequence[Box], clearance: Num) -> list[Box]:
     den = math.lcm(Fraction(clearance).denominator, *(Fraction(v).denominator for v in objects.values()))
     scaled = {key: int(Fraction(v) * den) for key, v in objects.items()}
     rows = [[scaled[id(v)] for v in (*box.lo, *box.hi)] for box in boxes]
-    reach = 2 * int(
-        Fraction(clearance) * den
-    )  # zones overlap when the next box starts less than this past the run
+    # zones overlap when the next box starts less than this past the run
+    reach = 2 * int(Fraction(clearance) * den)
     dim = len(boxes[0].lo)
     wide = max(abs(v) for v in scaled.values()) * 4 * (len(boxes) + 1) + reach >= 1 << 62
     table = np.array(rows, dtype=object if wide else np.int64)
@@ -771,10 +770,10 @@ def joined_boxes(boxes: Sequence[Box], clearance: Num) -> list[Box]:
             table = _joined_along(np, table, dim, axis, reach)
         if len(table) == before:
             break
-    back = {scaled[key]: v for key, v in objects.items()}  # each number as it was given
+    back = {scaled[key]: v for key, v in objects.items()}  # a joined box's ends are given ends
     out = []
     for row in table.tolist():
-        ends = [back[v] if v in back else exact(Fraction(int(v), den)) for v in row]
+        ends = [back[v] for v in row]
         out.append(Box(tuple(ends[:dim]), tuple(ends[dim:])))
     return out
 

@@ -137,21 +137,30 @@ def separations(scene: Scene, scale: int, chosen: Iterable[tuple[int, int, int, 
     return [separation(scene, moves, ORIGIN, scale, a, j, b, k) for a, j, b, k in chosen]
 
 
+def _robot_problem(scene: Scene, r: int, scale: int, obstacles: bool) -> Problem:
+    """Robot r's path alone on its variables (`encode` with the prefix ``r{r}``): formulas
+    (1)-(6) of its own scene, without (2b), its obstacles only with `obstacles`."""
+    alone = robot_scene(scene, scene.robots[r])
+    own = EncodeOptions("shared", turns=False, scale=scale)
+    return encode(alone if obstacles else alone._replace(obstacles=()), own, prefix=f"r{r}")
+
+
 def own_nodes(scene: Scene, r: int) -> list[Node]:
     """Robot r's own formula without obstacles, as `encode_fleet` asserts it: its path's
-    formulas (1)-(4) on its variables, and its times (for `planner.fleet_explain`, which
-    asks it under an assumption)."""
-    own = EncodeOptions("shared", turns=False, scale=scale_of(scene))
-    alone = robot_scene(scene, scene.robots[r])._replace(obstacles=())
-    one = encode(alone, own, prefix=f"r{r}")
+    formulas on its variables, and its times (for `planner.fleet_explain`, which asks it
+    under an assumption)."""
+    one = _robot_problem(scene, r, scale_of(scene), obstacles=False)
     return [node for _, node in one.assertions] + _times(motions(scene)[r])
+
+
+def arrival_bound(scene: Scene, r: int, bound: Num, scale: int, strict: bool = False) -> Node:
+    """Robot r at its goal by time `bound` (in the scene's units); `strict`: before it."""
+    return diff("<" if strict else "<=", motions(scene)[r].times[-1], ORIGIN, exact(Fraction(bound) * scale))
 
 
 def makespan_bound(scene: Scene, bound: Num, scale: int, strict: bool = False) -> Node:
     """Every robot at its goal by time `bound` (in the scene's units); `strict`: before it."""
-    limit = exact(Fraction(bound) * scale)
-    op = "<" if strict else "<="
-    return conj(diff(op, m.times[-1], ORIGIN, limit) for m in motions(scene))
+    return conj(arrival_bound(scene, r, bound, scale, strict) for r in range(len(scene.robots)))
 
 
 def encode_fleet(
@@ -171,15 +180,13 @@ def encode_fleet(
     `strict`: every robot at its goal before `bound`, not by it."""
     k = scale_of(scene)
     bound = scene.max_makespan if bound is None else bound
-    own = EncodeOptions("shared", turns=False, scale=k)
     moves = motions(scene)
     variables = [ORIGIN]
     vertices: list[tuple[str, ...]] = []
     lengths: list[str] = []
     assertions: list[tuple[str, Node]] = []
-    for r, robot in enumerate(scene.robots):
-        alone = robot_scene(scene, robot)
-        one = encode(alone if obstacles else alone._replace(obstacles=()), own, prefix=f"r{r}")
+    for r in range(len(scene.robots)):
+        one = _robot_problem(scene, r, k, obstacles)
         variables += one.variables[1:] + list(moves[r].times)
         vertices += [(*v, t) for v, t in zip(one.vertices, moves[r].times, strict=True)]
         lengths += one.lengths
