@@ -605,11 +605,11 @@ def _grown_one_by_one(tight, extents, resolution, origin, space):
     for a, b in extents:
         for t_lo, t_hi in tight:
             lo = [
-                math.ceil((Fraction(float(t) - float(e)) - o) / unit - Fraction(1, 10**6))
+                math.ceil((Fraction(float(t) - float(e)) - o) / unit - Fraction(1, 8))
                 for t, e, o in zip(t_lo, b, origin, strict=True)
             ]
             hi = [
-                math.floor((Fraction(float(t) + float(e)) - o) / unit + Fraction(1, 10**6))
+                math.floor((Fraction(float(t) + float(e)) - o) / unit + Fraction(1, 8))
                 for t, e, o in zip(t_hi, a, origin, strict=True)
             ]
             lo = [min(v, w) for v, w in zip(lo, hi, strict=True)]
@@ -643,6 +643,21 @@ def test_grown_boxes_are_each_box_grown_and_rounded_out(seed):
     made = mesh.grown_boxes(tight, extents, resolution, origin, space)
     assert [(b.lo, b.hi) for b in made] == _grown_one_by_one(tight, extents, resolution, origin, space)
     assert all(type(v) is int for b in made for v in (*b.lo, *b.hi) if Fraction(v).denominator == 1)
+    # the zone keeps what it holds an eighth of a unit inside, where the space does not cut it
+    unit = Fraction(repr(resolution)) / mesh.SUB
+    for a, b in extents:
+        for t_lo, t_hi in tight:
+            want_lo = [Fraction(float(t) - float(e)) - o for t, e, o in zip(t_lo, b, origin, strict=True)]
+            want_hi = [Fraction(float(t) + float(e)) - o for t, e, o in zip(t_hi, a, origin, strict=True)]
+            inside = all(w > 0 for w in want_lo) and all(w < s for w, s in zip(want_hi, space, strict=True))
+            if not inside or any(w > v for w, v in zip(want_lo, want_hi, strict=True)):
+                continue  # cut by the space, or a robot box that does not reach its reference point
+            margin = unit / 8
+            assert any(
+                all(lo - unit + margin <= w for lo, w in zip(box.lo, want_lo, strict=True))
+                and all(hi + unit - margin >= w for hi, w in zip(box.hi, want_hi, strict=True))
+                for box in made
+            )
 
 
 @examples(50)

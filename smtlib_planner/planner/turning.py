@@ -449,15 +449,23 @@ def turning_scene(
     import numpy as np
 
     from ..scene.mesh import default_resolution
-    from ..scene.rotations import AUTO, TurningCover
+    from ..scene.rotations import AUTO, TurningCover, has_orientation, orientations
 
     say = steps or (lambda step, done=None: None)
     if resolution is None:
         resolution = default_resolution(problem.world, problem.bounds)
-    names = list(AUTO if rotations == "auto" else (rotations,))
+    order = AUTO if rotations == "auto" else (rotations,)
+    names = list(order)
+    words: dict[str, str] = {}  # every set's last word
+    if rotations == "auto" and problem.goal_orientation is not None:  # the sets that can end as asked
+        start = problem.robot.start
+        for name in AUTO:
+            if has_orientation(orientations(name, up, start), problem.goal_orientation) is None:
+                words[name] = f"{name}: the goal's orientation is not one of its poses"
+        names = [name for name in AUTO if name not in words] or ["cube"]  # none: cube's error
+        words = {name: word for name, word in words.items() if name not in names}
     covers: dict[str, TurningCover] = {}
     closed: set[str] = set()  # the sets whose "no plan" rests on final pieces only
-    words: dict[str, str] = {}  # every set's last word
     cut = 0
     for rounds in itertools.count():
         under = []
@@ -479,8 +487,8 @@ def turning_scene(
             n, how, found = fewest_segments(scene, segments, carried)
             finer = f", {cut} pieces of the cover cut finer in {rounds} rounds" if rounds else ""
             if found:
-                before = [words.get(other, "") for other in names[: names.index(name)]]
-                tried = [*filter(None, before), f"{name} at cell side {resolution:g}{finer}: {how}"]
+                before = [words.get(other, "") for other in AUTO[: AUTO.index(name)]] if name in AUTO else []
+                tried = [*before, f"{name} at cell side {resolution:g}{finer}: {how}"]
                 return joined(scene._replace(segments=n)), tried, resolution
             which = cover.under(scene, sources, carried)
             if cover.pieces.final(which).all():
@@ -496,7 +504,7 @@ def turning_scene(
         cut += done
         say(f"no plan yet: {done} pieces of the cover cut finer")
     scene, n = last
-    return joined(scene._replace(segments=n)), [words[name] for name in names], resolution
+    return joined(scene._replace(segments=n)), [words[name] for name in order if name in words], resolution
 
 
 def joined(scene: Scene) -> Scene:
@@ -532,10 +540,11 @@ def goal_pose(scene: Scene, goal: tuple[float, ...] | None, name: str) -> Scene:
     has no such pose)."""
     if goal is None:
         return scene
-    for k, pose in enumerate(scene.poses):
-        assert pose.rotation is not None
-        if abs(abs(sum(float(a) * b for a, b in zip(pose.rotation, goal, strict=True))) - 1) < 1e-6:
-            return scene._replace(goal_pose=k)
+    from ..scene.rotations import has_orientation
+
+    k = has_orientation([pose.rotation for pose in scene.poses if pose.rotation is not None], goal)
+    if k is not None:
+        return scene._replace(goal_pose=k)
     from ..scene.mesh import fail
 
     raise fail(scene.source, "goal.theta", f"the goal's orientation is not one of the rotation set {name}'s")

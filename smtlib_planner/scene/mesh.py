@@ -20,10 +20,11 @@ Why that is conservative: if the robot box at p meets a triangle at a point q, q
 closed cell C, which is blocked, in some merged box B; q lies in the triangle's bounding
 box cut to C, so in B's cut-down box [L, H]; then p lies in [L - b, H + a], and that closed
 box lies inside the open zone (lo - u, hi + u) of B's obstacle, as lo = u ceil((L - b) / u)
-and hi = u floor((H + a) / u).  The same holds for a filled voxel and for a point
+and hi = u floor((H + a) / u) (rounded out by an eighth of a unit more, `MARGIN`, so that a
+path keeps at least u / 8 from the world).  The same holds for a filled voxel and for a point
 inside a closed part (their cells count whole).  So every path of the scene is free for the
 robot's box, and an `unsat` is a proof about the cover.  The cover is looser than the
-world by at most a cell (a diagonal surface's cells) plus two units on each side; its
+world by at most a cell (a diagonal surface's cells) plus two and an eighth units on each side; its
 looseness is measured (`looseness`).
 """
 
@@ -384,7 +385,10 @@ def frac(v: float) -> Fraction:
 
 
 SUB = 16  # lattice units per cell: the zones' margin (the clearance, one unit) is 1/16 of a cell
-EPS_S = 1e-6  # scene units of rounding, outward, when a world box becomes an obstacle
+# Lattice units of margin, outward, when a world box becomes an obstacle: its zone then keeps
+# a robot box at least MARGIN units (R / 128) from the world.  With 1e-6 (rounding alone) a
+# plan could pass a wall 1e-7 away, and FCL, as OMPL.app checks states, calls that a contact.
+MARGIN = 1 / 8
 
 
 def cover_world(
@@ -553,8 +557,8 @@ def grown_boxes(
     t_hi = np.array([t[1] for t in tight], dtype=float)
     los, his, whence = [], [], []
     for a, b in extents:
-        lo = np.ceil((t_lo - np.asarray(b, dtype=float) - lo_w) / unit - EPS_S).astype(np.int64)
-        hi = np.floor((t_hi + np.asarray(a, dtype=float) - lo_w) / unit + EPS_S).astype(np.int64)
+        lo = np.ceil((t_lo - np.asarray(b, dtype=float) - lo_w) / unit - MARGIN).astype(np.int64)
+        hi = np.floor((t_hi + np.asarray(a, dtype=float) - lo_w) / unit + MARGIN).astype(np.int64)
         # the zone (lo - 1, hi + 1) (units) holds [t_lo - b, t_hi + a]; thinner than a unit
         # between two lattice points (a flat face, a point robot): lo is hi + 1, and the flat
         # box on hi holds it, its zone reaching a unit either side

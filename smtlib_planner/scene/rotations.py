@@ -137,6 +137,22 @@ def compose(q: tuple[float, ...], r: tuple[float, ...]) -> tuple[float, float, f
     )
 
 
+def orientations(name: str, up: int, start: tuple[float, ...]) -> list[tuple[Any, ...]]:
+    """The world-frame orientation of each pose of the set `name` for a robot that starts at
+    `start` ([w, x, y, z]), exact (each value rounded to 12 places, as a fraction)."""
+    from .mesh import frac
+
+    return [tuple(frac(round(v, 12)) for v in compose(quaternion(m), start)) for m in matrices(name, up)]
+
+
+def has_orientation(rotations: list[tuple[Any, ...]], q: tuple[float, ...]) -> int | None:
+    """The pose whose orientation is q (or -q, the same turn), if any."""
+    for k, rotation in enumerate(rotations):
+        if abs(abs(sum(float(a) * b for a, b in zip(rotation, q, strict=True))) - 1) < 1e-6:
+            return k
+    return None
+
+
 def robot_boxes(triangles: Any, closed: Any, most: int = ROBOT_BOXES) -> list[tuple[Any, Any]]:
     """Boxes (low, high corners about the reference point) whose union holds the robot
     mesh `triangles` (T x 3 x 3, about its reference point), at most `most` of them."""
@@ -268,12 +284,11 @@ class TurningCover:
         self.resolution, self.origin, self.space = resolution, origin, space
         self.name, self.title, self.source = name, title, source
         mats = matrices(name, up)
-        covers, self.rotations = [], []
+        covers = []
         for k, m in enumerate(mats):
             say(f"covering pose {k + 1} of {len(mats)}", None)
             covers.append(robot_boxes(robot.triangles @ m.T, robot.closed))
-            rotation = compose(quaternion(m), robot.start)
-            self.rotations.append(tuple(mesh.frac(round(v, 12)) for v in rotation))
+        self.rotations = orientations(name, up, robot.start)
         self.extents = [[(-lo, hi) for lo, hi in boxes] for boxes in covers]  # per pose, then per turn
         self.between = []
         for a, b, axis, angle in neighbours(mats):
