@@ -47,19 +47,13 @@ def test_each_kind_is_planned_and_the_plan_is_free_for_the_robot_mesh(tmp_path: 
     checker = se3.Checker(kind.world, kind.body)
     path, turns = result["path_world"], turns_of(kind, result)
     assert se3.plan_is_free(checker, path, turns, kind.start_q, kind.goal_q, 0.0005 * kind.diagonal) is None
-    assert np.allclose(path[0], [float(v) for v in planc_start(kind)])
+    assert np.allclose(path[0], kind.start) and np.allclose(path[-1], kind.goal)
     if WANT[name] != "none":  # it turned, and it had to: the start's pose alone is walled in
         assert any(not np.allclose(np.abs(np.dot(q, kind.start_q)), 1) for q in turns)
         skipped = "none: the goal's orientation is not one of its poses" in said  # the corner's
         assert skipped or ("none at cell side" in said and "no plan within 64 segments" in said)
         kept = se3.plan_is_free(checker, path, [list(kind.start_q)] * len(turns), kind.start_q, None, 0.01)
         assert kept is not None  # the check sees the world: the same path without its turns meets it
-
-
-def planc_start(kind: kinds.Kind) -> list[str]:
-    """The start the `.cfg` gives, read back from it."""
-    lines = dict(line.split(" = ") for line in kind.cfg.read_text().splitlines() if " = " in line)
-    return [lines[f"start.{axis}"] for axis in "xyz"]
 
 
 def test_the_cubicles_gaps_narrower_than_two_cells_are_found_at_side_64(tmp_path: Path) -> None:

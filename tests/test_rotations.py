@@ -66,6 +66,7 @@ def test_a_robot_that_cannot_pass_as_it_starts_turns_through_the_slot(tmp_path: 
     turning = ["--resolution", "0.1", "--rotations", "yaw:4", "--up", "z"]
     done = planc("import", str(cfg), *turning, "-o", str(out))
     assert done.returncode == 0, done.stderr
+    assert ": yaw:4 at cell side 0.1: the fewest" in done.stderr  # only the set asked for is told
     scene = read_scene(str(out))
     assert len(scene.poses) == 4 and len(scene.turns) == 4 and scene.goal_pose == 0
     solved = planc("--solve", str(out), "--format", "json", "--ompl-path", str(tmp_path / "p.txt"))
@@ -216,9 +217,26 @@ def test_bench_peers_of_an_ompl_problem_puts_planc_beside_rrt_connect(tmp_path: 
     assert "nanobind" not in done.stderr  # OMPL's objects are released before planc exits
     table = (tmp_path / "out" / "peers-se3.md").read_text()
     rows = [line for line in table.splitlines() if line.startswith("| turned.cfg")]
-    assert len(rows) == 2
+    assert len(rows) == 3  # planc, then RRTConnect at 0.1% and at 1% motions
     assert "| planc | sat |" in rows[0] and "| free |" in rows[0]  # FCL finds planc's plan free
-    assert "RRTConnect seed 1" in rows[1] and "COLLIDES" not in rows[1]
+    assert "RRTConnect seed 1" in rows[1] and "0.1% motions" in rows[1] and "1% motions" in rows[2]
+    assert "- turned.cfg, RRTConnect with 1% motions: " in table and "of them meeting the world" in table
+
+
+def test_ompl_states_are_rechecked_between_them_finely(tmp_path: Path) -> None:
+    """Two states either side of the slot's wall, the robot turned to fit the slot: free on
+    a line through the slot, not on a line through the wall; the check between them finds
+    the wall that the two states alone do not meet."""
+    se3 = pytest.importorskip("smtlib_planner.experiments.se3")
+    pytest.importorskip("fcl")
+    slot_world(tmp_path)
+    checker = se3.Checker(mesh.read_world(str(tmp_path / "slot.stl")).triangles, body(tmp_path))
+    along_x = [0, 0, 0, 1]  # qx qy qz qw: the body as built, 2 long along x
+    through = [[2, 5, 3, *along_x], [8, 5, 3, *along_x]]
+    assert se3.states_are_free(checker, through, 0.005) is None
+    wall = [[2, 2, 3, *along_x], [8, 2, 3, *along_x]]
+    assert all(checker.free(s[:3], [s[6], *s[3:6]]) for s in wall)
+    assert (se3.states_are_free(checker, wall, 0.005) or "").startswith("motion 1 meets the world")
 
 
 def test_a_mesh_world_with_a_robot_box_turns_about_z(tmp_path: Path) -> None:
@@ -313,3 +331,68 @@ def test_no_plan_through_a_slot_too_narrow_is_said_of_pieces_cut_to_the_floor(tm
     sides = said.split("the proof rests on ")[1]
     assert "at side 0.125" in sides  # R / 16
     assert not any(f"at side {s}," in sides or f"at side {s})" in sides for s in ("2", "1", "0.5", "0.25"))
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_every_pose_that_meets_a_random_world_is_blocked_in_every_orientation_of_cube(seed: int) -> None:
+    """A random world of boxes and a random robot (two boxes, so not symmetric, at a random
+    start orientation): every robot pose that FCL finds meeting the world, sampled in each of
+    cube's 24 orientations and along each of its 72 turns, lies in that pose's (or that
+    turn's) zones."""
+    se3 = pytest.importorskip("smtlib_planner.experiments.se3")
+    pytest.importorskip("fcl")
+    from test_mesh import world_of
+
+    rng = np.random.default_rng(seed)
+    at = trimesh.transformations.translation_matrix
+    blocks = [
+        trimesh.creation.box(rng.uniform(0.3, 3, 3), transform=at(rng.uniform(1, 9, 3))) for _ in range(6)
+    ]
+    world = world_of(trimesh.util.concatenate(blocks))
+    parts = [
+        trimesh.creation.box(rng.uniform(0.2, 1.5, 3), transform=at(rng.uniform(-0.5, 0.5, 3)))
+        for _ in range(2)
+    ]
+    shape = trimesh.util.concatenate(parts)
+    start = rng.normal(size=4)
+    start = tuple(float(v) for v in start / np.linalg.norm(start) * np.sign(start[0]))
+    tri = np.asarray(shape.triangles, dtype=float)
+    body = tri - mesh.vertex_mean(tri)
+    robot = rotations.Robot(
+        body @ matrix(start).T, mesh.closed_triangles(np.asarray(shape.faces), tri), start
+    )
+    ends, bounds = ((0.5, 0.5, 0.5), (9.5, 9.5, 9.5)), ((0.0, 0.0, 0.0), (10.0, 10.0, 10.0))
+    scene, _ = rotations.TurningCover(
+        world.__class__(*world), robot, 0.5, "cube", 2, ends, bounds, "t"
+    ).scene()
+    assert len(scene.poses) == 24 and len(scene.turns) == 72
+    checker = se3.Checker(world.triangles, body)
+    origin = np.array([float(v) for v in scene.frame.origin])
+
+    def missed(boxes, orientations) -> int:
+        zones = [box.zone(scene.clearance) for box in boxes]
+        lo = np.array([[float(v) for v in z[0]] for z in zones]).reshape(-1, 3)
+        hi = np.array([[float(v) for v in z[1]] for z in zones]).reshape(-1, 3)
+        count = 0
+        for q in orientations:
+            for p in rng.uniform(0, 10, (120, 3)):
+                if not checker.free(p, q) and not ((p - origin > lo) & (p - origin < hi)).all(axis=1).any():
+                    count += 1
+        return count
+
+    for pose in scene.poses:
+        assert missed(pose.obstacles, [[float(v) for v in pose.rotation]]) == 0
+    for turn in scene.turns[::6]:  # every sixth turn, at five orientations along it
+        a, b = (scene.poses[k].rotation for k in turn.between)
+        along = [slerp([float(v) for v in a], [float(v) for v in b], t) for t in np.linspace(0, 1, 5)]
+        assert missed(turn.obstacles, along) == 0
+
+
+@pytest.mark.parametrize("name", ["cube", "yaw:4", "yaw:3", "yaw:8"])
+def test_each_pose_s_quaternion_is_its_rotation_half_turns_too(name: str) -> None:
+    """A half turn has w = 0: its quaternion's signs come from the matrix's symmetric part
+    (three of cube's 24 came out as other rotations before)."""
+    for up in range(3):
+        for m in rotations.matrices(name, up):
+            q = rotations.quaternion(m)
+            assert np.allclose(matrix(list(q)), m, atol=1e-12) and q[0] >= 0

@@ -42,6 +42,16 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         metavar="R",
         help="peers of a .cfg: planc's cell side (the longest side / 64)",
     )
+    p.add_argument(
+        "--up", choices=("x", "y", "z"), default="y", help="peers of a .cfg: the up axis of yaw:K (y)"
+    )
+    p.add_argument(
+        "--motions",
+        default="0.1,1",
+        metavar="P,...",
+        help="peers of a .cfg: RRTConnect's motion checks, in percent of the space's extent, one run "
+        "each (0.1 as OMPL.app plans, 1 OMPL's default)",
+    )
     p.add_argument("--rows", metavar="W:M:N,...", help="rows to run (default: all 42 of Table I)")
     p.add_argument("--seeds", type=int, default=100, help="scenes per row (100, as the paper)")
     p.add_argument("--solver", metavar="NAME", help="solver (default: the fastest installed)")
@@ -124,8 +134,15 @@ def _se3_peers(args: argparse.Namespace) -> int:
         rotations = parse_set(args.rotations)
     except ValueError as exc:
         raise UsageError(f"--rotations: {exc}") from None
+    try:
+        motions = tuple(float(v) / 100 for v in args.motions.split(","))
+    except ValueError:
+        raise UsageError(f"--motions: percents separated by commas, got {args.motions!r}") from None
+    if not all(0 < v <= 0.5 for v in motions):
+        raise UsageError(f"--motions: each share above 0 and at most 50 (percent), got {args.motions!r}")
     seeds = 1 if args.seeds == 100 else args.seeds  # the paper's 100 scenes a row are not RRT runs
-    rows = se3.compare(args.problems, args.budget or 30.0, rotations, args.resolution, seeds=seeds)
+    up = "xyz".index(args.up)
+    rows = se3.compare(args.problems, args.budget or 30.0, rotations, args.resolution, seeds, up, motions)
     csv_path, md_path = se3.write(rows, args.out)
     print(f"wrote {csv_path} and {md_path}")
     return 0

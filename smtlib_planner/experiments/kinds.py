@@ -74,6 +74,8 @@ class Kind(NamedTuple):
     low: tuple[float, float, float]
     high: tuple[float, float, float]
     up: str  # the axis yaw turns about
+    start: tuple[float, float, float]
+    goal: tuple[float, float, float]
 
     @property
     def diagonal(self) -> float:
@@ -248,7 +250,8 @@ def build(kind: str, folder: Path) -> Kind:
     where.setdefault("goal_theta", where["theta"])
     start_q, goal_q = (_quaternion(where[key], where["axis"]) for key in ("theta", "goal_theta"))
     up = "y" if kind == "z-up" else "z"
-    return Kind(kind, cfg, world_tri, body, start_q, goal_q, where["low"], where["high"], up)
+    low, high, ends = where["low"], where["high"], (where["start"], where["goal"])
+    return Kind(kind, cfg, world_tri, body, start_q, goal_q, low, high, up, *ends)
 
 
 def _quaternion(theta: float, axis: tuple[float, float, float]) -> tuple[float, float, float, float]:

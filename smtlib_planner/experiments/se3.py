@@ -9,8 +9,13 @@ RRTConnect in SE(3) with it: the peer of `planc bench peers PROBLEM.cfg`.
   in its pose, each turn along the shortest arc at most `TURN_SAMPLE` radians apart.  A
   sampled check, not a proof, and it shares nothing with planc's cover;
 - `rrt_connect`: OMPL's RRTConnect on the problem within a budget, motions checked at
-  `RESOLUTION` of the space's extent (0.1%), its path re-checked by the checker at ten
-  times as many states.  When it finds nothing it proves nothing.
+  `RESOLUTION` of the space's extent (0.1%, as OMPL.app plans; OMPL's own default is 1%).
+  When it finds nothing it proves nothing;
+- `states_are_free`: a path of OMPL's states re-checked as `plan_is_free` checks planc's,
+  between each two states at most `step` apart (linearly) and `TURN_SAMPLE` apart (along
+  the shortest arc), as OMPL's SE(3) space interpolates.  Both planners' paths are
+  re-checked at `FINE` of the volume's diagonal (0.05%): a path that OMPL's coarser motion
+  check let through may meet the world between its checks.
 
 `pip install 'planc[se3]'` (the ompl and python-fcl wheels); imported only here, lazily.
 """
@@ -27,6 +32,7 @@ from ..errors import SolverUnavailable
 
 RESOLUTION = 0.001  # OMPL's motion checks, a share of the space's extent
 TURN_SAMPLE = math.radians(0.5)
+FINE = 0.0005  # the re-check's step, a share of the volume's diagonal
 
 
 def _fcl() -> Any:
@@ -122,11 +128,27 @@ def plan_is_free(
     return None
 
 
+def states_are_free(checker: Checker, states: Sequence[Sequence[float]], step: float) -> str | None:
+    """Where a path of OMPL's states (x y z qx qy qz qw) meets the world, each motion
+    sampled at most `step` and `TURN_SAMPLE` apart (None: nowhere, as sampled)."""
+    import numpy as np
+
+    for i, (a, b) in enumerate(itertools.pairwise(states), 1):
+        p, q = np.asarray(a[:3], dtype=float), np.asarray(b[:3], dtype=float)
+        qa, qb = [a[6], *a[3:6]], [b[6], *b[3:6]]
+        angle = 2 * math.acos(min(1.0, abs(float(np.dot(qa, qb)))))
+        count = max(1, math.ceil(float(np.linalg.norm(q - p)) / step), math.ceil(angle / TURN_SAMPLE))
+        for t in np.linspace(0, 1, count + 1):
+            if not checker.free(p + t * (q - p), slerp(qa, qb, t)):
+                return f"motion {i} meets the world at {[round(float(v), 6) for v in p + t * (q - p)]}"
+    return None
+
+
 class PeerAnswer(NamedTuple):
     found: bool
     seconds: float
     states: Sequence[tuple[float, ...]] | None  # x y z qx qy qz qw, as OMPL prints them
-    valid: bool  # the re-check at ten times as many states (True when nothing was found)
+    valid: bool  # the fine re-check (`states_are_free` at `step`; True when nothing was found)
 
 
 def rrt_connect(
@@ -136,8 +158,12 @@ def rrt_connect(
     goal: tuple[Sequence[float], Any],
     budget: float,
     seed: int | None = 1,
+    resolution: float = RESOLUTION,
+    step: float | None = None,
 ) -> PeerAnswer:
-    """OMPL's RRTConnect in SE(3) from the start pose (position, [w, x, y, z]) to the goal's."""
+    """OMPL's RRTConnect in SE(3) from the start pose (position, [w, x, y, z]) to the goal's,
+    motions checked at `resolution` of the space's extent; its path re-checked at `step`
+    (default: `FINE` of the bounds' diagonal)."""
     try:
         from ompl import base as ob
         from ompl import geometric as og
@@ -170,7 +196,7 @@ def rrt_connect(
         ends.append(state)
     setup.setStartAndGoalStates(ends[0], ends[1])
     info = setup.getSpaceInformation()
-    info.setStateValidityCheckingResolution(RESOLUTION)
+    info.setStateValidityCheckingResolution(resolution)
     setup.setPlanner(og.RRTConnect(info))
     t0 = time.perf_counter()
     setup.solve(budget)
@@ -182,8 +208,9 @@ def rrt_connect(
         for i in range(solution.getStateCount()):
             (x, y, z), (w, qx, qy, qz) = pose(solution.getState(i))
             states.append((x, y, z, qx, qy, qz, w))
-        solution.interpolate(10 * max(2, solution.getStateCount()))
-        valid = all(checker.free(*pose(solution.getState(i))) for i in range(solution.getStateCount()))
+        if step is None:
+            step = FINE * math.dist(bounds[0], bounds[1])
+        valid = states_are_free(checker, states, step) is None
         answer = PeerAnswer(True, seconds, states, valid)
         del solution
     del setup, info, space, box, ends  # release OMPL's objects before the next plan,
@@ -204,9 +231,12 @@ def compare(
     rotations: str = "auto",
     resolution: float | None = None,
     seeds: int = 1,
+    up: int = 1,
+    motions: Sequence[float] = (RESOLUTION, 0.01),
 ) -> list[dict[str, Any]]:
-    """Per OMPL.app problem: planc (the import with `rotations`, then the plan) and OMPL's
-    RRTConnect (`seeds` runs of `budget` seconds), each path checked by FCL (module doc)."""
+    """Per OMPL.app problem: planc (the import with `rotations` about `up`, then the plan)
+    and OMPL's RRTConnect (`seeds` runs of `budget` seconds at each share of `motions`),
+    each path re-checked by FCL at `FINE` of the volume's diagonal (module doc)."""
     import numpy as np
 
     from ..api import plan
@@ -217,37 +247,37 @@ def compare(
     for path in paths:
         t0 = time.perf_counter()
         problem = world_problem(path, turning=True)
-        scene, tried, side = turning_scene(problem, rotations, resolution, 1)
+        scene, tried, side = turning_scene(problem, rotations, resolution, up)
         result = plan(scene, solver="yices")
         seconds = time.perf_counter() - t0
         start_q, goal_q = problem.orientation, problem.goal_orientation
         assert start_q is not None and goal_q is not None  # an OMPL.app problem has both
         checker = Checker(problem.world.triangles, body_of(problem.robot.triangles, start_q))
+        points = problem.world.triangles.reshape(-1, 3)
+        bounds = problem.bounds or (points.min(axis=0), points.max(axis=0))
+        step = FINE * math.dist(bounds[0], bounds[1])
         valid = None
         if result.status == "sat":
             world = result.to_dict()
-            problem_at = plan_is_free(
-                checker, world["path_world"], world["rotations"], start_q, goal_q, side / 16
-            )
-            valid = problem_at is None
+            where = plan_is_free(checker, world["path_world"], world["rotations"], start_q, goal_q, step)
+            valid = where is None
         rows.append({
             "problem": path, "planner": "planc", "found": result.status == "sat", "seconds": seconds,
             "valid": valid, "answer": result.status,
             "note": f"{scene.rotation_set}, N = {scene.segments}, cell side {side:g}; " + "; ".join(tried),
         })  # fmt: skip
-        points = problem.world.triangles.reshape(-1, 3)
-        bounds = problem.bounds or (points.min(axis=0), points.max(axis=0))
-        for seed in range(1, seeds + 1):
-            peer = rrt_connect(
-                checker, (np.asarray(bounds[0]), np.asarray(bounds[1])), (problem.start, start_q),
-                (problem.goal, goal_q), budget, seed,
-            )  # fmt: skip
-            rows.append({
-                "problem": path, "planner": f"RRTConnect seed {seed}", "found": peer.found,
-                "seconds": peer.seconds, "valid": peer.valid if peer.found else None,
-                "answer": "path" if peer.found else f"none in {budget:g} s",
-                "note": "SE(3), FCL, 0.1% motions",
-            })  # fmt: skip
+        for share in motions:
+            for seed in range(1, seeds + 1):
+                peer = rrt_connect(
+                    checker, (np.asarray(bounds[0]), np.asarray(bounds[1])), (problem.start, start_q),
+                    (problem.goal, goal_q), budget, seed, share, step,
+                )  # fmt: skip
+                rows.append({
+                    "problem": path, "planner": f"RRTConnect seed {seed}", "found": peer.found,
+                    "seconds": peer.seconds, "valid": peer.valid if peer.found else None,
+                    "answer": "path" if peer.found else f"none in {budget:g} s",
+                    "note": f"SE(3), FCL, {share * 100:g}% motions",
+                })  # fmt: skip
     return rows
 
 
@@ -272,6 +302,26 @@ def write(rows: list[dict[str, Any]], out: str) -> tuple[str, str]:
         name = os.path.basename(row["problem"])
         cells = [name, row["planner"], row["answer"], f"{row['seconds']:.2f}", checked, row["note"]]
         lines.append("| " + " | ".join(cells) + " |")
+    lines += ["", *recheck_summary(rows)]
     with open(md_path, "w", encoding="utf-8") as f:
         f.write("\n".join(lines) + "\n")
     return csv_path, md_path
+
+
+def recheck_summary(rows: list[dict[str, Any]]) -> list[str]:
+    """Per problem and motion resolution: RRTConnect's paths, and how many of them the fine
+    re-check finds meeting the world."""
+    import os
+
+    counts: dict[tuple[str, str], list[int]] = {}
+    for row in rows:
+        if row["planner"].startswith("RRTConnect"):
+            seen = counts.setdefault((os.path.basename(row["problem"]), row["note"]), [0, 0, 0])
+            seen[0] += 1
+            seen[1] += bool(row["found"])
+            seen[2] += row["valid"] is False
+    return [
+        f"- {name}, RRTConnect with {note.split(', ')[-1]}: {found} paths in {runs} runs, "
+        f"{bad} of them meeting the world at the re-check's step ({FINE * 100:g}% of the diagonal)"
+        for (name, note), (runs, found, bad) in counts.items()
+    ]

@@ -487,7 +487,7 @@ def turning_scene(
             n, how, found = fewest_segments(scene, segments, carried)
             finer = f", {cut} pieces of the cover cut finer in {rounds} rounds" if rounds else ""
             if found:
-                before = [words.get(other, "") for other in AUTO[: AUTO.index(name)]] if name in AUTO else []
+                before = [words[other] for other in order[: order.index(name)] if other in words]
                 tried = [*before, f"{name} at cell side {resolution:g}{finer}: {how}"]
                 return joined(scene._replace(segments=n)), tried, resolution
             which = cover.under(scene, sources, carried)

@@ -114,15 +114,30 @@ def neighbours(mats: list[Any]) -> list[tuple[int, int, Any, float]]:
 
 
 def quaternion(m: Any) -> tuple[float, float, float, float]:
-    """The unit quaternion [w, x, y, z] of a rotation matrix (w >= 0)."""
+    """The unit quaternion [w, x, y, z] of a rotation matrix (w >= 0), from the largest of
+    its four parts (Shepperd's method): a half turn has w = 0, and the signs of the other
+    three then come from the matrix's symmetric part, which the skew part (zero there)
+    cannot give."""
     import numpy as np
 
-    w = math.sqrt(max(0.0, 1 + m[0, 0] + m[1, 1] + m[2, 2])) / 2
-    x = math.copysign(math.sqrt(max(0.0, 1 + m[0, 0] - m[1, 1] - m[2, 2])) / 2, m[2, 1] - m[1, 2])
-    y = math.copysign(math.sqrt(max(0.0, 1 - m[0, 0] + m[1, 1] - m[2, 2])) / 2, m[0, 2] - m[2, 0])
-    z = math.copysign(math.sqrt(max(0.0, 1 - m[0, 0] - m[1, 1] + m[2, 2])) / 2, m[1, 0] - m[0, 1])
-    q = np.array([w, x, y, z])
-    return tuple(float(v) for v in q / np.linalg.norm(q))  # type: ignore[return-value]
+    trace = m[0, 0] + m[1, 1] + m[2, 2]
+    if trace > 0:
+        s = 2 * math.sqrt(1 + trace)
+        q = [s / 4, (m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s]
+    elif m[0, 0] >= m[1, 1] and m[0, 0] >= m[2, 2]:
+        s = 2 * math.sqrt(1 + m[0, 0] - m[1, 1] - m[2, 2])
+        q = [(m[2, 1] - m[1, 2]) / s, s / 4, (m[0, 1] + m[1, 0]) / s, (m[0, 2] + m[2, 0]) / s]
+    elif m[1, 1] >= m[2, 2]:
+        s = 2 * math.sqrt(1 - m[0, 0] + m[1, 1] - m[2, 2])
+        q = [(m[0, 2] - m[2, 0]) / s, (m[0, 1] + m[1, 0]) / s, s / 4, (m[1, 2] + m[2, 1]) / s]
+    else:
+        s = 2 * math.sqrt(1 - m[0, 0] - m[1, 1] + m[2, 2])
+        q = [(m[1, 0] - m[0, 1]) / s, (m[0, 2] + m[2, 0]) / s, (m[1, 2] + m[2, 1]) / s, s / 4]
+    v = np.array(q, dtype=float)
+    v = v / np.linalg.norm(v)
+    if v[0] < 0 or (v[0] == 0 and v[np.flatnonzero(v)[0]] < 0):  # one sign for q and -q
+        v = -v
+    return (float(v[0]), float(v[1]), float(v[2]), float(v[3]))
 
 
 def compose(q: tuple[float, ...], r: tuple[float, ...]) -> tuple[float, float, float, float]:
