@@ -87,7 +87,7 @@ def main() -> None:
     print("# The five kinds of OMPL.app's rigid-body problems: planc per rotation set, RRTConnect\n")
     command = f"python benchmarks/kinds.py {seeds} {budget:g} {samples}"
     print(f"`{command}`; the module doc says what each column is.\n")
-    head = ["kind", "set", "import s", "exit", "boxes", "cut rounds", "N", "solve s", "answer", "set used"]
+    head = ["kind", "set", "import s", "exit", "boxes", "cut rounds", "N", "solve s", "answer", "set taken"]
     head += ["FCL check", "looseness", "missed"]
     print("| " + " | ".join(head) + " |")
     print("|---|---|---:|---:|---:|---|---:|---:|---|---|---|---:|---:|")
@@ -121,7 +121,7 @@ def main() -> None:
                 loose, missed = cover_against_fcl(kind, scene, checker, samples, rng)
                 cells += [f"{boxes:,}", rounds_of(err), str(scene.segments), f"{solved:.2f}"]
                 cells += [result["status"]]
-                cells += [str(result.get("rotation_set") or "none"), check, f"{loose:.1%}", str(missed)]
+                cells += [scene.rotation_set or "none", check, f"{loose:.1%}", str(missed)]
                 print("| " + " | ".join(cells) + " |", flush=True)
             bounds = (np.array(kind.low, dtype=float), np.array(kind.high, dtype=float))
             for share in (se3.RESOLUTION, 0.01):
