@@ -347,6 +347,44 @@ def test_a_crossroads_is_crossed_in_turn() -> None:
     assert result.makespan == joint_search(rows, robots, 10) == 4  # no following: B enters as A leaves
 
 
+def test_a_dodge_along_one_axis_is_no_stair_plan_and_the_shared_encoding_finds_it() -> None:
+    """r1 stands in r0's column: it steps aside along x, waits, and steps back along x, three
+    pieces whose moves do not alternate axes.  Within N = 3 and makespan 4 (the least, by
+    the joint search) the stair encoding has no plan; `auto` then asks the shared one."""
+    rows = ["..", "..", "..", ".."]
+    robots = [((1, 0), (1, 3)), ((1, 1), (1, 1))]
+    assert joint_search(rows, robots, 10) == 4
+    scene = load_scene(grid_scene(rows, robots, 3), "<dodge>")
+    stair = api.plan(scene, encoding="stair", max_makespan=4)
+    assert stair.status == "unsat" and stair.encoding == "stair" and "not a proof" in (stair.reason or "")
+    both = api.plan(scene, max_makespan=4)
+    assert both.status == "sat" and both.encoding == "shared" and "stair first" in (both.chosen or "")
+    assert not plan_violations(scene, [(p.path, p.times) for p in both.robots], 4)
+    below = api.plan(scene, max_makespan=3)
+    assert below.status == "unsat" and below.encoding == "shared"
+
+
+@examples(30)
+@given(st.integers(0, 10**6), st.sampled_from(["full", "lazy"]))
+def test_stair_plans_are_plans_of_n_pieces_and_auto_agrees_with_the_search(seed: int, strategy: str) -> None:
+    """At the least makespan (the joint search's), `auto` (stair first) has a plan, and at
+    one less none; a plan of the stair encoding alone passes the checker (its N pieces,
+    its makespan)."""
+    rows, robots = random_grid(random.Random(seed))
+    best = joint_search(rows, robots, HORIZON)
+    scene = load_scene(grid_scene(rows, robots, HORIZON), "<grid>")
+    if best is None:
+        return  # the unsat side: `test_least_makespan_agrees_with_the_joint_search`
+    result = api.plan(scene, max_makespan=best, strategy=strategy)
+    assert result.status == "sat", (rows, robots)
+    assert not plan_violations(scene, [(p.path, p.times) for p in result.robots], best)
+    stair = api.plan(scene, encoding="stair", max_makespan=best, strategy=strategy)
+    if stair.status == "sat":
+        assert not plan_violations(scene, [(p.path, p.times) for p in stair.robots], best)
+    if best > 0:
+        assert api.plan(scene, max_makespan=best - 1, strategy=strategy).status == "unsat", (rows, robots)
+
+
 def test_the_result_reads_back(tmp_path) -> None:
     path = tmp_path / "bay.yaml"
     path.write_text(SWAP.format(name="bay", right=4))
@@ -439,7 +477,8 @@ def test_what_a_scene_with_robots_does_not_take() -> None:
     for option in (
         {"smooth": True},
         {"solver": "grid"},
-        {"encoding": "stair"},
+        {"encoding": "paper"},
+        {"encoding": "stair", "minimize": "makespan"},
     ):
         with pytest.raises(PlancError):
             api.plan(scene, **option)

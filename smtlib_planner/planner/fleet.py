@@ -54,13 +54,16 @@ def fleet_job(
     counts: bool = False,
     obstacles: bool = True,
     strict: bool = False,
+    layout: str = "shared",
 ) -> Job:
-    """A job whose formula is the scene's with robots (`smt.fleet.encode_fleet`)."""
-    job = Job(scene, EncodeOptions("shared"))
+    """A job whose formula is the scene's with robots (`smt.fleet.encode_fleet`) in the
+    encoding `layout`."""
+    job = Job(scene, EncodeOptions(layout))
     t0 = time.perf_counter()
     job._problem = encoding.encode_fleet(
-        scene, together=together, bound=bound, counts=counts, obstacles=obstacles, strict=strict
-    )
+        scene, together=together, bound=bound, counts=counts, obstacles=obstacles, strict=strict,
+        encoding=layout,
+    )  # fmt: skip
     job.compile_seconds = time.perf_counter() - t0
     return job
 
@@ -90,10 +93,10 @@ def presolve(scene: Scene) -> str | None:
     return None
 
 
-def decoded(scene: Scene, problem: Problem, values: Any) -> Raw:
+def decoded(scene: Scene, problem: Problem, values: Any, layout: str = "shared") -> Raw:
     """Every robot's waypoints and times from a model."""
     out: Raw = []
-    for move in encoding.motions(scene):
+    for move in encoding.motions(scene, layout):
         path = [encoding.point_of(values, v, ORIGIN, problem.scale) for v in move.vertices]
         times = [encoding.point_of(values, (t,), ORIGIN, problem.scale)[0] for t in move.times]
         out.append((path, times))
@@ -118,7 +121,7 @@ def tidied(raw: Raw) -> list[tuple[list[Point], list[Num]]]:
     return out
 
 
-def meetings(scene: Scene, raw: Raw) -> list[tuple[int, int, int, int]]:
+def meetings(scene: Scene, raw: Raw, layout: str = "shared") -> list[tuple[int, int, int, int]]:
     """The pairs (a, j, b, k) whose pieces the candidate plan has neither apart in time nor
     in space (what `smt.fleet.separation` asks of them)."""
 
@@ -133,7 +136,7 @@ def meetings(scene: Scene, raw: Raw) -> list[tuple[int, int, int, int]]:
         return start, end, [tuple(sorted((Fraction(a), Fraction(b)))) for a, b in zip(p, q, strict=True)]  # type: ignore[misc]
 
     found = []
-    moves = encoding.motions(scene)
+    moves = encoding.motions(scene, layout)
     for a, b in itertools.combinations(range(len(scene.robots)), 2):
         if not encoding.meets(scene, a, b):
             continue
@@ -156,9 +159,16 @@ class Asker:
     incremental solver (lazy: its pairs added as plans meet), else by fresh solves."""
 
     def __init__(
-        self, scene: Scene, adapter: Adapter, lazy: bool, timeout: float | None, counts: bool = False
+        self,
+        scene: Scene,
+        adapter: Adapter,
+        lazy: bool,
+        timeout: float | None,
+        counts: bool = False,
+        layout: str = "shared",
     ) -> None:
         self.scene = scene
+        self.layout = layout
         self.counts = counts
         self.adapter = adapter
         self.timeout = timeout
@@ -205,13 +215,17 @@ class Asker:
             bools, nodes = [], []
             if answer.status != "sat":
                 return answer.status, None
-            raw = decoded(self.scene, job.problem, answer.values)
-            met = [m for m in meetings(self.scene, raw) if m not in self.added] if self.lazy else []
+            raw = decoded(self.scene, job.problem, answer.values, self.layout)
+            met = []
+            if self.lazy:
+                met = [m for m in meetings(self.scene, raw, self.layout) if m not in self.added]
             hit = self._hit(raw) if self.lazy and LAZY_OBSTACLES else {}
             if not met and not hit:
                 return "sat", raw
             nodes = [
-                node for r, boxes in hit.items() for node in encoding.obstacle_nodes(self.scene, r, boxes)
+                node
+                for r, boxes in hit.items()
+                for node in encoding.obstacle_nodes(self.scene, r, boxes, self.layout)
             ]
             if not met:
                 continue
@@ -220,10 +234,12 @@ class Asker:
             if WHOLE_PAIRS:  # every piece of two robots that met, against every piece of the other
                 robots = {(a, b) for a, _, b, _ in met}
                 met = [
-                    p for p in encoding.pairs(self.scene) if (p[0], p[2]) in robots and p not in self.added
+                    p
+                    for p in encoding.pairs(self.scene, self.layout)
+                    if (p[0], p[2]) in robots and p not in self.added
                 ]
             self.added.update(met)
-            nodes += encoding.separations(self.scene, self.scale, met)
+            nodes += encoding.separations(self.scene, self.scale, met, self.layout)
 
     def _hit(self, raw: Raw) -> dict[int, list[Any]]:
         """Per robot, the obstacles not yet in the formula whose zones its candidate path
@@ -243,7 +259,9 @@ class Asker:
         assert self.form is not None  # `__call__` asks fresh solves without one
         if self.solver is None:
             obstacles = not (self.lazy and LAZY_OBSTACLES)
-            self.job = fleet_job(self.scene, together=not self.lazy, counts=self.counts, obstacles=obstacles)
+            self.job = fleet_job(
+                self.scene, not self.lazy, counts=self.counts, obstacles=obstacles, layout=self.layout
+            )
             t0 = time.perf_counter()
             self.solver = self.form(self.job, self.timeout)
             self.name = self.form.name
@@ -261,7 +279,7 @@ class Asker:
         if bound is not None:
             strict = below == "makespan"
             name = f"mk{'lt' if strict else ''}{self._tag(bound)}"
-            out[name] = encoding.makespan_bound(self.scene, bound, self.scale, strict)
+            out[name] = encoding.makespan_bound(self.scene, bound, self.scale, strict, self.layout)
         if total is not None:
             terms = tuple((1, name) for name in job.problem.lengths)
             op, lt = ("<", "lt") if below == "length" else ("<=", "")
@@ -285,7 +303,7 @@ class Asker:
         return str(value.numerator) if value.denominator == 1 else f"{value.numerator}_{value.denominator}"
 
     def _fresh(self, bound: Num | None, strict: bool = False) -> tuple[str, Raw | None]:
-        job = fleet_job(self.scene, together=True, bound=bound, strict=strict)
+        job = fleet_job(self.scene, together=True, bound=bound, strict=strict, layout=self.layout)
         self.adapter.prepare(job)
         t0 = time.perf_counter()
         answer = self.adapter.check(job, self.timeout)
@@ -294,7 +312,7 @@ class Asker:
         self.rounds += 1
         if answer.status != "sat":
             return answer.status, None
-        return "sat", decoded(self.scene, job.problem, answer.values)
+        return "sat", decoded(self.scene, job.problem, answer.values, self.layout)
 
 
 def solve_fleet(
@@ -331,25 +349,64 @@ def solve_fleet(
         most = max(robot.segments or scene.segments for robot in scene.robots)
         asked = scene._replace(max_length=most * max(scene.space))
     counts = "segments" in options.minimize
-    with closing(Asker(asked, adapter, lazy, options.timeout, counts)) as ask:
-        bound = scene.max_makespan
-        if options.minimize:
-            status, raw, report = _least(scene, ask, options.minimize, bound)
-        else:
-            (status, raw), report = ask(bound), None
+    layouts = _layouts(scene, options)
+    spent = {"compile": 0.0, "solve": 0.0}
+    bound = scene.max_makespan
+    for layout in layouts:
+        with closing(Asker(asked, adapter, lazy, options.timeout, counts, layout)) as ask:
+            if options.minimize:
+                status, raw, report = _least(scene, ask, options.minimize, bound)
+            else:
+                (status, raw), report = ask(bound), None
+        spent["compile"] += ask.compile
+        spent["solve"] += ask.solve
+        if status != "unsat":
+            break
+        if layout != layouts[-1]:
+            say(f"no plan in the {layout} encoding: the {layouts[-1]} one asked")
     if status not in ("sat", "unsat"):
         raise SolverError(f"solver {ask.name} answered {status!r}")
     plans = None
     if raw is not None:
         plans = _checked(scene, ask.name, raw, bound)
+    chosen = [
+        "several robots: full (lazy on request)" if options.strategy == "auto" else "",
+        STAIR_FIRST if layouts == ("stair", "shared") else "",
+    ]
+    reason = STAIR_ONLY if status == "unsat" and layout == "stair" else None
     result = Result(
-        status, ask.name, logic, times={"compile": ask.compile, "solve": ask.solve}, domain=scene.domain,
-        strategy="lazy" if lazy else "full", encoding="shared",
-        chosen="several robots: full (lazy on request)" if options.strategy == "auto" else None,
-        minimize=report, robots=plans, scene=scene,
-        pairs=Pairs(ask.rounds, len(ask.added), _pair_count(scene)) if lazy else None,
+        status, ask.name, logic, times=spent, domain=scene.domain,
+        strategy="lazy" if lazy else "full", encoding=layout, chosen="; ".join(filter(None, chosen)) or None,
+        minimize=report, robots=plans, scene=scene, reason=reason,
+        pairs=Pairs(ask.rounds, len(ask.added), _pair_count(scene, layout)) if lazy else None,
     )  # fmt: skip
     return result.timed(total=timings.since())
+
+
+# `--encoding auto` with robots on a planar scene, no --minimize: the stair encoding first
+# (its plans are plans of N pieces, checked like any), the shared one when it has none
+# (a plan whose pieces do not alternate x and y, or one more slot than N, is not a stair
+# plan): 1.82x faster to a first plan on 5 maps x 8 and 16 agents, 0.56-2.42x per scene
+# (benchmarks/records/fleet-stair.md)
+STAIR_FIRST = "stair first (the shared encoding when it has no plan)"
+STAIR_ONLY = (
+    "no plan of the stair encoding's form (N+1 slots alternating x and y, one of the end ones "
+    "empty): not a proof for every plan of N pieces, which --encoding shared gives"
+)
+
+
+def _layouts(scene: Scene, options: PlanOptions) -> tuple[str, ...]:
+    """The encodings asked in turn (`STAIR_FIRST`); `--encoding stair`: it alone, planar
+    scenes and no --minimize (a least value needs every plan's)."""
+    if options.encoding == "shared" or scene.dim != 2:
+        if options.encoding == "stair":
+            raise OptionError(f"{{}} stair is for planar scenes, not {scene.dim}D ones", "encoding")
+        return ("shared",)
+    if options.minimize:
+        if options.encoding == "stair":
+            raise OptionError("{} stair does not take --minimize with robots (shared does)", "encoding")
+        return ("shared",)
+    return ("stair",) if options.encoding == "stair" else ("stair", "shared")
 
 
 def _every_solver(scene: Scene, options: PlanOptions) -> Result:
@@ -367,12 +424,12 @@ def _refuse(options: PlanOptions, adapter: Adapter | None) -> None:
         )
     if options.smooth:
         raise OptionError("{} is for one robot; a scene with robots does not take it", "smooth")
-    if options.encoding not in ("auto", "shared"):
-        raise OptionError("{} a scene with robots takes the shared encoding", "encoding")
+    if options.encoding not in ("auto", "shared", "stair"):
+        raise OptionError("{} a scene with robots takes the shared or the stair encoding", "encoding")
 
 
-def _pair_count(scene: Scene) -> int:
-    return sum(1 for _ in encoding.pairs(scene))
+def _pair_count(scene: Scene, layout: str = "shared") -> int:
+    return sum(1 for _ in encoding.pairs(scene, layout))
 
 
 def _checked(scene: Scene, name: str, raw: Raw, bound: Num | None) -> tuple[RobotPlan, ...]:

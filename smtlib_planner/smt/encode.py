@@ -213,8 +213,7 @@ def _layout(scene: Scene, encoding: str, scale: int = 1, prefix: str = "") -> tu
     if encoding not in ENCODINGS:
         raise ValueError(f"unknown encoding {encoding!r}")
     if ENCODING[encoding].slots:
-        assert not prefix, "the stair layout names one robot's variables"
-        return _stair_layout(scene, scale)
+        return _stair_layout(scene, scale, prefix)
     pool = VarPool(scene.dim, prefix)
     n = scene.segments
     if not ENCODING[encoding].segment_ends:
@@ -235,17 +234,17 @@ def moving(j: int) -> int:
     return (j + 1) % 2
 
 
-def _stair_layout(scene: Scene, scale: int) -> tuple[Problem, list[Segment]]:
+def _stair_layout(scene: Scene, scale: int, prefix: str = "") -> tuple[Problem, list[Segment]]:
     """The stair encoding's vertices: vertex 0 is (x0, y0), slot j replaces the x name
     (odd j) or the y name (even j) of vertex j-1 by x{j} or y{j}; N+1 slots."""
     if scene.dim != 2:
         raise ValueError(f"the stair encoding is for planar scenes, not {scene.dim}D ones")
-    verts: list[tuple[str, ...]] = [("x0", "y0")]
+    verts: list[tuple[str, ...]] = [(f"{prefix}x0", f"{prefix}y0")]
     for j in range(1, scene.segments + 2):
         x, y = verts[-1]
-        verts.append((f"x{j}", y) if j % 2 else (x, f"y{j}"))
-    names = [ORIGIN, "x0", "y0"] + [v[moving(j)] for j, v in enumerate(verts) if j]
-    lengths = [f"len{j}" for j in range(1, len(verts))] if scene.max_length is not None else []
+        verts.append((f"{prefix}x{j}", y) if j % 2 else (x, f"{prefix}y{j}"))
+    names = [ORIGIN, f"{prefix}x0", f"{prefix}y0"] + [v[moving(j)] for j, v in enumerate(verts) if j]
+    lengths = [f"{prefix}len{j}" for j in range(1, len(verts))] if scene.max_length is not None else []
     sort: Sort = "Int" if scene.domain == "int" else "Real"
     problem = Problem(sort, ORIGIN, names + lengths, verts, lengths, scale)
     return problem, list(itertools.pairwise(verts))

@@ -66,9 +66,20 @@ def robot_scene(scene: Scene, robot: Robot) -> Scene:
     )
 
 
-def motions(scene: Scene) -> tuple[Motion, ...]:
-    """Every robot's variable names, as `encode_fleet` declares them."""
+def motions(scene: Scene, encoding: str = "shared") -> tuple[Motion, ...]:
+    """Every robot's variable names, as `encode_fleet` declares them (`stair`: N+1 slots
+    that alternate x and y, each naming the coordinate it moves along anew)."""
     dim = scene.dim
+    if encoding == "stair":
+        out = []
+        for r, robot in enumerate(scene.robots):
+            n = robot.segments or scene.segments
+            verts = [(f"r{r}x0", f"r{r}y0")]
+            for j in range(1, n + 2):
+                x, y = verts[-1]
+                verts.append((f"r{r}x{j}", y) if j % 2 else (x, f"r{r}y{j}"))
+            out.append(Motion(tuple(verts), tuple(f"r{r}{TIME}{i}" for i in range(n + 2))))
+        return tuple(out)
     return tuple(
         Motion(
             tuple(tuple(f"r{r}{AXES[a]}{i}" for a in range(dim)) for i in range(n + 1)),
@@ -113,9 +124,9 @@ def separation(
     return disj(parts)
 
 
-def pairs(scene: Scene) -> Iterator[tuple[int, int, int, int]]:
+def pairs(scene: Scene, encoding: str = "shared") -> Iterator[tuple[int, int, int, int]]:
     """Every (a, j, b, k): robots a < b that can meet, their pieces j and k."""
-    moves = motions(scene)
+    moves = motions(scene, encoding)
     for a in range(len(moves)):
         for b in range(a + 1, len(moves)):
             if meets(scene, a, b):
@@ -124,24 +135,26 @@ def pairs(scene: Scene) -> Iterator[tuple[int, int, int, int]]:
                         yield a, j, b, k
 
 
-def obstacle_nodes(scene: Scene, r: int, boxes: Sequence[Box]) -> list[Node]:
+def obstacle_nodes(scene: Scene, r: int, boxes: Sequence[Box], encoding: str = "shared") -> list[Node]:
     """Formula (5) of robot r for `boxes` alone, on its variables (`encode_fleet` without
     `obstacles`)."""
-    own = EncodeOptions("shared", turns=False, scale=scale_of(scene))
+    own = EncodeOptions(encoding, turns=False, scale=scale_of(scene))
     return zone_assertions(robot_scene(scene, scene.robots[r]), boxes, own, prefix=f"r{r}")
 
 
-def separations(scene: Scene, scale: int, chosen: Iterable[tuple[int, int, int, int]]) -> list[Node]:
+def separations(
+    scene: Scene, scale: int, chosen: Iterable[tuple[int, int, int, int]], encoding: str = "shared"
+) -> list[Node]:
     """The separation of each chosen (a, j, b, k) (the hold with itself is constants)."""
-    moves = motions(scene)
+    moves = motions(scene, encoding)
     return [separation(scene, moves, ORIGIN, scale, a, j, b, k) for a, j, b, k in chosen]
 
 
-def _robot_problem(scene: Scene, r: int, scale: int, obstacles: bool) -> Problem:
+def _robot_problem(scene: Scene, r: int, scale: int, obstacles: bool, encoding: str = "shared") -> Problem:
     """Robot r's path alone on its variables (`encode` with the prefix ``r{r}``): formulas
     (1)-(6) of its own scene, without (2b), its obstacles only with `obstacles`."""
     alone = robot_scene(scene, scene.robots[r])
-    own = EncodeOptions("shared", turns=False, scale=scale)
+    own = EncodeOptions(encoding, turns=False, scale=scale)
     return encode(alone if obstacles else alone._replace(obstacles=()), own, prefix=f"r{r}")
 
 
@@ -153,14 +166,19 @@ def own_nodes(scene: Scene, r: int) -> list[Node]:
     return [node for _, node in one.assertions] + _times(motions(scene)[r])
 
 
-def arrival_bound(scene: Scene, r: int, bound: Num, scale: int, strict: bool = False) -> Node:
+def arrival_bound(
+    scene: Scene, r: int, bound: Num, scale: int, strict: bool = False, encoding: str = "shared"
+) -> Node:
     """Robot r at its goal by time `bound` (in the scene's units); `strict`: before it."""
-    return diff("<" if strict else "<=", motions(scene)[r].times[-1], ORIGIN, exact(Fraction(bound) * scale))
+    last = motions(scene, encoding)[r].times[-1]
+    return diff("<" if strict else "<=", last, ORIGIN, exact(Fraction(bound) * scale))
 
 
-def makespan_bound(scene: Scene, bound: Num, scale: int, strict: bool = False) -> Node:
+def makespan_bound(
+    scene: Scene, bound: Num, scale: int, strict: bool = False, encoding: str = "shared"
+) -> Node:
     """Every robot at its goal by time `bound` (in the scene's units); `strict`: before it."""
-    return conj(arrival_bound(scene, r, bound, scale, strict) for r in range(len(scene.robots)))
+    return conj(arrival_bound(scene, r, bound, scale, strict, encoding) for r in range(len(scene.robots)))
 
 
 def encode_fleet(
@@ -171,36 +189,41 @@ def encode_fleet(
     counts: bool = False,
     obstacles: bool = True,
     strict: bool = False,
+    encoding: str = "shared",
 ) -> Problem:
     """The formula of a scene with robots (module doc): with `together`, every pair of
     pieces of every two robots kept apart; without, none (`planner.fleet` adds them as
     plans need them); `bound`: the makespan's (default: the scene's `max_makespan`);
     `counts`: a 0/1 variable per segment, 1 when the segment moves or waits (`used`);
     without `obstacles`, none of them (`obstacle_nodes` adds them as plans hit them);
-    `strict`: every robot at its goal before `bound`, not by it."""
+    `strict`: every robot at its goal before `bound`, not by it; `encoding` "stair" (planar
+    scenes): each robot's path as `encode`'s stair slots, and its first or last slot empty
+    in time as well as in space (`_stair_ends`), so that it is a plan of at most N pieces."""
     k = scale_of(scene)
     bound = scene.max_makespan if bound is None else bound
-    moves = motions(scene)
+    moves = motions(scene, encoding)
     variables = [ORIGIN]
     vertices: list[tuple[str, ...]] = []
     lengths: list[str] = []
     assertions: list[tuple[str, Node]] = []
     for r in range(len(scene.robots)):
-        one = _robot_problem(scene, r, k, obstacles)
+        one = _robot_problem(scene, r, k, obstacles, encoding)
         variables += one.variables[1:] + list(moves[r].times)
         vertices += [(*v, t) for v, t in zip(one.vertices, moves[r].times, strict=True)]
         lengths += one.lengths
         assertions += one.assertions
         assertions += (("t", node) for node in _times(moves[r]))
+        if encoding == "stair":
+            assertions.append(("t", _stair_ends(moves[r])))
         if PADDING_LAST:
             assertions += (("s", node) for node in _padding_last(moves[r]))
         if counts:
             variables += used(moves[r], r)
             assertions += (("u", node) for node in _counted(moves[r], r, k))
     if together:
-        assertions += (("7", node) for node in separations(scene, k, pairs(scene)))
+        assertions += (("7", node) for node in separations(scene, k, pairs(scene, encoding), encoding))
     if bound is not None:
-        assertions.append(("8", makespan_bound(scene, bound, k, strict)))
+        assertions.append(("8", makespan_bound(scene, bound, k, strict, encoding)))
     problem = Problem("Int" if scene.domain == "int" else "Real", ORIGIN, variables, vertices, lengths, k)
     problem.assertions = [(label, node) for label, node in assertions if node != TRUE]
     return problem
@@ -237,9 +260,25 @@ def _times(move: Motion) -> list[Node]:
     for i in range(1, len(move.times)):
         t0, t1 = move.times[i - 1], move.times[i]
         for x0, x1 in zip(move.vertices[i - 1], move.vertices[i], strict=True):
+            if x0 == x1:  # a stair slot keeps this coordinate's name: only time goes on
+                out.append(diff(">=", t1, t0, 0))
+                continue
             out.append(lin(">=", ((1, t1), (-1, t0), (-1, x1), (1, x0)), 0))
             out.append(lin(">=", ((1, t1), (-1, t0), (1, x1), (-1, x0)), 0))
     return out
+
+
+def _stair_ends(move: Motion) -> Node:
+    """The stair slots' first or last is empty, and instant: N+1 slots, N pieces (the
+    encoding's own "slot 1 or slot N+1 is empty" says it of the path only; a wait there
+    would be a piece more)."""
+
+    def empty(j: int) -> Node:
+        a, b = move.vertices[j - 1], move.vertices[j]
+        still = [diff("=", x, y, 0) for x, y in zip(a, b, strict=True) if x != y]
+        return conj([*still, diff("=", move.times[j], move.times[j - 1], 0)])
+
+    return disj([empty(1), empty(len(move.vertices) - 1)])
 
 
 def _padding_last(move: Motion) -> list[Node]:
