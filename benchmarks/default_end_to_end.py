@@ -3,8 +3,11 @@ runs planc: one `planc --solve` process per problem, wall clock, start-up includ
 best of ROUNDS runs taken in turn (default, full, lazy, default, ...), every status
 checked to agree.
 
-    python benchmarks/default_end_to_end.py measure MAPS_FOLDER [--maps-only] [VARIANT=JSON ...] > OUT.tsv
-    python benchmarks/default_end_to_end.py table OUT.tsv [HELD_OUT_MAPS] > OUT.md
+    python benchmarks/default_end_to_end.py measure MAPS_FOLDER [--maps-only] [--rounds R]
+        [VARIANT=JSON ...] > OUT.tsv
+    python benchmarks/default_end_to_end.py table OUT.tsv [HELD_OUT_MAPS] [--rounds R] > OUT.md
+
+(`--rounds`: ROUNDS, 2 unless given; give `table` the same, for its header.)
 
 The problems: per Moving AI map of the folder (its `.map` and `-random-1.scen`), the two of
 40 evenly spaced problems with the most segments k (by the grid planner), at k (sat) and
@@ -162,6 +165,11 @@ def table(path: str, held_out: set[str] | None) -> None:
 
 
 def main() -> None:
+    global ROUNDS
+    if "--rounds" in sys.argv:
+        at = sys.argv.index("--rounds")
+        ROUNDS = int(sys.argv[at + 1])
+        del sys.argv[at : at + 2]
     if len(sys.argv) >= 3 and sys.argv[1] == "measure":
         variants = {}
         for item in (a for a in sys.argv[3:] if a != "--maps-only"):

@@ -1,8 +1,12 @@
 """The five kinds of OMPL.app's rigid-body problems (`smtlib_planner.experiments.kinds`: a rod
 in a cage, a table through a door, a long box round a corner, cubicles' narrow gaps, a
-Z_UP COLLADA cone through a slot), per rotation set, beside OMPL's RRTConnect, in one run.
+Z_UP COLLADA cone through a slot) and the bundled building (`kinds.building`: its
+`docs/imports.md` example with a beam 1.6 long), per rotation set, beside OMPL's
+RRTConnect, in one run.
 
-    python benchmarks/kinds.py [SEEDS [BUDGET [SAMPLES]]] > benchmarks/records/kinds.md
+    python benchmarks/kinds.py [SEEDS [BUDGET [SAMPLES [KINDS]]]] > benchmarks/records/kinds.md
+
+(KINDS: some of them, comma-separated; default all five and the building.)
 
 Per kind and rotation set (none, yaw:4, cube, auto; `none` is the translating import):
 
@@ -35,6 +39,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+from _common import ROOT
 
 from smtlib_planner.experiments import kinds, se3
 from smtlib_planner.scene.load import read_scene
@@ -84,8 +89,9 @@ def main() -> None:
     seeds = int(sys.argv[1]) if len(sys.argv) > 1 else 3
     budget = float(sys.argv[2]) if len(sys.argv) > 2 else 30.0
     samples = int(sys.argv[3]) if len(sys.argv) > 3 else 2000
+    names = sys.argv[4].split(",") if len(sys.argv) > 4 else [*kinds.KINDS, "building"]
     print("# The five kinds of OMPL.app's rigid-body problems: planc per rotation set, RRTConnect\n")
-    command = f"python benchmarks/kinds.py {seeds} {budget:g} {samples}"
+    command = f"python benchmarks/kinds.py {' '.join(sys.argv[1:])}"
     print(f"`{command}`; the module doc says what each column is.\n")
     head = ["kind", "set", "import s", "exit", "boxes", "cut rounds", "N", "solve s", "answer", "set taken"]
     head += ["FCL check", "looseness", "missed"]
@@ -93,15 +99,15 @@ def main() -> None:
     print("|---|---|---:|---:|---:|---|---:|---:|---|---|---|---:|---:|")
     words, peers = [], []
     rng = np.random.default_rng(0)
-    for name in kinds.KINDS:
+    for name in names:
         with tempfile.TemporaryDirectory() as tmp:
-            kind = kinds.build(name, Path(tmp))
+            kind = kinds.building(ROOT) if name == "building" else kinds.build(name, Path(tmp))
             checker = se3.Checker(kind.world, kind.body)
             step = se3.FINE * kind.diagonal
             for rotation_set in SETS:
                 out = Path(tmp) / f"{rotation_set.replace(':', '')}.yaml"
                 flags = [] if rotation_set == "none" else ["--rotations", rotation_set, "--up", kind.up]
-                code, imported, _, err = run("import", str(kind.cfg), *flags, "-o", str(out))
+                code, imported, _, err = run("import", *kind.import_args(), *flags, "-o", str(out))
                 words.append(f"- {name}, {rotation_set}: {said(err)}")
                 cells = [name, rotation_set, f"{imported:.1f}", str(code)]
                 if code != 0:
@@ -134,7 +140,7 @@ def main() -> None:
     head = ["kind", "RRTConnect motions", "paths / runs", "seconds to a path (each)"]
     print("\n| " + " | ".join([*head, "paths meeting the world at 0.05%"]) + " |")
     print("|---|---|---:|---|---:|")
-    for name in kinds.KINDS:
+    for name in names:
         for share in (se3.RESOLUTION, 0.01):
             runs = [a for n, s, a in peers if n == name and s == share]
             found = [a for a in runs if a.found]

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from helpers import planc
+from helpers import ROOT, planc
 
 from smtlib_planner.experiments import kinds
 
@@ -21,13 +21,15 @@ pytest.importorskip("fcl")
 
 # the set auto must take: no set before it has a plan (an upright rod and a table turned
 # about the vertical stay too wide; a long box cannot end along y without turning)
-WANT = {"cage": "cube", "door": "cube", "corner": "yaw:4", "cubicles": "none", "z-up": "none"}
+WANT = {
+    "cage": "cube", "door": "cube", "corner": "yaw:4", "cubicles": "none", "z-up": "none", "building": "none",
+}  # fmt: skip
 
 
 def imported(kind: kinds.Kind, folder: Path, *flags: str) -> tuple[dict, str]:
     out = folder / "scene.yaml"
     rotations = ["--rotations", "auto", "--up", kind.up] if kind.name != "z-up" else []
-    done = planc("import", str(kind.cfg), *rotations, *flags, "-o", str(out))
+    done = planc("import", *kind.import_args(), *rotations, *flags, "-o", str(out))
     assert done.returncode == 0, done.stderr
     solved = planc("--solve", str(out), "--format", "json")
     assert solved.returncode == 0, solved.stdout + solved.stderr
@@ -38,9 +40,10 @@ def turns_of(kind: kinds.Kind, result: dict) -> list:
     return result.get("rotations") or [list(kind.start_q)] * (len(result["path_world"]) - 1)
 
 
-@pytest.mark.parametrize("name", kinds.KINDS)
+@pytest.mark.parametrize("name", [*kinds.KINDS, "building"])
 def test_each_kind_is_planned_and_the_plan_is_free_for_the_robot_mesh(tmp_path: Path, name: str) -> None:
-    kind = kinds.build(name, tmp_path)
+    """... and the bundled building, imported as a mesh with a beam for a robot."""
+    kind = kinds.building(ROOT) if name == "building" else kinds.build(name, tmp_path)
     result, said = imported(kind, tmp_path)
     assert result["status"] == "sat"
     assert result.get("rotation_set", "none") == WANT[name], said

@@ -198,7 +198,7 @@ def test_fcl_finds_the_imported_plan_free_and_a_plan_that_keeps_its_pose_blocked
     start_q = [math.cos(QUARTER / 2), 0, 0, math.sin(QUARTER / 2)]
     checker = se3.Checker(mesh.read_world(str(tmp_path / "slot.stl")).triangles, body(tmp_path))
     assert (
-        se3.plan_is_free(checker, result["path_world"], result["rotations"], start_q, start_q, 0.01) is None
+        se3.plan_is_free(checker, result["path_world"], result["rotations"], start_q, start_q, 0.005) is None
     )
     ends = [result["path_world"][0], result["path_world"][-1]]
     blocked = se3.plan_is_free(checker, ends, [start_q], start_q, start_q, 0.01)

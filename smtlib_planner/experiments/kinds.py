@@ -16,6 +16,9 @@ cylinders, each with a `.cfg` as OMPL.app reads one):
   robot a cone whose vertex list and triangle corners have means 0.45 apart; it passes a
   slot with 0.1 to spare either side, so a reference point off by more is a collision.
 
+`building(root)` is the bundled building of the repository at `root`, imported as a mesh
+with a beam for a robot (the benchmarks' problem on a bundled mesh).
+
 `build(kind, folder)` writes the meshes and `problem.cfg` and returns a `Kind`: the `.cfg`,
 and for an independent check the robot's body (its triangles about its vertex mean, in the
 frame OMPL.app reads the file in, worked out here from the vertices as written, not by
@@ -76,10 +79,15 @@ class Kind(NamedTuple):
     up: str  # the axis yaw turns about
     start: tuple[float, float, float]
     goal: tuple[float, float, float]
+    flags: tuple[str, ...] = ()  # the import's flags besides the file (a mesh's: its start, goal, robot)
 
     @property
     def diagonal(self) -> float:
         return math.dist(self.low, self.high)
+
+    def import_args(self) -> list[str]:
+        """`planc import`'s arguments for this problem (the rotation set's flags not included)."""
+        return [str(self.cfg), *self.flags]
 
 
 def _slab(lo: tuple[float, ...], hi: tuple[float, ...]) -> Any:
@@ -194,6 +202,25 @@ def _z_up() -> tuple[list[Any], Any, dict[str, Any]]:
     return parts, robot, where
 
 
+def building(root: Path) -> Kind:
+    """The bundled three-storey building (`scenes/meshes/3storybuilding.glb`, Y up) with
+    the start, goal and bounds of `docs/imports.md`'s example, the robot a beam 1.6 x 0.4
+    x 0.4 (`--robot-size`, along x) instead of its cube."""
+    path = root / "scenes" / "meshes" / "3storybuilding.glb"
+    start, goal, size = (-12.0, 10.5, 20.0), (-12.0, 1.5, 60.0), (1.6, 0.4, 0.4)
+    low, high = (-30.0, -1.0, -5.0), (40.0, 12.0, 70.0)
+
+    def listed(values: tuple[float, ...]) -> str:
+        return ",".join(map(str, values))
+
+    flags = ["--resolution", "1.1", f"--start={listed(start)}", f"--goal={listed(goal)}"]
+    flags += ["--robot-size", listed(size), f"--bounds={listed((*low, *high))}"]
+    beam = _trimesh().creation.box(extents=size)
+    body = _read_mesh(beam)
+    q = (1.0, 0.0, 0.0, 0.0)
+    return Kind("building", path, _read(path, False), body, q, q, low, high, "y", start, goal, tuple(flags))
+
+
 BUILDERS = {"cage": _cage, "door": _door, "corner": _corner, "cubicles": _cubicles, "z-up": _z_up}
 
 
@@ -210,6 +237,13 @@ def _z_up_text(mesh: Any) -> str:
         quiet.setLevel(level)
     assert "<up_axis>Y_UP</up_axis>" in text, "trimesh's COLLADA writer changed"
     return text.replace("<up_axis>Y_UP</up_axis>", "<up_axis>Z_UP</up_axis>")
+
+
+def _read_mesh(loaded: Any) -> Any:
+    import numpy as np
+
+    vertices = np.asarray(loaded.vertices, dtype=float)
+    return (vertices - vertices.mean(axis=0))[np.asarray(loaded.faces)]
 
 
 def _read(path: Path, z_up: bool, about_mean: bool = False) -> Any:
