@@ -22,6 +22,7 @@ from helpers import SOLVER_CMDS, planc, run_solver
 
 import smtlib_planner as api
 from smtlib_planner.errors import PlancError, SceneError
+from smtlib_planner.planner.path import length
 from smtlib_planner.planner.turning import tidied, turning_violations
 from smtlib_planner.scene.load import load_scene
 
@@ -119,7 +120,11 @@ def fewest(scene) -> int | None:
     return None
 
 
-def random_scene(rng: random.Random) -> str:
+def random_scene(
+    rng: random.Random, most: int = 4, segments: tuple[int, int] = (1, 5), across: bool = False
+) -> str:
+    """A random int scene of 1-3 poses (`most` boxes at most in pose 0, N in `segments`;
+    `across`: the start on the left side, the goal on the right)."""
     w, h = rng.randint(3, 6), rng.randint(3, 6)
     count = rng.randint(1, 3)
 
@@ -133,11 +138,11 @@ def random_scene(rng: random.Random) -> str:
 
     lines = [
         f"space: [{w}, {h}]",
-        f"start: [{rng.randint(0, w)}, {rng.randint(0, h)}]",
-        f"goal: [{rng.randint(0, w)}, {rng.randint(0, h)}]",
+        f"start: [{0 if across else rng.randint(0, w)}, {rng.randint(0, h)}]",
+        f"goal: [{w if across else rng.randint(0, w)}, {rng.randint(0, h)}]",
         f"clearance: {rng.choice([0, 0, 1])}",
-        f"segments: {rng.randint(1, 5)}",
-        f"obstacles: {boxes(rng.randint(1, 4))}",
+        f"segments: {rng.randint(*segments)}",
+        f"obstacles: {boxes(rng.randint(1, most))}",
         "poses:",
         "  - {}",
     ]
@@ -279,10 +284,98 @@ def test_the_scene_round_trips_and_bad_fields_are_located() -> None:
         load_scene("space: [2, 2]\nstart: [0, 0]\ngoal: [2, 2]\nsegments: 2\ngoal_pose: 0\n", "g.yaml")
 
 
+def shortest(scene) -> Fraction | None:
+    """The least length of a plan within the int `scene`'s N segments, or None: `fewest`'s
+    moves (a straight run along an axis in one pose, after a turn the list allows), layer by
+    layer up to N, each state (point, pose) keeping its least length so far.  A shortest
+    path's corners lie on the scene's integer coordinates, so integer points suffice."""
+    d = scene.clearance
+    count = len(scene.poses)
+    pose_zones = [zones_of(scene.obstacles if p == 0 else scene.poses[p].obstacles, d) for p in range(count)]
+    turn_zones = {}
+    for turn in scene.turns:
+        a, b = turn.between
+        turn_zones[(a, b)] = turn_zones[(b, a)] = zones_of(turn.obstacles, d)
+
+    def turnable(a: int, b: int, p: tuple) -> bool:
+        return a == b or ((a, b) in turn_zones and not inside(p, turn_zones[(a, b)]))
+
+    def done(p: tuple, a: int) -> bool:
+        g = scene.goal_pose
+        return p == tuple(scene.goal) and (g is None or (turnable(a, g, p) and not inside(p, pose_zones[g])))
+
+    start = tuple(scene.start)
+    if inside(start, pose_zones[0]):
+        return None
+    layer = {(start, 0): Fraction(0)}
+    best = min((v for (p, a), v in layer.items() if done(p, a)), default=None)
+    for _ in range(scene.segments):
+        nxt: dict = {}
+        for (p, a), so_far in layer.items():
+            for b in range(count):
+                if not turnable(a, b, p) or inside(p, pose_zones[b]):
+                    continue
+                for axis, sign in itertools.product(range(len(p)), (1, -1)):
+                    q = list(p)
+                    while True:
+                        half = list(q)
+                        half[axis] += Fraction(sign, 2)
+                        q[axis] += sign
+                        if not 0 <= q[axis] <= scene.space[axis]:
+                            break
+                        if inside(tuple(half), pose_zones[b]) or inside(tuple(q), pose_zones[b]):
+                            break
+                        key, value = (tuple(q), b), so_far + abs(q[axis] - p[axis])
+                        if value < nxt.get(key, value + 1):
+                            nxt[key] = value
+                if so_far < nxt.get((p, b), so_far + 1):
+                    nxt[(p, b)] = so_far  # a turn in place (a segment of length 0)
+        layer = nxt
+        found = [v for (p, a), v in layer.items() if done(p, a)]
+        if found:
+            best = min([*found, *([] if best is None else [best])])
+    return best
+
+
+def walled(text: str) -> str:
+    """`text` with a wall x = w / 2 from the floor to two below the top (clearance 1), the
+    start and the goal on the floor either side of it: a shortest plan goes round it."""
+    w, h = (int(v) for v in re.search(r"space: \[(\d+), (\d+)\]", text).groups())
+    text = re.sub(r"start: \[\d+, \d+\]", "start: [0, 0]", text)
+    text = re.sub(r"goal: \[\d+, \d+\]", f"goal: [{w}, 0]", text)
+    text = re.sub(r"clearance: \d+", "clearance: 1", text)  # at 0 a wall of no width stops nothing
+    return text.replace("\nobstacles: [", f"\nobstacles: [[[{w // 2}, 0], [{w // 2}, {h - 2}]], ", 1)
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_the_least_length_of_a_turning_plan_agrees_with_the_exact_search(seed: int) -> None:
+    """`--minimize length` (and `segments` then `length`) for a robot that turns: the least
+    is the search's, proved by an unsat just below it, and the plan keeps to it."""
+    rng = random.Random(100 + seed)
+    seen = detours = 0
+    for case in range(25):
+        text = walled(random_scene(rng, most=6, segments=(3, 7), across=True))
+        scene = load_scene(text, f"random-{seed}-{case}.yaml")
+        least = shortest(scene)
+        strategy = ("full", "lazy")[case % 2]
+        result = api.plan(scene, solver="yices", minimize="length", strategy=strategy)
+        if least is None:
+            assert result.status == "unsat", text
+            continue
+        seen += 1
+        detours += least > sum(abs(a - b) for a, b in zip(scene.start, scene.goal, strict=True))
+        assert result.status == "sat", text
+        assert result.minimize.length.value == least and length(result.path) == least, (text, least)
+        assert turning_violations(scene, (result.path, list(result.poses))) == []
+        if least > 0:
+            proofs = (f"unsat with length at most {least - 1}", "equals the L1 distance from start to goal")
+            assert result.minimize.length.proof in proofs
+    assert seen >= 5 and detours >= 1  # plans longer than the L1 distance among them
+
+
 def test_what_a_turning_robot_does_not_take_yet_is_said() -> None:
     scene = load_scene(gate(4), "gate.yaml")
     asked = (
-        ({"minimize": "length"}, "minimize"),
         ({"smooth": True}, "smooth"),
         ({"explain": True}, "explain"),
     )

@@ -5,7 +5,8 @@
 2. The strategy: `full` asks the formula of `smt.turning` (every pose's obstacles, every
    turn) at the scene's N; `lazy` (`auto` from `LAZY_FROM` boxes) starts without
    obstacles and adds the boxes each candidate plan meets (`_solve_lazy`).  `--minimize
-   segments` bisects below the first plan's count; `--solver all` compares every solver.
+   segments|length` bisects below the first plan's count or length (`_minimized`);
+   `--solver all` compares every solver.
 3. The plan (waypoints and a pose per segment) is tidied (segments of length 0 that turn
    nowhere dropped, runs in one pose and direction joined) and checked by
    `turning_violations`, which shares nothing with the encoder: each segment against its
@@ -234,8 +235,6 @@ def _refuse(options: PlanOptions, adapter: Adapter | None) -> None:
         raise OptionError(
             f"{{}} {adapter.name} plans translations only; a robot that turns takes an SMT solver", "solver"
         )
-    if options.minimize not in ((), ("segments",)):
-        raise OptionError("{} segments is what a robot that turns takes (poses:), for now", "minimize")
     if adapter is None and options.minimize:
         raise OptionError("{} takes one solver", "minimize")
     for flag, given in (("explain", options.explain), ("smooth", options.smooth)):
@@ -256,7 +255,7 @@ def solve_turning(
     if adapter is None:
         return _every_solver(scene, options).timed(total=timings.since())
     if options.minimize:
-        return _fewest(scene, options, adapter).timed(total=timings.since())
+        return _minimized(scene, options, adapter).timed(total=timings.since())
     logic = declared_logic(scene)
     reason = presolve(scene) if options.presolve else None
     if reason is not None:
@@ -301,21 +300,28 @@ def _every_solver(scene: Scene, options: PlanOptions) -> Result:
     return every_smt_solver(lambda adapter: solve_turning(scene, options, adapter))
 
 
-def _fewest(scene: Scene, options: PlanOptions, adapter: Adapter) -> Result:
-    """`--minimize segments`: a plan at the scene's N, then the fewest segments below its
-    count by bisection (`optimize.fewest_segments`), each question a fresh solve; the least
-    is proved by an unsat just below it."""
-    from .optimize import fewest_segments as least
+def _minimized(scene: Scene, options: PlanOptions, adapter: Adapter) -> Result:
+    """`--minimize segments|length` (or both, in order): a plan at the scene's N, then
+    `optimize.minimize`'s bisections, each question a fresh solve of this planner (full or
+    lazy, every plan checked); each least value is proved by an unsat just below it.  The
+    length is the path's (a turn in place adds none), its least a multiple of one over the
+    scene's denominator (every pose's and turn's numbers count in it), as for one robot."""
+    from .optimize import minimize
     from .reports import Minimized
 
     once = options._replace(minimize=())
     t0 = time.perf_counter()
-    first = solve_turning(scene, once, adapter)
-    if first.status != "sat":
-        return first
-    best, goal = least(scene, first, lambda asked: solve_turning(asked, once, adapter))
-    goal = goal._replace(solves=goal.solves + 1)
-    return best._replace(minimize=Minimized((("segments", goal),), time.perf_counter() - t0, "fresh"))
+
+    def decide(asked: Scene) -> Result:
+        return solve_turning(asked, once, adapter)
+
+    best = minimize(scene, list(options.minimize), decide, hints=False)
+    if best.minimize is None:
+        return best
+    goals = list(best.minimize.goals)
+    first, goal = goals[0]
+    goals[0] = (first, goal._replace(solves=goal.solves + 1))  # the first plan's solve too
+    return best._replace(minimize=Minimized(tuple(goals), time.perf_counter() - t0, "fresh"))
 
 
 # `auto` takes the lazy strategy from this many boxes in all (every pose's and turn's), where
