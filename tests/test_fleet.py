@@ -364,6 +364,23 @@ def test_a_dodge_along_one_axis_is_no_stair_plan_and_the_shared_encoding_finds_i
     assert below.status == "unsat" and below.encoding == "shared"
 
 
+def test_a_stair_question_left_unknown_goes_to_the_shared_encoding(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A timeout of the stair encoding's question (unknown) is no answer: the shared one
+    is asked, and answers."""
+    from smtlib_planner.planner import fleet as planner
+
+    asked = []
+
+    class Timid(planner.Asker):
+        def __call__(self, bound, *args, **kwargs):
+            asked.append(self.layout)
+            return ("unknown", None) if self.layout == "stair" else super().__call__(bound, *args, **kwargs)
+
+    monkeypatch.setattr(planner, "Asker", Timid)
+    result = api.plan(load_scene(SWAP.format(name="bay", right=4), "<bay>"))
+    assert asked == ["stair", "shared"] and result.status == "sat" and result.encoding == "shared"
+
+
 @examples(30)
 @given(st.integers(0, 10**6), st.sampled_from(["full", "lazy"]))
 def test_stair_plans_are_plans_of_n_pieces_and_auto_agrees_with_the_search(seed: int, strategy: str) -> None:

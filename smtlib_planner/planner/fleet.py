@@ -360,7 +360,7 @@ def solve_fleet(
                 (status, raw), report = ask(bound), None
         spent["compile"] += ask.compile
         spent["solve"] += ask.solve
-        if status != "unsat":
+        if status == "sat":  # unsat, or unknown (a timeout): the next encoding answers
             break
         if layout != layouts[-1]:
             say(f"no plan in the {layout} encoding: the {layouts[-1]} one asked")
