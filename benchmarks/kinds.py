@@ -85,6 +85,32 @@ def rounds_of(text: str) -> str:
     return "halved" if halved else "0"
 
 
+def one_set(kind: kinds.Kind, rotation_set: str, tmp: Path, checker: se3.Checker, samples: int, rng):
+    """The table's row for `kind` imported with `rotation_set` and planned, and what the
+    import said (module doc)."""
+    out = tmp / f"{rotation_set.replace(':', '')}.yaml"
+    flags = [] if rotation_set == "none" else ["--rotations", rotation_set, "--up", kind.up]
+    code, imported, _, err = run("import", *kind.import_args(), *flags, "-o", str(out))
+    cells = [kind.name, rotation_set, f"{imported:.1f}", str(code)]
+    if code != 0:
+        return cells + ["-"] * 9, said(err)
+    scene = read_scene(str(out))
+    parts = [*scene.poses, *scene.turns]
+    boxes = sum(len(p.obstacles) for p in parts) if parts else len(scene.obstacles)
+    _, solved, stdout, _ = run("--solve", str(out), "--format", "json")
+    result = json.loads(stdout)
+    check = "-"
+    if result["status"] == "sat":
+        path = result["path_world"]
+        turns = result.get("rotations") or [list(kind.start_q)] * (len(path) - 1)
+        at = se3.plan_is_free(checker, path, turns, kind.start_q, kind.goal_q, se3.FINE * kind.diagonal)
+        check = "free" if at is None else f"COLLIDES: {at}"
+    loose, missed = cover_against_fcl(kind, scene, checker, samples, rng)
+    cells += [f"{boxes:,}", rounds_of(err), str(scene.segments), f"{solved:.2f}", result["status"]]
+    cells += [scene.rotation_set or "none", check, f"{loose:.1%}", str(missed)]
+    return cells, said(err)
+
+
 def main() -> None:
     seeds = int(sys.argv[1]) if len(sys.argv) > 1 else 3
     budget = float(sys.argv[2]) if len(sys.argv) > 2 else 30.0
@@ -103,36 +129,15 @@ def main() -> None:
         with tempfile.TemporaryDirectory() as tmp:
             kind = kinds.building(ROOT) if name == "building" else kinds.build(name, Path(tmp))
             checker = se3.Checker(kind.world, kind.body)
-            step = se3.FINE * kind.diagonal
             for rotation_set in SETS:
-                out = Path(tmp) / f"{rotation_set.replace(':', '')}.yaml"
-                flags = [] if rotation_set == "none" else ["--rotations", rotation_set, "--up", kind.up]
-                code, imported, _, err = run("import", *kind.import_args(), *flags, "-o", str(out))
-                words.append(f"- {name}, {rotation_set}: {said(err)}")
-                cells = [name, rotation_set, f"{imported:.1f}", str(code)]
-                if code != 0:
-                    print("| " + " | ".join(cells + ["-"] * 9) + " |", flush=True)
-                    continue
-                scene = read_scene(str(out))
-                parts = [*scene.poses, *scene.turns]
-                boxes = sum(len(p.obstacles) for p in parts) if parts else len(scene.obstacles)
-                code, solved, stdout, _ = run("--solve", str(out), "--format", "json")
-                result = json.loads(stdout)
-                check = "-"
-                if result["status"] == "sat":
-                    path = result["path_world"]
-                    turns = result.get("rotations") or [list(kind.start_q)] * (len(path) - 1)
-                    at = se3.plan_is_free(checker, path, turns, kind.start_q, kind.goal_q, step)
-                    check = "free" if at is None else f"COLLIDES: {at}"
-                loose, missed = cover_against_fcl(kind, scene, checker, samples, rng)
-                cells += [f"{boxes:,}", rounds_of(err), str(scene.segments), f"{solved:.2f}"]
-                cells += [result["status"]]
-                cells += [scene.rotation_set or "none", check, f"{loose:.1%}", str(missed)]
+                cells, word = one_set(kind, rotation_set, Path(tmp), checker, samples, rng)
+                words.append(f"- {name}, {rotation_set}: {word}")
                 print("| " + " | ".join(cells) + " |", flush=True)
             bounds = (np.array(kind.low, dtype=float), np.array(kind.high, dtype=float))
             for share in (se3.RESOLUTION, 0.01):
                 for seed in range(1, seeds + 1):
                     ends = (kind.start, kind.start_q), (kind.goal, kind.goal_q)
+                    step = se3.FINE * kind.diagonal
                     answer = se3.rrt_connect(checker, bounds, *ends, budget, seed, share, step)
                     peers.append((name, share, answer))
     print("\nWhat each import said (its last line):\n")

@@ -15,7 +15,9 @@ import itertools
 import json
 import random
 import re
+from collections.abc import Iterator
 from fractions import Fraction
+from typing import Any
 
 import pytest
 from helpers import SOLVER_CMDS, planc, run_solver
@@ -67,8 +69,8 @@ def zones_of(boxes, d) -> list[tuple[tuple, tuple]]:
     return [(tuple(v - d for v in box.lo), tuple(v + d for v in box.hi)) for box in boxes]
 
 
-def fewest(scene) -> int | None:
-    """The fewest segments of a plan in the int `scene`, or None (module doc)."""
+def searched(scene) -> tuple[list, Any]:
+    """Each pose's zones, and whether a turn from pose a to pose b may be made at a point."""
     d = scene.clearance
     count = len(scene.poses)
     pose_zones = [zones_of(scene.obstacles if p == 0 else scene.poses[p].obstacles, d) for p in range(count)]
@@ -80,6 +82,29 @@ def fewest(scene) -> int | None:
     def turnable(a: int, b: int, p: tuple) -> bool:
         return a == b or ((a, b) in turn_zones and not inside(p, turn_zones[(a, b)]))
 
+    return pose_zones, turnable
+
+
+def runs(scene, zone_list: list, p: tuple) -> Iterator[tuple]:
+    """The integer points one straight run from p reaches, clear of `zone_list` (checked
+    at every half unit)."""
+    for axis, sign in itertools.product(range(len(p)), (1, -1)):
+        q = list(p)
+        while True:
+            half = list(q)
+            half[axis] += Fraction(sign, 2)
+            q[axis] += sign
+            if not 0 <= q[axis] <= scene.space[axis]:
+                break
+            if inside(tuple(half), zone_list) or inside(tuple(q), zone_list):
+                break
+            yield tuple(q)
+
+
+def fewest(scene) -> int | None:
+    """The fewest segments of a plan in the int `scene`, or None (module doc)."""
+    count = len(scene.poses)
+    pose_zones, turnable = searched(scene)
     start, goal = tuple(scene.start), tuple(scene.goal)
     if inside(start, pose_zones[0]):
         return None
@@ -99,19 +124,7 @@ def fewest(scene) -> int | None:
             for b in range(count):
                 if not turnable(a, b, p) or inside(p, pose_zones[b]):
                     continue
-                reached = [p]
-                for axis, sign in itertools.product(range(len(p)), (1, -1)):
-                    q = list(p)
-                    while True:
-                        half = list(q)
-                        half[axis] += Fraction(sign, 2)
-                        q[axis] += sign
-                        if not 0 <= q[axis] <= scene.space[axis]:
-                            break
-                        if inside(tuple(half), pose_zones[b]) or inside(tuple(q), pose_zones[b]):
-                            break
-                        reached.append(tuple(q))
-                for q in reached:
+                for q in [p, *runs(scene, pose_zones[b], p)]:
                     if (q, b) not in dist:
                         dist[(q, b)] = cost + 1
                         nxt.append((q, b))
@@ -289,16 +302,8 @@ def shortest(scene) -> Fraction | None:
     moves (a straight run along an axis in one pose, after a turn the list allows), layer by
     layer up to N, each state (point, pose) keeping its least length so far.  A shortest
     path's corners lie on the scene's integer coordinates, so integer points suffice."""
-    d = scene.clearance
     count = len(scene.poses)
-    pose_zones = [zones_of(scene.obstacles if p == 0 else scene.poses[p].obstacles, d) for p in range(count)]
-    turn_zones = {}
-    for turn in scene.turns:
-        a, b = turn.between
-        turn_zones[(a, b)] = turn_zones[(b, a)] = zones_of(turn.obstacles, d)
-
-    def turnable(a: int, b: int, p: tuple) -> bool:
-        return a == b or ((a, b) in turn_zones and not inside(p, turn_zones[(a, b)]))
+    pose_zones, turnable = searched(scene)
 
     def done(p: tuple, a: int) -> bool:
         g = scene.goal_pose
@@ -315,19 +320,10 @@ def shortest(scene) -> Fraction | None:
             for b in range(count):
                 if not turnable(a, b, p) or inside(p, pose_zones[b]):
                     continue
-                for axis, sign in itertools.product(range(len(p)), (1, -1)):
-                    q = list(p)
-                    while True:
-                        half = list(q)
-                        half[axis] += Fraction(sign, 2)
-                        q[axis] += sign
-                        if not 0 <= q[axis] <= scene.space[axis]:
-                            break
-                        if inside(tuple(half), pose_zones[b]) or inside(tuple(q), pose_zones[b]):
-                            break
-                        key, value = (tuple(q), b), so_far + abs(q[axis] - p[axis])
-                        if value < nxt.get(key, value + 1):
-                            nxt[key] = value
+                for q in runs(scene, pose_zones[b], p):
+                    key, value = (q, b), so_far + sum(abs(u - v) for u, v in zip(q, p, strict=True))
+                    if value < nxt.get(key, value + 1):
+                        nxt[key] = value
                 if so_far < nxt.get((p, b), so_far + 1):
                     nxt[(p, b)] = so_far  # a turn in place (a segment of length 0)
         layer = nxt
