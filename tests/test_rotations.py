@@ -106,6 +106,9 @@ def test_a_goal_orientation_outside_the_set_is_exit_2_and_no_file(tmp_path: Path
     done = planc("import", str(cfg), "--resolution", "0.1", "--rotations", "yaw:4", "-o", str(out))
     assert done.returncode == 2 and "not one of the rotation set yaw:4" in done.stderr
     assert not out.exists()
+    done = planc("import", str(cfg), "--resolution", "0.1", "--rotations", "auto", "-o", str(out))
+    assert done.returncode == 2 and "the goal's orientation is in no set auto tries" in done.stderr
+    assert not out.exists()
     bad = planc("import", str(cfg), "--rotations", "yaw:1")
     assert bad.returncode == 2 and "yaw:K takes K from 2 to 64" in bad.stderr
 

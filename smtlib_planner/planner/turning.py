@@ -468,8 +468,14 @@ def turning_scene(
         for name in AUTO:
             if has_orientation(orientations(name, up, start), problem.goal_orientation) is None:
                 words[name] = f"{name}: the goal's orientation is not one of its poses"
-        names = [name for name in AUTO if name not in words] or ["cube"]  # none: cube's error
-        words = {name: word for name, word in words.items() if name not in names}
+        names = [name for name in AUTO if name not in words]
+        if not names:
+            from ..scene.mesh import fail
+
+            sets = ", ".join(AUTO)
+            raise fail(
+                problem.world.source, "goal.theta", f"the goal's orientation is in no set auto tries ({sets})"
+            )
     covers: dict[str, TurningCover] = {}
     closed: set[str] = set()  # the sets whose "no plan" rests on final pieces only
     cut = 0
