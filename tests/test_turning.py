@@ -369,12 +369,47 @@ def test_the_least_length_of_a_turning_plan_agrees_with_the_exact_search(seed: i
     assert seen >= 5 and detours >= 1  # plans longer than the L1 distance among them
 
 
+def only(scene, blocking) -> Any:
+    """The scene with only the boxes `blocking` names (the test's own cut)."""
+    named = {("turn", tuple(b.turn)) if b.turn is not None else ("pose", b.pose): set() for b in blocking}
+    for b in blocking:
+        named[("turn", tuple(b.turn)) if b.turn is not None else ("pose", b.pose)].add(b.index)
+
+    def kept(key: tuple, boxes: tuple) -> tuple:
+        return tuple(box for i, box in enumerate(boxes) if i in named.get(key, set()))
+
+    base = kept(("pose", 0), scene.obstacles)
+    poses = tuple(p._replace(obstacles=base if k == 0 else kept(("pose", k), p.obstacles))
+                  for k, p in enumerate(scene.poses))  # fmt: skip
+    turns = tuple(t._replace(obstacles=kept(("turn", t.between), t.obstacles)) for t in scene.turns)
+    return scene._replace(obstacles=base, poses=poses, turns=turns)
+
+
+@pytest.mark.parametrize("seed", range(2))
+def test_explain_names_boxes_of_poses_and_turns_that_the_exact_search_finds_irreducible(seed: int) -> None:
+    """An unsat turning scene's `blocking`: with only those boxes the exact search finds no
+    plan within N, and without any one of them it finds one."""
+    rng = random.Random(200 + seed)
+    explained = 0
+    for case in range(40):
+        scene = load_scene(random_scene(rng), f"random-{seed}-{case}.yaml")
+        least = fewest(scene)
+        if least is not None and least <= scene.segments:
+            continue
+        result = api.plan(scene, solver="yices", explain=True, strategy=("full", "lazy")[case % 2])
+        assert result.status == "unsat" and result.explain is not None and result.blocking is not None
+        explained += bool(result.blocking)  # none: N (or the turns) alone leave no plan
+        within = fewest(only(scene, result.blocking))
+        assert within is None or within > scene.segments
+        for b in result.blocking:
+            fewer = fewest(only(scene, [o for o in result.blocking if o != b]))
+            assert fewer is not None and fewer <= scene.segments, b
+    assert explained >= 3
+
+
 def test_what_a_turning_robot_does_not_take_yet_is_said() -> None:
     scene = load_scene(gate(4), "gate.yaml")
-    asked = (
-        ({"smooth": True}, "smooth"),
-        ({"explain": True}, "explain"),
-    )
+    asked = (({"smooth": True}, "smooth"),)
     for kwargs, word in asked:
         with pytest.raises(PlancError, match=word):
             api.plan(scene, solver="yices", **kwargs)

@@ -40,7 +40,12 @@ def solve(
     if scene.poses:
         from .turning import solve_turning
 
-        return solve_turning(scene, options, adapter, started)
+        result = solve_turning(scene, options, adapter, started)
+        if options.explain and result.status == "unsat" and adapter is not None:
+            from .turning_explain import explained as turning_explained
+
+            result = turning_explained(result, scene, adapter, options)
+        return result
     timings = Timings(started)
     plan = options.resolve(scene, adapter)
     if adapter is None:

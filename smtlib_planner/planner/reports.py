@@ -123,11 +123,17 @@ class Blocking(NamedTuple):
     lo: tuple[Num, ...]
     hi: tuple[Num, ...]
     name: str | None = None
+    pose: int | None = None  # a robot that turns: the pose whose list `index` counts in
+    turn: tuple[int, int] | None = None  # or the turn's (its `between`)
 
     def to_dict(self) -> dict[str, Any]:
         out: dict[str, Any] = {"index": self.index}
         if self.name:
             out["name"] = self.name
+        if self.pose is not None:
+            out["pose"] = self.pose
+        if self.turn is not None:
+            out["turn"] = list(self.turn)
         out["lo"] = [json_number(v) for v in self.lo]
         out["hi"] = [json_number(v) for v in self.hi]
         return out
@@ -140,7 +146,9 @@ class Blocking(NamedTuple):
         index = data["index"]
         if not isinstance(index, int) or isinstance(index, bool):
             raise TypeError(f"obstacle index {index!r} is not a whole number")
-        return cls(index, point("lo"), point("hi"), data.get("name"))
+        turn = data.get("turn")
+        between = None if turn is None else (int(turn[0]), int(turn[1]))
+        return cls(index, point("lo"), point("hi"), data.get("name"), data.get("pose"), between)
 
 
 @keyed

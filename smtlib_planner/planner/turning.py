@@ -237,9 +237,10 @@ def _refuse(options: PlanOptions, adapter: Adapter | None) -> None:
         )
     if adapter is None and options.minimize:
         raise OptionError("{} takes one solver", "minimize")
-    for flag, given in (("explain", options.explain), ("smooth", options.smooth)):
-        if given:
-            raise OptionError("{} is not there yet for a robot that turns (poses:)", flag)
+    if options.smooth:
+        raise OptionError("{} is not there yet for a robot that turns (poses:)", "smooth")
+    if adapter is None and options.explain:
+        raise OptionError("{} takes one solver", "explain")
     if options.strategy not in ("auto", "full", "lazy"):
         raise OptionError(f"{{}} {options.strategy}: a robot that turns is planned full or lazy", "strategy")
     if options.strategy == "lazy" and adapter is not None and incremental_for(adapter) is None:
