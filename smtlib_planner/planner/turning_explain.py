@@ -5,7 +5,8 @@ without any one of them it has one.
 1. The candidates: with an incremental solver, the boxes the lazy strategy had loaded
    when it proved unsat (its proof rests on them alone); else every box.
 2. Deletion: each candidate in turn is left out, and the scene without it asked again (the
-   turning planner, full formula, each plan it returns checked by `turning_violations`);
+   turning planner, lazy where the solver can, each plan it returns checked by
+   `turning_violations`);
    a candidate without which there is still no plan is dropped for good.  What is left is
    irreducible: leaving out any one of them gives a checked plan (its witness).
 3. The set is checked by a second solver (`explain.second_solver`) on its own formula.
@@ -78,10 +79,14 @@ def explain_turning(
     from .explain import second_solver
     from .turning import solve_turning
 
-    once = options._replace(explain=False, minimize=(), strategy="full")
+    def once(solver: Adapter) -> PlanOptions:
+        """One plain question; lazy where the solver can (on the door kind with yaw:4, 177
+        candidates: 31 s against 164 s with full, the same 7 boxes; docs/decisions.md)."""
+        lazy = "lazy" if incremental_for(solver) is not None else "full"
+        return options._replace(explain=False, minimize=(), strategy=lazy)
 
     def status(keep: set[Element]) -> str:
-        answer = solve_turning(restricted(scene, keep), once, adapter)
+        answer = solve_turning(restricted(scene, keep), once(adapter), adapter)
         if answer.status not in ("sat", "unsat"):
             raise SolverError(f"solver {adapter.name} answered {answer.status!r} while explaining")
         return answer.status
@@ -93,7 +98,7 @@ def explain_turning(
         if status(keep - {element}) == "unsat":
             keep.discard(element)
     other = second_solver(adapter.name)
-    checked = solve_turning(restricted(scene, keep), once, other)
+    checked = solve_turning(restricted(scene, keep), once(other), other)
     if checked.status != "unsat":
         how = f"{other.name} found a plan"
         raise SolverError(f"the blocking set of solver {adapter.name} is not blocking: {how}")
