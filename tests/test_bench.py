@@ -4,6 +4,7 @@ import csv
 from pathlib import Path
 
 import pytest
+from helpers import planc
 
 from smtlib_planner.errors import SolverError, UsageError
 from smtlib_planner.experiments import instances as tasks
@@ -84,3 +85,10 @@ def test_measure_times_presolved_instances_again_and_checks_their_answers(
     monkeypatch.setattr(tasks, "solver_only", lambda task: Solved(task.key, task.seed, "unknown", 0.0, False))
     with pytest.raises(SolverError, match=r"presolve (sat|unsat), solver unknown"):
         list(tasks.measure(todo, jobs=1))
+
+
+@pytest.mark.parametrize("given", ["abc", "0,1", "0.1,60"])
+def test_bad_motions_of_se3_peers_are_a_usage_error_before_any_work(tmp_path: Path, given: str) -> None:
+    out = tmp_path / "out"
+    done = planc("bench", "peers", str(tmp_path / "p.cfg"), "--motions", given, "--out", str(out))
+    assert done.returncode == 2 and "--motions" in done.stderr and not out.exists()

@@ -502,6 +502,13 @@ def test_what_a_scene_with_robots_does_not_take() -> None:
     one = load_scene("space: [2, 2]\nstart: [0, 0]\ngoal: [2, 2]\nsegments: 2\n", "<one>")
     with pytest.raises(PlancError, match="makespan is for a scene with robots"):
         api.plan(one, minimize="makespan")
+    cube = load_scene(
+        "space: [4, 4, 4]\nrobots:\n  - {name: a, start: [0, 0, 0], goal: [4, 4, 4], size: 0.5}\n"
+        "segments: 3\n",
+        "<cube>",
+    )
+    with pytest.raises(PlancError, match="stair is for planar scenes, not 3D ones"):
+        api.plan(cube, encoding="stair")
 
 
 def test_a_mapf_scenario_imports_as_robots(tmp_path) -> None:
