@@ -216,7 +216,7 @@ def building(root: Path) -> Kind:
     flags = ["--resolution", "1.1", f"--start={listed(start)}", f"--goal={listed(goal)}"]
     flags += ["--robot-size", listed(size), f"--bounds={listed((*low, *high))}"]
     beam = _trimesh().creation.box(extents=size)
-    body = _read_mesh(beam)
+    body = _triangles(beam, about_mean=True)
     q = (1.0, 0.0, 0.0, 0.0)
     return Kind("building", path, _read(path, False), body, q, q, low, high, "y", start, goal, tuple(flags))
 
@@ -239,28 +239,24 @@ def _z_up_text(mesh: Any) -> str:
     return text.replace("<up_axis>Y_UP</up_axis>", "<up_axis>Z_UP</up_axis>")
 
 
-def _read_mesh(loaded: Any) -> Any:
+def _triangles(loaded: Any, z_up: bool = False, about_mean: bool = False) -> Any:
+    """A mesh's triangles as OMPL.app sees them: a Z_UP file's turned Y-up, (x, y, z) ->
+    (x, z, -y), as assimp turns it; `about_mean`: about the mean of its vertices, each once
+    (trimesh merges equal ones)."""
     import numpy as np
 
-    vertices = np.asarray(loaded.vertices, dtype=float)
-    return (vertices - vertices.mean(axis=0))[np.asarray(loaded.faces)]
-
-
-def _read(path: Path, z_up: bool, about_mean: bool = False) -> Any:
-    """A mesh file's triangles as OMPL.app sees them: the numbers as stored (an STL's are
-    single precision), a Z_UP file turned Y-up, (x, y, z) -> (x, z, -y), as assimp turns it;
-    `about_mean`: about the mean of its vertices, each once (trimesh merges equal ones)."""
-    import numpy as np
-
-    trimesh = _trimesh()
-
-    loaded = trimesh.load(str(path), force="mesh")
     vertices = np.asarray(loaded.vertices, dtype=float)
     if z_up:
         vertices = vertices[:, [0, 2, 1]] * [1, 1, -1]
     if about_mean:
         vertices = vertices - vertices.mean(axis=0)
     return vertices[np.asarray(loaded.faces)]
+
+
+def _read(path: Path, z_up: bool, about_mean: bool = False) -> Any:
+    """A mesh file's triangles (`_triangles`), the numbers as stored: an STL's are single
+    precision."""
+    return _triangles(_trimesh().load(str(path), force="mesh"), z_up, about_mean)
 
 
 def build(kind: str, folder: Path) -> Kind:

@@ -32,9 +32,12 @@ Element = tuple[Where, int]  # (pose or turn, the box's index in its list)
 
 
 def _lists(scene: Scene) -> dict[Where, tuple[Box, ...]]:
-    out: dict[Where, tuple[Box, ...]] = {0: scene.obstacles}
-    out.update({k: pose.obstacles for k, pose in enumerate(scene.poses) if k})
-    out.update({turn.between: turn.obstacles for turn in scene.turns})
+    """Every pose's boxes and every turn's (`smt.turning.all_parts`), in one mapping."""
+    from ..smt.turning import all_parts
+
+    poses, turns = all_parts(scene)
+    out: dict[Where, tuple[Box, ...]] = dict(poses.items())
+    out.update(turns.items())
     return out
 
 

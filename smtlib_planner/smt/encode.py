@@ -234,15 +234,22 @@ def moving(j: int) -> int:
     return (j + 1) % 2
 
 
+def stair_vertices(n: int, prefix: str = "") -> list[tuple[str, ...]]:
+    """The stair encoding's N+2 vertex names (N+1 slots): vertex 0 is (x0, y0), slot j
+    names x anew when j is odd and y when it is even, and keeps the other's name."""
+    verts: list[tuple[str, ...]] = [(f"{prefix}x0", f"{prefix}y0")]
+    for j in range(1, n + 2):
+        x, y = verts[-1]
+        verts.append((f"{prefix}x{j}", y) if j % 2 else (x, f"{prefix}y{j}"))
+    return verts
+
+
 def _stair_layout(scene: Scene, scale: int, prefix: str = "") -> tuple[Problem, list[Segment]]:
     """The stair encoding's vertices: vertex 0 is (x0, y0), slot j replaces the x name
     (odd j) or the y name (even j) of vertex j-1 by x{j} or y{j}; N+1 slots."""
     if scene.dim != 2:
         raise ValueError(f"the stair encoding is for planar scenes, not {scene.dim}D ones")
-    verts: list[tuple[str, ...]] = [(f"{prefix}x0", f"{prefix}y0")]
-    for j in range(1, scene.segments + 2):
-        x, y = verts[-1]
-        verts.append((f"{prefix}x{j}", y) if j % 2 else (x, f"{prefix}y{j}"))
+    verts = stair_vertices(scene.segments, prefix)
     names = [ORIGIN, f"{prefix}x0", f"{prefix}y0"] + [v[moving(j)] for j, v in enumerate(verts) if j]
     lengths = [f"{prefix}len{j}" for j in range(1, len(verts))] if scene.max_length is not None else []
     sort: Sort = "Int" if scene.domain == "int" else "Real"

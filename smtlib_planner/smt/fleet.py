@@ -33,7 +33,7 @@ from typing import NamedTuple
 
 from ..numbers import Num, exact, show_point
 from ..scene.model import Box, Point, Robot, Scene
-from .encode import AXES, ORIGIN, EncodeOptions, encode, scale_of, zone_assertions
+from .encode import AXES, ORIGIN, EncodeOptions, encode, scale_of, stair_vertices, zone_assertions
 from .formula import TRUE, Node, Problem, conj, diff, disj, lin
 
 TIME = "t"
@@ -74,10 +74,7 @@ def motions(scene: Scene, encoding: str = "shared") -> tuple[Motion, ...]:
         out = []
         for r, robot in enumerate(scene.robots):
             n = robot.segments or scene.segments
-            verts = [(f"r{r}x0", f"r{r}y0")]
-            for j in range(1, n + 2):
-                x, y = verts[-1]
-                verts.append((f"r{r}x{j}", y) if j % 2 else (x, f"r{r}y{j}"))
+            verts = stair_vertices(n, f"r{r}")
             out.append(Motion(tuple(verts), tuple(f"r{r}{TIME}{i}" for i in range(n + 2))))
         return tuple(out)
     return tuple(
